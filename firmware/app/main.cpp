@@ -1,0 +1,118 @@
+// trot-firmware: what runs on the robot (and, unchanged, against the simulator).
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "trot/build/version.hpp"
+#include "trot/firmware/config_schema.hpp"
+#include "trot/firmware/runtime.hpp"
+#include "trot/hal/backends.hpp"
+
+namespace {
+std::atomic<bool> gStop{false};
+void onSignal(int /*signal*/) { gStop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"trot-firmware: the Trot robot firmware (cognition and motion loops over a HAL)"};
+  app.set_version_flag("--version", std::string("trot-firmware ") + trot::build::version() + " (git " +
+                                        trot::build::gitCommit() + ")");
+  trot::hal::BackendOptions backendOptions;
+  bool printStats = false;
+  bool dumpConfig = false;
+  std::uint64_t cycles = 0;
+  std::string logPath;
+  std::string humanLog;
+  std::string robotConfig;
+  std::string scenario;
+  std::vector<std::string> overrides;
+  std::string behaviorsDir;
+  app.add_option("--backend", backendOptions.kind, "HAL backend")->check(CLI::IsMember({"sim", "null", "bridge"}));
+  app.add_flag("--lockstep", backendOptions.lockstep, "let the backend own time (deterministic)");
+  app.add_option("--seed", backendOptions.seed, "seed of every random generator");
+  app.add_option("--cycles", cycles, "stop after this many cognition cycles (0: run until a signal)");
+  app.add_option("--log", logPath, "write the binary cycle log here");
+  app.add_option("--human-log", humanLog, "also write the human log to this file");
+  app.add_flag("--stats", printStats, "print cycle statistics as JSON at exit");
+  app.add_option("--robot-config", robotConfig, "robot config layer (YAML)")->check(CLI::ExistingFile);
+  app.add_option("--scenario", scenario, "scenario config layer (YAML)")->check(CLI::ExistingFile);
+  app.add_option("--set", overrides, "override a config key: key=value (repeatable)");
+  app.add_flag("--dump-config", dumpConfig, "print the effective configuration and exit");
+  app.add_option("--connect", backendOptions.connect, "bridge: the hardware daemon's address");
+  app.add_option("--team", backendOptions.team, "team number")->check(CLI::Range(1, 254));
+  app.add_option("--player", backendOptions.player, "player number")->check(CLI::Range(1, 20));
+  app.add_option("--behaviors", behaviorsDir, "folder of Lua behaviours");
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<spdlog::sink_ptr> sinks{std::make_shared<spdlog::sinks::stderr_color_sink_mt>()};
+  if (!humanLog.empty()) sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(humanLog, true));
+  auto logger = std::make_shared<spdlog::logger>("trot", sinks.begin(), sinks.end());
+  spdlog::set_default_logger(logger);
+
+  const trot::ConfigSchema schema = trot::firmware::makeConfigSchema();
+  trot::Config config(schema);
+  try {
+    if (!robotConfig.empty()) config.applyFile(robotConfig);
+    if (!scenario.empty()) config.applyFile(scenario);
+    for (const auto& o : overrides) config.applyOverride(o);
+  } catch (const trot::ConfigError& e) {
+    std::cerr << "trot-firmware: configuration error: " << e.what() << "\n";
+    return 2;
+  }
+  if (dumpConfig) {
+    std::cout << config.dump();
+    return 0;
+  }
+  spdlog::set_level(spdlog::level::from_str(config.getString("log.level")));
+  backendOptions.motionPeriod = config.getInt("motion.period_ms") * trot::hal::kNsPerMs;
+  backendOptions.cameraPeriod = config.getInt("cognition.period_ms") * trot::hal::kNsPerMs;
+
+  std::string error;
+  auto backend = trot::hal::makeBackend(backendOptions, error);
+  if (!backend) {
+    std::cerr << "trot-firmware: " << error << "\n";
+    return 2;
+  }
+  trot::firmware::RuntimeOptions options;
+  options.seed = backendOptions.seed;
+  options.team = backendOptions.team;
+  options.player = backendOptions.player;
+  options.logPath = logPath;
+  options.behaviorsDir = behaviorsDir;
+  options.configDump = config.dump();
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  try {
+    trot::firmware::Runtime runtime(config, *backend, options);
+    spdlog::info("trot-firmware {} (git {}) backend={} lockstep={} seed={}", trot::build::version(),
+                 trot::build::gitCommit(), backend->name(), backend->ownsTime(), options.seed);
+    nlohmann::json realtime;
+    if (backend->ownsTime()) {
+      if (cycles == 0) {
+        while (!gStop) runtime.runLockstep(runtime.cognitionCycles() + 25);
+      } else {
+        runtime.runLockstep(cycles);
+      }
+    } else {
+      const auto report = runtime.runRealtime(cycles, gStop);
+      realtime = {{"sched_fifo", report.schedFifo}, {"sched_fifo_error", report.schedFifoError},
+                  {"memory_locked", report.memoryLocked}, {"memory_lock_error", report.memoryLockError}};
+    }
+    runtime.writeStatsToLog();
+    if (printStats) {
+      auto stats = runtime.statsJson();
+      if (!realtime.is_null()) stats["realtime"] = realtime;
+      std::cout << stats.dump(2) << std::endl;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "trot-firmware: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,89 @@
+#pragma once
+// Modules declare what they read and write (B-Human's REQUIRES/PROVIDES); the run order of a
+// pipeline is derived from those declarations. Access through ModuleContext is checked against
+// them, so a declaration cannot silently go stale.
+#include <array>
+#include <bitset>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "trot/framework/blackboard.hpp"
+#include "trot/framework/representation.hpp"
+
+namespace trot {
+
+class Config;
+
+class Declarations {
+ public:
+  using Creator = void (*)(Blackboard&);
+
+  template <Representation T>
+  Declarations& reads() {
+    const RepresentationId id = representationId<T>();
+    reads_.set(id);
+    creators_[id] = &create<T>;
+    return *this;
+  }
+  template <Representation T>
+  Declarations& writes() {
+    const RepresentationId id = representationId<T>();
+    writes_.set(id);
+    creators_[id] = &create<T>;
+    return *this;
+  }
+  const std::bitset<kMaxRepresentations>& readSet() const { return reads_; }
+  const std::bitset<kMaxRepresentations>& writeSet() const { return writes_; }
+  // Puts every declared representation on the blackboard (at start-up).
+  void createAll(Blackboard& blackboard) const {
+    for (RepresentationId id = 0; id < kMaxRepresentations; ++id)
+      if (creators_[id] != nullptr) creators_[id](blackboard);
+  }
+
+ private:
+  template <Representation T>
+  static void create(Blackboard& blackboard) {
+    blackboard.add<T>();
+  }
+  std::bitset<kMaxRepresentations> reads_;
+  std::bitset<kMaxRepresentations> writes_;
+  std::array<Creator, kMaxRepresentations> creators_{};
+};
+
+// What a module sees while it runs: only what it declared.
+class ModuleContext {
+ public:
+  ModuleContext(Blackboard& blackboard, const Declarations& declarations, std::string_view module)
+      : blackboard_(blackboard), declarations_(declarations), module_(module) {}
+
+  template <Representation T>
+  const T& read() const {
+    check(representationId<T>(), declarations_.readSet() | declarations_.writeSet(), "read");
+    return blackboard_.get<T>();
+  }
+  template <Representation T>
+  T& write() const {
+    check(representationId<T>(), declarations_.writeSet(), "write");
+    return blackboard_.get<T>();
+  }
+
+ private:
+  void check(RepresentationId id, const std::bitset<kMaxRepresentations>& allowed, const char* verb) const;
+  Blackboard& blackboard_;
+  const Declarations& declarations_;
+  std::string_view module_;
+};
+
+class Module {
+ public:
+  virtual ~Module() = default;
+  virtual std::string_view name() const = 0;
+  virtual void declare(Declarations& declarations) const = 0;
+  // Called once at start-up, after every representation exists: allocate here, never in run().
+  virtual void start(Blackboard& /*blackboard*/) {}
+  virtual void run(const ModuleContext& context) = 0;
+};
+
+}  // namespace trot

@@ -1,0 +1,65 @@
+#pragma once
+// The binary cycle log: a sequence of frames, each
+//   u32 magic 'TRFR' | u32 payload size | u8 kind | payload | u32 CRC-32 of kind and payload
+// written with one write() per frame from a buffer sized at start-up. A crash or SIGKILL leaves
+// every complete frame readable; the reader stops at the first torn or corrupt frame and says
+// where. Format details: firmware/README.md.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace trot::firmware {
+
+constexpr std::uint32_t kFrameMagic = 0x52465254;  // "TRFR" little-endian
+constexpr std::uint32_t kLogFormatVersion = 1;
+
+enum class FrameKind : std::uint8_t { Header = 1, Cognition = 2, Stats = 3 };
+
+class CycleLogWriter {
+ public:
+  CycleLogWriter() = default;
+  ~CycleLogWriter();
+  CycleLogWriter(const CycleLogWriter&) = delete;
+  CycleLogWriter& operator=(const CycleLogWriter&) = delete;
+
+  // Opens (truncates) the file and reserves the frame buffer. Returns false with error set.
+  bool open(const std::string& path, std::size_t maxFrameBytes, std::string& error);
+  bool isOpen() const { return fd_ >= 0; }
+  // Frame assembly: begin, append payload bytes, finish. No allocation.
+  std::uint8_t* begin(FrameKind kind);
+  std::size_t capacity() const { return buffer_.size() - kHeaderBytes - kTrailerBytes; }
+  bool finish(std::size_t payloadSize);
+  void close();
+  std::uint64_t framesWritten() const { return frames_; }
+  std::uint64_t bytesWritten() const { return bytes_; }
+  std::uint64_t failures() const { return failures_; }
+
+  static constexpr std::size_t kHeaderBytes = 9;
+  static constexpr std::size_t kTrailerBytes = 4;
+
+ private:
+  int fd_ = -1;
+  std::vector<std::uint8_t> buffer_;
+  std::uint64_t frames_ = 0;
+  std::uint64_t bytes_ = 0;
+  std::uint64_t failures_ = 0;
+};
+
+struct LogFrame {
+  FrameKind kind = FrameKind::Header;
+  std::size_t offset = 0;  // of the frame in the file
+  const std::uint8_t* payload = nullptr;
+  std::size_t size = 0;
+};
+
+struct LogContents {
+  std::vector<std::uint8_t> bytes;
+  std::vector<LogFrame> frames;
+  bool complete = true;   // false: the file ends in a torn or corrupt frame
+  std::string stopReason; // why reading stopped early, with the byte offset
+};
+
+// Reads every complete frame. Throws std::runtime_error only when the file cannot be read.
+LogContents readCycleLog(const std::string& path);
+
+}  // namespace trot::firmware

@@ -1,0 +1,95 @@
+#pragma once
+// The fixed-cycle runtime: the cognition loop (per camera frame) and the motion loop (per joint
+// frame) over one HAL backend, exchanging only the latest value through lock-free buffers.
+// In lockstep one thread drives both from the backend's clock, so a seed gives one run, bit for
+// bit; in real time each loop has its own thread paced by its data.
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "trot/firmware/cognition.hpp"
+#include "trot/firmware/cycle_log.hpp"
+#include "trot/framework/latest_value.hpp"
+#include "trot/hal/hal.hpp"
+#include "trot/representations/frame.hpp"
+#include "trot/representations/motion.hpp"
+
+namespace trot::firmware {
+
+struct RuntimeOptions {
+  std::uint64_t seed = 1;
+  int team = 1;
+  int player = 1;
+  std::string logPath;       // binary cycle log; empty: none
+  std::string behaviorsDir;
+  std::string configDump;    // the effective config, stored in the log header
+};
+
+struct RealtimeReport {
+  bool schedFifo = false;
+  std::string schedFifoError;
+  bool memoryLocked = false;
+  std::string memoryLockError;
+};
+
+class Runtime {
+ public:
+  Runtime(const Config& config, hal::Backend& backend, RuntimeOptions options);
+  ~Runtime();
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  // One motion cycle: waits for a joint frame (up to two periods). False when none came.
+  bool motionCycle();
+  // One cognition cycle if a camera frame is ready (lockstep) or arrives in time (real time).
+  bool cognitionCycle();
+
+  // Lockstep: advance the backend one motion step at a time until `cognitionCycles` have run.
+  void runLockstep(std::uint64_t cognitionCycles);
+  // Real time: two threads until `cognitionCycles` have run (0: until stop is set).
+  RealtimeReport runRealtime(std::uint64_t cognitionCycles, const std::atomic<bool>& stop);
+
+  std::uint64_t cognitionCycles() const { return cognitionCycleCount_; }
+  std::uint64_t motionCycles() const { return motionCycleCount_; }
+  std::uint64_t watchdogTrips() const { return watchdogTrips_; }
+  nlohmann::json statsJson() const;
+  Cognition& cognition() { return *cognition_; }
+  Pipeline& motionPipeline() { return *motion_; }
+  void writeStatsToLog();
+
+ private:
+  struct MotionFeedback {
+    JointAngles joints;
+    MotionInfo info;
+  };
+  void writeHeader();
+  void logCognitionCycle();
+
+  const Config& config_;
+  hal::Backend& backend_;
+  RuntimeOptions options_;
+  std::unique_ptr<Cognition> cognition_;
+  std::unique_ptr<Pipeline> motion_;
+  LatestValue<MotionRequest> requests_;
+  LatestValue<MotionFeedback> feedback_;
+  CycleLogWriter log_;
+  int imageEvery_ = 1;
+  hal::TimeNs cognitionPeriod_;
+  hal::TimeNs motionPeriod_;
+  hal::TimeNs cognitionSlack_;
+  hal::TimeNs motionSlack_;
+  hal::TimeNs watchdogTimeout_;
+  hal::TimeNs lastFreshRequest_ = 0;
+  std::uint64_t lastRequestSequence_ = 0;
+  std::uint64_t requestSequence_ = 0;
+  bool watchdogActive_ = false;
+  std::uint64_t watchdogTrips_ = 0;
+  std::atomic<std::uint64_t> cognitionCycleCount_{0};
+  std::atomic<std::uint64_t> motionCycleCount_{0};
+  hal::CameraFrame frame_{};
+  hal::JointSensorFrame jointFrame_{};
+};
+
+}  // namespace trot::firmware

@@ -1,0 +1,10 @@
+#pragma once
+#include <memory>
+
+#include "trot/firmware/module_setup.hpp"
+
+namespace trot::firmware {
+// The built-in behaviour used until Lua behaviours are wired in, and as the safe behaviour:
+// stand and scan the head from side to side, looking for the ball.
+std::unique_ptr<Module> makeBuiltinBehavior(const ModuleEnvironment& environment);
+}  // namespace trot::firmware

@@ -1,0 +1,60 @@
+#include "trot/firmware/module_setup.hpp"
+
+#include "builtin_behavior.hpp"
+#include "trot/motion/motion_control.hpp"
+#include "trot/representations/frame.hpp"
+#include "trot/representations/game.hpp"
+#include "trot/representations/motion.hpp"
+#include "trot/representations/network.hpp"
+#include "trot/vision/image_statistics.hpp"
+
+namespace trot::firmware {
+namespace {
+hal::TimeNs stageBudget(const Config& config, std::string_view module) {
+  const std::string key = "stage." + std::string(module) + ".budget_us";
+  return config.schema().find(key) != nullptr ? config.getInt(key) * hal::kNsPerUs : 0;
+}
+
+void add(std::vector<ModuleEntry>& modules, const Config& config, std::unique_ptr<Module> module) {
+  const hal::TimeNs budget = stageBudget(config, module->name());
+  modules.push_back({std::move(module), budget});
+}
+}  // namespace
+
+Declarations cognitionInputs() {
+  Declarations d;
+  d.writes<FrameInfo>()
+      .writes<CameraImage>()
+      .writes<JointAngles>()
+      .writes<InertialData>()
+      .writes<DistanceData>()
+      .writes<ButtonInput>()
+      .writes<MotionInfo>()
+      .writes<NetworkInbox>()
+      .writes<RobotIdentity>();
+  return d;
+}
+
+Declarations motionInputs() {
+  Declarations d;
+  d.writes<JointSensorData>().writes<MotionInput>();
+  return d;
+}
+
+std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
+  std::vector<ModuleEntry> modules;
+  add(modules, env.config, vision::makeImageStatistics());
+  add(modules, env.config, makeBuiltinBehavior(env));
+  return modules;
+}
+
+std::vector<ModuleEntry> makeMotionModules(const ModuleEnvironment& env) {
+  std::vector<ModuleEntry> modules;
+  motion::MotionControlParameters parameters;
+  parameters.maxJointSpeedRadPerS = static_cast<float>(env.config.getDouble("motion.max_joint_speed"));
+  parameters.stepSeconds = static_cast<float>(env.config.getInt("motion.period_ms")) / 1000.0F;
+  add(modules, env.config, motion::makeMotionControl(parameters));
+  return modules;
+}
+
+}  // namespace trot::firmware

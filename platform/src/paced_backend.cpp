@@ -1,0 +1,135 @@
+#include "trot/hal/paced_backend.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+
+namespace trot::hal {
+namespace {
+TimeNs monotonicNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<TimeNs>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+}  // namespace
+
+PacedBackend::PacedBackend(const BackendOptions& options)
+    : options_(options), lockstep_(options.lockstep), epochCost_(monotonicNs()) {
+  const TimeNs motion = options.motionPeriod > 0 ? options.motionPeriod : 5 * kNsPerMs;
+  stepsPerFrame_ = static_cast<std::uint64_t>(std::max<TimeNs>(1, options.cameraPeriod / motion));
+  for (auto& buffer : frameBuffers_) buffer.assign(kMaxCameraBytes, 0);
+}
+
+PacedBackend::~PacedBackend() { stop(); }
+
+TimeNs PacedBackend::now() const {
+  if (lockstep_) return now_.load(std::memory_order_acquire);
+  return monotonicNs() - epochCost_;
+}
+
+TimeNs PacedBackend::costNow() const { return monotonicNs(); }
+
+void PacedBackend::stepLocked() {
+  const TimeNs motion = options_.motionPeriod;
+  const TimeNs t = static_cast<TimeNs>(steps_ + 1) * motion;
+  if (lockstep_) now_.store(t, std::memory_order_release);
+  ++steps_;
+  simulateStep(t, targets_, sensors_);
+  sensors_.timestamp = t;
+  sensors_.sequence = steps_;
+  if (steps_ % stepsPerFrame_ == 0) {
+    const int back = 1 - frontBuffer_;
+    std::uint16_t w = 0;
+    std::uint16_t h = 0;
+    renderFrame(t, frameBuffers_[static_cast<std::size_t>(back)].data(), w, h);
+    frontBuffer_ = back;
+    latestFrame_.yuyv = frameBuffers_[static_cast<std::size_t>(back)].data();
+    latestFrame_.width = w;
+    latestFrame_.height = h;
+    latestFrame_.timestamp = t;
+    latestFrame_.sequence = steps_ / stepsPerFrame_;
+  }
+}
+
+bool PacedBackend::advance() {
+  if (!lockstep_) return false;
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) return false;
+    stepLocked();
+  }
+  changed_.notify_all();
+  return true;
+}
+
+void PacedBackend::start() {
+  if (lockstep_ || pacer_.joinable()) return;
+  pacer_ = std::thread([this] {
+    TimeNs next = monotonicNs();
+    for (;;) {
+      next += options_.motionPeriod;
+      const TimeNs wait = next - monotonicNs();
+      if (wait > 0) {
+        timespec ts{static_cast<time_t>(wait / 1'000'000'000), static_cast<long>(wait % 1'000'000'000)};
+        nanosleep(&ts, nullptr);
+      }
+      {
+        std::lock_guard lock(mutex_);
+        if (stopping_) return;
+        stepLocked();
+      }
+      changed_.notify_all();
+    }
+  });
+}
+
+void PacedBackend::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  if (pacer_.joinable()) pacer_.join();
+}
+
+template <class Pred>
+bool PacedBackend::waitUntil(Pred takeIfReady, TimeNs deadline) {
+  std::unique_lock lock(mutex_);
+  if (lockstep_) return takeIfReady();  // the driver advanced time before asking; never block
+  while (!takeIfReady()) {
+    if (stopping_) return false;
+    const TimeNs remaining = deadline - now();
+    if (remaining <= 0) return false;
+    changed_.wait_for(lock, std::chrono::nanoseconds(remaining));
+  }
+  return true;
+}
+
+bool PacedBackend::waitFrame(CameraFrame& frame, TimeNs deadline) {
+  return waitUntil(
+      [&] {
+        if (latestFrame_.sequence <= frameReadSequence_) return false;
+        frame = latestFrame_;
+        frameReadSequence_ = latestFrame_.sequence;
+        return true;
+      },
+      deadline);
+}
+
+bool PacedBackend::waitFrame(JointSensorFrame& frame, TimeNs deadline) {
+  return waitUntil(
+      [&] {
+        if (sensors_.sequence <= sensorsReadSequence_) return false;
+        frame = sensors_;
+        sensorsReadSequence_ = sensors_.sequence;
+        return true;
+      },
+      deadline);
+}
+
+void PacedBackend::write(const JointTargets& targets) {
+  std::lock_guard lock(mutex_);
+  targets_ = targets;
+}
+
+}  // namespace trot::hal

@@ -1,0 +1,81 @@
+#include "trot/hal/udp_network.hpp"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+namespace trot::hal {
+
+UdpNetwork::UdpNetwork(std::string bindAddress, std::string sendAddress)
+    : bindAddress_(std::move(bindAddress)), sendAddress_(std::move(sendAddress)) {}
+
+UdpNetwork::~UdpNetwork() {
+  for (const auto& socket : sockets_) ::close(socket.fd);
+  if (sendFd_ >= 0) ::close(sendFd_);
+}
+
+bool UdpNetwork::open(std::uint16_t port, std::string& error) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  if (fd < 0) {
+    error = std::string("socket: ") + std::strerror(errno);
+    return false;
+  }
+  const int yes = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEPORT, &yes, sizeof yes);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(port);
+  if (::inet_pton(AF_INET, bindAddress_.c_str(), &address.sin_addr) != 1) {
+    error = "invalid bind address '" + bindAddress_ + "'";
+    ::close(fd);
+    return false;
+  }
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
+    error = "bind " + bindAddress_ + ":" + std::to_string(port) + ": " + std::strerror(errno);
+    ::close(fd);
+    return false;
+  }
+  sockets_.push_back({fd, port});
+  return true;
+}
+
+bool UdpNetwork::receive(Datagram& datagram) {
+  // Round-robin over ports so one chatty port cannot starve the others.
+  for (std::size_t tried = 0; tried < sockets_.size(); ++tried) {
+    const Socket& socket = sockets_[nextSocket_ % sockets_.size()];
+    ++nextSocket_;
+    sockaddr_in from{};
+    socklen_t fromLength = sizeof from;
+    const ssize_t n = ::recvfrom(socket.fd, datagram.data.data(), datagram.data.size(), MSG_TRUNC,
+                                 reinterpret_cast<sockaddr*>(&from), &fromLength);
+    if (n < 0) continue;
+    datagram.truncated = n > static_cast<ssize_t>(datagram.data.size());
+    datagram.size = static_cast<std::uint16_t>(std::min<ssize_t>(n, static_cast<ssize_t>(datagram.data.size())));
+    datagram.port = socket.port;
+    datagram.sourceAddress = ntohl(from.sin_addr.s_addr);
+    return true;
+  }
+  return false;
+}
+
+bool UdpNetwork::send(std::uint16_t port, const std::uint8_t* data, std::size_t size) {
+  if (sendFd_ < 0) {
+    sendFd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    if (sendFd_ < 0) return false;
+  }
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(port);
+  if (::inet_pton(AF_INET, sendAddress_.c_str(), &address.sin_addr) != 1) return false;
+  return ::sendto(sendFd_, data, size, 0, reinterpret_cast<sockaddr*>(&address), sizeof address) ==
+         static_cast<ssize_t>(size);
+}
+
+}  // namespace trot::hal

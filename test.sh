@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Set up, build, and run every test.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+"$root/toolchain/install-deps.sh"
+"$root/toolchain/build.sh" host
+cd "$root"
+ctest --preset host "$@"

@@ -1,0 +1,29 @@
+#pragma once
+// Subcommands of `trot` register themselves: each commands/NAME.cpp has one TROT_COMMAND that
+// adds its CLI11 subcommand. The files are compiled into the executable (not a library) so their
+// registrations are never dropped by the linker.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace trot::tools {
+
+using CommandSetup = std::function<void(CLI::App& root)>;
+
+struct CommandRegistration {
+  CommandRegistration(const char* name, CommandSetup setup);
+};
+
+std::vector<std::pair<std::string, CommandSetup>>& commandRegistry();
+
+// Set by a subcommand's callback: the process exit code.
+int& exitCode();
+
+}  // namespace trot::tools
+
+#define TROT_COMMAND_CONCAT2(a, b) a##b
+#define TROT_COMMAND_CONCAT(a, b) TROT_COMMAND_CONCAT2(a, b)
+#define TROT_COMMAND(name, setup) \
+  static const ::trot::tools::CommandRegistration TROT_COMMAND_CONCAT(trotCommand_, __LINE__)(name, setup)

@@ -1,0 +1,43 @@
+// trot replay LOG: runs the cognition code over a cycle log and checks every output bit for bit.
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "command_registry.hpp"
+#include "trot/build/version.hpp"
+#include "trot/firmware/replay.hpp"
+
+namespace {
+void setup(CLI::App& root) {
+  auto* cmd = root.add_subcommand("replay", "replay a cycle log through the cognition code and compare its outputs");
+  auto path = std::make_shared<std::string>();
+  cmd->add_option("LOG", *path, "binary cycle log (trot-firmware --log)")->required();
+  cmd->callback([path] {
+    try {
+      const auto r = trot::firmware::replayLog(*path);
+      nlohmann::json j = {{"log", *path},
+                          {"cycles", r.cycles},
+                          {"verified", r.verified},
+                          {"unverifiable", r.unverifiable},
+                          {"mismatches", r.mismatches},
+                          {"matches", r.matches()},
+                          {"log_complete", r.logComplete},
+                          {"seed", r.seed},
+                          {"log_commit", r.commit},
+                          {"replay_commit", trot::build::gitCommit()}};
+      if (!r.logComplete) j["stop_reason"] = r.stopReason;
+      if (r.firstMismatchCycle >= 0) {
+        j["first_mismatch_cycle"] = r.firstMismatchCycle;
+        j["first_mismatch"] = r.firstMismatch;
+      }
+      std::cout << j.dump() << std::endl;
+      trot::tools::exitCode() = r.matches() ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::cerr << "trot replay: " << e.what() << "\n";
+      trot::tools::exitCode() = 2;
+    }
+  });
+}
+}  // namespace
+
+TROT_COMMAND("replay", setup);
