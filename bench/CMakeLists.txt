@@ -7,7 +7,7 @@ foreach(area_dir ${areas})
     if(sources)
       add_executable(trot_bench_${area} ${sources})
       target_link_libraries(trot_bench_${area} PRIVATE trot_firmware trot_vision trot_motion trot_behaviors
-        trot_platform benchmark::benchmark ${OpenCV_LIBS})
+        trot_hal trot_sim benchmark::benchmark ${OpenCV_LIBS})
       target_compile_definitions(trot_bench_${area} PRIVATE TROT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
       trot_apply_warnings(trot_bench_${area})
     endif()

@@ -2,13 +2,18 @@
 # declarations, blackboard, representations, config); trot_firmware is the runtime itself
 # (loops, world model, GameController, logging, replay) and the trot-firmware executable.
 trot_library(NAME trot_framework DIR ${CMAKE_CURRENT_SOURCE_DIR}/framework
-  DEPS trot_platform yaml-cpp)
+  DEPS trot_hal yaml-cpp)
 
 trot_library(NAME trot_firmware DIR ${CMAKE_CURRENT_SOURCE_DIR}
-  DEPS trot_framework trot_platform trot_vision trot_motion trot_behaviors Eigen3::Eigen spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json trot_build_info)
+  DEPS trot_framework trot_hal trot_vision trot_motion trot_behaviors Eigen3::Eigen spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json trot_build_info)
 
 add_executable(trot-firmware app/main.cpp)
 target_link_libraries(trot-firmware PRIVATE trot_firmware trot_build_info)
 trot_apply_warnings(trot-firmware)
 target_link_libraries(trot-firmware PRIVATE CLI11::CLI11)
+if(TROT_HOST_TOOLS)
+  # The one place the host build differs: the simulator registers its backend.
+  target_link_libraries(trot-firmware PRIVATE trot_sim)
+  target_compile_definitions(trot-firmware PRIVATE TROT_WITH_SIM=1)
+endif()
 install(TARGETS trot-firmware RUNTIME DESTINATION bin)

@@ -1,20 +1,20 @@
 # tests: unit suites per area (tests/unit/<area>/*.cpp, one executable each), integration and
 # hardware-in-the-loop tests (tests/integration), fuzz targets (tests/fuzz).
 trot_test_suite(framework DEPS trot_framework)
-trot_test_suite(platform DEPS trot_platform)
+trot_test_suite(platform DEPS trot_hal)
 trot_test_suite(firmware DEPS trot_firmware)
 trot_test_suite(vision DEPS trot_vision trot_firmware)
 trot_test_suite(motion DEPS trot_motion trot_firmware)
 trot_test_suite(worldmodel DEPS trot_firmware)
 trot_test_suite(behaviors DEPS trot_behaviors trot_firmware)
 if(TROT_HOST_TOOLS)
-  trot_test_suite(sim DEPS trot_platform trot_firmware)
-  trot_test_suite(tools DEPS trot_firmware)
+  trot_test_suite(sim DEPS trot_sim trot_firmware)
+  trot_test_suite(tools DEPS trot_firmware trot_sim)
 endif()
 
 # The allocation test replaces global operator new, so it gets an executable of its own.
 add_executable(trot_test_allocations allocation/allocation_test.cpp)
-target_link_libraries(trot_test_allocations PRIVATE trot_firmware GTest::gtest)
+target_link_libraries(trot_test_allocations PRIVATE trot_firmware trot_sim GTest::gtest)
 trot_apply_warnings(trot_test_allocations)
 add_test(NAME allocations.no_heap_in_loops COMMAND trot_test_allocations)
 

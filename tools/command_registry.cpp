@@ -11,6 +11,14 @@ CommandRegistration::CommandRegistration(const char* name, CommandSetup setup) {
   commandRegistry().emplace_back(name, std::move(setup));
 }
 
+CLI::App& subcommandGroup(CLI::App& root, const std::string& name, const std::string& description) {
+  for (CLI::App* sub : root.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == name) return *sub;
+  CLI::App* group = root.add_subcommand(name, description);
+  group->require_subcommand(1);
+  return *group;
+}
+
 int& exitCode() {
   static int code = 0;
   return code;

@@ -18,6 +18,10 @@ struct CommandRegistration {
 
 std::vector<std::pair<std::string, CommandSetup>>& commandRegistry();
 
+// A subcommand shared by several files (e.g. `trot experiment`, `trot colortable`): the first
+// caller creates it, later callers get the same one and add their own subcommands to it.
+CLI::App& subcommandGroup(CLI::App& root, const std::string& name, const std::string& description);
+
 // Set by a subcommand's callback: the process exit code.
 int& exitCode();
 

@@ -12,6 +12,9 @@
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/runtime.hpp"
 #include "trot/hal/backends.hpp"
+#if TROT_WITH_SIM
+#include "trot/sim/register.hpp"
+#endif
 
 namespace {
 std::atomic<bool> gStop{false};
@@ -19,6 +22,9 @@ void onSignal(int /*signal*/) { gStop = true; }
 }  // namespace
 
 int main(int argc, char** argv) {
+#if TROT_WITH_SIM
+  trot::sim::registerBackends();
+#endif
   CLI::App app{"trot-firmware: the Trot robot firmware (cognition and motion loops over a HAL)"};
   app.set_version_flag("--version", std::string("trot-firmware ") + trot::build::version() + " (git " +
                                         trot::build::gitCommit() + ")");
@@ -32,7 +38,7 @@ int main(int argc, char** argv) {
   std::string scenario;
   std::vector<std::string> overrides;
   std::string behaviorsDir;
-  app.add_option("--backend", backendOptions.kind, "HAL backend")->check(CLI::IsMember({"sim", "null", "bridge"}));
+  app.add_option("--backend", backendOptions.kind, "HAL backend")->check(CLI::IsMember(trot::hal::backendNames()));
   app.add_flag("--lockstep", backendOptions.lockstep, "let the backend own time (deterministic)");
   app.add_option("--seed", backendOptions.seed, "seed of every random generator");
   app.add_option("--cycles", cycles, "stop after this many cognition cycles (0: run until a signal)");

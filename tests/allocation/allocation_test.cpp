@@ -13,6 +13,7 @@
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/runtime.hpp"
 #include "trot/hal/backends.hpp"
+#include "trot/sim/register.hpp"
 
 namespace {
 std::atomic<std::uint64_t> gAllocations{0};
@@ -69,6 +70,7 @@ TEST(Allocations, NoneInLoopsWithSimBackend) { expectNoAllocations("sim"); }
 TEST(Allocations, NoneInLoopsWithNullBackend) { expectNoAllocations("null"); }
 
 int main(int argc, char** argv) {
+  trot::sim::registerBackends();
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }

@@ -1,0 +1,2 @@
+log.level: debug
+behavior.head_scan_period_s: 3.5
