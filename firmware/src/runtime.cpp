@@ -259,6 +259,15 @@ nlohmann::json loopJson(const LoopStats& loop, hal::TimeNs period) {
           {"cycle_us_p99", loop.cycleTime.percentileUs(0.99)},
           {"cycle_us_max", loop.cycleTime.maxUs()}};
 }
+void addModuleStats(nlohmann::json& j, Pipeline& pipeline) {
+  for (const auto& name : pipeline.orderedNames()) {
+    const Module* module = pipeline.find(name);
+    if (module == nullptr || module->statsKey().empty()) continue;
+    const std::string text = module->statsJson();
+    j[std::string(module->statsKey())] = nlohmann::json::parse(text.empty() ? "{}" : text, nullptr, false);
+  }
+}
+
 void addStages(nlohmann::json& stages, const Pipeline& pipeline, const std::string& loop) {
   for (const auto& s : pipeline.stages()) {
     stages[loop + "." + s.name] = {{"loop", loop},
@@ -273,7 +282,7 @@ void addStages(nlohmann::json& stages, const Pipeline& pipeline, const std::stri
 }
 }  // namespace
 
-nlohmann::json Runtime::statsJson() const {
+nlohmann::json Runtime::statsJson() {
   nlohmann::json stages = nlohmann::json::object();
   addStages(stages, cognition_->pipeline(), "cognition");
   addStages(stages, *motion_, "motion");
@@ -284,6 +293,8 @@ nlohmann::json Runtime::statsJson() const {
   j["loops"] = {{"cognition", loopJson(cognition_->pipeline().loopStats(), cognitionPeriod_)},
                 {"motion", loopJson(motion_->loopStats(), motionPeriod_)}};
   j["stages"] = stages;
+  addModuleStats(j, cognition_->pipeline());
+  addModuleStats(j, *motion_);
   j["watchdog"] = {{"trips", watchdogTrips_}, {"active", watchdogActive_},
                    {"timeout_ms", watchdogTimeout_ / hal::kNsPerMs}};
   j["log"] = {{"path", options_.logPath}, {"frames", log_.framesWritten()}, {"bytes", log_.bytesWritten()},

@@ -54,7 +54,7 @@ class Runtime {
   std::uint64_t cognitionCycles() const { return cognitionCycleCount_; }
   std::uint64_t motionCycles() const { return motionCycleCount_; }
   std::uint64_t watchdogTrips() const { return watchdogTrips_; }
-  nlohmann::json statsJson() const;
+  nlohmann::json statsJson();
   Cognition& cognition() { return *cognition_; }
   Pipeline& motionPipeline() { return *motion_; }
   void writeStatsToLog();

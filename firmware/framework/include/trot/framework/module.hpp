@@ -84,6 +84,10 @@ class Module {
   // Called once at start-up, after every representation exists: allocate here, never in run().
   virtual void start(Blackboard& /*blackboard*/) {}
   virtual void run(const ModuleContext& context) = 0;
+  // Optional figures for `trot-firmware --stats`: a key and a JSON object text, e.g. the Lua
+  // host reports {"reloads": ..., "errors": ...} under "lua". Called at exit, not in the loop.
+  virtual std::string_view statsKey() const { return {}; }
+  virtual std::string statsJson() const { return {}; }
 };
 
 }  // namespace trot

@@ -52,6 +52,10 @@ struct JointSensorFrame {
 struct JointTargets {
   std::array<float, kJointCount> angles{};     // rad
   std::array<float, kJointCount> stiffness{};  // 0 (limp) .. 1 (full)
+  // What the motion engine is playing (zero-terminated name, step within it). Servos ignore it;
+  // the simulator uses it to apply the motion's ball-effect table during its contact phase.
+  std::array<char, 32> motion{};
+  std::uint16_t motionStep = 0;
 };
 
 struct ImuSample {
