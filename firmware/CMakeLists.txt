@@ -3,6 +3,10 @@
 # (loops, world model, GameController, logging, replay) and the trot-firmware executable.
 trot_library(NAME trot_framework DIR ${CMAKE_CURRENT_SOURCE_DIR}/framework
   DEPS trot_hal yaml-cpp)
+# Data files (fields, robots, motions, colour tables) are found in $TROT_DATA_DIR, then the
+# installed share folder, then the source tree.
+target_compile_definitions(trot_framework PRIVATE
+  TROT_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data" TROT_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/trot/data")
 
 trot_library(NAME trot_firmware DIR ${CMAKE_CURRENT_SOURCE_DIR}
   DEPS trot_framework trot_hal trot_vision trot_motion trot_behaviors Eigen3::Eigen spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json trot_build_info)
