@@ -1,7 +1,7 @@
 # Shared helpers so each top-level folder declares its library in a few lines.
 
 set(TROT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-                  -Wcast-align -Woverloaded-virtual -Wdouble-promotion)
+                  -Wcast-align -Woverloaded-virtual)
 
 function(trot_apply_warnings target)
   target_compile_options(${target} PRIVATE ${TROT_WARNINGS})

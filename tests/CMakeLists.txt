@@ -2,7 +2,10 @@
 # hardware-in-the-loop tests (tests/integration), fuzz targets (tests/fuzz).
 trot_test_suite(framework DEPS trot_framework)
 trot_test_suite(platform DEPS trot_hal)
-trot_test_suite(firmware DEPS trot_firmware)
+trot_test_suite(firmware DEPS trot_firmware trot_sim)
+if(TARGET trot_tests_firmware)
+  add_dependencies(trot_tests_firmware trot-firmware)  # the CLI and SIGKILL tests run the binary
+endif()
 trot_test_suite(vision DEPS trot_vision trot_firmware)
 trot_test_suite(motion DEPS trot_motion trot_firmware)
 trot_test_suite(worldmodel DEPS trot_firmware)

@@ -70,6 +70,11 @@ std::vector<std::size_t> deriveOrder(const std::vector<std::string>& names, cons
       std::vector<std::string> cycle;
       for (std::size_t i = seenAt[current]; i < path.size(); ++i) cycle.push_back(names[path[i]]);
       std::reverse(cycle.begin(), cycle.end());
+      // Start the chain at the module listed first, so the message is the same every time.
+      const auto first = std::min_element(cycle.begin(), cycle.end(), [&](const std::string& a, const std::string& b) {
+        return std::find(names.begin(), names.end(), a) < std::find(names.begin(), names.end(), b);
+      });
+      std::rotate(cycle.begin(), first, cycle.end());
       cycle.push_back(cycle.front());
       std::string chain;
       for (const auto& c : cycle) chain += (chain.empty() ? "" : " -> ") + c;
