@@ -1,0 +1,136 @@
+#pragma once
+// Object recognition on the blobs of one frame, with the restrictions of Jolly Pochie's report
+// (2.1, 2.2, 3.2): ball, beacons, goals, players, field-line points. Distances and bearings come
+// from the camera model at this frame's camera pose.
+//
+// Pixel thresholds are the report's, which were tuned at 412 px width (its camera's maximum);
+// they scale with the image width (a 10 px edge at 412 px is 5 px at 208 px).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "trot/framework/fixed_vector.hpp"
+#include "trot/representations/percepts.hpp"
+#include "trot/vision/camera_model.hpp"
+#include "trot/vision/color_table.hpp"
+#include "trot/vision/segmentation.hpp"
+
+namespace trot::vision {
+
+struct BeaconDefinition {
+  SymbolicColor top = SymbolicColor::Pink;
+  SymbolicColor bottom = SymbolicColor::Yellow;
+  Vec2 field;  // mm, field frame; diagonal partners are found from it
+};
+
+struct GoalDefinition {
+  SymbolicColor color = SymbolicColor::Yellow;
+};
+
+struct RecognitionParameters {
+  float referenceWidthPx = 412.0F;
+  // Ball (3.2): edge over 10 px, fill over 40 %, over 20 px when cut by the image edge.
+  float ballDiameterMm = 80.0F;
+  float ballMinLongerSidePx = 10.0F;
+  float ballMinFill = 0.4F;
+  float ballMinLongerSideAtEdgePx = 20.0F;
+  int ballMaxUniformHits = 3;  // "red or white more than three times around" rejects
+  int ballCandidates = 6;      // largest orange blobs tried, biggest first
+  // Beacons (2.1.2), sizes from the field file.
+  float beaconBandHeightMm = 100.0F;
+  float beaconWhiteHeightMm = 200.0F;
+  float beaconHeightTolerance = 1.0F;  // allowed offset from the expected row, in pair heights
+  std::array<BeaconDefinition, 4> beacons = {
+      BeaconDefinition{SymbolicColor::Pink, SymbolicColor::Yellow, {1350.0F, 1950.0F}},
+      BeaconDefinition{SymbolicColor::Yellow, SymbolicColor::Pink, {1350.0F, -1950.0F}},
+      BeaconDefinition{SymbolicColor::LightBlue, SymbolicColor::Pink, {-1350.0F, 1950.0F}},
+      BeaconDefinition{SymbolicColor::Pink, SymbolicColor::LightBlue, {-1350.0F, -1950.0F}}};
+  std::size_t beaconCount = 4;
+  // Goals (2.1.2): green below, none above. Landmark id = index here (field file order).
+  std::array<GoalDefinition, 2> goals = {GoalDefinition{SymbolicColor::LightBlue}, GoalDefinition{SymbolicColor::Yellow}};
+  std::size_t goalCount = 2;
+  float goalHeightMm = 300.0F;
+  float goalMinAreaPx = 40.0F;
+  // Players (2.2): red or blue uniform, edge over 3 px, area over 5 px, white beside.
+  float playerMinLongerSidePx = 3.0F;
+  float playerMinAreaPx = 5.0F;
+  float playerUniformHeightMm = 100.0F;  // ground-plane height of the uniform's lower edge
+  // Field lines: vertical scan lines this far apart, white runs between green.
+  float lineScanSpacingPx = 16.0F;
+  float lineMaxRangeMm = 4000.0F;
+  // Rays further than this above level are sky: segmentation starts below them.
+  float skyElevationDeg = 25.0F;
+};
+
+enum class ObjectKind : std::uint8_t { Ball, Beacon, Goal, Player };
+
+// One recognised object with its image evidence, for `trot detect` and the tests.
+struct DetectedObject {
+  ObjectKind kind = ObjectKind::Ball;
+  std::uint8_t id = 0;  // beacon or goal index
+  std::array<SymbolicColor, 2> colors{};
+  std::int32_t x = 0;  // bounding box
+  std::int32_t y = 0;
+  std::int32_t w = 0;
+  std::int32_t h = 0;
+  float bearing = 0.0F;
+  float distanceMm = 0.0F;
+  float distanceSigmaMm = 0.0F;
+  float confidence = 0.0F;
+  Vec2 centerPx;
+  float diameterPx = 0.0F;
+  bool threePointCircle = false;
+};
+
+// Why ball candidates were turned down, for tests and statistics.
+enum class BallRejection : std::uint8_t {
+  None, TooSmall, LowFill, EdgeTooSmall, BeaconBoundary, Uniform, NoGreen
+};
+
+struct VisionResult {
+  BallPercept ball;
+  LandmarkPercepts landmarks;
+  PlayerPercepts players;
+  LinePointPercepts linePoints;
+  FixedVector<DetectedObject, 24> objects;
+  FixedVector<BallRejection, 8> ballRejections;  // per candidate tried, biggest first
+  float horizonLeftRow = 0.0F;  // horizon at the first and last column
+  float horizonRightRow = 0.0F;
+  int firstRow = 0;  // first row segmented (below the sky)
+  void clear();
+};
+
+struct Circle {
+  float cx = 0.0F;
+  float cy = 0.0F;
+  float radius = 0.0F;
+};
+// The circle through three points; false when they are (nearly) on one line.
+bool circleThroughPoints(float x0, float y0, float x1, float y1, float x2, float y2, Circle& out);
+
+// The first row worth segmenting: below the sky line at both image ends.
+int skyLineRow(const CameraModel& camera, const RecognitionParameters& parameters);
+
+class Recognizer {
+ public:
+  explicit Recognizer(const RecognitionParameters& parameters = {}, std::size_t maxBlobs = 8192);
+  const RecognitionParameters& parameters() const { return parameters_; }
+
+  // Fills `out` from one segmented frame. Allocates nothing.
+  void recognize(const Segmenter& segments, const std::uint8_t* yuyv, const ColorTable& table,
+                 const CameraModel& camera, VisionResult& out);
+
+ private:
+  struct Frame;
+  void findBall(const Frame& f, VisionResult& out);
+  void findBeacons(const Frame& f, VisionResult& out);
+  void findGoals(const Frame& f, VisionResult& out);
+  void findPlayers(const Frame& f, VisionResult& out);
+  void findLinePoints(const Frame& f, VisionResult& out);
+  bool ballDiameterFromEdgePoints(const Frame& f, std::int32_t blobIndex, const Blob& blob, Circle& circle) const;
+
+  RecognitionParameters parameters_;
+  std::vector<std::uint8_t> usedBlob_;  // blobs taken by a beacon, so goals skip them
+};
+
+}  // namespace trot::vision

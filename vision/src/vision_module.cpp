@@ -1,0 +1,124 @@
+#include "trot/vision/vision_module.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <numbers>
+
+#include "trot/representations/frame.hpp"
+#include "trot/representations/motion.hpp"
+#include "trot/representations/percepts.hpp"
+#include "trot/vision/camera_model.hpp"
+#include "trot/vision/color_table_file.hpp"
+#include "trot/vision/segmentation.hpp"
+
+namespace trot::vision {
+namespace {
+constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0F;
+
+class Vision final : public Module {
+ public:
+  explicit Vision(const VisionParameters& parameters)
+      : parameters_(parameters), recognizer_(parameters.recognition, SegmenterLimits{}.maxBlobs) {
+    fixedPose_ = cameraPoseFromAngles(parameters.fixedCameraHeightMm, parameters.fixedCameraTiltDownDeg * kDegToRad, 0.0F);
+  }
+  std::string_view name() const override { return "Vision"; }
+  void declare(Declarations& d) const override {
+    d.reads<CameraImage>()
+        .writes<BallPercept>()
+        .writes<LandmarkPercepts>()
+        .writes<PlayerPercepts>()
+        .writes<LinePointPercepts>();
+    if (parameters_.useCameraPose) d.reads<CameraPose>();
+  }
+  void start(Blackboard& /*blackboard*/) override {
+    try {
+      loadColorTable(parameters_.colorTablePath, table_);
+      tableLoaded_ = true;
+      spdlog::info("vision: colour table {} ({} cells labelled, {} multi-label)", parameters_.colorTablePath,
+                   table_.labelledCells(), table_.multiLabelCells());
+    } catch (const ColorTableError& e) {
+      // Said once: without a table the module runs and reports nothing.
+      spdlog::warn("vision: no colour table, no percepts until one is given: {}", e.what());
+    }
+  }
+  void run(const ModuleContext& context) override {
+    const auto& image = context.read<CameraImage>();
+    auto& ball = context.write<BallPercept>();
+    auto& landmarks = context.write<LandmarkPercepts>();
+    auto& players = context.write<PlayerPercepts>();
+    auto& lines = context.write<LinePointPercepts>();
+    ++frames_;
+    if (!tableLoaded_ || image.yuyv == nullptr || image.width == 0 || image.height == 0) {
+      ball = {};
+      landmarks.landmarks.clear();
+      players.players.clear();
+      lines.points.clear();
+      return;
+    }
+    const CameraPose* pose = &fixedPose_;
+    if (parameters_.useCameraPose) {
+      const auto& measured = context.read<CameraPose>();
+      if (measured.valid) pose = &measured;
+    }
+    camera_.setImageSize(image.width, image.height);
+    camera_.setPose(*pose);
+    if (!segmenter_.segment(image.yuyv, image.width, image.height, table_, skyLineRow(camera_, parameters_.recognition)))
+      ++refusedFrames_;
+    recognizer_.recognize(segmenter_, image.yuyv, table_, camera_, result_);
+    ball = result_.ball;
+    landmarks = result_.landmarks;
+    players = result_.players;
+    lines = result_.linePoints;
+    if (ball.seen) ++balls_;
+  }
+  std::string_view statsKey() const override { return "vision"; }
+  std::string statsJson() const override {
+    return "{\"table_loaded\": " + std::string(tableLoaded_ ? "true" : "false") + ", \"frames\": " +
+           std::to_string(frames_) + ", \"frames_with_ball\": " + std::to_string(balls_) +
+           ", \"refused_frames\": " + std::to_string(refusedFrames_) +
+           ", \"segment_overflows\": " + std::to_string(segmenter_.overflows()) + "}";
+  }
+
+ private:
+  VisionParameters parameters_;
+  ColorTable table_;
+  bool tableLoaded_ = false;
+  CameraPose fixedPose_;
+  CameraModel camera_;
+  Segmenter segmenter_;
+  Recognizer recognizer_;
+  VisionResult result_;
+  std::uint64_t frames_ = 0;
+  std::uint64_t balls_ = 0;
+  std::uint64_t refusedFrames_ = 0;
+};
+}  // namespace
+
+void declareVisionConfig(ConfigSchema& s) {
+  s.addString("vision.color_table", "data/colortables/default.ctab", {},
+              "colour-table file (trot colortable train); relative paths from the working directory");
+  s.addBool("vision.use_camera_pose", false,
+            "take the camera pose from CameraPose (needs its writer); otherwise the fixed pose below");
+  s.addDouble("vision.fixed_camera_height_mm", 250.0, 50.0, 1000.0, "camera height of the fixed pose");
+  s.addDouble("vision.fixed_camera_tilt_down_deg", 0.0, -90.0, 90.0, "camera pitch below level of the fixed pose");
+  s.addDouble("vision.ball_diameter_mm", 80.0, 10.0, 500.0, "ball diameter for its distance");
+  s.addDouble("vision.sky_elevation_deg", 25.0, 0.0, 90.0, "rays this far above level are sky and not segmented");
+  s.addDouble("vision.line_scan_spacing_px", 16.0, 2.0, 200.0, "field-line scan spacing at 412 px width");
+  s.addInt("stage.Vision.budget_us", 8000, 10, 1000000, "budget of the vision stage");
+}
+
+VisionParameters visionParametersFrom(const Config& config) {
+  VisionParameters p;
+  p.colorTablePath = config.getString("vision.color_table");
+  p.useCameraPose = config.getBool("vision.use_camera_pose");
+  p.fixedCameraHeightMm = static_cast<float>(config.getDouble("vision.fixed_camera_height_mm"));
+  p.fixedCameraTiltDownDeg = static_cast<float>(config.getDouble("vision.fixed_camera_tilt_down_deg"));
+  p.recognition.ballDiameterMm = static_cast<float>(config.getDouble("vision.ball_diameter_mm"));
+  p.recognition.skyElevationDeg = static_cast<float>(config.getDouble("vision.sky_elevation_deg"));
+  p.recognition.lineScanSpacingPx = static_cast<float>(config.getDouble("vision.line_scan_spacing_px"));
+  return p;
+}
+
+std::unique_ptr<Module> makeVision(const VisionParameters& parameters) { return std::make_unique<Vision>(parameters); }
+
+}  // namespace trot::vision
