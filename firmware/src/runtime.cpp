@@ -17,7 +17,7 @@
 
 namespace trot::firmware {
 namespace {
-constexpr std::size_t kMaxLogFrameBytes = 2 * 1024 * 1024;
+constexpr std::size_t kMaxLogFrameBytes = std::size_t{2} * 1024 * 1024;
 
 }  // namespace
 
@@ -111,6 +111,8 @@ bool Runtime::motionCycle() {
   hal::JointTargets targets;
   targets.angles = request.angles;
   targets.stiffness = request.stiffness;
+  targets.motion = request.motion;
+  targets.motionStep = request.motionStep;
   backend_.jointActuators().write(targets);
 
   MotionFeedback& feedback = feedback_.writeSlot();
