@@ -11,15 +11,19 @@ trot_test_suite(motion DEPS trot_motion trot_firmware)
 trot_test_suite(worldmodel DEPS trot_firmware)
 trot_test_suite(behaviors DEPS trot_behaviors trot_firmware)
 if(TROT_HOST_TOOLS)
+  # These run the firmware against the simulator, which robot builds do not have.
+  trot_test_suite(firmware DEPS trot_firmware trot_sim)
   trot_test_suite(sim DEPS trot_sim trot_firmware)
   trot_test_suite(tools DEPS trot_firmware trot_sim)
 endif()
 
 # The allocation test replaces global operator new, so it gets an executable of its own.
-add_executable(trot_test_allocations allocation/allocation_test.cpp)
-target_link_libraries(trot_test_allocations PRIVATE trot_firmware trot_sim GTest::gtest)
-trot_apply_warnings(trot_test_allocations)
-add_test(NAME allocations.no_heap_in_loops COMMAND trot_test_allocations)
+if(TROT_HOST_TOOLS)
+  add_executable(trot_test_allocations allocation/allocation_test.cpp)
+  target_link_libraries(trot_test_allocations PRIVATE trot_firmware trot_sim GTest::gtest)
+  trot_apply_warnings(trot_test_allocations)
+  add_test(NAME allocations.no_heap_in_loops COMMAND trot_test_allocations)
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)

@@ -9,3 +9,6 @@ add_custom_target(trot_version_gen
 add_library(trot_build_info STATIC ${version_cpp})
 add_dependencies(trot_build_info trot_version_gen)
 target_include_directories(trot_build_info PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# Install layout and Debian package of the firmware (cmake --build ... --target package).
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/packaging.cmake)

@@ -1,0 +1,22 @@
+# Run by cpack (CPACK_PROJECT_CONFIG_FILE): package version = <project version>+<commit count>.g<commit>,
+# with the commit the firmware was built from (its generated version.cpp), ".dirty" if so.
+if(NOT EXISTS "${CPACK_TROT_VERSION_CPP}")
+  message(FATAL_ERROR "cpack: ${CPACK_TROT_VERSION_CPP} is missing; build the firmware before packaging")
+endif()
+file(READ "${CPACK_TROT_VERSION_CPP}" version_source)
+if(NOT version_source MATCHES "gitCommit\\(\\) { return \"([^\"]*)\"; }")
+  message(FATAL_ERROR "cpack: no git commit in ${CPACK_TROT_VERSION_CPP}")
+endif()
+set(commit "${CMAKE_MATCH_1}")
+string(REPLACE "-dirty" "" clean_commit "${commit}")
+set(count 0)
+if(NOT clean_commit STREQUAL "unknown")
+  execute_process(COMMAND git -C "${CPACK_TROT_SOURCE_DIR}" rev-list --count "${clean_commit}"
+                  OUTPUT_VARIABLE count OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    set(count 0)
+  endif()
+endif()
+string(REPLACE "-dirty" ".dirty" commit_part "${commit}")
+set(CPACK_PACKAGE_VERSION "${CPACK_TROT_BASE_VERSION}+${count}.g${commit_part}")
+set(CPACK_DEBIAN_PACKAGE_VERSION "${CPACK_PACKAGE_VERSION}")
