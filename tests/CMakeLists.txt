@@ -2,10 +2,6 @@
 # hardware-in-the-loop tests (tests/integration), fuzz targets (tests/fuzz).
 trot_test_suite(framework DEPS trot_framework)
 trot_test_suite(platform DEPS trot_hal)
-trot_test_suite(firmware DEPS trot_firmware trot_sim)
-if(TARGET trot_tests_firmware)
-  add_dependencies(trot_tests_firmware trot-firmware)  # the CLI and SIGKILL tests run the binary
-endif()
 trot_test_suite(vision DEPS trot_vision trot_firmware)
 trot_test_suite(motion DEPS trot_motion trot_firmware)
 trot_test_suite(worldmodel DEPS trot_firmware)
@@ -15,6 +11,9 @@ if(TROT_HOST_TOOLS)
   trot_test_suite(firmware DEPS trot_firmware trot_sim)
   trot_test_suite(sim DEPS trot_sim trot_firmware)
   trot_test_suite(tools DEPS trot_firmware trot_sim)
+endif()
+if(TARGET trot_tests_firmware)
+  add_dependencies(trot_tests_firmware trot-firmware)  # the CLI and SIGKILL tests run the binary
 endif()
 
 # The allocation test replaces global operator new, so it gets an executable of its own.
