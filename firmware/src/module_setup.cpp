@@ -1,6 +1,8 @@
 #include "trot/firmware/module_setup.hpp"
 
 #include "builtin_behavior.hpp"
+#include "trot/behaviors/lua_behavior.hpp"
+#include "gamecontroller/receiver.hpp"
 #include "trot/motion/motion_control.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
@@ -18,6 +20,17 @@ hal::TimeNs stageBudget(const Config& config, std::string_view module) {
 void add(std::vector<ModuleEntry>& modules, const Config& config, std::unique_ptr<Module> module) {
   const hal::TimeNs budget = stageBudget(config, module->name());
   modules.push_back({std::move(module), budget});
+}
+
+// behavior.engine picks the behaviour. The Lua host goes last: it reads the world
+// representations that the modules before it write.
+void addBehavior(std::vector<ModuleEntry>& modules, const ModuleEnvironment& env) {
+  if (env.config.getString("behavior.engine") == "builtin") {
+    add(modules, env.config, makeBuiltinBehavior(env));
+    return;
+  }
+  const auto settings = behaviors::luaBehaviorSettings(env.config, env.behaviorsDir, env.seed);
+  add(modules, env.config, behaviors::makeLuaBehavior(settings, modules, cognitionInputs()));
 }
 }  // namespace
 
@@ -44,7 +57,8 @@ Declarations motionInputs() {
 std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
   std::vector<ModuleEntry> modules;
   add(modules, env.config, vision::makeImageStatistics());
-  add(modules, env.config, makeBuiltinBehavior(env));
+  add(modules, env.config, makeGameControllerReceiver(env));
+  addBehavior(modules, env);
   return modules;
 }
 
