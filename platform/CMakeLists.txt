@@ -5,5 +5,5 @@
 #             firmware internals.
 trot_library(NAME trot_hal DIR ${CMAKE_CURRENT_SOURCE_DIR}/hal DEPS Threads::Threads)
 if(TROT_HOST_TOOLS)
-  trot_library(NAME trot_sim DIR ${CMAKE_CURRENT_SOURCE_DIR}/sim DEPS trot_hal)
+  trot_library(NAME trot_sim DIR ${CMAKE_CURRENT_SOURCE_DIR}/sim DEPS trot_hal trot_framework box2d::box2d)
 endif()

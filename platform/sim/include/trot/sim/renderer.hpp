@@ -1,0 +1,122 @@
+#pragma once
+// The simulator's camera: ray-casts the field (carpet, white lines, goals, beacons, ball and
+// robots in red or blue uniforms) from a camera pose into YUV422 (YUYV) pixels, with lighting
+// that varies over the field, ball shading, sensor noise and a little blur. With each image comes
+// a ground-truth label image (one trot::SymbolicColor code per pixel, 0 = unlabelled) and the
+// true place of every object in view, for training and scoring the vision.
+//
+//   trot::sim::Renderer renderer(field, trot::sim::RenderOptions{}, seed);
+//   renderer.render(scene, camera, yuyv, labels, visible);
+//
+// Nothing here allocates after construction, so it can run inside the lockstep loop.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "trot/framework/field_model.hpp"
+#include "trot/hal/types.hpp"
+#include "trot/util/rng.hpp"
+
+namespace trot::sim {
+
+// Where the camera is and where it looks, in the field frame (mm; x towards the yellow goal,
+// z up). `rotation` is row-major camera-to-field; the camera's x axis is the optical axis, y is
+// image-left and z image-up (the kinematics convention of trot/motion/kinematics.hpp).
+struct CameraView {
+  std::array<double, 3> position{0.0, 0.0, 250.0};
+  std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  int width = 208;
+  int height = 160;
+  double fovX = 56.9 * 3.14159265358979323846 / 180.0;  // rad
+  double fovY = 45.2 * 3.14159265358979323846 / 180.0;
+};
+
+// A camera looking along `yaw` (field frame) with `pitch` (positive: down) from (x, y, z).
+CameraView cameraLookingAt(double x, double y, double z, double yaw, double pitch);
+
+// Projects a field point to pixel coordinates (u right, v down; pixel centres at +0.5).
+// False when the point is behind the camera.
+bool project(const CameraView& camera, const std::array<double, 3>& point, double& u, double& v);
+
+constexpr std::size_t kMaxSceneRobots = 16;
+enum class Uniform : std::uint8_t { Red, Blue };
+
+struct SceneRobot {
+  double x = 0.0;  // mm, body centre
+  double y = 0.0;
+  double theta = 0.0;  // rad
+  Uniform uniform = Uniform::Red;
+  bool present = false;
+};
+
+struct Scene {
+  double ballX = 0.0;
+  double ballY = 0.0;
+  std::array<SceneRobot, kMaxSceneRobots> robots{};
+  int skipRobot = -1;  // the robot that carries the camera does not see its own body
+};
+
+enum class ObjectKind : std::uint8_t { Ball, Goal, Beacon, Robot };
+struct VisibleObject {
+  ObjectKind kind = ObjectKind::Ball;
+  int index = 0;                          // goal 0/1, beacon index, robot index
+  std::array<double, 3> position{};       // mm, field frame: ball centre, goal centre, beacon/robot base
+  double u = 0.0;                          // pixel where `position` projects (may lie outside the image)
+  double v = 0.0;
+  int pixels = 0;                          // labelled pixels of this object in the image
+};
+struct VisibleObjects {
+  std::array<VisibleObject, 32> objects{};
+  int count = 0;
+};
+
+struct RenderOptions {
+  double noiseY = 4.0;      // amplitude of the per-pixel luma noise (uniform, +-)
+  double noiseUV = 2.0;
+  double lightingVariation = 0.15;  // fraction of brightness that varies across the field
+  bool blur = true;         // 3-tap horizontal blur, as from a cheap lens
+};
+
+class Renderer {
+ public:
+  Renderer(const FieldModel& field, RenderOptions options, std::uint64_t seed);
+  // Fills width*height*2 bytes of YUYV and width*height labels (labels may be null).
+  void render(const Scene& scene, const CameraView& camera, std::uint8_t* yuyv, std::uint8_t* labels,
+              VisibleObjects& visible);
+
+ private:
+  // One solid in the frame's scene: a box turned about z, a vertical cylinder or a sphere.
+  struct Solid {
+    enum class Shape : std::uint8_t { Box, Cylinder, Sphere } shape = Shape::Box;
+    std::array<double, 3> center{};  // box centre, cylinder base centre, sphere centre
+    std::array<double, 3> half{};    // box half extents; cylinder radius, -, height; sphere radius
+    double cosYaw = 1.0;
+    double sinYaw = 0.0;
+    SymbolicColor colour = SymbolicColor::White;
+    int object = -1;  // index into the frame's visible-object candidates
+    int beacon = -1;  // for beacon cylinders: which beacon, for its bands
+    int u0 = 0, u1 = 0, v0 = 0, v1 = 0;  // screen rectangle that may contain it
+  };
+  struct Hit {
+    double t = 1e300;
+    SymbolicColor colour = SymbolicColor::None;
+    double light = 1.0;
+    int object = -1;
+  };
+  void buildSolids(const Scene& scene, const CameraView& camera, VisibleObjects& visible);
+  void castRay(const std::array<double, 3>& origin, const std::array<double, 3>& dir, const int* candidates,
+               int candidateCount, Hit& hit) const;
+  SymbolicColor groundColour(double x, double y) const;
+
+  FieldModel field_;
+  std::vector<LineSegment> lines_;
+  RenderOptions options_;
+  Rng rng_;
+  std::array<std::array<double, 3>, 16> yuvOf_{};  // by SymbolicColor code; 0 = background wall
+  std::array<Solid, 64> solids_{};
+  int solidCount_ = 0;
+  std::array<std::uint8_t, hal::kMaxCameraWidth * 2> rowScratch_{};
+  std::array<int, 64> rowCandidates_{};
+};
+
+}  // namespace trot::sim
