@@ -1,5 +1,7 @@
 #include "trot/firmware/config_schema.hpp"
 
+#include "trot/behaviors/lua_behavior.hpp"
+
 namespace trot::firmware {
 
 ConfigSchema makeConfigSchema() {
@@ -25,6 +27,7 @@ ConfigSchema makeConfigSchema() {
   s.addInt("network.team_port_base", 10000, 1, 65000, "team messages use this plus the team number");
   s.addString("network.bind_address", "127.0.0.1", {}, "address debug and game ports bind to");
   s.addDouble("gamecontroller.timeout_s", 5.0, 0.1, 600.0, "after this silence the robot falls back to its buttons");
+  behaviors::declareBehaviorConfig(s);
   return s;
 }
 

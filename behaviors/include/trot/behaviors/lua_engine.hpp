@@ -1,0 +1,116 @@
+#pragma once
+// One sandboxed Lua state running the behaviour system: capped heap, whitelisted libraries,
+// require only inside the search folders, an instruction-count hook (backed by a wall-clock
+// check on the cost clock) that aborts an over-budget tick so that pcall cannot catch it.
+// Hot reload builds a second engine and swaps; an engine is reusable through load().
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "trot/behaviors/capped_allocator.hpp"
+#include "trot/behaviors/requests.hpp"
+#include "trot/behaviors/world_input.hpp"
+#include "trot/util/rng.hpp"
+
+struct lua_State;
+struct lua_Debug;
+
+namespace trot::behaviors {
+
+struct EngineLimits {
+  std::size_t memoryBytes = 8U * 1024U * 1024U;
+  std::uint64_t tickInstructions = 2'000'000;
+  std::int64_t tickWallUs = 5'000;
+  std::uint64_t loadInstructions = 50'000'000;
+  std::int64_t loadWallUs = 500'000;
+};
+
+struct LoadSpec {
+  std::vector<std::string> searchDirs;  // require looks here, in order; the core lives in one of them
+  std::string entry;                    // script run after the core
+  std::string root;                     // behaviour or strategy function that each tick runs
+};
+
+struct ScriptError {
+  std::string message;    // first line, with file:line when Lua knows it
+  std::string file;
+  int line = 0;
+  std::string traceback;
+  bool budget = false;    // over the instruction or wall-clock budget
+  bool memory = false;    // the capped allocator refused
+  std::string text() const;  // message and traceback, for logs and stats
+};
+
+class LuaEngine {
+ public:
+  LuaEngine(EngineLimits limits, Rng* rng);
+  ~LuaEngine();
+  LuaEngine(const LuaEngine&) = delete;
+  LuaEngine& operator=(const LuaEngine&) = delete;
+
+  // Builds a fresh state: core, entry script, root. `carry` (may be null) hands over its memory
+  // table and the running behaviour. On failure the engine is empty and error() says why.
+  bool load(const LoadSpec& spec, LuaEngine* carry = nullptr);
+  bool loaded() const { return L_ != nullptr; }
+  void close();
+
+  // One decision cycle. On failure requests hold nothing useful and error() says why.
+  bool tick(const WorldInput& world, Requests& requests);
+
+  const ScriptError& error() const { return error_; }
+  // The running behaviour path (e.g. "guard_combo/guard_down") and its state after the last tick.
+  const std::string& running() const { return running_; }
+  const std::string& state() const { return state_; }
+  // Names of the behaviour functions called in the last tick, in order.
+  const std::vector<std::string>& calls() const { return calls_; }
+  void setRecordCalls(bool on) { recordCalls_ = on; }
+  std::uint64_t lastInstructions() const { return instructions_; }
+  const CappedAllocator& heap() const { return *heap_; }
+  const EngineLimits& limits() const { return limits_; }
+
+  // For the bindings (lua_bindings.cpp).
+  Requests* currentRequests() const { return requests_; }
+  const WorldInput* currentWorld() const { return world_; }
+  Rng& rng() { return *rng_; }
+  const std::vector<std::string>& searchDirs() const { return dirs_; }
+
+ private:
+  bool protectedCall(int args, int results, std::uint64_t instructionBudget, std::int64_t wallUs);
+  void captureError(int status);
+  void readRunning();
+  static void hook(lua_State* L, lua_Debug* ar);
+
+  EngineLimits limits_;
+  Rng* rng_;
+  std::unique_ptr<CappedAllocator> heap_;
+  lua_State* L_ = nullptr;
+  std::vector<std::string> dirs_;
+  std::string entry_;
+  ScriptError error_;
+  std::string running_;
+  std::string state_;
+  std::vector<std::string> calls_;
+  bool recordCalls_ = false;
+  Requests* requests_ = nullptr;
+  const WorldInput* world_ = nullptr;
+  // Budget bookkeeping for the hook.
+  std::uint64_t instructions_ = 0;
+  std::uint64_t instructionBudget_ = 0;
+  std::chrono::steady_clock::time_point deadline_{};
+  bool aborting_ = false;
+  double lastTime_ = 0.0;  // world time of the last tick, handed to new code on reload
+  // Registry references to the core's functions and the world's raw tables.
+  int refTick_ = -2;
+  int refRunning_ = -2;
+  int refCalls_ = -2;
+  int refExport_ = -2;
+  int refImport_ = -2;
+  int refTraceback_ = -2;
+  int refWorldProxy_ = -2;
+  std::array<int, 24> worldRefs_{};
+};
+
+}  // namespace trot::behaviors

@@ -1,0 +1,122 @@
+-- Ball handling: approach (6.1.2, with a potential field for the alignment, UChile1), catch,
+-- turn with the ball, the shots (6.1.3, ch. 7) and shootAfterCatch.
+local field = require("lib.field")
+local potential = require("lib.potential")
+local shots = require("lib.shots")
+
+local K = {}
+
+K.catchRangeMm = 130        -- ball this close in front can be caught
+K.shootRangeMm = 200
+K.catchTimeoutS = 2.5       -- regulation time for continuous catching (the rules)
+
+-- Approach point behind the ball on the line from the target goal, reached through a field
+-- that attracts to it and repels from the ball (so the robot walks around, not into, it).
+function K.approachTarget(bx, by, tx, ty)
+  local ang = math.atan(ty - by, tx - bx)
+  local behind = 180
+  return bx - behind * math.cos(ang), by - behind * math.sin(ang), ang
+end
+
+function K.approachField(bx, by, ax, ay)
+  return {
+    potential.point(ax, ay, "inverse", -4000),          -- UChile: W < 0 attracts
+    potential.point(bx, by, "gaussian", -2.0, 160),     -- NUbots: alpha < 0 repels
+  }
+end
+
+K.approach = Behavior("approach")
+function K.approach.init() K.approach.setState("walk") end
+function K.approach.walk()
+  local w = world
+  local bx, by = field.ball(w)
+  if bx == nil then return end
+  local ax, ay, ang = K.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
+  local d = field.dist(w.self.x, w.self.y, ax, ay)
+  if d > 250 then
+    local hx, hy = potential.descend(K.approachField(bx, by, ax, ay), w.self.x, w.self.y, 150, 2)
+    trot.walkTo(hx, hy, ang)
+  else
+    trot.walkTo(ax + 60 * math.cos(ang), ay + 60 * math.sin(ang), ang)
+  end
+  if w.ball.seen then trot.lookAt(w.ball.x, w.ball.y) else trot.headScan(0) end
+end
+
+-- A shot: choose by area and target bearing, play the motion until it finishes (non-stop).
+local function makeShot(name, pick)
+  local b = NonstopBehavior(name)
+  function b.init()
+    memory.shot = pick()
+    if memory.shot == nil then b.setState("finish") else b.setState("kick") end
+  end
+  function b.kick()
+    trot.motion(memory.shot)
+    trot.team{ intention = 1 }
+    b.setState("wait")
+  end
+  function b.wait()
+    trot.motion(memory.shot)
+    if (world.motion.finished and b.timeInState() > 0.1) or b.timeInState() > 2.0 then
+      trot.team{ intention = 0 }
+      b.setState("finish")
+    end
+  end
+  return b
+end
+
+local function goalBearing()
+  local w = world
+  return field.wrap(math.atan(field.oppGoal.y - w.self.y, field.oppGoal.x - w.self.x) - w.self.theta)
+end
+
+K.shoot = makeShot("shoot", function()
+  return shots.select(world.ball.x, world.ball.y, goalBearing()) or shots.select(100, 0, goalBearing())
+end)
+K.strongShot = makeShot("strongShot", function() return shots.strong end)
+K.shotAfterCatch = makeShot("shotAfterCatch", function() return shots.afterCatch end)
+
+K.catch = NonstopBehavior("catch")
+function K.catch.init() K.catch.setState("grab") end
+function K.catch.grab()
+  trot.motion(shots.catch)
+  if world.motion.finished and K.catch.timeInState() > 0.2 then K.catch.setState("finish") end
+  if K.catch.timeInState() > 1.5 then K.catch.setState("finish") end
+end
+
+-- With the ball caught: turn to the opponent goal; shoot when facing it or the time is up.
+K.turnWithBall = NonstopBehavior("turnWithBall")
+function K.turnWithBall.init() K.turnWithBall.setState("turn") end
+function K.turnWithBall.turn()
+  local e = goalBearing()
+  trot.walk(0, 0, e > 0 and 1.0 or -1.0)
+  if math.abs(e) < 0.2 or K.turnWithBall.timeInState() > K.catchTimeoutS - 0.5 then
+    K.turnWithBall.setState("finish")
+  end
+end
+
+K.shootAfterCatch = ComboBehavior("shootAfterCatch", K.catch, K.turnWithBall, K.shotAfterCatch)
+
+-- AtMAX approaches more carefully: slower, straighter, closer.
+K.carefulApproach = Behavior("carefulApproach")
+function K.carefulApproach.init() K.carefulApproach.setState("walk") end
+function K.carefulApproach.walk()
+  local w = world
+  local bx, by = field.ball(w)
+  if bx == nil then return end
+  local ax, ay, ang = K.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
+  if field.dist(w.self.x, w.self.y, ax, ay) > 80 then
+    trot.walkTo(ax, ay, ang)
+  else
+    trot.walk(60, w.ball.y * 0.5, 0)
+  end
+  trot.lookAt(w.ball.x, w.ball.y)
+end
+
+function K.canCatch(w)
+  return w.ball.seen and w.ball.x > 0 and w.ball.distance < K.catchRangeMm and math.abs(w.ball.y) < 60
+end
+function K.canShoot(w)
+  return w.ball.seen and shots.area(w.ball.x, w.ball.y) ~= nil and w.ball.distance < K.shootRangeMm
+end
+
+return K

@@ -1,0 +1,107 @@
+-- Goalie behaviours of Jolly Pochie 6.3: positioningSearch, guard_position, guard_down,
+-- guard_up, guard_combo, approachCatch, approachguard_combo.
+local field = require("lib.field")
+local potential = require("lib.potential")
+
+local K = {}
+
+K.homeX = field.ownGoal.x + 250
+K.guardHalfWidth = 300
+
+-- UChile1 "Goalie Position": strong attraction to the goal point, repulsive lines at the
+-- borders (here the goal posts' segments, so it does not walk into them).
+function K.goalField(gx, gy)
+  local postY = field.goalWidth / 2
+  return {
+    potential.point(gx, gy, "inverse", -6000),
+    potential.segment(field.ownGoal.x, postY, field.ownGoal.x - 300, postY, "inverse", 800),
+    potential.segment(field.ownGoal.x, -postY, field.ownGoal.x - 300, -postY, "inverse", 800),
+  }
+end
+
+-- Walks in front of the goal without hitting the posts.
+K.positioningSearch = Behavior("positioningSearch")
+function K.positioningSearch.init() K.positioningSearch.setState("walk") end
+function K.positioningSearch.walk()
+  local w = world
+  local tx, ty = potential.descend(K.goalField(K.homeX, 0), w.self.x, w.self.y, 150, 2)
+  trot.walkTo(tx, ty, 0)
+  if w.ball.seen then trot.lookAt(w.ball.x, w.ball.y) else trot.headScan(0) end
+end
+
+-- Near the right place: shift along the goal line towards the ball's side.
+function K.guardSpot(w)
+  local bx, by = field.ball(w)
+  if bx == nil then return K.homeX, 0 end
+  local ang = math.atan(by - field.ownGoal.y, bx - field.ownGoal.x)
+  local y = math.max(-K.guardHalfWidth, math.min(K.guardHalfWidth, 250 * math.tan(ang)))
+  return K.homeX, y
+end
+
+K.guardPosition = Behavior("guard_position")
+function K.guardPosition.init() K.guardPosition.setState("walk") end
+function K.guardPosition.walk()
+  local w = world
+  local gx, gy = K.guardSpot(w)
+  local bx, by = field.ball(w)
+  trot.walkTo(gx, gy, bx and math.atan(by - w.self.y, bx - w.self.x) or 0)
+  if w.ball.seen then trot.lookAt(w.ball.x, w.ball.y) else trot.headScan(0) end
+end
+
+-- Dives to the side the ball will pass, by its position and velocity.
+K.guardDown = NonstopBehavior("guard_down")
+function K.guardDown.init()
+  local w = world
+  local side = "center"
+  if w.ball.vx < 0 then
+    local t = w.ball.x / -w.ball.vx  -- frames until it reaches the robot's y axis
+    local y = w.ball.y + w.ball.vy * t
+    if y > 80 then side = "left" elseif y < -80 then side = "right" end
+  end
+  memory.guardSide = side
+  K.guardDown.setState("dive")
+end
+function K.guardDown.dive()
+  trot.motion("guard_down_" .. memory.guardSide)
+  if (world.motion.finished and K.guardDown.timeInState() > 0.1) or K.guardDown.timeInState() > 1.5 then
+    K.guardDown.setState("finish")
+  end
+end
+
+-- Stands up: pushing the ball away with the legs when it is near, else quickly.
+K.guardUp = NonstopBehavior("guard_up")
+function K.guardUp.init()
+  memory.guardUp = (world.ball.seen and world.ball.distance < 250) and "guard_up_push" or "guard_up_quick"
+  K.guardUp.setState("rise")
+end
+function K.guardUp.rise()
+  trot.motion(memory.guardUp)
+  if (world.motion.finished and K.guardUp.timeInState() > 0.1) or K.guardUp.timeInState() > 1.5 then
+    K.guardUp.setState("finish")
+  end
+end
+
+K.guardCombo = ComboBehavior("guard_combo", K.guardDown, K.guardUp)
+
+-- Approach the ball to catch it (the clear process uses shootAfterCatch after this).
+K.approachCatch = Behavior("approachCatch")
+function K.approachCatch.init() K.approachCatch.setState("walk") end
+function K.approachCatch.walk()
+  local w = world
+  local bx, by = field.ball(w)
+  if bx == nil then return end
+  local ang = math.atan(by - field.ownGoal.y, bx - field.ownGoal.x)  -- face away from own goal
+  trot.walkTo(bx - 150 * math.cos(ang), by - 150 * math.sin(ang), ang)
+  trot.lookAt(w.ball.x, w.ball.y)
+end
+
+K.approachGuardCombo = ComboBehavior("approachguard_combo", K.guardDown, K.guardUp)
+
+-- Is the ball coming at the goal fast enough to dive? (distance and speed, 6.3.3)
+function K.shotComing(w)
+  if not w.ball.seen or w.ball.vx >= -8 then return false end  -- mm per frame towards the robot
+  local t = w.ball.x / -w.ball.vx
+  return t > 0 and t < 25 and w.ball.distance < 1500 and math.abs(w.ball.y + w.ball.vy * t) < 450
+end
+
+return K

@@ -1,0 +1,39 @@
+-- Attacker of Jolly Pochie 6.1 as if-then rules: processes search, approach, shoot, support,
+-- localize. "active" may use search/approach/shoot; "passive" (another teammate chases) only
+-- search and support, so one attacker approaches the ball. AtFG for games, AtMAX for the
+-- penalty shoot-out (one strong shot, careful approach).
+local field = require("lib.field")
+local search = require("skills.search")
+local ball = require("skills.ball")
+local positioning = require("skills.positioning")
+
+local A = {}
+
+A.localizeBelow = 0.25  -- pose confidence that calls localize explicitly
+
+local function ballKnown(w) return field.ball(w) ~= nil end
+
+-- Which of search's behaviours: swing and turn first, then walk the field.
+local function searchProcess(w)
+  if w.ball.age > 8 then return search.searchWalk end
+  return search.search
+end
+
+function A.AtFG(w, active)
+  search.note(w)
+  if w.self.confidence < A.localizeBelow and not w.ball.seen then return positioning.localize end
+  if not ballKnown(w) then return searchProcess(w) end
+  if not active then return positioning.support end
+  if ball.canCatch(w) and #w.opponents > 0 then return ball.shootAfterCatch end
+  if ball.canShoot(w) then return ball.shoot end
+  return ball.approach
+end
+
+function A.AtMAX(w)
+  search.note(w)
+  if not ballKnown(w) then return searchProcess(w) end
+  if ball.canShoot(w) and w.ball.distance < 150 then return ball.strongShot end
+  return ball.carefulApproach
+end
+
+return A

@@ -1,0 +1,44 @@
+-- Defender of Jolly Pochie 6.2: like the attacker but never over the half line; stays home
+-- while the ball is in the opponent half; guards or clears when the ball comes; keeps out of
+-- the own penalty area (illegal defender).
+local field = require("lib.field")
+local search = require("skills.search")
+local ball = require("skills.ball")
+local positioning = require("skills.positioning")
+
+local D = {}
+
+D.maxX = -150            -- the half line, with a margin
+D.engageBelowX = -400    -- the ball "comes into the defender's face" past this
+D.engageWithinMm = 900
+
+function D.strategy(w, home)
+  search.note(w)
+  memory.home = home
+  memory.maxX = D.maxX
+  local bx, by = field.ball(w)
+  if bx == nil then return search.search end
+  if bx > 0 then return positioning.position end  -- ball in the opponent half: stay at home
+  local near = field.dist(w.self.x, w.self.y, bx, by) < D.engageWithinMm
+  if bx < D.engageBelowX and near and not field.inOwnPenaltyArea(bx, by, 100) then
+    if ball.canShoot(w) then return ball.shoot end  -- clear
+    return D.clearApproach
+  end
+  return positioning.position
+end
+
+-- Approach for a clear that never crosses the half line or enters the penalty area.
+D.clearApproach = Behavior("defenderClear")
+function D.clearApproach.init() D.clearApproach.setState("walk") end
+function D.clearApproach.walk()
+  local w = world
+  local bx, by = field.ball(w)
+  if bx == nil then return end
+  local ax, ay, ang = ball.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
+  ax = math.min(ax, D.maxX)
+  if field.inOwnPenaltyArea(ax, ay, 50) then ax = -field.halfLength + field.penaltyDepth + 80 end
+  trot.walkTo(ax, ay, ang)
+  if w.ball.seen then trot.lookAt(w.ball.x, w.ball.y) end
+end
+
+return D

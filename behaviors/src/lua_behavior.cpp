@@ -1,0 +1,224 @@
+#include "trot/behaviors/lua_behavior.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "trot/behaviors/folder_watcher.hpp"
+#include "trot/framework/stage_timer.hpp"
+
+namespace trot::behaviors {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <std::size_t N>
+void copyName(std::array<char, N>& to, const std::string& from) {
+  to = {};
+  std::memcpy(to.data(), from.data(), std::min(from.size(), N - 1));
+}
+
+class LuaBehavior final : public Module {
+ public:
+  LuaBehavior(const LuaBehaviorSettings& settings, std::bitset<kMaxRepresentations> available)
+      : settings_(settings),
+        available_(available),
+        rng_(Rng::stream(settings.seed, 0x4C7561)),  // "Lua"
+        engines_{std::make_unique<LuaEngine>(settings.limits, &rng_), std::make_unique<LuaEngine>(settings.limits, &rng_)} {
+    spec_.searchDirs = {settings.folder};
+    spec_.entry = settings.folder + "/" + settings.entry;
+    spec_.root = settings.root;
+    lastError_.reserve(1024);
+  }
+
+  std::string_view name() const override { return "LuaBehavior"; }
+
+  void declare(Declarations& d) const override {
+    d.reads<FrameInfo>().writes<MotionRequest>().writes<TeamMessageFields>().writes<LedRequest>().writes<BehaviorStatus>();
+    optional<MotionInfo>(d);
+    optional<RobotIdentity>(d);
+    optional<GameState>(d);
+    optional<RobotPose>(d);
+    optional<BallModel>(d);
+    optional<TeamBall>(d);
+    optional<TeammateStates>(d);
+    optional<PlayerPercepts>(d);
+  }
+
+  void start(Blackboard& /*blackboard*/) override {
+    if (settings_.hotReload) watcher_ = std::make_unique<FolderWatcher>(settings_.folder);
+    if (!active().load(spec_)) {
+      ++reloadFailures_;
+      report(active().error(), 0, "loading the behaviours failed");
+    }
+  }
+
+  void run(const ModuleContext& context) override {
+    const auto& frame = context.read<FrameInfo>();
+    world_.frame = &frame;
+    world_.motion = read<MotionInfo>(context);
+    world_.identity = read<RobotIdentity>(context);
+    world_.game = read<GameState>(context);
+    world_.pose = read<RobotPose>(context);
+    world_.ball = read<BallModel>(context);
+    world_.teamBall = read<TeamBall>(context);
+    world_.mates = read<TeammateStates>(context);
+    world_.players = read<PlayerPercepts>(context);
+    world_.role = requests_.team.role;
+
+    const Clock::time_point t0 = Clock::now();
+    bool ok = false;
+    bool ticked = false;
+    if (watcher_ != nullptr && watcher_->poll()) {
+      // New code: build it beside the running one, and let its first tick (against this cycle's
+      // world) be the smoke test; only if both succeed does it replace the old code.
+      LuaEngine& fresh = standby();
+      if (fresh.load(spec_, active().loaded() ? &active() : nullptr) && fresh.tick(world_, requests_)) {
+        std::swap(engines_[0], engines_[1]);
+        standby().close();
+        ++reloads_;
+        ok = true;
+        ticked = true;
+        lastReloadUs_ = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+        maxReloadUs_ = std::max(maxReloadUs_, lastReloadUs_);
+        spdlog::info("lua: reloaded {} in {:.0f} us", settings_.folder, lastReloadUs_);
+      } else {
+        ++reloadFailures_;
+        if (fresh.error().budget) ++budgetAborts_;
+        report(fresh.error(), frame.time, "reload rejected, old code keeps running");
+        fresh.close();
+      }
+    }
+    if (!ticked) {
+      ok = active().tick(world_, requests_);
+      tickTime_.add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count());
+      if (!ok && active().loaded()) {
+        ++errors_;
+        if (active().error().budget) ++budgetAborts_;
+        report(active().error(), frame.time, "tick failed, safe behaviour");
+      }
+    }
+    write(context, ok);
+  }
+
+  std::string_view statsKey() const override { return "lua"; }
+  std::string statsJson() const override {
+    nlohmann::json j = {{"reloads", reloads_},
+                        {"reload_failures", reloadFailures_},
+                        {"errors", errors_},
+                        {"budget_aborts", budgetAborts_},
+                        {"last_error", lastError_},
+                        {"last_error_file", lastErrorFile_},
+                        {"last_error_line", lastErrorLine_},
+                        {"tick_us_p50", tickTime_.percentileUs(50.0)},
+                        {"tick_us_p99", tickTime_.percentileUs(99.0)},
+                        {"tick_us_max", tickTime_.maxUs()},
+                        {"ticks", tickTime_.count()},
+                        {"reload_us_last", lastReloadUs_},
+                        {"reload_us_max", maxReloadUs_},
+                        {"heap_kib_peak", static_cast<double>(active().heap().peak()) / 1024.0},
+                        {"folder", settings_.folder},
+                        {"running", active().running()}};
+    return j.dump();
+  }
+
+ private:
+  template <Representation T>
+  void optional(Declarations& d) const {
+    if (available_.test(representationId<T>())) d.reads<T>();
+  }
+  template <Representation T>
+  const T* read(const ModuleContext& context) const {
+    return available_.test(representationId<T>()) ? &context.read<T>() : nullptr;
+  }
+  LuaEngine& active() const { return *engines_[0]; }
+  LuaEngine& standby() const { return *engines_[1]; }
+
+  void write(const ModuleContext& context, bool ok) {
+    auto& motion = context.write<MotionRequest>();
+    auto& status = context.write<BehaviorStatus>();
+    if (ok) {
+      motion.kind = requests_.motionSet ? requests_.kind : MotionKind::Stand;
+      motion.walk = requests_.motionSet ? requests_.walk : Pose2{};
+      motion.motion = requests_.motion;
+      if (requests_.headSet) motion.head = requests_.head;  // the head keeps its last request
+      context.write<TeamMessageFields>() = requests_.team;
+      auto& leds = context.write<LedRequest>();
+      for (std::size_t i = 0; i < kLedCount; ++i)
+        if (requests_.ledSet.test(i)) leds.leds[i] = requests_.leds.leds[i];
+      for (const TextLine& line : requests_.logs) {
+        const auto level = line.level == 0 ? spdlog::level::info : line.level == 1 ? spdlog::level::warn : spdlog::level::err;
+        spdlog::log(level, "lua: {}", line.view());
+      }
+      copyName(status.behavior, active().running());
+      copyName(status.state, active().state());
+    } else {
+      // The safe behaviour: stand and look for the ball, until a tick succeeds again.
+      motion.kind = MotionKind::Stand;
+      motion.walk = {};
+      motion.motion = {};
+      motion.head = {};
+      motion.head.mode = HeadMode::Scan;
+      motion.head.scanPattern = 0;
+      copyName(status.behavior, std::string("safe"));
+      status.state = {};
+    }
+    status.safeMode = !ok;
+    status.errors = errors_ + reloadFailures_;
+  }
+
+  void report(const ScriptError& error, hal::TimeNs now, const char* what) {
+    lastError_ = error.text();
+    lastErrorFile_ = error.file;
+    lastErrorLine_ = error.line;
+    const double t = static_cast<double>(now) * 1e-9;
+    if (loggedOnce_ && t - lastLogS_ < settings_.errorLogIntervalS) {
+      ++suppressed_;
+      return;
+    }
+    spdlog::error("lua: {} ({} similar suppressed): {}", what, suppressed_, lastError_);
+    suppressed_ = 0;
+    lastLogS_ = t;
+    loggedOnce_ = true;
+  }
+
+  LuaBehaviorSettings settings_;
+  std::bitset<kMaxRepresentations> available_;
+  Rng rng_;
+  std::array<std::unique_ptr<LuaEngine>, 2> engines_;
+  LoadSpec spec_;
+  std::unique_ptr<FolderWatcher> watcher_;
+  WorldInput world_;
+  Requests requests_;
+  LatencyHistogram tickTime_;
+  std::uint64_t reloads_ = 0;
+  std::uint64_t reloadFailures_ = 0;
+  std::uint64_t errors_ = 0;
+  std::uint64_t budgetAborts_ = 0;
+  std::uint64_t suppressed_ = 0;
+  std::string lastError_;
+  std::string lastErrorFile_;
+  int lastErrorLine_ = 0;
+  double lastLogS_ = 0.0;
+  bool loggedOnce_ = false;
+  double lastReloadUs_ = 0.0;
+  double maxReloadUs_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Module> makeLuaBehavior(const LuaBehaviorSettings& settings, const std::vector<ModuleEntry>& earlier,
+                                        const Declarations& loopInputs) {
+  std::bitset<kMaxRepresentations> available = loopInputs.writeSet();
+  for (const ModuleEntry& entry : earlier) {
+    Declarations d;
+    entry.module->declare(d);
+    available |= d.writeSet();
+  }
+  return std::make_unique<LuaBehavior>(settings, available);
+}
+
+}  // namespace trot::behaviors

@@ -1,0 +1,47 @@
+#pragma once
+// Pieces of the Lua host shared between its source files; not a public interface.
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include <lua.hpp>
+
+#include "trot/behaviors/lua_engine.hpp"
+
+namespace trot::behaviors::detail {
+
+// Lua keeps LUA_EXTRASPACE bytes before each state for the host; the engine keeps itself there.
+inline LuaEngine*& engineOf(lua_State* L) {
+  return *reinterpret_cast<LuaEngine**>(reinterpret_cast<char*>(L) - LUA_EXTRASPACE);
+}
+
+struct ApiEntry {
+  const char* name;      // trot.<name>
+  lua_CFunction fn;
+  const char* signature;
+  const char* doc;
+};
+std::span<const ApiEntry> apiEntries();
+
+struct WorldField {
+  const char* path;  // e.g. "ball.fieldX"
+  const char* type;
+  const char* doc;
+};
+std::span<const WorldField> worldFields();
+
+// Installs the whitelisted libraries, print, require, math.random and the trot table.
+void installSandbox(lua_State* L);
+// Reading an undefined global becomes an error ("used before it is defined").
+void makeGlobalsStrict(lua_State* L);
+// Builds the world's raw tables and read-only proxies; leaves the proxy on the stack.
+void createWorld(lua_State* L, int refs[], int capacity);
+void fillWorld(lua_State* L, const int refs[], const WorldInput& world);
+constexpr int kWorldRefCount = 24;
+constexpr int kWorldProxyRef = 22;  // the registry reference of the world proxy
+
+// Copies the value at `index` of `from` onto the top of `to` (nil, booleans, numbers, strings and
+// tables of those, `depth` levels deep); anything else becomes nil.
+void copyValue(lua_State* from, int index, lua_State* to, int depth);
+
+}  // namespace trot::behaviors::detail

@@ -1,0 +1,210 @@
+// Sandbox, budgets, memory cap, read-only world, seeded random numbers.
+#include <gmock/gmock.h>
+
+#include "lua_test_support.hpp"
+
+namespace trot::behaviors {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::ScriptDir;
+using testing::TickWorld;
+
+struct ScriptRun {
+  Rng rng{3};
+  EngineLimits limits;
+  std::unique_ptr<LuaEngine> engine;
+  ScriptDir dir;
+  TickWorld world;
+  Requests requests;
+  bool load(const std::string& script, const std::string& root = "b") {
+    dir.write("main.lua", script);
+    engine = std::make_unique<LuaEngine>(limits, &rng);
+    return engine->load(dir.spec("main.lua", root));
+  }
+  bool tick() { return engine->tick(world.next(), requests); }
+};
+
+// A behaviour whose only state runs `body` every tick.
+std::string each(const std::string& body) {
+  return "b = Behavior('b')\nfunction b.init() b.setState('run') end\nfunction b.run()\n" + body + "\nend\n";
+}
+
+TEST(Sandbox, DangerousLibrariesAreAbsent) {
+  ScriptRun r;
+  ASSERT_TRUE(r.load(each(R"(
+for _, name in ipairs({'os', 'io', 'load', 'loadstring', 'dofile', 'loadfile', 'debug', 'package',
+                       'collectgarbage', 'coroutine', 'rawset'}) do
+  if rawget(_G, name) ~= nil then error('present: ' .. name) end
+end
+if string.dump ~= nil then error('string.dump present') end
+print('clean')
+)"))) << r.engine->error().text();
+  ASSERT_TRUE(r.tick());
+  ASSERT_TRUE(r.tick()) << r.engine->error().text();
+  EXPECT_EQ(r.requests.output[0].view(), "clean");
+}
+
+TEST(Sandbox, RequireStaysInsideTheFolder) {
+  ScriptRun r;
+  r.dir.write("skills/helper.lua", "return { answer = 42 }\n");
+  ASSERT_TRUE(r.load(each("print(require('skills.helper').answer)"))) << r.engine->error().text();
+  r.tick();
+  ASSERT_TRUE(r.tick()) << r.engine->error().text();
+  EXPECT_EQ(r.requests.output[0].view(), "42");
+  for (const char* bad : {"'../etc/passwd'", "'/etc/passwd'", "'..secret'", "'a..b'"}) {
+    ScriptRun q;
+    EXPECT_FALSE(q.load("require(" + std::string(bad) + ")\n")) << bad;
+    EXPECT_THAT(q.engine->error().message, HasSubstr("dotted identifiers inside the behaviour folder")) << bad;
+  }
+  ScriptRun missing;
+  EXPECT_FALSE(missing.load("require('nothere')\n"));
+  EXPECT_THAT(missing.engine->error().message, HasSubstr("module 'nothere' not found"));
+  EXPECT_EQ(missing.engine->error().line, 1);
+}
+
+TEST(Budget, AnEndlessLoopIsAbortedAndTheNextTickResumes) {
+  ScriptRun r;
+  r.limits.tickInstructions = 100000;
+  ASSERT_TRUE(r.load(each(R"(
+memory.n = (memory.n or 0) + 1
+if memory.n == 2 then
+  while true do end
+end
+print('tick ' .. memory.n)
+)"))) << r.engine->error().text();
+  ASSERT_TRUE(r.tick());
+  ASSERT_TRUE(r.tick());
+  EXPECT_FALSE(r.tick());
+  EXPECT_TRUE(r.engine->error().budget);
+  EXPECT_THAT(r.engine->error().message, HasSubstr("over the instruction budget"));
+  EXPECT_EQ(r.engine->error().line, 7) << r.engine->error().text();  // the while loop
+  ASSERT_TRUE(r.tick()) << r.engine->error().text();
+  EXPECT_EQ(r.requests.output[0].view(), "tick 3");
+}
+
+TEST(Budget, PcallCannotCatchTheAbort) {
+  ScriptRun r;
+  r.limits.tickInstructions = 100000;
+  ASSERT_TRUE(r.load(each(R"(
+for _ = 1, 100 do
+  local ok = pcall(function() while true do end end)
+  if not ok then print('caught') end
+end
+print('escaped')
+)")));
+  r.tick();
+  EXPECT_FALSE(r.tick());
+  EXPECT_TRUE(r.engine->error().budget);
+  EXPECT_TRUE(r.requests.output.empty() || r.requests.output[0].view() != "escaped");
+}
+
+TEST(Budget, TheWallClockBacksTheCountUp) {
+  ScriptRun r;
+  r.limits.tickInstructions = 1'000'000'000'000ULL;
+  r.limits.tickWallUs = 2000;
+  // The instruction budget is out of reach here: only the cost clock stops the loop.
+  ASSERT_TRUE(r.load(each("for _ = 1, 1e9 do local _ = string.rep('x', 1000) end")));
+  r.tick();
+  EXPECT_FALSE(r.tick());
+  EXPECT_TRUE(r.engine->error().budget);
+  EXPECT_THAT(r.engine->error().message, HasSubstr("wall-clock"));
+}
+
+TEST(Budget, MemoryCapTurnsIntoAnError) {
+  ScriptRun r;
+  r.limits.memoryBytes = 1024 * 1024;
+  r.limits.tickWallUs = 10'000'000;  // the cap, not the clock, must stop it
+  r.limits.tickInstructions = 1'000'000'000;
+  ASSERT_TRUE(r.load(each("local t = {}\nfor i = 1, 1e7 do t[i] = string.rep('y', 64) .. i end")));
+  r.tick();
+  EXPECT_FALSE(r.tick());
+  EXPECT_TRUE(r.engine->error().memory);
+  EXPECT_LE(r.engine->heap().peak(), 1024U * 1024U);
+  EXPECT_GT(r.engine->heap().refusals(), 0U);
+}
+
+TEST(World, IsReadOnly) {
+  ScriptRun r;
+  ASSERT_TRUE(r.load(each("world.ball.x = 5")));
+  r.tick();
+  EXPECT_FALSE(r.tick());
+  EXPECT_THAT(r.engine->error().message, HasSubstr("world is read-only"));
+  EXPECT_EQ(r.engine->error().line, 4);
+}
+
+TEST(World, ShowsTheRepresentations) {
+  ScriptRun r;
+  BallModel ball;
+  ball.seenThisFrame = true;
+  ball.position = {300.0F, 400.0F};
+  ball.fieldPosition = {1000.0F, -200.0F};
+  TeammateStates mates;
+  mates.mates.push_back(Teammate{});
+  mates.mates[0].player = 3;
+  mates.mates[0].pose.x = -1500.0F;
+  GameState game;
+  game.state = GamePhaseState::Playing;
+  game.theirScore = 2;
+  r.world.input.ball = &ball;
+  r.world.input.mates = &mates;
+  r.world.input.game = &game;
+  ASSERT_TRUE(r.load(each(R"(
+print(world.ball.seen, world.ball.distance, world.ball.fieldX, #world.teammates,
+      world.teammates[1].player, world.teammates[1].x, world.teammates[2], world.game.state,
+      world.game.theirScore, #world.opponents)
+)")));
+  r.tick();
+  ASSERT_TRUE(r.tick()) << r.engine->error().text();
+  EXPECT_EQ(r.requests.output[0].view(), "true\t500.0\t1000.0\t1\t3\t-1500.0\tnil\tplaying\t2\t0");
+}
+
+TEST(Random, ComesFromTheSeededRng) {
+  auto draw = [](std::uint64_t seed) {
+    ScriptRun r;
+    r.rng = Rng(seed);
+    EXPECT_TRUE(r.load(each("print(math.random(1, 1000000), math.random())")));
+    r.tick();
+    r.tick();
+    return std::string(r.requests.output[0].view());
+  };
+  EXPECT_EQ(draw(5), draw(5));
+  EXPECT_NE(draw(5), draw(6));
+  ScriptRun r;
+  ASSERT_TRUE(r.load(each("math.randomseed(1)")));
+  r.tick();
+  EXPECT_FALSE(r.tick());
+}
+
+TEST(Requests, ReachTheHost) {
+  ScriptRun r;
+  ASSERT_TRUE(r.load(each(R"(
+trot.walk(100, -50, 0.5)
+trot.headScan(2)
+trot.team{role = 'attacker', chasing = true, modifiedBallDistance = 812}
+trot.led(3, 1, 0.5, 0)
+trot.log('hello', 1)
+)")));
+  r.tick();
+  ASSERT_TRUE(r.tick()) << r.engine->error().text();
+  EXPECT_EQ(r.requests.kind, MotionKind::Walk);
+  EXPECT_FLOAT_EQ(r.requests.walk.x, 100.0F);
+  EXPECT_FLOAT_EQ(r.requests.walk.y, -50.0F);
+  EXPECT_EQ(r.requests.head.mode, HeadMode::Scan);
+  EXPECT_EQ(r.requests.head.scanPattern, 2);
+  EXPECT_EQ(r.requests.team.role, PlayerRole::Attacker);
+  EXPECT_TRUE(r.requests.team.chasing);
+  EXPECT_FLOAT_EQ(r.requests.team.modifiedBallDistanceMm, 812.0F);
+  EXPECT_TRUE(r.requests.ledSet.test(2));
+  EXPECT_FLOAT_EQ(r.requests.leds.leds[2].g, 0.5F);
+  ASSERT_EQ(r.requests.logs.size(), 1U);
+  EXPECT_EQ(r.requests.logs[0].view(), "hello\t1");
+  ScriptRun bad;
+  ASSERT_TRUE(bad.load(each("trot.team{colour = 'red'}")));
+  bad.tick();
+  EXPECT_FALSE(bad.tick());
+  EXPECT_THAT(bad.engine->error().message, HasSubstr("unknown field 'colour'"));
+}
+
+}  // namespace
+}  // namespace trot::behaviors
