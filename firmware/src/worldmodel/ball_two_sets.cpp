@@ -1,0 +1,151 @@
+#include "ball_monte_carlo.hpp"
+
+namespace trot::worldmodel::detail {
+
+TwoSetTracker::TwoSetTracker(const BallTrackerParams& params, std::uint64_t seed)
+    : params_(params),
+      rng_(seed),
+      seed_(seed),
+      positions_(static_cast<std::size_t>(std::max(1, params.samples))),
+      velocities_(static_cast<std::size_t>(std::max(1, params.samples))),
+      cumulative_(velocities_.size()),
+      velocityObserver_(params.velocityWindow, params.velocityMaxGap, params.velocityMinObservations) {
+  reset();
+}
+
+void TwoSetTracker::reset() {
+  rng_.reseed(seed_);
+  for (auto& sample : positions_) sample = {randomPosition(nullptr), 0.0F};
+  for (auto& sample : velocities_) sample = {randomVelocity(nullptr), 0.0F};
+  velocityObserver_.reset();
+  estimate_ = {};
+  velocityValid_ = false;
+  started_ = false;
+}
+
+Vec2 TwoSetTracker::randomPosition(const Vec2* observation) {
+  if (params_.injectNearObservation && observation != nullptr)
+    return {rng_.normalf(observation->x, params_.injectSigma), rng_.normalf(observation->y, params_.injectSigma)};
+  return {rng_.uniformf(params_.region.minX, params_.region.maxX), rng_.uniformf(params_.region.minY, params_.region.maxY)};
+}
+
+Vec2 TwoSetTracker::randomVelocity(const Vec2* observedVelocity) {
+  if (params_.injectNearObservation && observedVelocity != nullptr)
+    return {rng_.normalf(observedVelocity->x, params_.injectSigmaV), rng_.normalf(observedVelocity->y, params_.injectSigmaV)};
+  return {rng_.uniformf(-params_.maxSpeed, params_.maxSpeed), rng_.uniformf(-params_.maxSpeed, params_.maxSpeed)};
+}
+
+Vec2 TwoSetTracker::drawVelocity(Vec2 fallback) {
+  const float total = cumulative_.back();
+  // Before any velocity scores above t_v, the set is still the prior: draw from all of it, so
+  // the position samples spread over the possible motions instead of standing still.
+  if (!(total > 0.0F)) return velocityValid_ ? fallback : velocities_[rng_.below(velocities_.size())].value;
+  const float u = static_cast<float>(rng_.uniform()) * total;
+  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), u);
+  const auto index = static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - cumulative_.begin(), static_cast<std::ptrdiff_t>(cumulative_.size()) - 1));
+  return velocities_[index].value;
+}
+
+// VelocityUpdate of Fig. 3.6. The printed step 1 tests p_o; v_o is what is scored, so the
+// scores move only when v_o exists (from the second sighting on).
+Vec2 TwoSetTracker::velocityUpdate(const Vec2* observedVelocity) {
+  if (params_.diffusionV > 0.0F) {
+    for (auto& sample : velocities_) {
+      sample.value.x += rng_.normalf(0.0F, params_.diffusionV);
+      sample.value.y += rng_.normalf(0.0F, params_.diffusionV);
+    }
+  }
+  if (observedVelocity != nullptr) {
+    for (auto& sample : velocities_) {
+      const float d = length({sample.value.x - observedVelocity->x, sample.value.y - observedVelocity->y});
+      sample.s = stepScore(sample.s, d, params_.tauV, params_.maxUpV, params_.maxDownV);
+    }
+  }
+  float total = 0.0F;
+  for (const auto& sample : velocities_) total += sample.s;
+  const float avgScore = total / static_cast<float>(velocities_.size());
+  float vx = 0, vy = 0, w = 0;
+  for (auto& sample : velocities_) {
+    if (sample.s < avgScore * static_cast<float>(rng_.uniform())) {
+      sample = {randomVelocity(observedVelocity), 0.0F};
+    } else if (sample.s > params_.thresholdV) {
+      vx += sample.s * sample.value.x;
+      vy += sample.s * sample.value.y;
+      w += sample.s;
+    }
+  }
+  if (w > 0.0F) {
+    velocityValid_ = true;
+    return {vx / w, vy / w};
+  }
+  // Nothing above t_v yet: the ball is taken as still rather than dividing by zero.
+  return velocityValid_ ? estimate_.velocity : Vec2{};
+}
+
+const BallEstimate& TwoSetTracker::update(const Vec2* observation, std::int64_t frame) {
+  const int dt = framesSince(lastFrame_, started_, frame, params_.velocityMaxGap);
+  if (observation != nullptr && !finite(*observation)) observation = nullptr;
+  Vec2 vo;
+  const bool haveVelocity = observation != nullptr && velocityObserver_.add(frame, *observation, vo);
+  const Vec2* observedVelocity = haveVelocity ? &vo : nullptr;
+
+  const Vec2 ve = velocityUpdate(observedVelocity);
+  if (params_.drawVelocity) {
+    float running = 0.0F;
+    for (std::size_t i = 0; i < velocities_.size(); ++i) {
+      running += velocities_[i].s > params_.thresholdV ? velocities_[i].s : 0.0F;
+      cumulative_[i] = running;
+    }
+  }
+  // The printed motion step has no noise: all samples share v_e and move rigidly, so samples
+  // placed by an early, wrong v_e never fall away from the cloud. A little diffusion lets them.
+  const float spread = params_.diffusion * std::sqrt(static_cast<float>(dt));
+  for (auto& sample : positions_) {
+    const Vec2 v = params_.drawVelocity ? drawVelocity(ve) : ve;
+    sample.value.x += v.x * static_cast<float>(dt);
+    sample.value.y += v.y * static_cast<float>(dt);
+    if (spread > 0.0F) {
+      sample.value.x += rng_.normalf(0.0F, spread);
+      sample.value.y += rng_.normalf(0.0F, spread);
+    }
+    if (!params_.region.contains(sample.value)) sample = {randomPosition(observation), 0.0F};
+  }
+  if (observation != nullptr) {
+    for (auto& sample : positions_) {
+      const float d = length({sample.value.x - observation->x, sample.value.y - observation->y});
+      sample.s = stepScore(sample.s, d, params_.tau, params_.maxUp, params_.maxDown);
+    }
+  }
+  float total = 0.0F;
+  for (const auto& sample : positions_) total += sample.s;
+  const float avgScore = total / static_cast<float>(positions_.size());
+  float px = 0, py = 0, w = 0;
+  for (auto& sample : positions_) {
+    if (sample.s < avgScore * static_cast<float>(rng_.uniform())) {
+      sample = {randomPosition(observation), 0.0F};
+    } else if (sample.s > params_.threshold) {
+      px += sample.s * sample.value.x;
+      py += sample.s * sample.value.y;
+      w += sample.s;
+    }
+  }
+  if (w > 0.0F) {
+    estimate_.position = {px / w, py / w};
+    estimate_.valid = true;
+  } else if (estimate_.valid) {
+    estimate_.position.x += ve.x * static_cast<float>(dt);
+    estimate_.position.y += ve.y * static_cast<float>(dt);
+  }
+  estimate_.velocity = ve;
+  return estimate_;
+}
+
+void TwoSetTracker::transform(const Pose2& motion) {
+  for (auto& sample : positions_) sample.value = toNewFrame(sample.value, motion);
+  for (auto& sample : velocities_) sample.value = rotateToNewFrame(sample.value, motion);
+  velocityObserver_.transform(motion);
+  estimate_.position = toNewFrame(estimate_.position, motion);
+  estimate_.velocity = rotateToNewFrame(estimate_.velocity, motion);
+}
+
+}  // namespace trot::worldmodel::detail

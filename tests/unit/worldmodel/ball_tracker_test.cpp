@@ -1,0 +1,139 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "trot/firmware/worldmodel/ball_experiment.hpp"
+#include "trot/firmware/worldmodel/ball_tracker.hpp"
+
+namespace trot::worldmodel {
+namespace {
+
+TEST(BallMethodNames, RoundTrip) {
+  for (const auto m : {BallMethod::TwoSets, BallMethod::TwoSetsLiteral, BallMethod::PositionOnly, BallMethod::PositionVelocity, BallMethod::Kalman}) {
+    const auto parsed = parseBallMethod(ballMethodName(m));
+    ASSERT_TRUE(parsed.has_value());
+    EXPECT_EQ(*parsed, m);
+  }
+  EXPECT_FALSE(parseBallMethod("two_sets").has_value());
+}
+
+// With no process noise and a very wide prior, the Kalman filter on a constant-velocity track
+// must give the least-squares line through the measurements (closed form).
+TEST(KalmanBallTracker, MatchesLeastSquaresLineWithoutProcessNoise) {
+  BallTrackerParams p;
+  p.kalmanAccelSigma = 0.0F;
+  p.kalmanRadialSigma = 30.0F;
+  p.kalmanTangentialSigma = 30.0F;  // isotropic, so each axis is an ordinary regression
+  p.kalmanInitialSpeedSigma = 1.0e5F;
+  auto tracker = makeBallTracker(BallMethod::Kalman, p, 1);
+  const double xs[] = {100, 131, 149, 182, 197, 232, 248, 281};
+  const double ys[] = {1000, 990, 985, 968, 962, 950, 937, 931};
+  const int n = 8;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 obs{static_cast<float>(xs[i]), static_cast<float>(ys[i])};
+    tracker->update(&obs, i);
+  }
+  auto fit = [&](const double* v, double& slope, double& atEnd) {
+    double st = 0, sv = 0, stt = 0, stv = 0;
+    for (int i = 0; i < n; ++i) {
+      st += i;
+      sv += v[i];
+      stt += i * i;
+      stv += i * v[i];
+    }
+    slope = (n * stv - st * sv) / (n * stt - st * st);
+    atEnd = (sv - slope * st) / n + slope * (n - 1);
+  };
+  double vx = 0, x = 0, vy = 0, y = 0;
+  fit(xs, vx, x);
+  fit(ys, vy, y);
+  const BallEstimate& e = tracker->estimate();
+  ASSERT_TRUE(e.valid);
+  // The first measurement initialises the state with prior sigma 30 on position, which equals
+  // one measurement's weight, so the closed form holds exactly up to the velocity prior.
+  EXPECT_NEAR(e.position.x, x, 0.05);
+  EXPECT_NEAR(e.position.y, y, 0.05);
+  EXPECT_NEAR(e.velocity.x, vx, 0.01);
+  EXPECT_NEAR(e.velocity.y, vy, 0.01);
+}
+
+TEST(BallTrackers, PredictThroughUnseenFramesAndStayFinite) {
+  for (const auto m : {BallMethod::TwoSets, BallMethod::TwoSetsLiteral, BallMethod::PositionOnly, BallMethod::PositionVelocity, BallMethod::Kalman}) {
+    BallTrackerParams p;
+    p.samples = 200;
+    auto tracker = makeBallTracker(m, p, 7);
+    for (int f = 0; f < 100; ++f) {
+      const Vec2 obs{500.0F + 20.0F * static_cast<float>(f % 30), 300.0F};
+      const BallEstimate& e = tracker->update(f < 30 ? &obs : nullptr, f);
+      EXPECT_TRUE(std::isfinite(e.position.x) && std::isfinite(e.position.y)) << ballMethodName(m);
+      EXPECT_TRUE(std::isfinite(e.velocity.x) && std::isfinite(e.velocity.y)) << ballMethodName(m);
+    }
+  }
+}
+
+TEST(BallTrackers, IgnoreNonFiniteObservations) {
+  for (const auto m : {BallMethod::TwoSets, BallMethod::PositionOnly, BallMethod::Kalman}) {
+    auto tracker = makeBallTracker(m, {}, 3);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float inf = std::numeric_limits<float>::infinity();
+    const Vec2 bad[] = {{nan, 0.0F}, {inf, 5.0F}, {0.0F, -inf}, {1e30F, 1e30F}};
+    int f = 0;
+    for (int i = 0; i < 40; ++i) {
+      const Vec2 good{1000.0F, 200.0F};
+      tracker->update(i % 2 == 0 ? &good : &bad[i % 4], f++);
+      const auto& e = tracker->estimate();
+      EXPECT_TRUE(std::isfinite(e.position.x) && std::isfinite(e.position.y)) << ballMethodName(m);
+      EXPECT_TRUE(std::isfinite(e.velocity.x) && std::isfinite(e.velocity.y)) << ballMethodName(m);
+    }
+  }
+}
+
+TEST(BallTrackers, TransformMovesEstimateIntoTheNewFrame) {
+  auto tracker = makeBallTracker(BallMethod::Kalman, {}, 1);
+  const Vec2 obs{1000.0F, 0.0F};
+  tracker->update(&obs, 0);
+  // The robot walks 200 mm forward and turns left by 90 degrees: the ball is now 800 mm to its right.
+  tracker->transform({200.0F, 0.0F, std::numbers::pi_v<float> / 2.0F});
+  EXPECT_NEAR(tracker->estimate().position.x, 0.0F, 1e-3F);
+  EXPECT_NEAR(tracker->estimate().position.y, -800.0F, 1e-3F);
+}
+
+// The ordering of Fig. 3.7 at 150 samples, with the report's set-up at reduced size.
+TEST(BallExperiment, TwoSetsBeatPositionOnlyAt150Samples) {
+  BallExperimentSpec spec;
+  spec.sampleCounts = {150};
+  spec.methods = {BallMethod::PositionOnly, BallMethod::TwoSets};
+  spec.trials = 5;
+  spec.seed = 11;
+  const auto rows = runBallExperiment(spec);
+  ASSERT_EQ(rows.size(), 4U);
+  for (const bool obstacle : {false, true}) {
+    double pos = 0, two = 0;
+    for (const auto& r : rows) {
+      if (r.obstacle != obstacle) continue;
+      const double overall = (r.tracking + r.prediction) / 2.0;
+      (r.method == BallMethod::TwoSets ? two : pos) = overall;
+    }
+    EXPECT_LT(two, pos) << (obstacle ? "obstacle" : "clear");
+  }
+  // And the improved two-set method beats the raw observations while the ball is seen.
+  for (const auto& r : rows) {
+    if (!r.obstacle && r.method == BallMethod::TwoSets) {
+      EXPECT_LT(r.tracking, r.raw);
+    }
+  }
+}
+
+TEST(BallExperiment, TwoSetsPredictFarBetterThanHoldingTheLastObservation) {
+  BallExperimentSpec spec;
+  spec.sampleCounts = {150};
+  spec.methods = {BallMethod::TwoSets};
+  spec.trials = 5;
+  spec.seed = 5;
+  for (const auto& r : runBallExperiment(spec)) EXPECT_LT(r.prediction, 0.5 * r.holdLast) << (r.obstacle ? "obstacle" : "clear");
+}
+
+}  // namespace
+}  // namespace trot::worldmodel
