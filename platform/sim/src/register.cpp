@@ -1,13 +1,18 @@
 #include "trot/sim/register.hpp"
 
-#include "minimal_sim_backend.hpp"
 #include "trot/hal/backends.hpp"
+#include "trot/sim/sim_backend.hpp"
 
 namespace trot::sim {
 
 void registerBackends() {
-  hal::registerBackend("sim", [](const hal::BackendOptions& options, std::string& /*error*/) -> std::unique_ptr<hal::Backend> {
-    return std::make_unique<hal::MinimalSimBackend>(options);
+  hal::registerBackend("sim", [](const hal::BackendOptions& options, std::string& error) -> std::unique_ptr<hal::Backend> {
+    try {
+      return std::make_unique<SimBackend>(options, loadField(defaultFieldPath()));
+    } catch (const std::exception& e) {
+      error = std::string("sim backend: ") + e.what();
+      return nullptr;
+    }
   });
 }
 

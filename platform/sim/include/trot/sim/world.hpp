@@ -1,0 +1,97 @@
+#pragma once
+// The simulated world: the field (a data file), the ball and the robots as Box2D bodies. Each
+// robot's joints follow their targets through a servo lag; its body moves only as its stance
+// feet push it (leg odometry from the joint angles, with configurable slip and gait noise), so a
+// robot that does not move its legs does not move. Kicks and traps touch the ball only in the
+// contact phase of a motion, from the ball-effect table (ball_effects.hpp).
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "trot/framework/field_model.hpp"
+#include "trot/hal/types.hpp"
+#include "trot/sim/renderer.hpp"
+#include "trot/util/rng.hpp"
+
+class b2World;
+class b2Body;
+
+namespace trot::sim {
+
+struct WorldOptions {
+  double slip = 0.1;                 // fraction of stance-foot motion lost to slip
+  double gaitNoise = 0.1;            // relative s.d. of each step's body displacement
+  double servoTimeConstantS = 0.03;  // first-order lag of the joint servos
+  double ballDamping = 0.5;          // 1/s: rolling friction of the ball on carpet
+  double ballRestitution = 0.6;      // rebound off robots and goal walls
+};
+
+struct SimRobot {
+  Uniform team = Uniform::Red;
+  int player = 1;
+  double x = 0.0, y = 0.0, theta = 0.0;  // mm, rad: body centre on the field
+  double bodyHeight = 150.0;             // mm above the carpet, from the stance feet
+  double bodyPitch = 0.0;                // rad, nose down positive
+  std::array<float, hal::kJointCount> angles{};
+  hal::JointTargets targets{};
+  std::array<std::array<double, 3>, hal::kLegCount> feet{};
+  bool feetValid = false;
+  bool removed = false;   // off the field (penalised or gone silent)
+  bool fallen = false;
+  std::array<bool, hal::kJointCount> jointStuck{};
+  bool kickDone = false;  // the current motion already touched the ball
+  // Figures for the match summary.
+  double distanceMm = 0.0;
+  int kicks = 0;
+  int touches = 0;
+  b2Body* body = nullptr;
+};
+
+class World {
+ public:
+  World(const FieldModel& field, WorldOptions options, std::uint64_t seed);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  int addRobot(Uniform team, int player, double x, double y, double theta);
+  int robotCount() const { return robotCount_; }
+  SimRobot& robot(int i) { return robots_[static_cast<std::size_t>(i)]; }
+  const SimRobot& robot(int i) const { return robots_[static_cast<std::size_t>(i)]; }
+  void setTargets(int i, const hal::JointTargets& targets) { robot(i).targets = targets; }
+
+  // One physics step of dt seconds: servos, leg odometry, kicks, Box2D.
+  void step(double dt);
+
+  double ballX() const;
+  double ballY() const;
+  double ballSpeed() const;  // mm/s
+  void placeBall(double x, double y);
+  void placeRobot(int i, double x, double y, double theta);
+  void setRemoved(int i, bool removed);
+  // The robot that touched the ball last (-1: none yet).
+  int lastTouch() const { return lastTouch_; }
+
+  CameraView camera(int i) const;
+  // The scene as robot `viewer` sees it (its own body left out).
+  const Scene& scene(int viewer);
+  const FieldModel& field() const { return field_; }
+  double time() const { return time_; }
+
+ private:
+  void legOdometry(SimRobot& r, double dt);
+  void applyBallEffect(SimRobot& r, int index);
+
+  FieldModel field_;
+  WorldOptions options_;
+  Rng rng_;
+  std::unique_ptr<b2World> physics_;
+  b2Body* ball_ = nullptr;
+  std::array<SimRobot, kMaxSceneRobots> robots_{};
+  int robotCount_ = 0;
+  int lastTouch_ = -1;
+  double time_ = 0.0;
+  Scene scene_{};
+};
+
+}  // namespace trot::sim

@@ -1,0 +1,106 @@
+#include "trot/sim/sim_backend.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace trot::sim {
+namespace {
+constexpr double kPsdMaxMm = 900.0;
+constexpr double kPsdHalfConeRad = 0.15;
+}  // namespace
+
+SimBackend::SimBackend(const hal::BackendOptions& options, const FieldModel& field)
+    : PacedBackend(options),
+      ownWorld_(std::make_unique<World>(field, WorldOptions{}, options.seed)),
+      world_(ownWorld_.get()),
+      robot_(ownWorld_->addRobot(options.team % 2 == 0 ? Uniform::Blue : Uniform::Red, options.player, -800.0, 0.0, 0.0)),
+      renderer_(field, RenderOptions{}, Rng::stream(options.seed, 100).next()),
+      rng_(Rng::stream(options.seed, 200)),
+      labels_(hal::kMaxCameraWidth * hal::kMaxCameraHeight),
+      lastImage_(hal::kMaxCameraBytes),
+      network_(nullptr, 0) {
+  ownWorld_->placeBall(0.0, 0.0);
+}
+
+SimBackend::SimBackend(const hal::BackendOptions& options, World& world, int robot, PacketRouter* router)
+    : PacedBackend(options),
+      world_(&world),
+      robot_(robot),
+      renderer_(world.field(), RenderOptions{}, Rng::stream(options.seed, 100 + static_cast<std::uint64_t>(robot)).next()),
+      rng_(Rng::stream(options.seed, 200 + static_cast<std::uint64_t>(robot))),
+      labels_(hal::kMaxCameraWidth * hal::kMaxCameraHeight),
+      lastImage_(hal::kMaxCameraBytes),
+      network_(router, robot) {}
+
+void SimBackend::setFailures(const Failures& failures) {
+  std::lock_guard lock(mutex());
+  failures_ = failures;
+  auto& r = world_->robot(robot_);
+  r.jointStuck = {};
+  if (failures.stuckJoint >= 0 && static_cast<std::size_t>(failures.stuckJoint) < hal::kJointCount)
+    r.jointStuck[static_cast<std::size_t>(failures.stuckJoint)] = true;
+}
+
+void SimBackend::simulateStep(hal::TimeNs now, const hal::JointTargets& targets, hal::JointSensorFrame& sensors) {
+  world_->setTargets(robot_, targets);
+  if (ownWorld_) world_->step(static_cast<double>(options().motionPeriod) * 1e-9);
+  const SimRobot& r = world_->robot(robot_);
+  for (std::size_t j = 0; j < hal::kJointCount; ++j) sensors.angles[j] = r.angles[j] + rng_.normalf(0.0F, 0.002F);
+
+  hal::ImuSample imu;
+  // Gravity seen by the body: tipped by the body pitch, or sideways when fallen.
+  const double g = 9.81;
+  if (r.fallen) {
+    imu.acceleration = {0.0F, static_cast<float>(g), 0.0F};
+  } else {
+    imu.acceleration = {static_cast<float>(g * std::sin(r.bodyPitch)), 0.0F, static_cast<float>(g * std::cos(r.bodyPitch))};
+  }
+  for (auto& a : imu.acceleration) a += rng_.normalf(0.0F, 0.05F);
+  imu.timestamp = now;
+  imu_.set(imu);
+
+  // Chest PSD: the ball or a robot straight ahead, else nothing within range.
+  double nearest = kPsdMaxMm;
+  auto consider = [&](double x, double y, double radius) {
+    const double dx = x - r.x, dy = y - r.y;
+    const double bearing = std::remainder(std::atan2(dy, dx) - r.theta, 2.0 * 3.14159265358979);
+    if (std::abs(bearing) < kPsdHalfConeRad) nearest = std::min(nearest, std::hypot(dx, dy) - radius - 150.0);
+  };
+  consider(world_->ballX(), world_->ballY(), world_->field().ballDiameter / 2.0);
+  for (int i = 0; i < world_->robotCount(); ++i)
+    if (i != robot_ && !world_->robot(i).removed) consider(world_->robot(i).x, world_->robot(i).y, 90.0);
+  hal::PsdSample psd;
+  psd.chestMm = static_cast<float>(std::max(50.0, nearest) + rng_.normal(0.0, 5.0));
+  psd.chestValid = nearest < kPsdMaxMm;
+  psd.headMm = psd.chestMm;
+  psd.headValid = psd.chestValid;
+  psd.timestamp = now;
+  psd_.set(psd);
+}
+
+void SimBackend::renderFrame(hal::TimeNs /*now*/, std::uint8_t* yuyv, std::uint16_t& width, std::uint16_t& height) {
+  width = 208;
+  height = 160;
+  const std::size_t bytes = std::size_t{width} * height * 2;
+  const hal::TimeNs start = costNow();
+  switch (failures_.camera) {
+    case Failures::Camera::Off:
+      std::fill(yuyv, yuyv + bytes, std::uint8_t{0});
+      visible_.count = 0;
+      break;
+    case Failures::Camera::Stuck:
+      std::copy(lastImage_.begin(), lastImage_.begin() + static_cast<std::ptrdiff_t>(bytes), yuyv);
+      break;
+    case Failures::Camera::Ok:
+    case Failures::Camera::Noisy:
+      renderer_.render(world_->scene(robot_), world_->camera(robot_), yuyv, labels_.data(), visible_);
+      if (failures_.camera == Failures::Camera::Noisy)
+        for (std::size_t i = 0; i < bytes; ++i) yuyv[i] = static_cast<std::uint8_t>(rng_.next() & 0xFF);
+      std::copy(yuyv, yuyv + bytes, lastImage_.begin());
+      break;
+  }
+  ++frames_;
+  renderCost_ += costNow() - start;
+}
+
+}  // namespace trot::sim
