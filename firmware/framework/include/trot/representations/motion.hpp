@@ -77,7 +77,9 @@ struct JointRequest {
   TROT_REPRESENTATION(JointRequest);
   std::array<float, hal::kJointCount> angles{};
   std::array<float, hal::kJointCount> stiffness{};
-  TROT_FIELDS(angles, stiffness)
+  MotionName motion{};             // keyframe motion playing (empty when none), for JointTargets
+  std::uint16_t motionStep = 0;    // its step, 0-based
+  TROT_FIELDS(angles, stiffness, motion, motionStep)
 };
 
 }  // namespace trot
