@@ -1,6 +1,7 @@
 #include "trot/firmware/config_schema.hpp"
 
 #include "trot/behaviors/lua_behavior.hpp"
+#include "trot/motion/motion_control.hpp"
 
 namespace trot::firmware {
 
@@ -28,6 +29,7 @@ ConfigSchema makeConfigSchema() {
   s.addString("network.bind_address", "127.0.0.1", {}, "address debug and game ports bind to");
   s.addDouble("gamecontroller.timeout_s", 5.0, 0.1, 600.0, "after this silence the robot falls back to its buttons");
   behaviors::declareBehaviorConfig(s);
+  motion::declareMotionConfig(s);
   return s;
 }
 

@@ -57,6 +57,7 @@ Declarations motionInputs() {
 std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
   std::vector<ModuleEntry> modules;
   add(modules, env.config, vision::makeImageStatistics());
+  add(modules, env.config, motion::makeCameraPoseProvider(motion::motionParametersFromConfig(env.config)));
   add(modules, env.config, makeGameControllerReceiver(env));
   addBehavior(modules, env);
   return modules;
@@ -64,10 +65,7 @@ std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
 
 std::vector<ModuleEntry> makeMotionModules(const ModuleEnvironment& env) {
   std::vector<ModuleEntry> modules;
-  motion::MotionControlParameters parameters;
-  parameters.maxJointSpeedRadPerS = static_cast<float>(env.config.getDouble("motion.max_joint_speed"));
-  parameters.stepSeconds = static_cast<float>(env.config.getInt("motion.period_ms")) / 1000.0F;
-  add(modules, env.config, motion::makeMotionControl(parameters));
+  add(modules, env.config, motion::makeMotionControl(motion::motionParametersFromConfig(env.config)));
   return modules;
 }
 
