@@ -1,0 +1,99 @@
+#pragma once
+// Monte-Carlo self-localisation: odometry motion model with noise growing with the motion,
+// beacon (bearing + distance), goal post and goal centre (bearing) and field-line point
+// observations, and sensor resetting (augmented MCL: short- and long-term likelihood averages)
+// so that a kidnapped robot recovers.
+#include <cstdint>
+#include <vector>
+
+#include "trot/framework/field_model.hpp"
+#include "trot/representations/percepts.hpp"
+#include "trot/representations/world.hpp"
+#include "trot/util/rng.hpp"
+
+namespace trot::worldmodel {
+
+struct LocalisationParams {
+  int particles = 200;
+  // Motion noise (sigma) = base + gain * motion, per update.
+  float transNoiseBase = 2.0F;          // mm
+  float transNoisePerMm = 0.10F;        // mm per mm travelled
+  float transNoisePerRad = 20.0F;       // mm per rad turned
+  float rotNoiseBase = 0.004F;          // rad
+  float rotNoisePerRad = 0.10F;         // rad per rad turned
+  float rotNoisePerMm = 0.0004F;        // rad per mm travelled
+  // Observation noise used when a percept gives none (or less).
+  float bearingSigma = 0.08F;           // rad
+  float distanceSigmaFraction = 0.15F;  // of the distance
+  float linePointSigma = 100.0F;        // mm, distance to the nearest line
+  int maxLinePoints = 10;               // line points used per frame (spread over the set)
+  float outlierFloor = 0.05F;           // uniform part of each likelihood
+  float maxDistanceMm = 9000.0F;        // larger measured distances are impossible on this field
+  // Sensor resetting (augmented MCL).
+  float alphaSlow = 0.02F;
+  float alphaFast = 0.3F;
+  float maxResetFraction = 0.5F;        // of the particles, per update
+  float resetFitThreshold = 0.35F;      // below this mean per-observation fit, reset as well
+  float resetSpread = 80.0F;            // mm, noise on poses drawn from observations
+};
+
+class SelfLocalisation {
+ public:
+  SelfLocalisation(const FieldModel& field, const LocalisationParams& params, std::uint64_t seed);
+  // Particles uniform over the field, any heading.
+  void resetUniform();
+  void resetTo(const Pose2& pose, float spreadMm, float spreadRad);
+  // Moves the particles by an odometry delta (robot frame). Non-finite or impossible deltas
+  // (more than 1 m or 2 rad in one update) are ignored and counted.
+  void predict(const Pose2& odometryDelta);
+  // Weighs by this frame's observations, resets from them when the likelihood collapses,
+  // resamples and updates the estimate.
+  void update(const LandmarkPercepts& landmarks, const LinePointPercepts& linePoints);
+  const RobotPose& estimate() const { return estimate_; }
+  int particleCount() const { return static_cast<int>(particles_.size()); }
+  std::uint64_t rejectedObservations() const { return rejected_; }
+  std::uint64_t resetParticles() const { return resetCount_; }
+
+  struct Particle {
+    Pose2 pose;
+    float weight = 1.0F;
+  };
+  const std::vector<Particle>& particles() const { return particles_; }
+
+  // Distance (mm) from a field point to the nearest field line, from the precomputed map.
+  float lineDistance(Vec2 fieldPoint) const;
+
+ private:
+  struct Observation {
+    Vec2 target;
+    float bearing = 0.0F;
+    float bearingSigma = 0.0F;
+    float distance = 0.0F;  // 0: bearing only
+    float distanceSigma = 0.0F;
+  };
+  bool toObservation(const Landmark& landmark, Observation& out) const;
+  Pose2 poseFromObservation(const Observation& observation);
+  void computeEstimate(float fit, float badFraction, bool aroundBest = true);
+  void buildLineMap();
+
+  const FieldModel& field_;
+  LocalisationParams params_;
+  Rng rng_;
+  std::vector<Particle> particles_;
+  std::vector<Particle> scratch_;
+  std::vector<Observation> observations_;
+  std::vector<float> lineMap_;
+  int mapWidth_ = 0;
+  int mapHeight_ = 0;
+  float mapCell_ = 50.0F;
+  float mapMinX_ = 0.0F;
+  float mapMinY_ = 0.0F;
+  float wSlow_ = 0.0F;
+  float wFast_ = 0.0F;
+  float smoothedFit_ = 0.0F;
+  RobotPose estimate_;
+  std::uint64_t rejected_ = 0;
+  std::uint64_t resetCount_ = 0;
+};
+
+}  // namespace trot::worldmodel

@@ -1,0 +1,295 @@
+#include "trot/firmware/worldmodel/self_localisation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "trot/firmware/worldmodel/observation_model.hpp"
+
+namespace trot::worldmodel {
+namespace {
+constexpr float kPi = std::numbers::pi_v<float>;
+
+float segmentDistance(Vec2 p, const LineSegment& s) {
+  const float dx = s.to.x - s.from.x;
+  const float dy = s.to.y - s.from.y;
+  const float length2 = dx * dx + dy * dy;
+  float t = length2 > 0.0F ? ((p.x - s.from.x) * dx + (p.y - s.from.y) * dy) / length2 : 0.0F;
+  t = std::clamp(t, 0.0F, 1.0F);
+  return std::hypot(p.x - (s.from.x + t * dx), p.y - (s.from.y + t * dy));
+}
+
+bool finitePose(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+}  // namespace
+
+SelfLocalisation::SelfLocalisation(const FieldModel& field, const LocalisationParams& params, std::uint64_t seed)
+    : field_(field),
+      params_(params),
+      rng_(seed),
+      particles_(static_cast<std::size_t>(std::max(1, params.particles))),
+      scratch_(particles_.size()) {
+  observations_.reserve(LandmarkPercepts{}.landmarks.capacity());
+  buildLineMap();
+  resetUniform();
+}
+
+// A distance map of the field lines (and the centre circle), so a line point costs one lookup.
+void SelfLocalisation::buildLineMap() {
+  mapMinX_ = -field_.halfLength() - field_.fringeEnd;
+  mapMinY_ = -field_.halfWidth() - field_.fringeSide;
+  mapWidth_ = static_cast<int>(std::ceil(-2.0F * mapMinX_ / mapCell_)) + 1;
+  mapHeight_ = static_cast<int>(std::ceil(-2.0F * mapMinY_ / mapCell_)) + 1;
+  lineMap_.assign(static_cast<std::size_t>(mapWidth_) * static_cast<std::size_t>(mapHeight_), 0.0F);
+  const auto lines = field_.lines();
+  const float radius = field_.centerCircleDiameter / 2.0F;
+  for (int j = 0; j < mapHeight_; ++j) {
+    for (int i = 0; i < mapWidth_; ++i) {
+      const Vec2 p{mapMinX_ + static_cast<float>(i) * mapCell_, mapMinY_ + static_cast<float>(j) * mapCell_};
+      float best = std::fabs(std::hypot(p.x, p.y) - radius);
+      for (const auto& line : lines) best = std::min(best, segmentDistance(p, line));
+      lineMap_[static_cast<std::size_t>(j) * static_cast<std::size_t>(mapWidth_) + static_cast<std::size_t>(i)] = best;
+    }
+  }
+}
+
+float SelfLocalisation::lineDistance(Vec2 p) const {
+  const float fx = (p.x - mapMinX_) / mapCell_;
+  const float fy = (p.y - mapMinY_) / mapCell_;
+  const float cx = std::clamp(fx, 0.0F, static_cast<float>(mapWidth_ - 1));
+  const float cy = std::clamp(fy, 0.0F, static_cast<float>(mapHeight_ - 1));
+  const int i = static_cast<int>(cx + 0.5F);
+  const int j = static_cast<int>(cy + 0.5F);
+  const float outside = std::hypot(fx - cx, fy - cy) * mapCell_;
+  return lineMap_[static_cast<std::size_t>(j) * static_cast<std::size_t>(mapWidth_) + static_cast<std::size_t>(i)] + outside;
+}
+
+void SelfLocalisation::resetUniform() {
+  for (auto& p : particles_) {
+    p.pose = {rng_.uniformf(-field_.halfLength(), field_.halfLength()), rng_.uniformf(-field_.halfWidth(), field_.halfWidth()),
+              rng_.uniformf(-kPi, kPi)};
+    p.weight = 1.0F / static_cast<float>(particles_.size());
+  }
+  wSlow_ = wFast_ = 0.0F;
+  smoothedFit_ = 0.0F;
+  computeEstimate(0.0F, 0.0F);
+}
+
+void SelfLocalisation::resetTo(const Pose2& pose, float spreadMm, float spreadRad) {
+  for (auto& p : particles_) {
+    p.pose = {rng_.normalf(pose.x, spreadMm), rng_.normalf(pose.y, spreadMm), wrapAngle(rng_.normalf(pose.theta, spreadRad))};
+    p.weight = 1.0F / static_cast<float>(particles_.size());
+  }
+  smoothedFit_ = 0.5F;
+  computeEstimate(0.5F, 0.0F);
+}
+
+void SelfLocalisation::predict(const Pose2& d) {
+  if (!finitePose(d) || std::fabs(d.x) > 1000.0F || std::fabs(d.y) > 1000.0F || std::fabs(d.theta) > 2.0F) {
+    ++rejected_;
+    return;
+  }
+  const float travelled = std::hypot(d.x, d.y);
+  const float turned = std::fabs(d.theta);
+  const float sigmaT = params_.transNoiseBase + params_.transNoisePerMm * travelled + params_.transNoisePerRad * turned;
+  const float sigmaR = params_.rotNoiseBase + params_.rotNoisePerRad * turned + params_.rotNoisePerMm * travelled;
+  const float limitX = field_.halfLength() + field_.fringeEnd;
+  const float limitY = field_.halfWidth() + field_.fringeSide;
+  for (auto& p : particles_) {
+    const Pose2 noisy{d.x + rng_.normalf(0.0F, sigmaT), d.y + rng_.normalf(0.0F, sigmaT), d.theta + rng_.normalf(0.0F, sigmaR)};
+    p.pose = applyMotion(p.pose, noisy);
+    // A robot cannot leave the carpet; keeping particles on it keeps the line map meaningful.
+    p.pose.x = std::clamp(p.pose.x, -limitX, limitX);
+    p.pose.y = std::clamp(p.pose.y, -limitY, limitY);
+  }
+  // Between observations the estimate follows the odometry.
+  estimate_.pose = applyMotion(estimate_.pose, d);
+}
+
+bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const {
+  if (!std::isfinite(l.bearing) || std::fabs(l.bearing) > kPi || !std::isfinite(l.distanceMm) || l.distanceMm < 0.0F ||
+      l.distanceMm > params_.maxDistanceMm)
+    return false;
+  out.bearing = l.bearing;
+  out.bearingSigma = std::isfinite(l.bearingSigma) ? std::max(l.bearingSigma, params_.bearingSigma) : params_.bearingSigma;
+  out.distance = 0.0F;
+  out.distanceSigma = 0.0F;
+  switch (l.type) {
+    case LandmarkType::Beacon:
+      if (l.id >= field_.beacons.size()) return false;
+      out.target = field_.beacons[l.id].position;
+      out.distance = l.distanceMm;
+      break;
+    case LandmarkType::GoalCenter:
+    case LandmarkType::GoalPostLeft:
+    case LandmarkType::GoalPostRight: {
+      if (l.id >= field_.goals.size()) return false;
+      const GoalModel& goal = field_.goals[l.id];
+      out.target = l.type == LandmarkType::GoalCenter ? goal.center() : (l.type == LandmarkType::GoalPostLeft ? goal.leftPost() : goal.rightPost());
+      break;
+    }
+    default:
+      return false;
+  }
+  if (out.distance > 0.0F) {
+    const float given = std::isfinite(l.distanceSigmaMm) ? l.distanceSigmaMm : 0.0F;
+    out.distanceSigma = std::max({given, params_.distanceSigmaFraction * out.distance, 20.0F});
+  }
+  return true;
+}
+
+Pose2 SelfLocalisation::poseFromObservation(const Observation& o) {
+  Pose2 pose;
+  if (o.distance > 0.0F) {
+    // On the circle around the landmark: pick where on it, then face so the bearing fits.
+    const float phi = rng_.uniformf(-kPi, kPi);
+    const float d = o.distance + rng_.normalf(0.0F, o.distanceSigma);
+    pose.x = o.target.x - d * std::cos(phi) + rng_.normalf(0.0F, params_.resetSpread);
+    pose.y = o.target.y - d * std::sin(phi) + rng_.normalf(0.0F, params_.resetSpread);
+  } else {
+    pose.x = rng_.uniformf(-field_.halfLength(), field_.halfLength());
+    pose.y = rng_.uniformf(-field_.halfWidth(), field_.halfWidth());
+  }
+  pose.theta = wrapAngle(std::atan2(o.target.y - pose.y, o.target.x - pose.x) - o.bearing + rng_.normalf(0.0F, o.bearingSigma));
+  pose.x = std::clamp(pose.x, -field_.halfLength() - field_.fringeEnd, field_.halfLength() + field_.fringeEnd);
+  pose.y = std::clamp(pose.y, -field_.halfWidth() - field_.fringeSide, field_.halfWidth() + field_.fringeSide);
+  return pose;
+}
+
+void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePointPercepts& linePoints) {
+  observations_.clear();
+  int bad = 0;
+  int total = 0;
+  for (const Landmark& l : landmarks.landmarks) {
+    ++total;
+    Observation o;
+    if (toObservation(l, o))
+      observations_.push_back(o);
+    else
+      ++bad;
+  }
+  // Line points: a spread of at most maxLinePoints valid ones.
+  const std::size_t lineCount = linePoints.points.size();
+  const std::size_t stride = std::max<std::size_t>(1, (lineCount + static_cast<std::size_t>(std::max(1, params_.maxLinePoints)) - 1) /
+                                                          static_cast<std::size_t>(std::max(1, params_.maxLinePoints)));
+  std::array<Vec2, 48> lines{};
+  int usedLines = 0;
+  for (std::size_t i = 0; i < lineCount; i += stride) {
+    const Vec2 p = linePoints.points[i];
+    ++total;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::hypot(p.x, p.y) > params_.maxDistanceMm) {
+      ++bad;
+      continue;
+    }
+    lines[static_cast<std::size_t>(usedLines++)] = p;
+  }
+  rejected_ += static_cast<std::uint64_t>(bad);
+  const float badFraction = total > 0 ? static_cast<float>(bad) / static_cast<float>(total) : 0.0F;
+  const int count = static_cast<int>(observations_.size()) + usedLines;
+  if (count == 0) {
+    // Nothing to weigh by: the belief only spreads with the motion; confidence fades slowly.
+    smoothedFit_ *= badFraction > 0.0F ? 0.9F : 0.99F;
+    computeEstimate(smoothedFit_, badFraction, false);
+    return;
+  }
+
+  const float exponent = 1.0F / static_cast<float>(count);
+  double sum = 0.0;
+  double perObservation = 0.0;
+  for (auto& particle : particles_) {
+    double w = 1.0;
+    for (const Observation& o : observations_) {
+      w *= gaussianLikelihood(wrapAngle(o.bearing - expectedBearing(particle.pose, o.target)), o.bearingSigma, params_.outlierFloor);
+      if (o.distance > 0.0F)
+        w *= gaussianLikelihood(o.distance - expectedDistance(particle.pose, o.target), o.distanceSigma, params_.outlierFloor);
+    }
+    for (int i = 0; i < usedLines; ++i)
+      w *= gaussianLikelihood(lineDistance(toField(particle.pose, lines[static_cast<std::size_t>(i)])), params_.linePointSigma, params_.outlierFloor);
+    particle.weight = static_cast<float>(w);
+    sum += w;
+    perObservation += std::pow(w, static_cast<double>(exponent));
+  }
+  const auto n = static_cast<double>(particles_.size());
+  const auto fit = static_cast<float>(perObservation / n);
+  if (!(sum > 0.0) || !std::isfinite(sum)) {
+    for (auto& particle : particles_) particle.weight = 1.0F;
+    sum = n;
+  }
+  for (auto& particle : particles_) particle.weight = static_cast<float>(particle.weight / sum);
+
+  // Augmented MCL: when the short-term fit drops well below the long-term one, the robot has
+  // probably been moved, and part of the set is drawn from the observations instead.
+  wSlow_ = wSlow_ == 0.0F ? fit : wSlow_ + params_.alphaSlow * (fit - wSlow_);
+  wFast_ = wFast_ == 0.0F ? fit : wFast_ + params_.alphaFast * (fit - wFast_);
+  float resetFraction = wSlow_ > 0.0F ? std::clamp(1.0F - wFast_ / wSlow_, 0.0F, params_.maxResetFraction) : 0.0F;
+  // The ratio alone misses a collapse that was there from the start (uniform prior, or a long
+  // time lost): a poor absolute fit resets too.
+  if (params_.resetFitThreshold > 0.0F && fit < params_.resetFitThreshold)
+    resetFraction = std::max(resetFraction, params_.maxResetFraction * (1.0F - fit / params_.resetFitThreshold));
+  smoothedFit_ += 0.2F * (fit - smoothedFit_);
+  computeEstimate(smoothedFit_, badFraction);
+
+  // Low-variance resampling into the scratch set, with the reset share drawn from observations.
+  const std::size_t size = particles_.size();
+  const auto resets = static_cast<std::size_t>(resetFraction * static_cast<float>(size) + 0.5F);
+  const std::size_t kept = size - resets;
+  const double step = 1.0 / static_cast<double>(std::max<std::size_t>(1, kept));
+  double target = rng_.uniform() * step;
+  double cumulative = particles_[0].weight;
+  std::size_t source = 0;
+  for (std::size_t i = 0; i < kept; ++i) {
+    while (target > cumulative && source + 1 < size) cumulative += particles_[++source].weight;
+    scratch_[i] = {particles_[source].pose, 1.0F};
+    target += step;
+  }
+  for (std::size_t i = kept; i < size; ++i) {
+    if (!observations_.empty())
+      scratch_[i] = {poseFromObservation(observations_[rng_.below(observations_.size())]), 1.0F};
+    else
+      scratch_[i] = {{rng_.uniformf(-field_.halfLength(), field_.halfLength()), rng_.uniformf(-field_.halfWidth(), field_.halfWidth()),
+                      rng_.uniformf(-kPi, kPi)},
+                     1.0F};
+  }
+  resetCount_ += resets;
+  particles_.swap(scratch_);
+  for (auto& particle : particles_) particle.weight = 1.0F / static_cast<float>(size);
+}
+
+// The estimate is the weighted mean of the cluster around the best particle, not of the whole
+// set: while the set is still split between two places their mean would lie in neither.
+void SelfLocalisation::computeEstimate(float fit, float badFraction, bool aroundBest) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < particles_.size(); ++i)
+    if (particles_[i].weight > particles_[best].weight) best = i;
+  // Without fresh weights (all equal) the previous estimate marks the cluster.
+  const Pose2 centre = aroundBest ? particles_[best].pose : estimate_.pose;
+  double w = 0, x = 0, y = 0, c = 0, s = 0;
+  for (const auto& p : particles_) {
+    if (std::hypot(p.pose.x - centre.x, p.pose.y - centre.y) > 600.0F || std::fabs(wrapAngle(p.pose.theta - centre.theta)) > 0.7F) continue;
+    const double pw = p.weight;
+    w += pw;
+    x += pw * static_cast<double>(p.pose.x);
+    y += pw * static_cast<double>(p.pose.y);
+    c += pw * std::cos(static_cast<double>(p.pose.theta));
+    s += pw * std::sin(static_cast<double>(p.pose.theta));
+  }
+  if (!(w > 0.0)) return;
+  const Pose2 mean{static_cast<float>(x / w), static_cast<float>(y / w), static_cast<float>(std::atan2(s, c))};
+  std::array<double, 9> cov{};
+  double total = 0.0;
+  for (const auto& p : particles_) {
+    const double e[3] = {static_cast<double>(p.pose.x - mean.x), static_cast<double>(p.pose.y - mean.y),
+                         static_cast<double>(wrapAngle(p.pose.theta - mean.theta))};
+    const double pw = p.weight;
+    total += pw;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) cov[static_cast<std::size_t>(r * 3 + k)] += pw * e[r] * e[k];
+  }
+  for (std::size_t i = 0; i < 9; ++i) estimate_.covariance[i] = static_cast<float>(cov[i] / total);
+  estimate_.pose = mean;
+  const float spread = std::sqrt(std::max(0.0F, estimate_.covariance[0] + estimate_.covariance[4]));
+  const float confidence = std::clamp(fit, 0.0F, 1.0F) * std::exp(-spread / 500.0F) * (1.0F - 0.5F * badFraction);
+  estimate_.confidence = std::isfinite(confidence) ? std::clamp(confidence, 0.0F, 1.0F) : 0.0F;
+}
+
+}  // namespace trot::worldmodel

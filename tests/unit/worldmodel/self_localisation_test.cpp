@@ -1,0 +1,211 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "trot/firmware/worldmodel/observation_model.hpp"
+#include "trot/firmware/worldmodel/self_localisation.hpp"
+#include "trot/util/rng.hpp"
+
+namespace trot::worldmodel {
+namespace {
+constexpr float kPi = std::numbers::pi_v<float>;
+
+const FieldModel& field() {
+  static const FieldModel f = loadField(defaultFieldPath());
+  return f;
+}
+
+TEST(MotionModel, HandComputedCases) {
+  // Facing +y at (100, 200), 300 mm forward and 50 mm left, turning a quarter left.
+  const Pose2 p = applyMotion({100.0F, 200.0F, kPi / 2}, {300.0F, 50.0F, kPi / 2});
+  EXPECT_NEAR(p.x, 100.0F - 50.0F, 1e-3F);
+  EXPECT_NEAR(p.y, 200.0F + 300.0F, 1e-3F);
+  EXPECT_NEAR(std::fabs(p.theta), kPi, 1e-5F);  // wraps to +-pi
+  const Pose2 back = relativeMotion({100.0F, 200.0F, kPi / 2}, p);
+  EXPECT_NEAR(back.x, 300.0F, 1e-3F);
+  EXPECT_NEAR(back.y, 50.0F, 1e-3F);
+  EXPECT_NEAR(std::fabs(back.theta), kPi / 2, 1e-5F);
+  EXPECT_NEAR(wrapAngle(3.0F * kPi), -kPi, 1e-5F);
+  EXPECT_EQ(wrapAngle(std::numeric_limits<float>::quiet_NaN()), 0.0F);
+}
+
+TEST(MotionModel, NoiseGrowsWithTheMotion) {
+  auto spreadAfter = [](Pose2 delta) {
+    LocalisationParams params;
+    params.particles = 500;
+    SelfLocalisation loc(field(), params, 3);
+    loc.resetTo({0, 0, 0}, 0.0F, 0.0F);
+    for (int i = 0; i < 10; ++i) loc.predict(delta);
+    double m = 0, v = 0;
+    for (const auto& p : loc.particles()) m += p.pose.y;
+    m /= static_cast<double>(loc.particles().size());
+    for (const auto& p : loc.particles()) v += (p.pose.y - m) * (p.pose.y - m);
+    return std::sqrt(v / static_cast<double>(loc.particles().size()));
+  };
+  const double still = spreadAfter({0, 0, 0});
+  const double walking = spreadAfter({50, 0, 0});
+  EXPECT_GT(walking, 3.0 * still);
+  // Pure standing still: sigma = base (2 mm) * sqrt(10) in each axis.
+  EXPECT_NEAR(still, 2.0 * std::sqrt(10.0), 1.5);
+}
+
+TEST(ObservationModel, HandComputedBearingsAndDistances) {
+  const Pose2 pose{0.0F, 0.0F, kPi / 2};  // centre spot, facing the left side line
+  const Vec2 beacon = field().beacons[0].position;  // yellow_left (1350, 1950)
+  EXPECT_NEAR(expectedBearing(pose, beacon), std::atan2(1950.0F, 1350.0F) - kPi / 2, 1e-5F);
+  EXPECT_NEAR(expectedDistance(pose, beacon), std::hypot(1350.0F, 1950.0F), 1e-2F);
+  EXPECT_NEAR(expectedBearing(pose, field().goals[1].center()), -kPi / 2, 1e-5F);  // +x goal on the right
+  EXPECT_NEAR(gaussianLikelihood(0.0F, 1.0F, 0.05F), 1.0F, 1e-6F);
+  EXPECT_NEAR(gaussianLikelihood(1.0F, 1.0F, 0.0F), std::exp(-0.5F), 1e-6F);
+  EXPECT_NEAR(gaussianLikelihood(100.0F, 1.0F, 0.05F), 0.05F, 1e-6F);
+}
+
+TEST(ObservationModel, LineDistanceMap) {
+  SelfLocalisation loc(field(), {}, 1);
+  EXPECT_NEAR(loc.lineDistance({0.0F, 1000.0F}), 0.0F, 1.0F);            // halfway line
+  EXPECT_NEAR(loc.lineDistance({1000.0F, 1800.0F}), 0.0F, 1.0F);         // side line
+  EXPECT_NEAR(loc.lineDistance({1000.0F, 1000.0F}), 800.0F, 30.0F);      // open field
+  EXPECT_NEAR(loc.lineDistance({0.0F, 180.0F}), 0.0F, 30.0F);            // centre circle
+  EXPECT_GT(loc.lineDistance({5000.0F, 0.0F}), 2000.0F);                 // off the map
+}
+
+// Synthetic percepts from a known pose: every landmark in front (within +-100 deg), with noise.
+LandmarkPercepts perceive(const Pose2& truth, Rng& rng) {
+  LandmarkPercepts out;
+  for (std::uint8_t i = 0; i < field().beacons.size(); ++i) {
+    const Vec2 t = field().beacons[i].position;
+    const float b = expectedBearing(truth, t);
+    if (std::fabs(b) > 1.75F) continue;
+    const float d = expectedDistance(truth, t);
+    out.landmarks.push_back({LandmarkType::Beacon, i, b + rng.normalf(0.0F, 0.03F), d * (1.0F + rng.normalf(0.0F, 0.08F)), 0.05F, 0.1F * d, 0.9F});
+  }
+  for (std::uint8_t g = 0; g < 2; ++g) {
+    const GoalModel& goal = field().goals[g];
+    const Vec2 targets[] = {goal.center(), goal.leftPost(), goal.rightPost()};
+    const LandmarkType types[] = {LandmarkType::GoalCenter, LandmarkType::GoalPostLeft, LandmarkType::GoalPostRight};
+    for (int k = 0; k < 3; ++k) {
+      const float b = expectedBearing(truth, targets[k]);
+      if (std::fabs(b) > 1.75F) continue;
+      out.landmarks.push_back({types[k], g, b + rng.normalf(0.0F, 0.03F), 0.0F, 0.05F, 0.0F, 0.9F});
+    }
+  }
+  return out;
+}
+
+double positionError(const RobotPose& e, const Pose2& truth) { return std::hypot(e.pose.x - truth.x, e.pose.y - truth.y); }
+
+// Stated bound: from a uniform prior, within 20 updates the error is under 150 mm.
+TEST(SelfLocalisation, ConvergesFromUniformPriorWithin20Updates) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SelfLocalisation loc(field(), {}, seed);
+    Rng rng(100 + seed);
+    Pose2 truth{-900.0F, 400.0F, 0.3F};
+    for (int i = 0; i < 20; ++i) {
+      // The head scans: the robot turns its view by 0.5 rad per update (as a slow body turn).
+      const Pose2 delta{0.0F, 0.0F, 0.5F};
+      truth = applyMotion(truth, delta);
+      loc.predict(delta);
+      loc.update(perceive(truth, rng), {});
+    }
+    EXPECT_LT(positionError(loc.estimate(), truth), 150.0) << "seed " << seed;
+    EXPECT_LT(std::fabs(wrapAngle(loc.estimate().pose.theta - truth.theta)), 0.1) << "seed " << seed;
+    EXPECT_GT(loc.estimate().confidence, 0.3F);
+    EXPECT_LT(loc.estimate().covariance[0], 150.0F * 150.0F);
+  }
+}
+
+TEST(SelfLocalisation, RecoversFromKidnapWithin40Updates) {
+  SelfLocalisation loc(field(), {}, 9);
+  Rng rng(19);
+  Pose2 truth{1200.0F, -600.0F, 2.0F};
+  const Pose2 turn{0.0F, 0.0F, 0.5F};
+  for (int i = 0; i < 20; ++i) {
+    truth = applyMotion(truth, turn);
+    loc.predict(turn);
+    loc.update(perceive(truth, rng), {});
+  }
+  ASSERT_LT(positionError(loc.estimate(), truth), 150.0);
+  truth = {-1500.0F, 900.0F, -1.0F};  // teleported, odometry knows nothing
+  int recovered = -1;
+  for (int i = 0; i < 40 && recovered < 0; ++i) {
+    truth = applyMotion(truth, turn);
+    loc.predict(turn);
+    loc.update(perceive(truth, rng), {});
+    if (positionError(loc.estimate(), truth) < 200.0) recovered = i;
+  }
+  EXPECT_GE(recovered, 0);
+  EXPECT_GT(loc.resetParticles(), 0U);
+}
+
+TEST(SelfLocalisation, LinePointsHoldThePoseWithoutLandmarks) {
+  SelfLocalisation loc(field(), {}, 4);
+  const Pose2 truth{600.0F, 900.0F, 0.0F};
+  loc.resetTo(truth, 150.0F, 0.15F);
+  Rng rng(8);
+  for (int i = 0; i < 30; ++i) {
+    LinePointPercepts lines;
+    // Points on the halfway line (x = 0) and the left side line (y = 1800), robot frame.
+    for (int k = -3; k <= 3; ++k) {
+      lines.points.push_back({-600.0F + rng.normalf(0, 15), -900.0F + 200.0F * static_cast<float>(k) + rng.normalf(0, 15)});
+      lines.points.push_back({200.0F * static_cast<float>(k) + rng.normalf(0, 15), 900.0F + rng.normalf(0, 15)});
+    }
+    loc.predict({0, 0, 0});
+    loc.update({}, lines);
+  }
+  EXPECT_LT(positionError(loc.estimate(), truth), 120.0);
+}
+
+TEST(SelfLocalisation, NaNInfiniteHugeAndContradictoryInputsNeverBreakIt) {
+  SelfLocalisation loc(field(), {}, 2);
+  Rng rng(3);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  Pose2 truth{0.0F, -500.0F, 1.0F};
+  for (int i = 0; i < 30; ++i) {
+    LandmarkPercepts bad = perceive(truth, rng);
+    bad.landmarks.push_back({LandmarkType::Beacon, 0, nan, 1000.0F, 0.05F, 100.0F, 1.0F});
+    bad.landmarks.push_back({LandmarkType::Beacon, 1, 0.2F, inf, 0.05F, 100.0F, 1.0F});
+    bad.landmarks.push_back({LandmarkType::Beacon, 2, 0.2F, 1e30F, nan, nan, 1.0F});
+    bad.landmarks.push_back({LandmarkType::Beacon, 200, 0.2F, 1000.0F, 0.05F, 100.0F, 1.0F});  // no such beacon
+    bad.landmarks.push_back({LandmarkType::GoalCenter, 7, 0.2F, 0.0F, 0.05F, 0.0F, 1.0F});
+    LinePointPercepts lines;
+    lines.points.push_back({nan, 1.0F});
+    lines.points.push_back({inf, -inf});
+    lines.points.push_back({1e30F, 1e30F});
+    loc.predict({nan, 0.0F, 0.0F});
+    loc.predict({1e9F, 0.0F, 0.0F});
+    loc.predict({0.0F, 0.0F, 0.5F});
+    truth = applyMotion(truth, {0.0F, 0.0F, 0.5F});
+    loc.update(bad, lines);
+    const RobotPose& e = loc.estimate();
+    ASSERT_TRUE(std::isfinite(e.pose.x) && std::isfinite(e.pose.y) && std::isfinite(e.pose.theta));
+    for (const float c : e.covariance) ASSERT_TRUE(std::isfinite(c));
+    ASSERT_TRUE(e.confidence >= 0.0F && e.confidence <= 1.0F);
+  }
+  EXPECT_GT(loc.rejectedObservations(), 0U);
+  EXPECT_LT(positionError(loc.estimate(), truth), 200.0);
+
+  // Contradictory observations (a beacon reported where the opposite one is) lower the
+  // confidence compared with consistent ones.
+  SelfLocalisation good(field(), {}, 5);
+  SelfLocalisation confused(field(), {}, 5);
+  Rng r1(1), r2(1);
+  Pose2 t{500.0F, 300.0F, 0.8F};
+  for (int i = 0; i < 20; ++i) {
+    t = applyMotion(t, {0.0F, 0.0F, 0.5F});
+    good.predict({0.0F, 0.0F, 0.5F});
+    confused.predict({0.0F, 0.0F, 0.5F});
+    LandmarkPercepts a = perceive(t, r1);
+    LandmarkPercepts b = perceive(t, r2);
+    for (auto& l : b.landmarks)
+      if (l.type == LandmarkType::Beacon) l.id = static_cast<std::uint8_t>(3 - l.id);  // wrong colour pairing
+    good.update(a, {});
+    confused.update(b, {});
+  }
+  EXPECT_LT(confused.estimate().confidence, good.estimate().confidence);
+}
+
+}  // namespace
+}  // namespace trot::worldmodel
