@@ -1,0 +1,114 @@
+// Referee rules: the game's states, goals, ball out, penalties, and real GameController bytes.
+#include <gtest/gtest.h>
+
+#include "trot/sim/referee.hpp"
+
+using namespace trot;
+using namespace trot::sim;
+namespace gc = trot::protocol::gc;
+
+namespace {
+constexpr double kDt = 0.005;
+struct Game {
+  World world{loadField(defaultFieldPath()), WorldOptions{}, 1};
+  std::unique_ptr<Referee> referee;
+  explicit Game(double halfSeconds = 10.0) {
+    for (Uniform t : {Uniform::Red, Uniform::Blue})
+      for (int p = 1; p <= 4; ++p) world.addRobot(t, p, 0, 0, 0);
+    RefereeOptions o;
+    o.halfSeconds = halfSeconds;
+    referee = std::make_unique<Referee>(world, o);
+  }
+  void run(double seconds) {
+    for (int i = 0; i < static_cast<int>(seconds / kDt + 0.5); ++i) {
+      world.step(kDt);
+      referee->step(kDt);
+    }
+  }
+  void untilPlaying() {
+    for (int i = 0; i < 10000 && referee->state() != gc::State::Playing; ++i) run(kDt);
+  }
+};
+}  // namespace
+
+TEST(Referee, RunsInitialReadySetPlayingTwoHalvesFinished) {
+  Game g(3.0);
+  EXPECT_EQ(g.referee->state(), gc::State::Initial);
+  g.run(1.5);
+  EXPECT_EQ(g.referee->state(), gc::State::Ready);
+  g.run(5.0);
+  EXPECT_EQ(g.referee->state(), gc::State::Set);
+  g.untilPlaying();
+  EXPECT_TRUE(g.referee->firstHalf());
+  g.run(3.1);
+  EXPECT_FALSE(g.referee->firstHalf());
+  EXPECT_NE(g.referee->state(), gc::State::Playing);
+  g.untilPlaying();
+  g.run(3.1);
+  EXPECT_TRUE(g.referee->finished());
+  EXPECT_NEAR(g.referee->matchTime(), 6.0, 0.05);
+}
+
+TEST(Referee, KickOffPlacesTeamsInTheirHalves) {
+  Game g;
+  g.untilPlaying();
+  for (int i = 0; i < g.world.robotCount(); ++i) {
+    const auto& r = g.world.robot(i);
+    if (r.team == Uniform::Red) EXPECT_LT(r.x, 0.0);
+    else EXPECT_GT(r.x, 0.0);
+  }
+  EXPECT_NEAR(g.world.ballX(), 0.0, 1e-6);
+}
+
+TEST(Referee, GoalScoresAndRestartsWithKickOffForTheOtherTeam) {
+  Game g;
+  g.untilPlaying();
+  g.world.placeBall(2800.0, 0.0);  // into the yellow goal: red scores
+  g.run(kDt);
+  EXPECT_EQ(g.referee->score(Uniform::Red), 1);
+  EXPECT_EQ(g.referee->score(Uniform::Blue), 0);
+  ASSERT_EQ(g.referee->goals().size(), 1U);
+  EXPECT_EQ(g.referee->goals()[0].team, Uniform::Red);
+  EXPECT_EQ(g.referee->state(), gc::State::Ready);
+  EXPECT_NEAR(g.world.ballX(), 0.0, 1e-6);
+  gc::Data data;
+  g.run(0.6);
+  ASSERT_TRUE(gc::parse(g.referee->packet().data(), g.referee->packet().size(), data).ok());
+  EXPECT_EQ(data.kickingTeam, g.referee->teamNumber(Uniform::Blue));
+  EXPECT_EQ(data.teams[0].score, 1);
+}
+
+TEST(Referee, BallOutIsPlacedBackOnTheField) {
+  Game g;
+  g.untilPlaying();
+  g.world.placeBall(500.0, 1900.0);
+  g.run(kDt);
+  EXPECT_EQ(g.referee->ballOuts(), 1);
+  EXPECT_LT(std::abs(g.world.ballY()), 1800.0 - 300.0);
+  EXPECT_EQ(g.referee->state(), gc::State::Playing);
+}
+
+TEST(Referee, IllegalDefenderAndLeavingTheFieldArePenalisedForPenaltyTime) {
+  Game g(100.0);
+  g.untilPlaying();
+  // Red player 2 (not the goalie) stands in red's own goal box (at -x).
+  g.world.placeRobot(1, -2500.0, 0.0, 0.0);
+  g.run(1.2);
+  ASSERT_EQ(g.referee->penalties().size(), 1U);
+  EXPECT_EQ(g.referee->penalties()[0].penalty, gc::Penalty::IllegalPosition);
+  EXPECT_TRUE(g.world.robot(1).removed);
+  gc::Data data;
+  g.run(0.5);
+  ASSERT_TRUE(gc::parse(g.referee->packet().data(), g.referee->packet().size(), data).ok());
+  EXPECT_EQ(data.teams[0].players[1].penalty, static_cast<int>(gc::Penalty::IllegalPosition));
+  EXPECT_GT(data.teams[0].players[1].secsTillUnpenalised, 25);
+  // The goalie may stand there.
+  g.world.placeRobot(0, -2500.0, 100.0, 0.0);
+  g.world.placeRobot(5, 1000.0, 2000.0, 0.0);  // blue 2 walks off the field
+  g.run(1.2);
+  ASSERT_EQ(g.referee->penalties().size(), 2U);
+  EXPECT_EQ(g.referee->penalties()[1].penalty, gc::Penalty::LeavingTheField);
+  g.run(29.0);
+  EXPECT_FALSE(g.world.robot(1).removed);
+  EXPECT_LT(g.world.robot(1).x, 0.0);
+}
