@@ -2,6 +2,7 @@
 
 #include "trot/behaviors/lua_behavior.hpp"
 #include "trot/motion/motion_control.hpp"
+#include "trot/firmware/worldmodel/world_modules.hpp"
 
 namespace trot::firmware {
 
@@ -30,6 +31,7 @@ ConfigSchema makeConfigSchema() {
   s.addDouble("gamecontroller.timeout_s", 5.0, 0.1, 600.0, "after this silence the robot falls back to its buttons");
   behaviors::declareBehaviorConfig(s);
   motion::declareMotionConfig(s);
+  worldmodel::declareWorldModelConfig(s);
   return s;
 }
 

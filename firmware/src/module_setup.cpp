@@ -9,6 +9,7 @@
 #include "trot/representations/motion.hpp"
 #include "trot/representations/network.hpp"
 #include "trot/vision/image_statistics.hpp"
+#include "trot/firmware/worldmodel/world_modules.hpp"
 
 namespace trot::firmware {
 namespace {
@@ -59,6 +60,11 @@ std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
   add(modules, env.config, vision::makeImageStatistics());
   add(modules, env.config, motion::makeCameraPoseProvider(motion::motionParametersFromConfig(env.config)));
   add(modules, env.config, makeGameControllerReceiver(env));
+  add(modules, env.config, worldmodel::makeSelfLocator(env));
+  add(modules, env.config, worldmodel::makeBallLocator(env));
+  add(modules, env.config, worldmodel::makeTeamReceiver(env));
+  add(modules, env.config, worldmodel::makeTeamBallLocator(env));
+  add(modules, env.config, worldmodel::makeTeamSender(env));
   addBehavior(modules, env);
   return modules;
 }

@@ -1,0 +1,49 @@
+// SelfLocator: LandmarkPercepts + LinePointPercepts + odometry -> RobotPose.
+#include "trot/firmware/worldmodel/observation_model.hpp"
+#include "trot/firmware/worldmodel/self_localisation.hpp"
+#include "trot/firmware/worldmodel/world_modules.hpp"
+#include "trot/representations/frame.hpp"
+#include "trot/representations/motion.hpp"
+
+namespace trot::worldmodel {
+namespace {
+class SelfLocator final : public Module {
+ public:
+  explicit SelfLocator(const firmware::ModuleEnvironment& env)
+      : field_(loadField(defaultFieldPath())),
+        filter_(field_, params(env), Rng::stream(env.seed, kSelfLocatorStream).next()) {}
+  std::string_view name() const override { return "SelfLocator"; }
+  void declare(Declarations& d) const override {
+    d.reads<LandmarkPercepts>().reads<LinePointPercepts>().reads<MotionInfo>().reads<FrameInfo>().writes<RobotPose>();
+  }
+  void run(const ModuleContext& context) override {
+    const Pose2& odometry = context.read<MotionInfo>().odometry;
+    if (started_) filter_.predict(relativeMotion(lastOdometry_, odometry));
+    lastOdometry_ = odometry;
+    started_ = true;
+    filter_.update(context.read<LandmarkPercepts>(), context.read<LinePointPercepts>());
+    context.write<RobotPose>() = filter_.estimate();
+  }
+  std::string_view statsKey() const override { return "self_locator"; }
+  std::string statsJson() const override {
+    return "{\"rejected_observations\": " + std::to_string(filter_.rejectedObservations()) +
+           ", \"reset_particles\": " + std::to_string(filter_.resetParticles()) + "}";
+  }
+
+ private:
+  static LocalisationParams params(const firmware::ModuleEnvironment& env) {
+    LocalisationParams p;
+    p.particles = static_cast<int>(env.config.getInt("worldmodel.particles"));
+    return p;
+  }
+  FieldModel field_;  // before filter_, which refers to it
+  SelfLocalisation filter_;
+  Pose2 lastOdometry_;
+  bool started_ = false;
+};
+}  // namespace
+
+std::unique_ptr<Module> makeSelfLocator(const firmware::ModuleEnvironment& environment) {
+  return std::make_unique<SelfLocator>(environment);
+}
+}  // namespace trot::worldmodel

@@ -1,0 +1,20 @@
+#include "trot/firmware/worldmodel/world_modules.hpp"
+
+namespace trot::worldmodel {
+
+void declareWorldModelConfig(ConfigSchema& s) {
+  s.addInt("worldmodel.particles", 200, 10, 5000, "self-localisation particles (allocated once at start-up)");
+  s.addString("worldmodel.ball_method", "two-sets", {"two-sets", "two-sets-literal", "pos", "pos-vel", "kalman"},
+              "ball tracker (Jolly Pochie 3.3 variants, or the Kalman filter)");
+  s.addInt("worldmodel.ball_samples", 300, 10, 5000, "samples per set of the Monte-Carlo ball tracker");
+  s.addDouble("worldmodel.ball_lost_s", 3.0, 0.1, 60.0, "ball confidence falls to 0 over this long unseen");
+  s.addDouble("worldmodel.teammate_timeout_s", 2.0, 0.1, 60.0, "a teammate silent for longer is dropped");
+  s.addInt("worldmodel.team_send_period_ms", 200, 40, 10000, "how often the team message is sent");
+  s.addInt("stage.SelfLocator.budget_us", 2000, 10, 1000000, "budget of the self-localisation stage");
+  s.addInt("stage.BallLocator.budget_us", 500, 10, 1000000, "budget of the ball tracking stage");
+  s.addInt("stage.TeamReceiver.budget_us", 300, 10, 1000000, "budget of the team message receiver");
+  s.addInt("stage.TeamSender.budget_us", 300, 10, 1000000, "budget of the team message sender");
+  s.addInt("stage.TeamBallLocator.budget_us", 200, 10, 1000000, "budget of the team ball stage");
+}
+
+}  // namespace trot::worldmodel

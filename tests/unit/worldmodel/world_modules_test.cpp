@@ -1,0 +1,235 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <memory>
+
+#include "trot/firmware/config_schema.hpp"
+#include "trot/firmware/worldmodel/team_message.hpp"
+#include "trot/firmware/worldmodel/world_modules.hpp"
+#include "trot/representations/behavior.hpp"
+#include "trot/representations/frame.hpp"
+#include "trot/representations/game.hpp"
+#include "trot/representations/motion.hpp"
+#include "trot/representations/network.hpp"
+#include "trot/representations/percepts.hpp"
+#include "trot/representations/world.hpp"
+
+namespace trot::worldmodel {
+namespace {
+
+// Runs one module on its own blackboard, as the pipeline would.
+struct Harness {
+  explicit Harness(std::unique_ptr<Module> m) : module(std::move(m)) {
+    module->declare(declarations);
+    declarations.createAll(blackboard);
+    blackboard.add<FrameInfo>();
+    module->start(blackboard);
+  }
+  void run(hal::TimeNs time) {
+    blackboard.get<FrameInfo>().time = time;
+    ModuleContext context(blackboard, declarations, module->name());
+    module->run(context);
+  }
+  std::unique_ptr<Module> module;
+  Declarations declarations;
+  Blackboard blackboard;
+};
+
+struct Env {
+  ConfigSchema schema = firmware::makeConfigSchema();
+  Config config{schema};
+  firmware::ModuleEnvironment env() const { return {config, 7, 3, 2, ""}; }
+};
+
+constexpr hal::TimeNs kFrame = 40 * hal::kNsPerMs;
+
+TEST(TeamMessage, RoundTripsWithinTheWireResolution) {
+  TeamMessage m;
+  m.team = 3;
+  m.player = 2;
+  m.sequence = 513;
+  m.pose = {-1234.4F, 987.6F, -2.5F};
+  m.poseConfidence = 0.8F;
+  m.ballValid = true;
+  m.ball = {100.0F, -50.0F};
+  m.ballVelocity = {-700.0F, 300.0F};
+  m.ballAgeMs = 120;
+  m.ballConfidence = 0.5F;
+  m.role = 2;
+  m.modifiedBallDistanceMm = 812.0F;
+  m.chasing = true;
+  m.strategy = 4;
+  m.formationPosition = 1;
+  m.intention = 2;
+  m.kickTarget = {2700.0F, 0.0F};
+  std::array<std::uint8_t, 128> bytes{};
+  ASSERT_EQ(encodeTeamMessage(m, bytes.data(), bytes.size()), kTeamMessageSize);
+  TeamMessage d;
+  ASSERT_EQ(decodeTeamMessage(bytes.data(), kTeamMessageSize, d), TeamMessageStatus::Ok);
+  EXPECT_EQ(d.team, 3);
+  EXPECT_EQ(d.player, 2);
+  EXPECT_EQ(d.sequence, 513);
+  EXPECT_NEAR(d.pose.x, -1234.0F, 0.51F);
+  EXPECT_NEAR(d.pose.y, 988.0F, 0.51F);
+  EXPECT_NEAR(d.pose.theta, -2.5F, 1e-4F);
+  EXPECT_NEAR(d.poseConfidence, 0.8F, 1.0F / 255.0F);
+  EXPECT_TRUE(d.ballValid);
+  EXPECT_FLOAT_EQ(d.ball.x, 100.0F);
+  EXPECT_FLOAT_EQ(d.ballVelocity.x, -700.0F);
+  EXPECT_EQ(d.ballAgeMs, 120U);
+  EXPECT_EQ(d.role, 2);
+  EXPECT_FLOAT_EQ(d.modifiedBallDistanceMm, 812.0F);
+  EXPECT_TRUE(d.chasing);
+  EXPECT_EQ(d.strategy, 4);
+  EXPECT_EQ(d.intention, 2);
+  EXPECT_FLOAT_EQ(d.kickTarget.x, 2700.0F);
+  EXPECT_LT(encodeTeamMessage(m, bytes.data(), kTeamMessageSize - 1), 1U);
+}
+
+TEST(TeamMessage, BadPacketsAreRefused) {
+  TeamMessage m;
+  m.player = 1;
+  m.pose = {std::nanf(""), 1e9F, 100.0F};  // not finite, huge: clamped and sent with 0 confidence
+  m.poseConfidence = 1.0F;
+  std::array<std::uint8_t, kTeamMessageSize> bytes{};
+  encodeTeamMessage(m, bytes.data(), bytes.size());
+  TeamMessage d;
+  ASSERT_EQ(decodeTeamMessage(bytes.data(), bytes.size(), d), TeamMessageStatus::Ok);
+  EXPECT_EQ(d.poseConfidence, 0.0F);
+  EXPECT_FLOAT_EQ(d.pose.y, 32767.0F);
+  EXPECT_TRUE(std::isfinite(d.pose.theta));
+  EXPECT_EQ(decodeTeamMessage(bytes.data(), bytes.size() - 1, d), TeamMessageStatus::WrongSize);
+  auto corrupt = bytes;
+  corrupt[0] = 'X';
+  EXPECT_EQ(decodeTeamMessage(corrupt.data(), corrupt.size(), d), TeamMessageStatus::BadHeader);
+  corrupt = bytes;
+  corrupt[3] = 9;
+  EXPECT_EQ(decodeTeamMessage(corrupt.data(), corrupt.size(), d), TeamMessageStatus::BadVersion);
+  corrupt = bytes;
+  corrupt[12] ^= 0x40;
+  EXPECT_EQ(decodeTeamMessage(corrupt.data(), corrupt.size(), d), TeamMessageStatus::BadChecksum);
+}
+
+void deliver(Blackboard& bb, const TeamMessage& m, std::uint16_t port) {
+  std::array<std::uint8_t, kTeamMessageSize> bytes{};
+  encodeTeamMessage(m, bytes.data(), bytes.size());
+  bb.get<NetworkInbox>().pool.add(port, bytes.data(), bytes.size());
+}
+
+TEST(TeamReceiver, KeepsMatesAndDropsTheSilentOnes) {
+  Env e;
+  Harness h(makeTeamReceiver(e.env()));
+  h.blackboard.get<RobotIdentity>() = {3, 2};
+  TeamMessage mate;
+  mate.team = 3;
+  mate.player = 4;
+  mate.ballValid = true;
+  mate.ballConfidence = 1.0F;
+  mate.ball = {500.0F, 200.0F};
+  deliver(h.blackboard, mate, 10003);
+  TeamMessage foreign = mate;
+  foreign.team = 5;
+  deliver(h.blackboard, foreign, 10003);  // wrong team on our port
+  deliver(h.blackboard, mate, 10005);     // another team's port
+  TeamMessage self = mate;
+  self.player = 2;
+  deliver(h.blackboard, self, 10003);
+  h.run(kFrame);
+  const auto& states = h.blackboard.get<TeammateStates>();
+  ASSERT_EQ(states.mates.size(), 1U);
+  EXPECT_EQ(states.mates[0].player, 4);
+  EXPECT_FLOAT_EQ(states.mates[0].ball.x, 500.0F);
+  h.blackboard.get<NetworkInbox>().pool.clear();
+  h.run(kFrame + 1900 * hal::kNsPerMs);  // silent for 1.9 s < 2 s: kept
+  EXPECT_EQ(h.blackboard.get<TeammateStates>().mates.size(), 1U);
+  h.run(kFrame + 2100 * hal::kNsPerMs);  // past the timeout: dropped
+  EXPECT_EQ(h.blackboard.get<TeammateStates>().mates.size(), 0U);
+}
+
+TEST(TeamSender, SendsAtItsPeriodOnTheTeamPort) {
+  Env e;
+  Harness h(makeTeamSender(e.env()));
+  h.blackboard.get<RobotIdentity>() = {3, 2};
+  h.blackboard.get<RobotPose>().pose = {100.0F, 200.0F, 0.0F};
+  h.blackboard.get<TeamMessageFields>().role = PlayerRole::Defender;
+  int sent = 0;
+  for (int f = 0; f < 25; ++f) {
+    h.run(f * kFrame);
+    const auto& pool = h.blackboard.get<NetworkOutbox>().pool;
+    if (pool.packets.empty()) continue;
+    ++sent;
+    ASSERT_EQ(pool.packets[0].port, 10003);
+    TeamMessage d;
+    ASSERT_EQ(decodeTeamMessage(pool.data(pool.packets[0]), pool.packets[0].size, d), TeamMessageStatus::Ok);
+    EXPECT_EQ(d.player, 2);
+    EXPECT_EQ(d.role, static_cast<std::uint8_t>(PlayerRole::Defender));
+    EXPECT_FLOAT_EQ(d.pose.x, 100.0F);
+  }
+  EXPECT_EQ(sent, 5);  // 1 s at 200 ms
+}
+
+TEST(TeamBallLocator, WorksWithoutMessagesAndFusesMates) {
+  Env e;
+  Harness h(makeTeamBallLocator(e.env()));
+  h.run(kFrame);
+  EXPECT_FALSE(h.blackboard.get<TeamBall>().valid);  // nothing known at all
+  auto& own = h.blackboard.get<BallModel>();
+  own.fieldPosition = {1000.0F, 0.0F};
+  own.confidence = 1.0F;
+  h.blackboard.get<RobotPose>().confidence = 1.0F;
+  h.run(2 * kFrame);
+  EXPECT_TRUE(h.blackboard.get<TeamBall>().valid);
+  EXPECT_FLOAT_EQ(h.blackboard.get<TeamBall>().position.x, 1000.0F);
+  EXPECT_EQ(h.blackboard.get<TeamBall>().contributors, 1);
+  Teammate mate;
+  mate.player = 3;
+  mate.ball = {1200.0F, 0.0F};
+  mate.ballConfidence = 1.0F;
+  mate.poseConfidence = 1.0F;
+  mate.received = 2 * kFrame;
+  h.blackboard.get<TeammateStates>().mates.push_back(mate);
+  h.run(2 * kFrame);
+  EXPECT_NEAR(h.blackboard.get<TeamBall>().position.x, 1100.0F, 1.0F);
+  EXPECT_EQ(h.blackboard.get<TeamBall>().contributors, 2);
+  own.confidence = 0.0F;  // we lost it: the mate's ball alone
+  h.run(2 * kFrame);
+  EXPECT_NEAR(h.blackboard.get<TeamBall>().position.x, 1200.0F, 1.0F);
+}
+
+TEST(BallLocator, TracksAndPredictsThroughUnseenFrames) {
+  Env e;
+  Harness h(makeBallLocator(e.env()));
+  auto& percept = h.blackboard.get<BallPercept>();
+  for (int f = 0; f < 30; ++f) {
+    percept.seen = f < 20;
+    percept.position = {2000.0F - 30.0F * static_cast<float>(f), 100.0F};
+    percept.confidence = 1.0F;
+    h.run(f * kFrame);
+  }
+  const auto& ball = h.blackboard.get<BallModel>();
+  EXPECT_FALSE(ball.seenThisFrame);
+  EXPECT_EQ(ball.age, 10 * kFrame);
+  EXPECT_NEAR(ball.position.x, 2000.0F - 30.0F * 29.0F, 120.0F);
+  EXPECT_NEAR(ball.velocity.x, -30.0F, 10.0F);
+  EXPECT_GT(ball.confidence, 0.8F);
+  // The robot turns left a quarter: the ball, ahead before, is now to its right.
+  h.blackboard.get<MotionInfo>().odometry = {0.0F, 0.0F, 1.5707963F};
+  percept.seen = false;
+  h.run(30 * kFrame);
+  EXPECT_LT(h.blackboard.get<BallModel>().position.y, -500.0F);
+}
+
+TEST(SelfLocator, WritesAFinitePoseFromPercepts) {
+  Env e;
+  Harness h(makeSelfLocator(e.env()));
+  auto& landmarks = h.blackboard.get<LandmarkPercepts>();
+  landmarks.landmarks.push_back({LandmarkType::GoalCenter, 1, 0.0F, 0.0F, 0.05F, 0.0F, 1.0F});
+  for (int f = 0; f < 10; ++f) h.run(f * kFrame);
+  const auto& pose = h.blackboard.get<RobotPose>();
+  EXPECT_TRUE(std::isfinite(pose.pose.x) && std::isfinite(pose.pose.theta));
+  EXPECT_GE(pose.confidence, 0.0F);
+}
+
+}  // namespace
+}  // namespace trot::worldmodel
