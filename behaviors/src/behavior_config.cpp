@@ -10,8 +10,8 @@ void declareBehaviorConfig(ConfigSchema& s) {
   s.addString("behavior.lua.entry", "main.lua", {}, "script loaded after the core, relative to the folder");
   s.addString("behavior.lua.root", "team", {}, "behaviour or strategy function each decision cycle runs");
   s.addInt("behavior.lua.memory_kib", 8192, 256, 262144, "cap of the Lua heap (capped allocator)");
-  s.addInt("behavior.lua.tick_instructions", 2000000, 1000, 1000000000, "Lua instructions one tick may run before it is aborted");
-  s.addInt("behavior.lua.tick_wall_us", 5000, 100, 10000000, "cost-clock time one tick may take before it is aborted");
+  s.addInt("behavior.lua.tick_instructions", 500000, 1000, 1000000000, "Lua instructions one tick may run before it is aborted");
+  s.addInt("behavior.lua.tick_wall_us", 20000, 100, 10000000, "cost-clock time one tick may take before it is aborted");
   s.addInt("behavior.lua.load_instructions", 50000000, 1000, 2000000000, "instruction budget of loading the scripts");
   s.addInt("behavior.lua.load_wall_us", 500000, 1000, 60000000, "cost-clock budget of loading the scripts");
   s.addBool("behavior.lua.hot_reload", true, "watch the folder (inotify) and swap in edited code between ticks");

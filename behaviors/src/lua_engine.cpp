@@ -247,6 +247,13 @@ bool LuaEngine::load(const LoadSpec& spec, LuaEngine* carry) {
   return true;
 }
 
+double LuaEngine::collectGarbage() {
+  if (L_ == nullptr) return 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  lua_gc(L_, LUA_GCCOLLECT);
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+}
+
 bool LuaEngine::tick(const WorldInput& world, Requests& requests) {
   requests.beginTick();
   if (L_ == nullptr) {

@@ -22,8 +22,8 @@ namespace trot::behaviors {
 
 struct EngineLimits {
   std::size_t memoryBytes = 8U * 1024U * 1024U;
-  std::uint64_t tickInstructions = 2'000'000;
-  std::int64_t tickWallUs = 5'000;
+  std::uint64_t tickInstructions = 500'000;
+  std::int64_t tickWallUs = 20'000;
   std::uint64_t loadInstructions = 50'000'000;
   std::int64_t loadWallUs = 500'000;
 };
@@ -67,7 +67,8 @@ class LuaEngine {
   // Names of the behaviour functions called in the last tick, in order.
   const std::vector<std::string>& calls() const { return calls_; }
   void setRecordCalls(bool on) { recordCalls_ = on; }
-  std::uint64_t lastInstructions() const { return instructions_; }
+  // A full garbage collection now; returns its cost-clock duration in µs (the worst GC pause).
+  double collectGarbage();
   const CappedAllocator& heap() const { return *heap_; }
   const EngineLimits& limits() const { return limits_; }
 
