@@ -216,8 +216,8 @@ void ScriptedWorld::endTick(const Requests& r) {
     if (motion_.kind != MotionKind::Keyframe || std::strcmp(motion_.motion.data(), r.motion.data()) != 0) keyframeLeftS_ = 1.0;
     motion_.kind = MotionKind::Keyframe;
     motion_.motion = r.motion;
-  } else if (r.motionSet) {
-    motion_.kind = MotionKind::Stand;
+  } else {
+    motion_.kind = MotionKind::Stand;  // as LuaBehavior: a tick without a motion request stands
   }
   keyframeLeftS_ -= periodS_;
   motion_.motionFinished = motion_.kind != MotionKind::Keyframe || keyframeLeftS_ <= 0.0;
