@@ -78,6 +78,26 @@ Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t
   set(SymbolicColor::Red, 205, 30, 40);
   set(SymbolicColor::Pink, 240, 100, 175);
   set(SymbolicColor::Black, 25, 25, 25);
+  buildGround();
+}
+
+void Renderer::buildGround() {
+  const double extX = field_.halfLength() + field_.fringeEnd, extY = field_.halfWidth() + field_.fringeSide;
+  groundW_ = static_cast<int>(std::ceil(2.0 * extX / kGroundCellMm));
+  groundH_ = static_cast<int>(std::ceil(2.0 * extY / kGroundCellMm));
+  groundLabel_.resize(static_cast<std::size_t>(groundW_) * static_cast<std::size_t>(groundH_));
+  groundLight_.resize(groundLabel_.size());
+  const double var = options_.lightingVariation;
+  for (int j = 0; j < groundH_; ++j)
+    for (int i = 0; i < groundW_; ++i) {
+      const double x = -extX + (i + 0.5) * kGroundCellMm, y = -extY + (j + 0.5) * kGroundCellMm;
+      const auto at = static_cast<std::size_t>(j) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(i);
+      groundLabel_[at] = static_cast<std::uint8_t>(groundColour(x, y));
+      // Hall lighting: brightest over the centre, dimmer towards the corners and the goals.
+      groundLight_[at] = static_cast<float>(
+          1.0 - var * (0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(x / extX, -1.0, 1.0)) *
+                                 std::cos(0.5 * std::numbers::pi * std::clamp(y / extY, -1.0, 1.0))));
+    }
 }
 
 SymbolicColor Renderer::groundColour(double x, double y) const {
@@ -186,7 +206,16 @@ void Renderer::castRay(const V3& o, const V3& d, const int* candidates, int coun
     const double t = -o[2] / d[2];
     const double x = o[0] + t * d[0], y = o[1] + t * d[1];
     hit.t = t;
-    hit.colour = groundColour(x, y);
+    const double extX = field_.halfLength() + field_.fringeEnd, extY = field_.halfWidth() + field_.fringeSide;
+    const int i = static_cast<int>((x + extX) / kGroundCellMm), j = static_cast<int>((y + extY) / kGroundCellMm);
+    if (x + extX >= 0.0 && y + extY >= 0.0 && i < groundW_ && j < groundH_) {
+      const auto at = static_cast<std::size_t>(j) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(i);
+      hit.colour = static_cast<SymbolicColor>(groundLabel_[at]);
+      hit.light = groundLight_[at];
+    } else {
+      hit.colour = SymbolicColor::None;
+      hit.light = 1.0 - options_.lightingVariation;
+    }
     hit.object = -1;
   }
   for (int k = 0; k < count; ++k) {
@@ -248,8 +277,6 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
   const int h = std::min<int>(camera.height, static_cast<int>(hal::kMaxCameraHeight));
   const double fx = focal(camera.width, camera.fovX), fy = focal(camera.height, camera.fovY);
   const double cx = camera.width / 2.0, cy = camera.height / 2.0;
-  const double halfL = field_.halfLength(), halfW = field_.halfWidth();
-  const double var = options_.lightingVariation;
   std::array<int, 64> rowSolids{};
   for (int v = 0; v < h; ++v) {
     int rowCount = 0;
@@ -273,11 +300,12 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
         Hit hit;
         castRay(camera.position, d, rowCandidates_.data(), count, hit);
         double light = hit.light;
-        if (hit.t < 1e299) {
-          // Hall lighting: brightest over the centre, dimmer towards corners and the goals.
-          const double x = camera.position[0] + hit.t * d[0], y = camera.position[1] + hit.t * d[1];
-          light *= 1.0 - var * (0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(x / halfL, -1.0, 1.0)) *
-                                           std::cos(0.5 * std::numbers::pi * std::clamp(y / halfW, -1.0, 1.0)));
+        if (hit.object >= 0 && hit.t < 1e299) {
+          // Objects take the hall lighting of the carpet below them.
+          const double extX = field_.halfLength() + field_.fringeEnd, extY = field_.halfWidth() + field_.fringeSide;
+          const int gi = std::clamp(static_cast<int>((camera.position[0] + hit.t * d[0] + extX) / kGroundCellMm), 0, groundW_ - 1);
+          const int gj = std::clamp(static_cast<int>((camera.position[1] + hit.t * d[1] + extY) / kGroundCellMm), 0, groundH_ - 1);
+          light *= groundLight_[static_cast<std::size_t>(gj) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(gi)];
         }
         const auto& yuv = yuvOf_[static_cast<std::size_t>(hit.colour)];
         const double n = (static_cast<double>((noise >> (16 * half)) & 0xFFFF) / 32767.5 - 1.0) * options_.noiseY;

@@ -107,6 +107,14 @@ class Renderer {
   void castRay(const std::array<double, 3>& origin, const std::array<double, 3>& dir, const int* candidates,
                int candidateCount, Hit& hit) const;
   SymbolicColor groundColour(double x, double y) const;
+  // The carpet precomputed at kGroundCellMm: its colour and the hall lighting, so a ground pixel
+  // costs one lookup instead of line tests and trigonometry.
+  static constexpr double kGroundCellMm = 10.0;
+  void buildGround();
+  std::vector<std::uint8_t> groundLabel_;
+  std::vector<float> groundLight_;
+  int groundW_ = 0;
+  int groundH_ = 0;
 
   FieldModel field_;
   std::vector<LineSegment> lines_;

@@ -1,0 +1,67 @@
+// Simulator speed: one camera frame (208x160 YUYV + labels), one physics step of the 4-vs-4
+// world, and one lockstep step of a robot's whole firmware over the sim backend.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "trot/firmware/config_schema.hpp"
+#include "trot/firmware/runtime.hpp"
+#include "trot/sim/referee.hpp"
+#include "trot/sim/renderer.hpp"
+#include "trot/sim/sim_backend.hpp"
+#include "trot/sim/world.hpp"
+
+using namespace trot;
+using namespace trot::sim;
+
+namespace {
+void fillTeams(World& world) {
+  for (Uniform t : {Uniform::Red, Uniform::Blue})
+    for (int p = 1; p <= 4; ++p) {
+      double x = 0, y = 0, th = 0;
+      Referee::kickoffPose(world.field(), t, p, t == Uniform::Red, x, y, th);
+      world.addRobot(t, p, x, y, th);
+    }
+}
+
+// A camera at a forward's kick-off place looking over the opponents' half: goal, beacons, robots.
+void BM_RenderFrame(benchmark::State& state) {
+  const FieldModel field = loadField(defaultFieldPath());
+  World world(field, WorldOptions{}, 1);
+  fillTeams(world);
+  world.placeBall(600.0, 100.0);
+  Renderer renderer(field, RenderOptions{}, 1);
+  std::vector<std::uint8_t> yuyv(208 * 160 * 2), labels(208 * 160);
+  VisibleObjects visible;
+  const CameraView camera = cameraLookingAt(-300.0, 0.0, 250.0, 0.0, 0.2);
+  const Scene& scene = world.scene(3);
+  for (auto _ : state) {
+    renderer.render(scene, camera, yuyv.data(), labels.data(), visible);
+    benchmark::DoNotOptimize(yuyv.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMicrosecond);
+
+void BM_WorldStep8Robots(benchmark::State& state) {
+  World world(loadField(defaultFieldPath()), WorldOptions{}, 1);
+  fillTeams(world);
+  for (auto _ : state) world.step(0.005);
+}
+BENCHMARK(BM_WorldStep8Robots)->Unit(benchmark::kMicrosecond);
+
+// One robot: 8 motion steps and one cognition cycle, i.e. 40 ms of robot time, with rendering.
+void BM_FirmwareOverSim40ms(benchmark::State& state) {
+  const ConfigSchema schema = firmware::makeConfigSchema();
+  Config config(schema);
+  config.applyOverride("log.level=warn");
+  hal::BackendOptions options;
+  options.lockstep = true;
+  SimBackend backend(options, loadField(defaultFieldPath()));
+  firmware::Runtime runtime(config, backend, firmware::RuntimeOptions{});
+  for (auto _ : state) runtime.runLockstep(runtime.cognitionCycles() + 1);
+}
+BENCHMARK(BM_FirmwareOverSim40ms)->Unit(benchmark::kMicrosecond);
+}  // namespace
+
+BENCHMARK_MAIN();
