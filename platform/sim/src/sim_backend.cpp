@@ -39,6 +39,7 @@ void SimBackend::setFailures(const Failures& failures) {
   r.jointStuck = {};
   if (failures.stuckJoint >= 0 && static_cast<std::size_t>(failures.stuckJoint) < hal::kJointCount)
     r.jointStuck[static_cast<std::size_t>(failures.stuckJoint)] = true;
+  r.fallen = failures.fallen;
 }
 
 void SimBackend::simulateStep(hal::TimeNs now, const hal::JointTargets& targets, hal::JointSensorFrame& sensors) {

@@ -17,6 +17,7 @@ namespace trot::sim {
 struct Failures {
   enum class Camera : std::uint8_t { Ok, Off, Stuck, Noisy } camera = Camera::Ok;
   int stuckJoint = -1;  // index of a joint that no longer follows its target
+  bool fallen = false;  // tipped over: the body stops, the IMU sees gravity sideways
 };
 
 class SimBackend final : public hal::PacedBackend {

@@ -1,0 +1,72 @@
+// The sim backend over the HAL: frames and sensors arrive in lockstep, and each failure switch
+// shows in what the firmware would read.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "trot/sim/sim_backend.hpp"
+
+using namespace trot;
+using namespace trot::sim;
+
+namespace {
+hal::BackendOptions lockstep() {
+  hal::BackendOptions o;
+  o.lockstep = true;
+  o.seed = 5;
+  return o;
+}
+std::vector<std::uint8_t> nextFrame(SimBackend& b, hal::CameraFrame& frame) {
+  for (int i = 0; i < 8; ++i) b.advance();
+  EXPECT_TRUE(b.camera().waitFrame(frame, 0));
+  return {frame.yuyv, frame.yuyv + frame.bytes()};
+}
+}  // namespace
+
+TEST(SimBackend, DeliversJointFramesAndCameraFramesInLockstep) {
+  SimBackend b(lockstep(), loadField(defaultFieldPath()));
+  hal::JointSensorFrame joints;
+  EXPECT_FALSE(b.jointSensors().waitFrame(joints, 0));
+  b.advance();
+  ASSERT_TRUE(b.jointSensors().waitFrame(joints, 0));
+  EXPECT_EQ(joints.timestamp, 5 * hal::kNsPerMs);
+  hal::CameraFrame frame;
+  const auto pixels = nextFrame(b, frame);
+  EXPECT_EQ(frame.width, 208);
+  EXPECT_EQ(frame.height, 160);
+  EXPECT_EQ(b.framesRendered(), 1U);
+  // Looking straight ahead from (-800, 0) the camera sees carpet.
+  const auto& labels = b.lastLabels();
+  EXPECT_GT(std::count(labels.begin(), labels.begin() + 208 * 160, static_cast<std::uint8_t>(SymbolicColor::Green)), 3000);
+  EXPECT_NEAR(b.imu().read().acceleration[2], 9.81, 0.5);
+}
+
+TEST(SimBackend, FailureSwitchesShowInTheSensors) {
+  SimBackend b(lockstep(), loadField(defaultFieldPath()));
+  hal::CameraFrame frame;
+  const auto normal = nextFrame(b, frame);
+  Failures f;
+  f.camera = Failures::Camera::Off;
+  b.setFailures(f);
+  const auto off = nextFrame(b, frame);
+  EXPECT_TRUE(std::all_of(off.begin(), off.end(), [](std::uint8_t v) { return v == 0; }));
+  f.camera = Failures::Camera::Stuck;
+  b.setFailures(f);
+  EXPECT_EQ(nextFrame(b, frame), normal);  // the last good image, again
+  f.camera = Failures::Camera::Ok;
+  f.stuckJoint = static_cast<int>(hal::Joint::HeadPan);
+  f.fallen = true;
+  b.setFailures(f);
+  hal::JointTargets t;
+  t.angles[static_cast<std::size_t>(hal::Joint::HeadPan)] = 1.0F;
+  t.angles[static_cast<std::size_t>(hal::Joint::HeadTilt)] = -0.5F;
+  t.stiffness.fill(1.0F);
+  b.jointActuators().write(t);
+  for (int i = 0; i < 100; ++i) b.advance();
+  hal::JointSensorFrame joints;
+  ASSERT_TRUE(b.jointSensors().waitFrame(joints, 0));
+  EXPECT_NEAR(joints.angles[static_cast<std::size_t>(hal::Joint::HeadPan)], 0.0, 0.02);
+  EXPECT_NEAR(joints.angles[static_cast<std::size_t>(hal::Joint::HeadTilt)], -0.5, 0.02);
+  EXPECT_NEAR(b.imu().read().acceleration[1], 9.81, 0.5);
+}
