@@ -64,17 +64,31 @@ bool CameraModel::intersectPlane(float px, float py, float heightMm, Vec2& out) 
 }
 
 float CameraModel::elevationRow(float px, float elevationRad) const {
-  // A camera-frame direction (1, a, b) has robot-frame z = R20 + R21 a + R22 b, linear in b,
-  // so the level row is exact. Above level we ask z = tan(e) * sqrt(1 + a^2), exact for a level
-  // camera and close enough otherwise for what this serves: skipping sky.
+  // A camera-frame direction (1, a, b) has robot-frame z = R20 + R21 a + R22 b, linear in b, so
+  // the level row is solved exactly. Other elevations are found by bisection on b: along one
+  // column the elevation falls as the row grows.
   const float a = -(px + 0.5F - static_cast<float>(intrinsics_.width) / 2.0F) / fx_;
-  const float r20 = rotation_(2, 0);
-  const float r21 = rotation_(2, 1);
-  const float r22 = rotation_(2, 2);
-  if (std::abs(r22) < 1e-6F) return r20 + r21 * a > 0.0F ? 1e6F : -1e6F;
-  const float t = std::tan(elevationRad);
-  const float b = (t * std::sqrt(1.0F + a * a) - r20 - r21 * a) / r22;
-  return -b * fy_ + static_cast<float>(intrinsics_.height) / 2.0F - 0.5F;
+  const auto rowOf = [&](float b) { return -b * fy_ + static_cast<float>(intrinsics_.height) / 2.0F - 0.5F; };
+  if (elevationRad == 0.0F) {
+    const float r20 = rotation_(2, 0);
+    const float r21 = rotation_(2, 1);
+    const float r22 = rotation_(2, 2);
+    if (std::abs(r22) < 1e-6F) return r20 + r21 * a > 0.0F ? 1e6F : -1e6F;
+    return rowOf(-(r20 + r21 * a) / r22);
+  }
+  const auto elevation = [&](float b) {
+    const Eigen::Vector3f d = rotation_ * Eigen::Vector3f(1.0F, a, b);
+    return std::atan2(d.z(), std::hypot(d.x(), d.y()));
+  };
+  float lo = -10.0F;  // about 84 degrees below the optical axis
+  float hi = 10.0F;
+  if (elevation(lo) > elevationRad) return rowOf(lo);
+  if (elevation(hi) < elevationRad) return rowOf(hi);
+  for (int i = 0; i < 40; ++i) {
+    const float mid = (lo + hi) / 2.0F;
+    (elevation(mid) < elevationRad ? lo : hi) = mid;
+  }
+  return rowOf((lo + hi) / 2.0F);
 }
 
 float CameraModel::horizonRow(float px) const { return elevationRow(px, 0.0F); }

@@ -530,3 +530,19 @@ void Recognizer::findLinePoints(const Frame& f, VisionResult& out) {
 }
 
 }  // namespace trot::vision
+
+#include "trot/framework/field_model.hpp"
+
+namespace trot::vision {
+void applyField(const FieldModel& field, RecognitionParameters& p) {
+  p.beaconCount = std::min(field.beacons.size(), p.beacons.size());
+  for (std::size_t i = 0; i < p.beaconCount; ++i)
+    p.beacons[i] = BeaconDefinition{field.beacons[i].top, field.beacons[i].bottom, field.beacons[i].position};
+  p.goalCount = field.goals.size();
+  for (std::size_t i = 0; i < field.goals.size(); ++i) p.goals[i].color = field.goals[i].colour;
+  p.goalHeightMm = field.goals[0].height;
+  p.beaconBandHeightMm = field.beaconBandHeight;
+  p.beaconWhiteHeightMm = field.beaconWhiteHeight;
+  p.ballDiameterMm = field.ballDiameter;
+}
+}  // namespace trot::vision

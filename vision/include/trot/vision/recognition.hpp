@@ -134,3 +134,11 @@ class Recognizer {
 };
 
 }  // namespace trot::vision
+
+namespace trot {
+struct FieldModel;
+}
+namespace trot::vision {
+// Beacon colours and places, goal colours and object sizes from the field file.
+void applyField(const FieldModel& field, RecognitionParameters& parameters);
+}  // namespace trot::vision

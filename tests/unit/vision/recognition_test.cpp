@@ -1,0 +1,371 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "trot/vision/recognition.hpp"
+#include "vision_test_support.hpp"
+
+namespace trot::vision {
+namespace {
+using testing::TestImage;
+constexpr float kPi = std::numbers::pi_v<float>;
+
+// A level camera 250 mm above the ground on a 208 x 160 image.
+struct Scene {
+  CameraModel camera{CameraIntrinsics{}, cameraPoseFromAngles(250.0F, 0.0F, 0.0F)};
+  ColorTable table = testing::paletteTable();
+  TestImage image{208, 160, SymbolicColor::None};
+  Segmenter segmenter;
+  Recognizer recognizer;
+  VisionResult result;
+
+  Scene() { carpet(); }
+  // Green below the horizon, nothing (sky) above it.
+  void carpet() {
+    const int horizon = static_cast<int>(camera.horizonRow(104.0F));
+    image.rect(0, horizon + 1, image.width - 1, image.height - 1, SymbolicColor::Green);
+  }
+  // Image position and pixel radius of a ball lying at (x, y) in the robot frame.
+  bool ballAt(float x, float y, float& px, float& py, float& radiusPx) {
+    if (!camera.project(Eigen::Vector3f(x, y, 40.0F), px, py)) return false;
+    const float distance = (Eigen::Vector3f(x, y, 40.0F) - camera.position()).norm();
+    radiusPx = std::tan(std::asin(40.0F / distance)) * camera.fx();
+    return true;
+  }
+  void drawBall(float x, float y) {
+    float px = 0.0F, py = 0.0F, r = 0.0F;
+    ASSERT_TRUE(ballAt(x, y, px, py, r));
+    image.disc(px, py, r, SymbolicColor::Orange);
+  }
+  // Rows of heights z at ground distance d, straight ahead.
+  float rowAt(float d, float z) {
+    float px = 0.0F, py = 0.0F;
+    EXPECT_TRUE(camera.project(Eigen::Vector3f(d, 0.0F, z), px, py));
+    return py;
+  }
+  float halfWidthPx(float d, float halfMm) { return halfMm / d * camera.fx(); }
+  void drawBeacon(float d, float y, SymbolicColor top, SymbolicColor bottom, bool white = true, int shift = 0) {
+    float px = 0.0F, py = 0.0F;
+    ASSERT_TRUE(camera.project(Eigen::Vector3f(d, y, 300.0F), px, py));
+    const int x0 = static_cast<int>(px - halfWidthPx(d, 50.0F));
+    const int x1 = static_cast<int>(px + halfWidthPx(d, 50.0F));
+    const int r400 = static_cast<int>(rowAt(d, 400.0F)) + shift;
+    const int r300 = static_cast<int>(rowAt(d, 300.0F)) + shift;
+    const int r200 = static_cast<int>(rowAt(d, 200.0F)) + shift;
+    const int r0 = static_cast<int>(rowAt(d, 0.0F)) + shift;
+    image.rect(x0, r400, x1, r300 - 1, top);
+    image.rect(x0, r300, x1, r200 - 1, bottom);
+    image.rect(x0, r200, x1, r0, white ? SymbolicColor::White : SymbolicColor::None);
+  }
+  void run() {
+    ASSERT_TRUE(segmenter.segment(image.data(), image.width, image.height, table));
+    recognizer.recognize(segmenter, image.data(), table, camera, result);
+  }
+  const DetectedObject* find(ObjectKind kind) const {
+    for (const auto& o : result.objects)
+      if (o.kind == kind) return &o;
+    return nullptr;
+  }
+};
+
+TEST(Circle, ThroughThreePoints) {
+  Circle c;
+  ASSERT_TRUE(circleThroughPoints(10.0F, 0.0F, 0.0F, 10.0F, -10.0F, 0.0F, c));
+  EXPECT_NEAR(c.cx, 0.0F, 1e-4F);
+  EXPECT_NEAR(c.cy, 0.0F, 1e-4F);
+  EXPECT_NEAR(c.radius, 10.0F, 1e-4F);
+  ASSERT_TRUE(circleThroughPoints(3.0F + 5.0F * std::cos(0.3F), 4.0F + 5.0F * std::sin(0.3F), 3.0F + 5.0F * std::cos(2.0F),
+                                  4.0F + 5.0F * std::sin(2.0F), 3.0F + 5.0F * std::cos(4.0F), 4.0F + 5.0F * std::sin(4.0F), c));
+  EXPECT_NEAR(c.cx, 3.0F, 1e-3F);
+  EXPECT_NEAR(c.cy, 4.0F, 1e-3F);
+  EXPECT_NEAR(c.radius, 5.0F, 1e-3F);
+  EXPECT_FALSE(circleThroughPoints(0.0F, 0.0F, 1.0F, 1.0F, 2.0F, 2.0F, c));
+  EXPECT_FALSE(circleThroughPoints(1.0F, 1.0F, 1.0F, 1.0F, 5.0F, 2.0F, c));
+}
+
+TEST(Ball, WholeBallOnGreenGivesDistanceAndBearing) {
+  Scene s;
+  s.drawBall(800.0F, 150.0F);
+  s.run();
+  ASSERT_TRUE(s.result.ball.seen);
+  const float trueDistance = std::hypot(800.0F, 150.0F);
+  EXPECT_NEAR(s.result.ball.distanceMm, trueDistance, 0.06F * trueDistance);
+  EXPECT_NEAR(s.result.ball.bearing, std::atan2(150.0F, 800.0F), 0.02F);
+  EXPECT_GT(s.result.ball.distanceSigmaMm, 0.0F);
+  const DetectedObject* ball = s.find(ObjectKind::Ball);
+  ASSERT_NE(ball, nullptr);
+  EXPECT_FALSE(ball->threePointCircle);
+}
+
+TEST(Ball, TooSmallIsRefused) {
+  Scene s;
+  s.image.disc(100.0F, 130.0F, 2.0F, SymbolicColor::Orange);  // 5 px across, at most 5.05 allowed
+  s.run();
+  EXPECT_FALSE(s.result.ball.seen);
+  ASSERT_FALSE(s.result.ballRejections.empty());
+  EXPECT_EQ(s.result.ballRejections[0], BallRejection::TooSmall);
+}
+
+TEST(Ball, LowFillIsRefused) {
+  Scene s;
+  for (int k = 0; k < 20; ++k) s.image.rect(60 + k, 100 + k, 61 + k, 100 + k, SymbolicColor::Orange);  // a diagonal
+  s.run();
+  EXPECT_FALSE(s.result.ball.seen);
+  ASSERT_FALSE(s.result.ballRejections.empty());
+  EXPECT_EQ(s.result.ballRejections[0], BallRejection::LowFill);
+}
+
+TEST(Ball, SmallCutAtTheEdgeIsRefused) {
+  Scene s;
+  s.image.disc(0.0F, 120.0F, 4.5F, SymbolicColor::Orange);  // 6 px wide, 10 px tall: under 10.1 at the edge
+  s.run();
+  EXPECT_FALSE(s.result.ball.seen);
+  ASSERT_FALSE(s.result.ballRejections.empty());
+  EXPECT_EQ(s.result.ballRejections[0], BallRejection::EdgeTooSmall);
+}
+
+TEST(Ball, BetweenYellowAndPinkIsABeaconBoundary) {
+  Scene s;
+  s.image.rect(90, 60, 110, 69, SymbolicColor::Yellow);
+  s.image.disc(100.0F, 76.0F, 6.0F, SymbolicColor::Orange);
+  s.image.rect(90, 83, 110, 92, SymbolicColor::Pink);
+  s.run();
+  EXPECT_FALSE(s.result.ball.seen);
+  ASSERT_FALSE(s.result.ballRejections.empty());
+  EXPECT_EQ(s.result.ballRejections[0], BallRejection::BeaconBoundary);
+}
+
+TEST(Ball, SurroundedByRedOrWhiteIsAUniform) {
+  for (const SymbolicColor around : {SymbolicColor::Red, SymbolicColor::White}) {
+    Scene s;
+    s.image.rect(80, 100, 120, 140, around);
+    s.image.disc(100.0F, 120.0F, 8.0F, SymbolicColor::Orange);
+    s.run();
+    EXPECT_FALSE(s.result.ball.seen) << symbolicColorName(around);
+    ASSERT_FALSE(s.result.ballRejections.empty());
+    EXPECT_EQ(s.result.ballRejections[0], BallRejection::Uniform) << symbolicColorName(around);
+  }
+}
+
+TEST(Ball, OnAWhiteLineIsStillABall) {
+  Scene s;
+  s.image.rect(0, 118, 207, 121, SymbolicColor::White);
+  s.image.disc(100.0F, 120.0F, 8.0F, SymbolicColor::Orange);
+  s.run();
+  EXPECT_TRUE(s.result.ball.seen);
+}
+
+TEST(Ball, WithoutGreenAroundIsOffTheField) {
+  Scene s;
+  s.image.fill(SymbolicColor::None);
+  s.image.disc(100.0F, 120.0F, 8.0F, SymbolicColor::Orange);
+  s.run();
+  EXPECT_FALSE(s.result.ball.seen);
+  ASSERT_FALSE(s.result.ballRejections.empty());
+  EXPECT_EQ(s.result.ballRejections[0], BallRejection::NoGreen);
+}
+
+TEST(Ball, BiggestCandidateThatPassesWins) {
+  Scene s;
+  s.image.rect(20, 90, 70, 93, SymbolicColor::Orange);  // big but thin and sparse: refused
+  for (int x = 20; x <= 70; x += 4) s.image.rect(x, 94, x, 140, SymbolicColor::Orange);
+  s.image.disc(150.0F, 120.0F, 7.0F, SymbolicColor::Orange);
+  s.run();
+  ASSERT_TRUE(s.result.ball.seen);
+  EXPECT_NEAR(s.result.ball.centerPx.x, 150.0F, 1.0F);
+  ASSERT_GE(s.result.ballRejections.size(), 2U);
+  EXPECT_EQ(s.result.ballRejections[0], BallRejection::LowFill);
+}
+
+TEST(Ball, CutByTheImageEdgeUsesTheThreePointCircle) {
+  Scene s;
+  // True circle centred outside the image on the left: only a part is in view.
+  const float cx = -6.0F, cy = 120.0F, r = 20.0F;
+  s.image.disc(cx, cy, r, SymbolicColor::Orange);
+  s.run();
+  ASSERT_TRUE(s.result.ball.seen);
+  const DetectedObject* ball = s.find(ObjectKind::Ball);
+  ASSERT_NE(ball, nullptr);
+  EXPECT_TRUE(ball->threePointCircle);
+  EXPECT_NEAR(s.result.ball.diameterPx, 2.0F * r, 2.5F);
+  EXPECT_NEAR(s.result.ball.centerPx.x, cx, 2.0F);
+  EXPECT_NEAR(s.result.ball.centerPx.y, cy, 2.0F);
+  // The bounding box alone would have said 14 px wide / 40 px tall; the circle keeps the size.
+  EXPECT_LT(ball->w, 20);
+}
+
+TEST(Ball, MultiLabelShadeCountsAsOrange) {
+  Scene s;
+  s.drawBall(600.0F, 0.0F);
+  // The lower half of the ball in the orange-and-red shade.
+  float px = 0.0F, py = 0.0F, r = 0.0F;
+  ASSERT_TRUE(s.ballAt(600.0F, 0.0F, px, py, r));
+  for (int y = static_cast<int>(py) + 1; y <= static_cast<int>(py + r); ++y)
+    for (int x = static_cast<int>(px - r); x <= static_cast<int>(px + r); ++x)
+      if ((static_cast<float>(x) - px) * (static_cast<float>(x) - px) + (static_cast<float>(y) - py) * (static_cast<float>(y) - py) <= r * r)
+        s.image.setLevel(x, y, testing::kOrangeRedLevel);
+  s.run();
+  ASSERT_TRUE(s.result.ball.seen);
+  EXPECT_NEAR(s.result.ball.distanceMm, 600.0F, 40.0F);
+  EXPECT_TRUE(s.result.players.players.empty());  // the red shade is not a player
+}
+
+TEST(Beacon, PinkOverYellowWithWhiteBelowIsBeaconZero) {
+  Scene s;
+  s.drawBeacon(1500.0F, 200.0F, SymbolicColor::Pink, SymbolicColor::Yellow);
+  s.run();
+  ASSERT_EQ(s.result.landmarks.landmarks.size(), 1U);
+  const Landmark& l = s.result.landmarks.landmarks[0];
+  EXPECT_EQ(l.type, LandmarkType::Beacon);
+  EXPECT_EQ(l.id, 0);
+  EXPECT_NEAR(l.distanceMm, std::hypot(1500.0F, 200.0F), 0.12F * 1500.0F);
+  EXPECT_NEAR(l.bearing, std::atan2(200.0F, 1500.0F), 0.03F);
+  // The yellow band is not taken for the yellow goal.
+  EXPECT_EQ(s.find(ObjectKind::Goal), nullptr);
+}
+
+TEST(Beacon, ColourOrderNamesTheBeacon) {
+  Scene s;
+  s.drawBeacon(1500.0F, 0.0F, SymbolicColor::LightBlue, SymbolicColor::Pink);
+  s.run();
+  ASSERT_EQ(s.result.landmarks.landmarks.size(), 1U);
+  EXPECT_EQ(s.result.landmarks.landmarks[0].id, 2);
+}
+
+TEST(Beacon, WithoutWhiteBelowIsRefused) {
+  Scene s;
+  s.drawBeacon(1500.0F, 0.0F, SymbolicColor::Pink, SymbolicColor::Yellow, false);
+  s.run();
+  EXPECT_TRUE(s.result.landmarks.landmarks.empty());
+}
+
+TEST(Beacon, TooHighIsRefused) {
+  Scene s;
+  const int pair = static_cast<int>(s.rowAt(1500.0F, 200.0F) - s.rowAt(1500.0F, 400.0F));
+  s.drawBeacon(1500.0F, 0.0F, SymbolicColor::Pink, SymbolicColor::Yellow, true, -2 * pair);
+  s.run();
+  EXPECT_TRUE(s.result.landmarks.landmarks.empty());
+}
+
+TEST(Beacon, OfTwoDiagonalBeaconsOnlyTheNearerIsKept) {
+  Scene s;
+  s.drawBeacon(1200.0F, 250.0F, SymbolicColor::Pink, SymbolicColor::Yellow);        // beacon 0, near
+  s.drawBeacon(2500.0F, -500.0F, SymbolicColor::Pink, SymbolicColor::LightBlue);    // beacon 3, its diagonal
+  s.run();
+  ASSERT_EQ(s.result.landmarks.landmarks.size(), 1U);
+  EXPECT_EQ(s.result.landmarks.landmarks[0].id, 0);
+  Scene t;  // non-diagonal beacons are both kept
+  t.drawBeacon(1200.0F, 250.0F, SymbolicColor::Pink, SymbolicColor::Yellow);
+  t.drawBeacon(2500.0F, -500.0F, SymbolicColor::Yellow, SymbolicColor::Pink);
+  t.run();
+  EXPECT_EQ(t.result.landmarks.landmarks.size(), 2U);
+}
+
+void drawGoal(Scene& s, float d, SymbolicColor color) {
+  const int x0 = static_cast<int>(104.0F - s.halfWidthPx(d, 400.0F));
+  const int x1 = static_cast<int>(104.0F + s.halfWidthPx(d, 400.0F));
+  s.image.rect(x0, static_cast<int>(s.rowAt(d, 300.0F)), x1, static_cast<int>(s.rowAt(d, 0.0F)), color);
+}
+
+TEST(Goal, GreenBelowAndNoneAboveIsAGoal) {
+  Scene s;
+  drawGoal(s, 2500.0F, SymbolicColor::Yellow);
+  s.run();
+  ASSERT_EQ(s.result.landmarks.landmarks.size(), 1U);
+  const Landmark& l = s.result.landmarks.landmarks[0];
+  EXPECT_EQ(l.type, LandmarkType::GoalCenter);
+  EXPECT_EQ(l.id, 1);
+  EXPECT_NEAR(l.distanceMm, 2500.0F, 0.1F * 2500.0F);
+  EXPECT_NEAR(l.bearing, 0.0F, 0.03F);
+}
+
+TEST(Goal, GreenAboveIsRefused) {
+  Scene s;
+  drawGoal(s, 2500.0F, SymbolicColor::LightBlue);
+  s.image.rect(0, 0, 207, 60, SymbolicColor::Green);
+  s.run();
+  EXPECT_TRUE(s.result.landmarks.landmarks.empty());
+}
+
+TEST(Goal, NoGreenBelowIsRefused) {
+  Scene s;
+  drawGoal(s, 2500.0F, SymbolicColor::LightBlue);
+  s.image.rect(0, static_cast<int>(s.rowAt(2500.0F, 0.0F)) + 1, 207, 159, SymbolicColor::None);
+  s.run();
+  EXPECT_TRUE(s.result.landmarks.landmarks.empty());
+}
+
+TEST(Player, UniformWithWhiteOnBothSides) {
+  Scene s;
+  s.image.rect(60, 70, 100, 95, SymbolicColor::White);
+  s.image.rect(75, 75, 85, 85, SymbolicColor::Red);
+  s.image.rect(130, 70, 170, 95, SymbolicColor::White);
+  s.image.rect(145, 75, 155, 85, SymbolicColor::DarkBlue);
+  s.run();
+  ASSERT_EQ(s.result.players.players.size(), 2U);
+  EXPECT_TRUE(s.result.players.players[0].redTeam);
+  EXPECT_FALSE(s.result.players.players[1].redTeam);
+  EXPECT_GT(s.result.players.players[0].bearing, 0.0F);  // left of centre
+  EXPECT_LT(s.result.players.players[1].bearing, 0.0F);
+}
+
+TEST(Player, WhiteOnOneSideOnlyIsRefused) {
+  Scene s;
+  s.image.rect(60, 70, 80, 95, SymbolicColor::White);
+  s.image.rect(75, 75, 85, 85, SymbolicColor::Red);
+  s.run();
+  EXPECT_TRUE(s.result.players.players.empty());
+}
+
+TEST(Player, TooSmallIsRefused) {
+  Scene s;
+  s.image.rect(60, 70, 100, 95, SymbolicColor::White);
+  s.image.rect(80, 80, 80, 80, SymbolicColor::Red);  // one pixel: edge and area too small
+  s.run();
+  EXPECT_TRUE(s.result.players.players.empty());
+}
+
+TEST(LinePoints, WhiteLineOnTheCarpetIsFoundOnTheGround) {
+  Scene s;
+  const int r0 = static_cast<int>(s.rowAt(1012.5F, 0.0F));
+  const int r1 = static_cast<int>(s.rowAt(987.5F, 0.0F));
+  s.image.rect(0, r0, 207, std::max(r0, r1), SymbolicColor::White);
+  s.run();
+  ASSERT_GE(s.result.linePoints.points.size(), 10U);
+  for (const Vec2& p : s.result.linePoints.points) EXPECT_NEAR(p.x, 1000.0F, 80.0F);
+}
+
+TEST(Horizon, LevelCameraHasItInTheMiddleAndTiltMovesItUp) {
+  CameraModel level(CameraIntrinsics{}, cameraPoseFromAngles(250.0F, 0.0F, 0.0F));
+  EXPECT_NEAR(level.horizonRow(104.0F), 79.5F, 0.01F);
+  CameraModel down(CameraIntrinsics{}, cameraPoseFromAngles(250.0F, 10.0F * kPi / 180.0F, 0.0F));
+  EXPECT_LT(down.horizonRow(104.0F), 79.5F - 30.0F);
+  // Sky skipping: nothing to skip for a level camera; looking up 30 degrees, the rows more than
+  // 25 degrees above level (down to about row 96) are sky, and the horizon is lower still.
+  RecognitionParameters p;
+  EXPECT_EQ(skyLineRow(level, p), 0);
+  CameraModel up(CameraIntrinsics{}, cameraPoseFromAngles(250.0F, -30.0F * kPi / 180.0F, 0.0F));
+  EXPECT_NEAR(up.elevationRow(103.5F, 25.0F * kPi / 180.0F), 79.5F + CameraIntrinsics{}.fy() * std::tan(5.0F * kPi / 180.0F), 0.05F);
+  // The corners' rays are lower at the same row, so the sky line (taken over both ends) is higher.
+  EXPECT_GT(skyLineRow(up, p), 60);
+  EXPECT_LE(static_cast<float>(skyLineRow(up, p)), up.elevationRow(103.5F, 25.0F * kPi / 180.0F));
+  EXPECT_LT(static_cast<float>(skyLineRow(up, p)), up.horizonRow(104.0F));
+}
+
+TEST(CameraModel, ProjectAndRayAgree) {
+  CameraModel camera(CameraIntrinsics{}, cameraPoseFromAngles(220.0F, 0.3F, -0.4F));
+  const Eigen::Vector3f point(900.0F, -300.0F, 40.0F);
+  float px = 0.0F, py = 0.0F;
+  ASSERT_TRUE(camera.project(point, px, py));
+  const Eigen::Vector3f direction = (point - camera.position()).normalized();
+  EXPECT_NEAR(camera.ray(px, py).dot(direction), 1.0F, 1e-5F);
+  Vec2 ground;
+  ASSERT_TRUE(camera.intersectPlane(px, py, 40.0F, ground));
+  EXPECT_NEAR(ground.x, 900.0F, 0.5F);
+  EXPECT_NEAR(ground.y, -300.0F, 0.5F);
+  EXPECT_FALSE(camera.project(Eigen::Vector3f(-500.0F, 0.0F, 0.0F), px, py));
+}
+
+}  // namespace
+}  // namespace trot::vision

@@ -1,0 +1,107 @@
+// The Vision module end to end on a crafted frame, with and without a colour table, and the
+// rule that a frame costs no heap allocation. Global operator new is replaced in this test
+// binary to count allocations; the replacement only counts, it changes nothing else.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <new>
+
+#include "trot/framework/config.hpp"
+#include "trot/representations/frame.hpp"
+#include "trot/representations/percepts.hpp"
+#include "trot/vision/color_table_file.hpp"
+#include "trot/vision/vision_module.hpp"
+#include "vision_test_support.hpp"
+
+namespace {
+std::atomic<std::uint64_t> gAllocations{0};
+std::atomic<bool> gCounting{false};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (gCounting.load(std::memory_order_relaxed)) gAllocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace trot::vision {
+namespace {
+
+struct Harness {
+  Blackboard blackboard;
+  Declarations declarations;
+  std::unique_ptr<Module> module;
+  testing::TestImage image{208, 160, SymbolicColor::None};
+
+  explicit Harness(const std::string& tablePath) {
+    VisionParameters p;
+    p.colorTablePath = tablePath;
+    module = makeVision(p);
+    module->declare(declarations);
+    declarations.createAll(blackboard);
+    module->start(blackboard);
+    image.rect(0, 80, 207, 159, SymbolicColor::Green);
+    image.disc(100.0F, 120.0F, 8.0F, SymbolicColor::Orange);
+    auto& camera = blackboard.get<CameraImage>();
+    camera.yuyv = image.data();
+    camera.width = 208;
+    camera.height = 160;
+  }
+  void run() {
+    const ModuleContext context(blackboard, declarations, module->name());
+    module->run(context);
+  }
+};
+
+std::string writeTable() {
+  const auto path = (std::filesystem::temp_directory_path() / "trot_vision_module.ctab").string();
+  saveColorTable(path, testing::paletteTable());
+  return path;
+}
+
+TEST(VisionModule, WithoutATableItRunsAndReportsNothing) {
+  Harness h("/nonexistent/table.ctab");
+  h.run();
+  EXPECT_FALSE(h.blackboard.get<BallPercept>().seen);
+  EXPECT_NE(h.module->statsJson().find("\"table_loaded\": false"), std::string::npos);
+}
+
+TEST(VisionModule, FindsTheBallWithATable) {
+  Harness h(writeTable());
+  h.run();
+  const auto& ball = h.blackboard.get<BallPercept>();
+  ASSERT_TRUE(ball.seen);
+  EXPECT_NEAR(ball.centerPx.x, 100.0F, 1.0F);
+  EXPECT_GT(ball.distanceMm, 0.0F);
+}
+
+TEST(VisionModule, NoAllocationPerFrame) {
+  Harness h(writeTable());
+  h.run();  // warm-up
+  gAllocations = 0;
+  gCounting = true;
+  for (int i = 0; i < 200; ++i) h.run();
+  gCounting = false;
+  EXPECT_EQ(gAllocations.load(), 0U);
+  EXPECT_TRUE(h.blackboard.get<BallPercept>().seen);
+}
+
+TEST(VisionModule, ConfigKeysAreDeclared) {
+  ConfigSchema schema;
+  declareVisionConfig(schema);
+  Config config(schema);
+  config.applyOverride("vision.ball_diameter_mm=100");
+  EXPECT_FLOAT_EQ(visionParametersFrom(config).recognition.ballDiameterMm, 100.0F);
+  EXPECT_EQ(visionParametersFrom(config).colorTablePath, "data/colortables/default.ctab");
+}
+
+}  // namespace
+}  // namespace trot::vision
