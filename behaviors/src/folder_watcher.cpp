@@ -19,18 +19,19 @@ FolderWatcher::FolderWatcher(const std::string& folder) {
   fd_ = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
   if (fd_ < 0) return;
   std::error_code ec;
-  auto add = [this](const std::filesystem::path& p) {
-    const int wd = inotify_add_watch(fd_, p.c_str(), kMask);
-    if (wd >= 0) watches_.push_back(wd);
-  };
-  add(folder);
+  watch(folder);
   for (auto it = std::filesystem::recursive_directory_iterator(folder, ec);
        !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
-    if (it->is_directory(ec)) add(it->path());
+    if (it->is_directory(ec)) watch(it->path().string());
   if (watches_.empty()) {
     ::close(fd_);
     fd_ = -1;
   }
+}
+
+void FolderWatcher::watch(const std::string& path) {
+  const int wd = inotify_add_watch(fd_, path.c_str(), kMask);
+  if (wd >= 0) watches_.emplace_back(wd, path);
 }
 
 FolderWatcher::~FolderWatcher() {
@@ -52,6 +53,14 @@ bool FolderWatcher::poll() {
       // An in-place save shows up as CREATE then CLOSE_WRITE; only a finished file counts.
       const bool finished = (event.mask & (IN_CLOSE_WRITE | IN_MOVED_TO | IN_DELETE | IN_MOVED_FROM)) != 0;
       if (finished && name.size() > 4 && name.substr(name.size() - 4) == ".lua") changed = true;
+      if ((event.mask & IN_ISDIR) != 0 && (event.mask & (IN_CREATE | IN_MOVED_TO)) != 0) {
+        for (std::size_t i = 0; i < watches_.size(); ++i)
+          if (watches_[i].first == event.wd) {
+            watch(watches_[i].second + "/" + std::string(name));
+            break;
+          }
+        changed = true;  // a folder moved in may bring modules
+      }
       off += static_cast<ssize_t>(sizeof(inotify_event)) + static_cast<ssize_t>(event.len);
     }
   }

@@ -98,6 +98,21 @@ TEST_F(Module, SwapsInEditedCodeWithinOneCycle) {
   EXPECT_GT(stats()["reload_us_last"].get<double>(), 0.0);
 }
 
+TEST_F(Module, ModulesInNewSubfoldersAreWatched) {
+  start(walker("100"));
+  run();
+  run();
+  std::filesystem::create_directories(dir.path() + "/fresh");
+  run();  // the new folder itself
+  dir.write("main.lua", "local speed = require('fresh.speed')\n" + walker("speed"));
+  dir.write("fresh/speed.lua", "return 150\n");
+  run();
+  EXPECT_FLOAT_EQ(motion().walk.x, 150.0F);
+  dir.write("fresh/speed.lua", "return 175\n");  // only the module in the new folder changes
+  run();
+  EXPECT_FLOAT_EQ(motion().walk.x, 175.0F);
+}
+
 TEST_F(Module, ABadEditChangesNothingButTheErrorReport) {
   start(walker("100"));
   run();

@@ -1,7 +1,9 @@
 #pragma once
 // Watches a behaviour folder (and its subfolders) with inotify for finished writes of .lua files.
-// poll() never blocks and never allocates; it says whether something changed since the last call.
+// poll() never blocks and, unless a folder is created, never allocates; it says whether something
+// changed since the last call. New subfolders are watched too.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace trot::behaviors {
@@ -18,8 +20,9 @@ class FolderWatcher {
   bool poll();
 
  private:
+  void watch(const std::string& path);
   int fd_ = -1;
-  std::vector<int> watches_;
+  std::vector<std::pair<int, std::string>> watches_;  // descriptor, folder
 };
 
 }  // namespace trot::behaviors
