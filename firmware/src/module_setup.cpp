@@ -60,12 +60,9 @@ std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
   add(modules, env.config, vision::makeImageStatistics());
   add(modules, env.config, motion::makeCameraPoseProvider(motion::motionParametersFromConfig(env.config)));
   add(modules, env.config, makeGameControllerReceiver(env));
-  add(modules, env.config, worldmodel::makeSelfLocator(env));
-  add(modules, env.config, worldmodel::makeBallLocator(env));
-  add(modules, env.config, worldmodel::makeTeamReceiver(env));
-  add(modules, env.config, worldmodel::makeTeamBallLocator(env));
-  add(modules, env.config, worldmodel::makeTeamSender(env));
+  worldmodel::addWorldModelModules(modules, env, &add);  // checks what the modules above write
   addBehavior(modules, env);
+  worldmodel::addTeamSender(modules, env, &add);  // sends what the behaviour wrote
   return modules;
 }
 

@@ -76,13 +76,15 @@ class TeamReceiver final : public Module {
 
 class TeamSender final : public Module {
  public:
-  explicit TeamSender(const firmware::ModuleEnvironment& env)
-      : portBase_(static_cast<int>(env.config.getInt("network.team_port_base"))),
+  TeamSender(const firmware::ModuleEnvironment& env, bool withBehaviorFields)
+      : withBehaviorFields_(withBehaviorFields),
+        portBase_(static_cast<int>(env.config.getInt("network.team_port_base"))),
         periodNs_(env.config.getInt("worldmodel.team_send_period_ms") * hal::kNsPerMs),
         periodFrames_(static_cast<float>(env.config.getInt("cognition.period_ms")) / 1000.0F) {}
   std::string_view name() const override { return "TeamSender"; }
   void declare(Declarations& d) const override {
-    d.reads<RobotPose>().reads<BallModel>().reads<FrameInfo>().reads<RobotIdentity>().reads<TeamMessageFields>().writes<NetworkOutbox>();
+    d.reads<RobotPose>().reads<BallModel>().reads<FrameInfo>().reads<RobotIdentity>().writes<NetworkOutbox>();
+    if (withBehaviorFields_) d.reads<TeamMessageFields>();
   }
   void run(const ModuleContext& context) override {
     auto& outbox = context.write<NetworkOutbox>();
@@ -92,7 +94,8 @@ class TeamSender final : public Module {
     const auto& identity = context.read<RobotIdentity>();
     const auto& pose = context.read<RobotPose>();
     const auto& ball = context.read<BallModel>();
-    const auto& fields = context.read<TeamMessageFields>();
+    static const TeamMessageFields kNone{};
+    const auto& fields = withBehaviorFields_ ? context.read<TeamMessageFields>() : kNone;
     TeamMessage m;
     m.team = identity.team;
     m.player = identity.player;
@@ -123,6 +126,7 @@ class TeamSender final : public Module {
   }
 
  private:
+  bool withBehaviorFields_;
   int portBase_;
   hal::TimeNs periodNs_;
   float periodFrames_;  // seconds per frame
@@ -135,7 +139,7 @@ class TeamSender final : public Module {
 std::unique_ptr<Module> makeTeamReceiver(const firmware::ModuleEnvironment& environment) {
   return std::make_unique<TeamReceiver>(environment);
 }
-std::unique_ptr<Module> makeTeamSender(const firmware::ModuleEnvironment& environment) {
-  return std::make_unique<TeamSender>(environment);
+std::unique_ptr<Module> makeTeamSender(const firmware::ModuleEnvironment& environment, bool withBehaviorFields) {
+  return std::make_unique<TeamSender>(environment, withBehaviorFields);
 }
 }  // namespace trot::worldmodel

@@ -149,7 +149,7 @@ TEST(TeamReceiver, KeepsMatesAndDropsTheSilentOnes) {
 
 TEST(TeamSender, SendsAtItsPeriodOnTheTeamPort) {
   Env e;
-  Harness h(makeTeamSender(e.env()));
+  Harness h(makeTeamSender(e.env(), true));
   h.blackboard.get<RobotIdentity>() = {3, 2};
   h.blackboard.get<RobotPose>().pose = {100.0F, 200.0F, 0.0F};
   h.blackboard.get<TeamMessageFields>().role = PlayerRole::Defender;
