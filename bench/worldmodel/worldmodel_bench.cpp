@@ -1,0 +1,71 @@
+// Speed of the world model's per-frame work: one self-localisation update (200 particles, 10
+// observations) and one ball-tracker update per method.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "trot/firmware/worldmodel/ball_tracker.hpp"
+#include "trot/firmware/worldmodel/observation_model.hpp"
+#include "trot/firmware/worldmodel/self_localisation.hpp"
+
+namespace {
+using namespace trot;
+using namespace trot::worldmodel;
+
+const FieldModel& field() {
+  static const FieldModel f = loadField(defaultFieldPath());
+  return f;
+}
+
+// 10 observations: 2 beacons, a goal centre and 2 posts, 5 line points.
+void observationsFrom(const Pose2& truth, LandmarkPercepts& landmarks, LinePointPercepts& lines) {
+  landmarks.landmarks.clear();
+  lines.points.clear();
+  for (std::uint8_t i = 0; i < 2; ++i) {
+    const Vec2 t = field().beacons[i].position;
+    landmarks.landmarks.push_back({LandmarkType::Beacon, i, expectedBearing(truth, t), expectedDistance(truth, t), 0.05F, 150.0F, 1.0F});
+  }
+  const GoalModel& goal = field().goals[1];
+  landmarks.landmarks.push_back({LandmarkType::GoalCenter, 1, expectedBearing(truth, goal.center()), 0.0F, 0.05F, 0.0F, 1.0F});
+  landmarks.landmarks.push_back({LandmarkType::GoalPostLeft, 1, expectedBearing(truth, goal.leftPost()), 0.0F, 0.05F, 0.0F, 1.0F});
+  landmarks.landmarks.push_back({LandmarkType::GoalPostRight, 1, expectedBearing(truth, goal.rightPost()), 0.0F, 0.05F, 0.0F, 1.0F});
+  for (int k = 0; k < 5; ++k) lines.points.push_back({300.0F + 100.0F * static_cast<float>(k), -truth.y + 1800.0F});
+}
+
+void BM_SelfLocalisationUpdate(benchmark::State& state) {
+  LocalisationParams params;
+  params.particles = static_cast<int>(state.range(0));
+  SelfLocalisation loc(field(), params, 1);
+  LandmarkPercepts landmarks;
+  LinePointPercepts lines;
+  observationsFrom({1000.0F, 500.0F, 0.2F}, landmarks, lines);
+  for (auto _ : state) {
+    loc.predict({10.0F, 0.0F, 0.01F});
+    loc.update(landmarks, lines);
+    benchmark::DoNotOptimize(loc.estimate());
+  }
+}
+BENCHMARK(BM_SelfLocalisationUpdate)->Arg(200)->Arg(500);
+
+void BM_BallTrackerUpdate(benchmark::State& state) {
+  const auto method = static_cast<BallMethod>(state.range(0));
+  BallTrackerParams params;
+  params.samples = static_cast<int>(state.range(1));
+  auto tracker = makeBallTracker(method, params, 1);
+  std::int64_t frame = 0;
+  for (auto _ : state) {
+    const Vec2 obs{800.0F - 40.0F * static_cast<float>(frame % 40), 1300.0F};
+    benchmark::DoNotOptimize(tracker->update(&obs, frame++));
+  }
+  state.SetLabel(std::string(ballMethodName(method)));
+}
+BENCHMARK(BM_BallTrackerUpdate)
+    ->Args({static_cast<int>(BallMethod::TwoSets), 150})
+    ->Args({static_cast<int>(BallMethod::TwoSets), 300})
+    ->Args({static_cast<int>(BallMethod::TwoSets), 500})
+    ->Args({static_cast<int>(BallMethod::PositionOnly), 300})
+    ->Args({static_cast<int>(BallMethod::PositionVelocity), 300})
+    ->Args({static_cast<int>(BallMethod::Kalman), 0});
+}  // namespace
+
+BENCHMARK_MAIN();
