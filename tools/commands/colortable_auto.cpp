@@ -1,0 +1,279 @@
+// trot colortable auto: the fully automatic pipeline. Renders simulator frames under varied
+// light, learns a table from their ground-truth labels, then scores the table and the whole
+// vision on other frames (another seed stream, so training never saw them) under the default
+// and a darker light: colour accuracy, ball recall and false balls, ball distance error, beacon
+// and goal recall. Training frames can be kept as a PNG + labels folder for `train`/`label`.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "command_registry.hpp"
+#include "trot/framework/field_model.hpp"
+#include "trot/sim/renderer.hpp"
+#include "trot/util/rng.hpp"
+#include "trot/vision/camera_model.hpp"
+#include "trot/vision/color_learning.hpp"
+#include "trot/vision/color_table_file.hpp"
+#include "trot/vision/recognition.hpp"
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+struct AutoOptions {
+  std::string output;
+  std::string field;
+  std::string keepDir;
+  int trainFrames = 200;
+  int testFrames = 500;
+  std::uint64_t seed = 1;
+  double darkLight = 0.65;
+  int radius = 4;
+  float margin = 0.75F;
+};
+
+struct Frame {
+  std::vector<std::uint8_t> yuyv;
+  std::vector<std::uint8_t> labels;
+  trot::sim::VisibleObjects visible;
+  trot::sim::CameraView view;
+  double yaw = 0.0;
+  double pitch = 0.0;
+  trot::sim::Scene scene;
+};
+
+// A random scene seen by a robot somewhere on the field; most of the time the ball lies in
+// front of it, so that near and far, whole and cut balls all occur.
+void randomFrame(trot::Rng& rng, const trot::FieldModel& field, trot::sim::Renderer& renderer, double light, Frame& f) {
+  const double hx = field.halfLength() - 200.0;
+  const double hy = field.halfWidth() - 200.0;
+  const double x = rng.uniform(-hx, hx);
+  const double y = rng.uniform(-hy, hy);
+  f.yaw = rng.uniform(-kPi, kPi);
+  f.pitch = rng.uniform(0.0, 30.0) * kPi / 180.0;
+  const double z = rng.uniform(160.0, 260.0);
+  f.view = trot::sim::cameraLookingAt(x, y, z, f.yaw, f.pitch);
+  f.scene = trot::sim::Scene{};
+  if (rng.chance(0.75)) {
+    const double d = rng.uniform(150.0, 3500.0);
+    const double a = f.yaw + rng.uniform(-0.6, 0.6);
+    const double fx = field.halfLength();
+    const double fy = field.halfWidth();
+    f.scene.ballX = std::clamp(x + d * std::cos(a), -fx, fx);
+    f.scene.ballY = std::clamp(y + d * std::sin(a), -fy, fy);
+  } else {
+    f.scene.ballX = rng.uniform(-hx, hx);
+    f.scene.ballY = rng.uniform(-hy, hy);
+  }
+  const int robots = static_cast<int>(rng.below(4));
+  for (int i = 0; i < robots; ++i) {
+    auto& r = f.scene.robots[static_cast<std::size_t>(i)];
+    r.present = true;
+    r.x = rng.uniform(-hx, hx);
+    r.y = rng.uniform(-hy, hy);
+    r.theta = rng.uniform(-kPi, kPi);
+    r.uniform = rng.chance(0.5) ? trot::sim::Uniform::Red : trot::sim::Uniform::Blue;
+  }
+  f.yuyv.resize(static_cast<std::size_t>(f.view.width * f.view.height * 2));
+  f.labels.resize(static_cast<std::size_t>(f.view.width * f.view.height));
+  renderer.render(f.scene, f.view, f.yuyv.data(), f.labels.data(), f.visible);
+  // Less light scales luma and chroma alike.
+  if (light != 1.0)
+    for (std::size_t i = 0; i < f.yuyv.size(); ++i) {
+      const double v = i % 2 == 0 ? f.yuyv[i] * light : 128.0 + (f.yuyv[i] - 128.0) * light;
+      f.yuyv[i] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+    }
+}
+
+// Y, U, V per pixel from YUYV.
+std::vector<std::uint8_t> toYuv(const Frame& f) {
+  std::vector<std::uint8_t> yuv(f.labels.size() * 3);
+  for (std::size_t p = 0; p < f.labels.size(); ++p) {
+    const std::size_t pair = p & ~std::size_t{1};
+    yuv[p * 3] = f.yuyv[p * 2];
+    yuv[p * 3 + 1] = f.yuyv[pair * 2 + 1];
+    yuv[p * 3 + 2] = f.yuyv[pair * 2 + 3];
+  }
+  return yuv;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
+}
+
+nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, const trot::vision::ColorTable& table,
+                        double light, std::uint64_t stream) {
+  trot::Rng rng = trot::Rng::stream(o.seed, stream);
+  trot::sim::Renderer renderer(field, trot::sim::RenderOptions{}, o.seed ^ stream);
+  trot::vision::RecognitionParameters parameters;
+  trot::vision::applyField(field, parameters);
+  trot::vision::Segmenter segmenter;
+  trot::vision::Recognizer recognizer(parameters);
+  trot::vision::VisionResult result;
+  trot::vision::ColorScore colors;
+  int ballEligible = 0, ballFound = 0, falseBallFrames = 0;
+  int beaconEligible = 0, beaconFound = 0, falseBeacons = 0;
+  int goalEligible = 0, goalFound = 0, falseGoals = 0;
+  std::vector<double> distanceErrors;
+  Frame f;
+  for (int i = 0; i < o.testFrames; ++i) {
+    randomFrame(rng, field, renderer, light, f);
+    const auto yuv = toYuv(f);
+    colors.addImage(table, yuv.data(), f.labels.data(), f.labels.size());
+    const float height = static_cast<float>(f.view.position[2]);
+    trot::vision::CameraModel camera(trot::vision::CameraIntrinsics{f.view.width, f.view.height},
+                                     trot::vision::cameraPoseFromAngles(height, static_cast<float>(f.pitch), 0.0F));
+    segmenter.segment(f.yuyv.data(), f.view.width, f.view.height, table, trot::vision::skyLineRow(camera, parameters));
+    recognizer.recognize(segmenter, f.yuyv.data(), table, camera, result);
+    // Truth in the robot frame: on the ground under the camera, x along its heading.
+    const double dx = f.scene.ballX - f.view.position[0];
+    const double dy = f.scene.ballY - f.view.position[1];
+    const double bx = std::cos(-f.yaw) * dx - std::sin(-f.yaw) * dy;
+    const double by = std::sin(-f.yaw) * dx + std::cos(-f.yaw) * dy;
+    const double trueDistance = std::hypot(bx, by);
+    const trot::sim::VisibleObject* ball = nullptr;
+    bool beaconVisible[8] = {};
+    bool goalVisible[2] = {};
+    for (int k = 0; k < f.visible.count; ++k) {
+      const auto& v = f.visible.objects[static_cast<std::size_t>(k)];
+      if (v.kind == trot::sim::ObjectKind::Ball) ball = &v;
+      if (v.kind == trot::sim::ObjectKind::Beacon && v.index >= 0 && v.index < 8) {
+        // Eligible: base and top of the bands in view, and not mostly hidden.
+        double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+        const auto& b = field.beacons[static_cast<std::size_t>(v.index)];
+        const bool base = trot::sim::project(f.view, {b.position.x, b.position.y, 0.0}, u0, v0);
+        const bool top = trot::sim::project(f.view, {b.position.x, b.position.y, field.beaconWhiteHeight + 2.0 * field.beaconBandHeight}, u1, v1);
+        beaconVisible[v.index] = base && top && u0 >= 2 && u0 < f.view.width - 2 && v1 >= 0 && v0 < f.view.height && v.pixels >= 40;
+      }
+      if (v.kind == trot::sim::ObjectKind::Goal && v.index >= 0 && v.index < 2)
+        goalVisible[v.index] = v.pixels >= 150 && v.u >= 0 && v.u < f.view.width && v.v < f.view.height;
+    }
+    const double radiusPx = trot::vision::CameraIntrinsics{f.view.width, f.view.height}.fx() * field.ballDiameter / 2.0 /
+                            std::max(1.0, std::hypot(trueDistance, height - field.ballDiameter / 2.0));
+    const bool ballInView = ball != nullptr && ball->pixels > 0;
+    const bool eligible = ballInView && ball->pixels >= 0.5 * kPi * radiusPx * radiusPx && trueDistance <= 3000.0;
+    const bool matches = result.ball.seen && ballInView &&
+                         std::hypot(result.ball.centerPx.x + 0.5 - ball->u, result.ball.centerPx.y + 0.5 - ball->v) <=
+                             std::max(3.0, 1.5 * radiusPx);
+    if (eligible) {
+      ++ballEligible;
+      if (matches) ++ballFound;
+    }
+    if (matches) distanceErrors.push_back(std::abs(result.ball.distanceMm - trueDistance) / trueDistance);
+    if (result.ball.seen && !matches) ++falseBallFrames;
+    for (const auto& l : result.landmarks.landmarks) {
+      if (l.type == trot::LandmarkType::Beacon && !beaconVisible[l.id]) {
+        bool anywhere = false;  // seen while only partly in view is no false positive
+        for (int k = 0; k < f.visible.count; ++k)
+          anywhere = anywhere || (f.visible.objects[static_cast<std::size_t>(k)].kind == trot::sim::ObjectKind::Beacon &&
+                                  f.visible.objects[static_cast<std::size_t>(k)].index == l.id);
+        if (!anywhere) ++falseBeacons;
+      }
+      if (l.type == trot::LandmarkType::GoalCenter) {
+        bool anywhere = false;
+        for (int k = 0; k < f.visible.count; ++k)
+          anywhere = anywhere || (f.visible.objects[static_cast<std::size_t>(k)].kind == trot::sim::ObjectKind::Goal &&
+                                  f.visible.objects[static_cast<std::size_t>(k)].index == l.id);
+        if (!anywhere) ++falseGoals;
+      }
+    }
+    for (int b = 0; b < 8; ++b) {
+      if (!beaconVisible[b]) continue;
+      ++beaconEligible;
+      for (const auto& l : result.landmarks.landmarks)
+        if (l.type == trot::LandmarkType::Beacon && l.id == b) ++beaconFound;
+    }
+    for (int g = 0; g < 2; ++g) {
+      if (!goalVisible[g]) continue;
+      ++goalEligible;
+      for (const auto& l : result.landmarks.landmarks)
+        if (l.type == trot::LandmarkType::GoalCenter && l.id == g) ++goalFound;
+    }
+  }
+  const auto ratio = [](int a, int b) { return b == 0 ? std::nan("") : static_cast<double>(a) / b; };
+  return {{"light", light},
+          {"frames", o.testFrames},
+          {"color_accuracy", colors.accuracy()},
+          {"ball_eligible_frames", ballEligible},
+          {"ball_recall", ratio(ballFound, ballEligible)},
+          {"false_ball_frame_rate", ratio(falseBallFrames, o.testFrames)},
+          {"ball_distance_error_median", median(distanceErrors)},
+          {"beacon_eligible", beaconEligible},
+          {"beacon_recall", ratio(beaconFound, beaconEligible)},
+          {"false_beacons", falseBeacons},
+          {"goal_eligible", goalEligible},
+          {"goal_recall", ratio(goalFound, goalEligible)},
+          {"false_goals", falseGoals}};
+}
+
+int runAuto(const AutoOptions& o) {
+  const trot::FieldModel field = trot::loadField(o.field.empty() ? trot::defaultFieldPath() : o.field);
+  trot::Rng rng = trot::Rng::stream(o.seed, 1);
+  trot::sim::Renderer renderer(field, trot::sim::RenderOptions{}, o.seed);
+  trot::vision::ColorSamples samples;
+  if (!o.keepDir.empty()) std::filesystem::create_directories(o.keepDir);
+  Frame f;
+  for (int i = 0; i < o.trainFrames; ++i) {
+    const double light = rng.uniform(std::min(o.darkLight, 1.0), 1.0);
+    randomFrame(rng, field, renderer, light, f);
+    const auto yuv = toYuv(f);
+    samples.addImage(yuv.data(), f.labels.data(), f.labels.size());
+    if (!o.keepDir.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame%04d", i);
+      const cv::Mat yuvMat(f.view.height, f.view.width, CV_8UC3, const_cast<std::uint8_t*>(yuv.data()));
+      const cv::Mat labelMat(f.view.height, f.view.width, CV_8UC1, f.labels.data());
+      const auto base = std::filesystem::path(o.keepDir) / name;
+      cv::imwrite(base.string() + ".png", yuvMat);
+      cv::imwrite(base.string() + ".labels.png", labelMat);
+    }
+  }
+  trot::vision::LearningParameters parameters;
+  parameters.radius = o.radius;
+  parameters.multiLabelMargin = o.margin;
+  const trot::vision::ColorTable table = trot::vision::learnColorTable(samples, parameters);
+  trot::vision::saveColorTable(o.output, table);
+  const nlohmann::json report = {{"table", o.output},
+                                 {"seed", o.seed},
+                                 {"training_frames", o.trainFrames},
+                                 {"labelled_cells", table.labelledCells()},
+                                 {"multi_label_cells", table.multiLabelCells()},
+                                 {"default_light", evaluate(o, field, table, 1.0, 2)},
+                                 {"dark_light", evaluate(o, field, table, o.darkLight, 3)}};
+  std::cout << report.dump() << std::endl;
+  return 0;
+}
+
+void setup(CLI::App& root) {
+  auto& group = trot::tools::subcommandGroup(root, "colortable", "colour tables: train, score, label, auto");
+  auto* cmd = group.add_subcommand("auto", "train on simulator frames and score the vision on unseen ones");
+  auto o = std::make_shared<AutoOptions>();
+  cmd->add_option("-o,--output", o->output, "colour-table file to write")->required();
+  cmd->add_option("--field", o->field, "field file (default data/fields/fll2006.yaml)");
+  cmd->add_option("--keep", o->keepDir, "also write the training frames here as NAME.png (--yuv-png) + NAME.labels.png");
+  cmd->add_option("--train-frames", o->trainFrames, "frames to learn from")->check(CLI::Range(1, 100000));
+  cmd->add_option("--test-frames", o->testFrames, "frames to score under each light")->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", o->seed, "run seed (training and test frames come from different streams)");
+  cmd->add_option("--dark", o->darkLight, "light factor of the darker test and the darkest training frames")
+      ->check(CLI::Range(0.1, 1.0));
+  cmd->add_option("--radius", o->radius, "learning radius in cells")->check(CLI::Range(0, 15));
+  cmd->add_option("--margin", o->margin, "multi-label margin in cells")->check(CLI::Range(0.0, 15.0));
+  cmd->callback([o] {
+    try {
+      trot::tools::exitCode() = runAuto(*o);
+    } catch (const std::exception& e) {
+      std::cerr << "trot colortable auto: " << e.what() << "\n";
+      trot::tools::exitCode() = 2;
+    }
+  });
+}
+}  // namespace
+
+TROT_COMMAND("colortable auto", setup);
