@@ -136,3 +136,31 @@ TEST_F(Engine, HeadScanStaysInLimits) {
 
 }  // namespace
 }  // namespace trot::motion
+
+#include <filesystem>
+#include <fstream>
+
+namespace trot::motion {
+namespace {
+
+TEST(MotionControlModule, RefusesToStartWithABrokenMotionAndNamesIt) {
+  const std::string dir = std::string(TROT_BINARY_DIR) + "/motion_control_broken";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(defaultMotionDir() + "/trap.motion", dir + "/trap.motion",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir + "/kick.motion") << "trot-motion 1\nname kick\nkind shot\ninterruptible maybe\n";
+  MotionControlParameters p;
+  p.motionDir = dir;
+  try {
+    makeMotionControl(p);
+    FAIL() << "start-up must fail";
+  } catch (const MotionFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("kick.motion:4: interruptible: 'maybe' must be yes or no"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
+  EXPECT_NE(makeMotionControl(MotionControlParameters{}), nullptr);
+}
+
+}  // namespace
+}  // namespace trot::motion
