@@ -29,6 +29,7 @@ set(CPACK_PACKAGE_DESCRIPTION
 set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
+set(CPACK_STRIP_FILES ON)  # the robot gets a stripped binary (CMAKE_STRIP is the target's strip)
 # Runtime libraries the firmware links (checked against its NEEDED entries by the deploy tests).
 # dpkg-shlibdeps cannot be used: the target's libraries are not installed in the host's dpkg
 # database (toolchain/setup-cross.sh unpacks them into a sysroot folder).
