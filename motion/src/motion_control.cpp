@@ -119,6 +119,7 @@ void declareMotionConfig(ConfigSchema& s) {
   s.addDouble("motion.head.scan_tilt_centre", h.scanTiltCentre, -1.3, 0.05, "rad, tilt at the scans' middle");
   s.addDouble("motion.head.scan_tilt_amplitude", h.scanTiltAmplitude, 0.0, 0.7, "rad, half height of the ellipse");
   s.addDouble("motion.head.ground_tilt", h.groundTilt, -1.31, 0.0, "rad, lowest tilt of the modified ellipse");
+  s.addInt("stage.CameraPoseProvider.budget_us", 200, 10, 1000000, "budget of the camera pose stage");
 }
 
 MotionControlParameters motionParametersFromConfig(const Config& c) {
