@@ -66,6 +66,9 @@ TEST(Sandbox, RequireStaysInsideTheFolder) {
 TEST(Budget, AnEndlessLoopIsAbortedAndTheNextTickResumes) {
   ScriptRun r;
   r.limits.tickInstructions = 100000;
+  // This test is about the instruction budget: keep the wall-clock backstop out of the way, or a
+  // slow machine (qemu, a loaded CI box) trips it first.
+  r.limits.tickWallUs = 60'000'000;
   ASSERT_TRUE(r.load(each(R"(
 memory.n = (memory.n or 0) + 1
 if memory.n == 2 then
