@@ -203,11 +203,19 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
       if (o.distance > 0.0F)
         w *= gaussianLikelihood(o.distance - expectedDistance(particle.pose, o.target), o.distanceSigma, params_.outlierFloor);
     }
-    for (int i = 0; i < usedLines; ++i)
-      w *= gaussianLikelihood(lineDistance(toField(particle.pose, lines[static_cast<std::size_t>(i)])), params_.linePointSigma, params_.outlierFloor);
+    if (usedLines > 0) {
+      // One sine and cosine per particle, not per point.
+      const float c = std::cos(particle.pose.theta);
+      const float s = std::sin(particle.pose.theta);
+      for (int i = 0; i < usedLines; ++i) {
+        const Vec2 p = lines[static_cast<std::size_t>(i)];
+        const Vec2 f{particle.pose.x + c * p.x - s * p.y, particle.pose.y + s * p.x + c * p.y};
+        w *= gaussianLikelihood(lineDistance(f), params_.linePointSigma, params_.outlierFloor);
+      }
+    }
     particle.weight = static_cast<float>(w);
     sum += w;
-    perObservation += std::pow(w, static_cast<double>(exponent));
+    perObservation += w > 0.0 ? std::exp(std::log(w) * static_cast<double>(exponent)) : 0.0;
   }
   const auto n = static_cast<double>(particles_.size());
   const auto fit = static_cast<float>(perObservation / n);
