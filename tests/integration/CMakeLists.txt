@@ -1,0 +1,6 @@
+# Integration tests: whole programs against the simulator.
+if(TROT_HOST_TOOLS)
+  add_test(NAME integration.match_same_seed
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/match_same_seed.sh $<TARGET_FILE:trot>)
+  set_tests_properties(integration.match_same_seed PROPERTIES LABELS "integration" TIMEOUT 600)
+endif()

@@ -1,0 +1,33 @@
+#pragma once
+// What `trot match` writes: the track of the ball and the robots, summary.json, field.png and
+// heatmap.png. Kept apart from the match loop so the loop file stays about running the match.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "trot/framework/field_model.hpp"
+#include "trot/sim/referee.hpp"
+
+namespace trot::tools {
+
+struct TrackSample {
+  double t = 0.0;
+  double ballX = 0.0, ballY = 0.0;
+  std::array<std::array<double, 3>, sim::kMaxSceneRobots> robots{};
+};
+
+struct MatchTrack {
+  std::vector<TrackSample> samples;
+  std::vector<int> heat;  // ball time per 100 mm cell over the carpet
+  int cellsX = 0, cellsY = 0;
+  void init(const FieldModel& field);
+  void addHeat(const FieldModel& field, double x, double y);
+};
+
+void writeFieldPng(const std::string& path, const FieldModel& field, const MatchTrack& track, const sim::World& world);
+void writeHeatmapPng(const std::string& path, const FieldModel& field, const MatchTrack& track);
+void writeTrackCsv(const std::string& path, const MatchTrack& track, int robots);
+
+}  // namespace trot::tools
