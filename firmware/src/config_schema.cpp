@@ -3,6 +3,7 @@
 #include "trot/behaviors/lua_behavior.hpp"
 #include "trot/motion/motion_control.hpp"
 #include "trot/firmware/worldmodel/world_modules.hpp"
+#include "trot/vision/vision_module.hpp"
 
 namespace trot::firmware {
 
@@ -32,6 +33,7 @@ ConfigSchema makeConfigSchema() {
   behaviors::declareBehaviorConfig(s);
   motion::declareMotionConfig(s);
   worldmodel::declareWorldModelConfig(s);
+  vision::declareVisionConfig(s);
   return s;
 }
 

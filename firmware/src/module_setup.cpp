@@ -9,6 +9,7 @@
 #include "trot/representations/motion.hpp"
 #include "trot/representations/network.hpp"
 #include "trot/vision/image_statistics.hpp"
+#include "trot/vision/vision_module.hpp"
 #include "trot/firmware/worldmodel/world_modules.hpp"
 
 namespace trot::firmware {
@@ -59,6 +60,7 @@ std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
   std::vector<ModuleEntry> modules;
   add(modules, env.config, vision::makeImageStatistics());
   add(modules, env.config, motion::makeCameraPoseProvider(motion::motionParametersFromConfig(env.config)));
+  add(modules, env.config, vision::makeVision(vision::visionParametersFrom(env.config)));
   add(modules, env.config, makeGameControllerReceiver(env));
   worldmodel::addWorldModelModules(modules, env, &add);  // checks what the modules above write
   addBehavior(modules, env);

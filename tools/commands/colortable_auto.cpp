@@ -224,7 +224,7 @@ int runAuto(const AutoOptions& o) {
     const double light = rng.uniform(std::min(o.darkLight, 1.0), 1.0);
     randomFrame(rng, field, renderer, light, f);
     const auto yuv = toYuv(f);
-    samples.addImage(yuv.data(), f.labels.data(), f.labels.size());
+    samples.addImage(yuv.data(), f.labels.data(), f.labels.size(), true);
     if (!o.keepDir.empty()) {
       char name[32];
       std::snprintf(name, sizeof name, "frame%04d", i);

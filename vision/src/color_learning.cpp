@@ -7,7 +7,7 @@
 namespace trot::vision {
 
 ColorSamples::ColorSamples() {
-  for (std::size_t c = 1; c <= kSymbolicColorCount; ++c) counts_[c].assign(ColorTable::kCellCount, 0);
+  for (std::size_t c = 0; c <= kSymbolicColorCount; ++c) counts_[c].assign(ColorTable::kCellCount, 0);
 }
 
 void ColorSamples::add(std::uint8_t y, std::uint8_t u, std::uint8_t v, SymbolicColor color, std::uint32_t count) {
@@ -17,9 +17,16 @@ void ColorSamples::add(std::uint8_t y, std::uint8_t u, std::uint8_t v, SymbolicC
   totals_[c] += count;
 }
 
-void ColorSamples::addImage(const std::uint8_t* yuv, const std::uint8_t* labels, std::size_t pixels) {
-  for (std::size_t i = 0; i < pixels; ++i, yuv += 3)
-    if (labels[i] != 0) add(yuv[0], yuv[1], yuv[2], static_cast<SymbolicColor>(labels[i]));
+void ColorSamples::addImage(const std::uint8_t* yuv, const std::uint8_t* labels, std::size_t pixels,
+                            bool unlabelledIsBackground) {
+  for (std::size_t i = 0; i < pixels; ++i, yuv += 3) {
+    if (labels[i] != 0) {
+      add(yuv[0], yuv[1], yuv[2], static_cast<SymbolicColor>(labels[i]));
+    } else if (unlabelledIsBackground) {
+      ++counts_[0][ColorTable::indexOf(yuv[0], yuv[1], yuv[2])];
+      ++totals_[0];
+    }
+  }
 }
 
 std::uint32_t ColorSamples::count(SymbolicColor color, std::size_t cell) const {
@@ -27,7 +34,7 @@ std::uint32_t ColorSamples::count(SymbolicColor color, std::size_t cell) const {
   return c == 0 || c > kSymbolicColorCount ? 0 : counts_[c][cell];
 }
 
-std::uint64_t ColorSamples::total() const { return std::accumulate(totals_.begin(), totals_.end(), std::uint64_t{0}); }
+std::uint64_t ColorSamples::total() const { return std::accumulate(totals_.begin() + 1, totals_.end(), std::uint64_t{0}); }
 
 ColorTable learnColorTable(const ColorSamples& samples, const LearningParameters& parameters) {
   constexpr int n = ColorTable::kCellsPerChannel;
@@ -37,7 +44,7 @@ ColorTable learnColorTable(const ColorSamples& samples, const LearningParameters
   // radius: only the neighbourhood of each sample is visited.
   constexpr std::uint8_t kFar = 255;
   std::array<std::vector<std::uint8_t>, kSymbolicColorCount + 1> nearest;
-  for (std::size_t c = 1; c <= kSymbolicColorCount; ++c) {
+  for (std::size_t c = 0; c <= kSymbolicColorCount; ++c) {
     nearest[c].assign(ColorTable::kCellCount, kFar);
     const auto& counts = samples.counts_[c];
     for (std::size_t cell = 0; cell < ColorTable::kCellCount; ++cell) {
@@ -67,7 +74,7 @@ ColorTable learnColorTable(const ColorSamples& samples, const LearningParameters
   for (std::size_t cell = 0; cell < ColorTable::kCellCount; ++cell) {
     int best = kFar;
     for (std::size_t c = 1; c <= kSymbolicColorCount; ++c) best = std::min<int>(best, nearest[c][cell]);
-    if (best == kFar) continue;
+    if (best == kFar || nearest[0][cell] < best) continue;  // nearer to background: no colour
     const float limit = std::sqrt(static_cast<float>(best)) + margin;
     const float limit2 = limit * limit + 1e-4F;
     ColorMask mask = 0;

@@ -97,8 +97,8 @@ class Vision final : public Module {
 void declareVisionConfig(ConfigSchema& s) {
   s.addString("vision.color_table", "data/colortables/default.ctab", {},
               "colour-table file (trot colortable train); relative paths from the working directory");
-  s.addBool("vision.use_camera_pose", false,
-            "take the camera pose from CameraPose (needs its writer); otherwise the fixed pose below");
+  s.addBool("vision.use_camera_pose", true,
+            "take the camera pose from CameraPose (motion's camera-pose provider); else the fixed pose below");
   s.addDouble("vision.fixed_camera_height_mm", 250.0, 50.0, 1000.0, "camera height of the fixed pose");
   s.addDouble("vision.fixed_camera_tilt_down_deg", 0.0, -90.0, 90.0, "camera pitch below level of the fixed pose");
   s.addDouble("vision.ball_diameter_mm", 80.0, 10.0, 500.0, "ball diameter for its distance");

@@ -46,3 +46,45 @@ TEST(RegionSegmentation, ColourMergingJoinsCloseNeighbours) {
 
 }  // namespace
 }  // namespace trot::vision
+
+#include "trot/vision/color_learning.hpp"
+
+namespace trot::vision {
+namespace {
+TEST(ColorLearning, NearestNeighbourWithinRadiusAndMultiLabel) {
+  ColorSamples samples;
+  samples.add(100, 100, 100, SymbolicColor::Orange, 5);  // cell (25, 25, 25)
+  samples.add(100, 100, 112, SymbolicColor::Red, 5);     // cell (25, 25, 28)
+  LearningParameters p;
+  p.radius = 4;
+  p.multiLabelMargin = 0.5F;
+  const ColorTable t = learnColorTable(samples, p);
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 25)), colorBit(SymbolicColor::Orange));
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 28)), colorBit(SymbolicColor::Red));
+  // Half-way between (v = 26.5 has no cell; 26 and 27 are 1 and 2 cells apart): 26 is orange
+  // only; with a margin of 1 cell it is both.
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 26)), colorBit(SymbolicColor::Orange));
+  p.multiLabelMargin = 1.0F;
+  const ColorTable both = learnColorTable(samples, p);
+  EXPECT_EQ(both.cell(ColorTable::cellIndex(25, 25, 26)), colorBit(SymbolicColor::Orange) | colorBit(SymbolicColor::Red));
+  // Beyond the radius nothing is learnt.
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 20)), 0);
+  EXPECT_NE(t.cell(ColorTable::cellIndex(25, 25, 21)), 0);
+  EXPECT_EQ(samples.total(SymbolicColor::Orange), 5U);
+}
+
+TEST(ColorLearning, BackgroundSamplesKeepCellsEmpty) {
+  ColorSamples samples;
+  const std::uint8_t yuv[] = {100, 100, 100, 100, 100, 116};
+  const std::uint8_t labels[] = {static_cast<std::uint8_t>(SymbolicColor::Orange), 0};
+  samples.addImage(yuv, labels, 2, true);
+  const ColorTable t = learnColorTable(samples, LearningParameters{});
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 25)), colorBit(SymbolicColor::Orange));
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 29)), 0);  // the background's own cell
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 28)), 0);  // nearer the background
+  ColorScore score;
+  score.addImage(t, yuv, labels, 2);
+  EXPECT_DOUBLE_EQ(score.accuracy(), 1.0);
+}
+}  // namespace
+}  // namespace trot::vision

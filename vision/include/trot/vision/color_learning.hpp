@@ -19,7 +19,11 @@ class ColorSamples {
   void add(std::uint8_t y, std::uint8_t u, std::uint8_t v, SymbolicColor color, std::uint32_t count = 1);
   // Adds every labelled pixel of a YUV image (three bytes per pixel, Y U V) with its label
   // image (label codes as SymbolicColor, 0 unlabelled; values above 9 are refused by caller).
-  void addImage(const std::uint8_t* yuv, const std::uint8_t* labels, std::size_t pixels);
+  // With `unlabelledIsBackground` (ground truth that labels every object, as the simulator's),
+  // label 0 counts as background: a cell whose nearest sample is background stays empty, so
+  // that, say, a dark wall does not take the colour of the dark ball next to it.
+  void addImage(const std::uint8_t* yuv, const std::uint8_t* labels, std::size_t pixels,
+                bool unlabelledIsBackground = false);
   std::uint32_t count(SymbolicColor color, std::size_t cell) const;
   std::uint64_t total(SymbolicColor color) const { return totals_[static_cast<std::size_t>(color)]; }
   std::uint64_t total() const;

@@ -13,7 +13,7 @@ struct VisionParameters {
   std::string colorTablePath = "data/colortables/default.ctab";
   // Read CameraPose from the blackboard (its writer is motion's camera-pose module); when false
   // or when the pose is not valid, the fixed pose below is used.
-  bool useCameraPose = false;
+  bool useCameraPose = true;
   float fixedCameraHeightMm = 250.0F;
   float fixedCameraTiltDownDeg = 0.0F;
   RecognitionParameters recognition;
