@@ -4,3 +4,8 @@ if(TROT_HOST_TOOLS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/match_same_seed.sh $<TARGET_FILE:trot>)
   set_tests_properties(integration.match_same_seed PROPERTIES LABELS "integration" TIMEOUT 600)
 endif()
+if(TROT_HOST_TOOLS)
+  add_test(NAME integration.match_gc_silence
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/match_gc_silence.sh $<TARGET_FILE:trot>)
+  set_tests_properties(integration.match_gc_silence PROPERTIES LABELS "integration" TIMEOUT 300)
+endif()

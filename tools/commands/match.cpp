@@ -28,6 +28,7 @@ struct MatchOptions {
   bool realtime = false;
   std::string out = "match_out";
   double teamLoss = 0.0;
+  double gcSilenceAfter = -1.0;  // failure injection: the GameController goes silent (s of sim time)
   int players = 4;
   std::vector<std::string> overrides;
 };
@@ -162,7 +163,8 @@ int runMatch(const MatchOptions& o) {
     world.step(dt);
     auto t4 = std::chrono::steady_clock::now();
     stages.physicsS += seconds(t0, t4);
-    if (referee.step(dt)) router.broadcast(referee.packet().data(), referee.packet().size());
+    const bool silent = o.gcSilenceAfter >= 0.0 && simTime >= o.gcSilenceAfter;
+    if (referee.step(dt) && !silent) router.broadcast(referee.packet().data(), referee.packet().size());
     stages.refereeS += seconds(t4, std::chrono::steady_clock::now());
     simTime += dt;
     ++step;
@@ -210,6 +212,7 @@ int runMatch(const MatchOptions& o) {
                       {"cognition_cycles", runtime.cognitionCycles()},
                       {"motion_cycles", runtime.motionCycles()},
                       {"watchdog_trips", runtime.watchdogTrips()},
+                      {"gamecontroller", runtime.statsJson().value("gamecontroller", nlohmann::json::object())},
                       {"frames_rendered", players[static_cast<std::size_t>(i)].backend->framesRendered()},
                       {"final_pose", {std::round(r.x), std::round(r.y), std::round(r.theta * 1000.0) / 1000.0}}});
   }
@@ -258,6 +261,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--out", o->out, "output folder (summary.json, field.png, heatmap.png, track.csv, red1.log)");
   cmd->add_option("--players", o->players, "players per team")->check(CLI::Range(1, 4));
   cmd->add_option("--team-loss", o->teamLoss, "fraction of team messages dropped")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--gc-silence-after", o->gcSilenceAfter, "failure injection: stop GameController packets after this many simulated seconds");
   cmd->add_option("--set", o->overrides, "firmware config override key=value (repeatable)");
   cmd->callback([o] {
     try {
