@@ -1,5 +1,7 @@
 #include "trot/vision/vision_module.hpp"
 
+#include "trot/framework/field_model.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include <numbers>
@@ -95,8 +97,8 @@ class Vision final : public Module {
 }  // namespace
 
 void declareVisionConfig(ConfigSchema& s) {
-  s.addString("vision.color_table", "data/colortables/default.ctab", {},
-              "colour-table file (trot colortable train); relative paths from the working directory");
+  s.addString("vision.color_table", "", {},
+              "colour-table file (trot colortable train); empty: colortables/default.ctab of the data folder");
   s.addBool("vision.use_camera_pose", true,
             "take the camera pose from CameraPose (motion's camera-pose provider); else the fixed pose below");
   s.addDouble("vision.fixed_camera_height_mm", 250.0, 50.0, 1000.0, "camera height of the fixed pose");
@@ -110,6 +112,9 @@ void declareVisionConfig(ConfigSchema& s) {
 VisionParameters visionParametersFrom(const Config& config) {
   VisionParameters p;
   p.colorTablePath = config.getString("vision.color_table");
+  // The default is found like every other data file, so the firmware sees its table whatever
+  // its working directory ($TROT_DATA_DIR, the installed share folder, then the source tree).
+  if (p.colorTablePath.empty()) p.colorTablePath = dataPath("colortables/default.ctab");
   p.useCameraPose = config.getBool("vision.use_camera_pose");
   p.fixedCameraHeightMm = static_cast<float>(config.getDouble("vision.fixed_camera_height_mm"));
   p.fixedCameraTiltDownDeg = static_cast<float>(config.getDouble("vision.fixed_camera_tilt_down_deg"));

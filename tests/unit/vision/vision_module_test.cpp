@@ -12,6 +12,7 @@
 #include "trot/framework/config.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/percepts.hpp"
+#include "trot/framework/field_model.hpp"
 #include "trot/vision/color_table_file.hpp"
 #include "trot/vision/vision_module.hpp"
 #include "vision_test_support.hpp"
@@ -100,7 +101,8 @@ TEST(VisionModule, ConfigKeysAreDeclared) {
   Config config(schema);
   config.applyOverride("vision.ball_diameter_mm=100");
   EXPECT_FLOAT_EQ(visionParametersFrom(config).recognition.ballDiameterMm, 100.0F);
-  EXPECT_EQ(visionParametersFrom(config).colorTablePath, "data/colortables/default.ctab");
+  EXPECT_EQ(visionParametersFrom(config).colorTablePath, trot::dataPath("colortables/default.ctab"));
+  EXPECT_TRUE(std::filesystem::exists(visionParametersFrom(config).colorTablePath));
 }
 
 }  // namespace
