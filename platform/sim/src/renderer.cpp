@@ -207,8 +207,11 @@ void Renderer::castRay(const V3& o, const V3& d, const int* candidates, int coun
     const double x = o[0] + t * d[0], y = o[1] + t * d[1];
     hit.t = t;
     const double extX = field_.halfLength() + field_.fringeEnd, extY = field_.halfWidth() + field_.fringeSide;
-    const int i = static_cast<int>((x + extX) / kGroundCellMm), j = static_cast<int>((y + extY) / kGroundCellMm);
-    if (x + extX >= 0.0 && y + extY >= 0.0 && i < groundW_ && j < groundH_) {
+    // Compare in double before converting: a ray grazing the horizon hits the ground so far away
+    // that the cell index would overflow an int.
+    const double ci = (x + extX) / kGroundCellMm, cj = (y + extY) / kGroundCellMm;
+    if (ci >= 0.0 && cj >= 0.0 && ci < groundW_ && cj < groundH_) {
+      const int i = static_cast<int>(ci), j = static_cast<int>(cj);
       const auto at = static_cast<std::size_t>(j) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(i);
       hit.colour = static_cast<SymbolicColor>(groundLabel_[at]);
       hit.light = groundLight_[at];
@@ -303,8 +306,10 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
         if (hit.object >= 0 && hit.t < 1e299) {
           // Objects take the hall lighting of the carpet below them.
           const double extX = field_.halfLength() + field_.fringeEnd, extY = field_.halfWidth() + field_.fringeSide;
-          const int gi = std::clamp(static_cast<int>((camera.position[0] + hit.t * d[0] + extX) / kGroundCellMm), 0, groundW_ - 1);
-          const int gj = std::clamp(static_cast<int>((camera.position[1] + hit.t * d[1] + extY) / kGroundCellMm), 0, groundH_ - 1);
+          const int gi = static_cast<int>(std::clamp((camera.position[0] + hit.t * d[0] + extX) / kGroundCellMm, 0.0,
+                                                     static_cast<double>(groundW_ - 1)));
+          const int gj = static_cast<int>(std::clamp((camera.position[1] + hit.t * d[1] + extY) / kGroundCellMm, 0.0,
+                                                     static_cast<double>(groundH_ - 1)));
           light *= groundLight_[static_cast<std::size_t>(gj) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(gi)];
         }
         const auto& yuv = yuvOf_[static_cast<std::size_t>(hit.colour)];
