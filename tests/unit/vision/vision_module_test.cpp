@@ -1,7 +1,6 @@
 // The Vision module end to end on a crafted frame, with and without a colour table, and the
 // rule that a frame costs no heap allocation. Global operator new is replaced in this test
 // binary to count allocations; the replacement only counts, it changes nothing else.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -15,23 +14,9 @@
 #include "trot/framework/field_model.hpp"
 #include "trot/vision/color_table_file.hpp"
 #include "trot/vision/vision_module.hpp"
+#include "counting_new.hpp"
 #include "vision_test_support.hpp"
 
-namespace {
-std::atomic<std::uint64_t> gAllocations{0};
-std::atomic<bool> gCounting{false};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (gCounting.load(std::memory_order_relaxed)) gAllocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace trot::vision {
 namespace {
@@ -87,11 +72,13 @@ TEST(VisionModule, FindsTheBallWithATable) {
 TEST(VisionModule, NoAllocationPerFrame) {
   Harness h(writeTable());
   h.run();  // warm-up
-  gAllocations = 0;
-  gCounting = true;
-  for (int i = 0; i < 200; ++i) h.run();
-  gCounting = false;
-  EXPECT_EQ(gAllocations.load(), 0U);
+  std::uint64_t allocations = 0;
+  {
+    const trot::testing::AllocationCounter counter;
+    for (int i = 0; i < 200; ++i) h.run();
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0U);
   EXPECT_TRUE(h.blackboard.get<BallPercept>().seen);
 }
 
