@@ -5,19 +5,22 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string_view>
+#include <utility>
 
-#include "body_kinematics.hpp"
-#include "trot/sim/ball_effects.hpp"
+#include <Eigen/Geometry>
+
 
 namespace trot::sim {
 namespace {
 constexpr double kM = 0.001;  // Box2D works in metres; the world in millimetres
 constexpr double kStanceToleranceMm = 10.0;
 constexpr double kBallMinSpeedMmS = 10.0;
+constexpr double kBallLevelFrontMm = 100.0;  // body frame: the front of what stops a ball
+// Collision categories: goal walls, robot trunks, robots at ball height, the ball.
+constexpr std::uint16_t kWallBits = 0x1, kTrunkBits = 0x2, kBallLevelBits = 0x4, kBallBits = 0x8;
 
-std::string_view motionName(const hal::JointTargets& t) {
-  return {t.motion.data(), strnlen(t.motion.data(), t.motion.size())};
-}
+std::string_view motionName(const std::array<char, 32>& name) { return {name.data(), strnlen(name.data(), name.size())}; }
 
 b2Body* staticBox(b2World& world, double cx, double cy, double hx, double hy) {
   b2BodyDef def;
@@ -34,7 +37,10 @@ b2Body* staticBox(b2World& world, double cx, double cy, double hx, double hy) {
 }  // namespace
 
 World::World(const FieldModel& field, WorldOptions options, std::uint64_t seed)
-    : field_(field), options_(options), rng_(Rng::stream(seed, 0x574F524C44)),
+    : field_(field), options_(std::move(options)),
+      model_(motion::loadRobotModel(options_.robotFile.empty() ? motion::defaultRobotModelPath() : options_.robotFile)),
+      library_(motion::loadMotionLibrary(options_.motionDir.empty() ? motion::defaultMotionDir() : options_.motionDir, model_)),
+      rng_(Rng::stream(seed, 0x574F524C44)),
       physics_(std::make_unique<b2World>(b2Vec2(0.0F, 0.0F))) {
   for (const auto& goal : field_.goals) {
     const double out = goal.x > 0 ? 1.0 : -1.0;
@@ -58,6 +64,8 @@ World::World(const FieldModel& field, WorldOptions options, std::uint64_t seed)
   fixture.restitution = static_cast<float>(options_.ballRestitution);
   fixture.restitutionThreshold = 0.05F;
   fixture.friction = 0.1F;
+  fixture.filter.categoryBits = kBallBits;
+  fixture.filter.maskBits = kWallBits | kBallLevelBits;
   ball_->CreateFixture(&fixture);
 }
 
@@ -75,14 +83,32 @@ int World::addRobot(Uniform team, int player, double x, double y, double theta) 
   def.position.Set(static_cast<float>(x * kM), static_cast<float>(y * kM));
   def.angle = static_cast<float>(theta);
   r.body = physics_->CreateBody(&def);
+  // Two outlines: the trunk (the model's body, 30 x 18 cm) meets other robots and the goals; at
+  // ball height only the legs and the belly behind the front legs stop the ball, so a ball can
+  // sit under the chin between the front paws (the shots' near areas start at x = 140 mm).
+  const double halfLength = model_.body.length / 2.0, halfWidth = model_.body.width / 2.0;
   b2PolygonShape shape;
-  shape.SetAsBox(0.15F, 0.09F);  // the ERS-7 body, 30 x 18 cm
+  shape.SetAsBox(static_cast<float>(halfLength * kM), static_cast<float>(halfWidth * kM));
   b2FixtureDef fixture;
   fixture.shape = &shape;
-  fixture.density = 30.0F;  // about 1.6 kg
+  fixture.density = static_cast<float>(model_.body.massG / 1000.0 / (4.0 * halfLength * halfWidth * kM * kM));
   fixture.friction = 0.3F;
   fixture.restitution = 0.2F;
+  fixture.filter.categoryBits = kTrunkBits;
+  fixture.filter.maskBits = kWallBits | kTrunkBits;
   r.body->CreateFixture(&fixture);
+  b2PolygonShape low;
+  const double lowFront = kBallLevelFrontMm, lowBack = -halfLength;
+  low.SetAsBox(static_cast<float>((lowFront - lowBack) / 2.0 * kM), static_cast<float>(halfWidth * kM),
+               b2Vec2(static_cast<float>((lowFront + lowBack) / 2.0 * kM), 0.0F), 0.0F);
+  b2FixtureDef lowFixture;
+  lowFixture.shape = &low;
+  lowFixture.density = 0.0F;
+  lowFixture.friction = 0.3F;
+  lowFixture.restitution = 0.2F;
+  lowFixture.filter.categoryBits = kBallLevelBits;
+  lowFixture.filter.maskBits = kBallBits;
+  r.body->CreateFixture(&lowFixture);
   r.x = x;
   r.y = y;
   r.theta = theta;
@@ -97,6 +123,10 @@ void World::placeBall(double x, double y) {
   ball_->SetTransform(b2Vec2(static_cast<float>(x * kM), static_cast<float>(y * kM)), 0.0F);
   ball_->SetLinearVelocity(b2Vec2(0.0F, 0.0F));
   ball_->SetAngularVelocity(0.0F);
+}
+
+void World::setBallVelocity(double vx, double vy) {
+  ball_->SetLinearVelocity(b2Vec2(static_cast<float>(vx * kM), static_cast<float>(vy * kM)));
 }
 
 void World::placeRobot(int i, double x, double y, double theta) {
@@ -117,7 +147,11 @@ void World::setRemoved(int i, bool removed) {
 }
 
 void World::legOdometry(SimRobot& r, double dt) {
-  const auto feet = footPositions(r.angles);
+  std::array<std::array<double, 3>, hal::kLegCount> feet{};
+  for (motion::Leg leg : motion::kLegs) {
+    const Eigen::Vector3d f = motion::footPosition(model_, leg, r.angles);
+    feet[motion::legIndex(leg)] = {f.x(), f.y(), f.z()};
+  }
   double minZ = 1e9;
   for (const auto& f : feet) minZ = std::min(minZ, f[2]);
   std::array<bool, hal::kLegCount> stance{};
@@ -161,21 +195,47 @@ void World::legOdometry(SimRobot& r, double dt) {
 }
 
 void World::applyBallEffect(SimRobot& r, int index) {
-  const BallEffect* effect = findBallEffect(motionName(r.targets));
+  const std::string_view name = motionName(r.targets.motion);
   const std::uint16_t stepNo = r.targets.motionStep;
-  if (effect == nullptr || stepNo < effect->firstStep) {
+  // A motion starts when its name appears or its step runs back: its effect is in the robot's
+  // frame at that moment (motion_file.hpp).
+  if (name != motionName(r.lastMotion) || stepNo < r.lastMotionStep || name.empty()) {
+    r.motionStartX = r.x;
+    r.motionStartY = r.y;
+    r.motionStartTheta = r.theta;
     r.kickDone = false;
+    r.holding = false;
+  }
+  r.lastMotion = r.targets.motion;
+  r.lastMotionStep = stepNo;
+  if (name.empty()) return;
+  const motion::BallEffectQuery q = library_.ballEffect(name, stepNo);
+  if (!q.known || !q.inContact) {
+    r.holding = false;
     return;
   }
-  if (r.kickDone || stepNo > effect->lastStep) return;
-  const double c = std::cos(r.theta), s = std::sin(r.theta);
-  const double px = r.x + c * effect->pointX - s * effect->pointY, py = r.y + s * effect->pointX + c * effect->pointY;
-  if (std::hypot(ballX() - px, ballY() - py) > effect->reachMm + field_.ballDiameter / 2.0) return;
+  const motion::BallEffect& e = q.effect;
+  const double c = std::cos(r.motionStartTheta), s = std::sin(r.motionStartTheta);
+  const double px = r.motionStartX + c * e.pointX - s * e.pointY;
+  const double py = r.motionStartY + s * e.pointX + c * e.pointY;
+  const bool inReach = std::hypot(ballX() - px, ballY() - py) <= e.reachMm;
+  if (e.speedMmPerS <= 0.0F) {
+    // Held (trap, catch, saves): the ball stops and stays while the contact phase lasts.
+    if (!r.holding && !inReach) return;
+    if (!r.holding) {
+      if (lastTouch_ != index) ++r.touches;
+      lastTouch_ = index;
+    }
+    r.holding = true;
+    ball_->SetLinearVelocity(r.body->GetLinearVelocity());
+    return;
+  }
+  if (r.kickDone || !inReach) return;
   r.kickDone = true;
   ++r.kicks;
   lastTouch_ = index;
-  const double heading = r.theta + effect->directionDeg * 3.14159265358979 / 180.0 + 0.05 * rng_.normal();
-  const double speed = effect->speedMmS * (1.0 + 0.1 * rng_.normal());
+  const double heading = r.motionStartTheta + e.directionRad + options_.kickDirectionSigmaRad * rng_.normal();
+  const double speed = e.speedMmPerS * std::max(0.0, 1.0 + options_.kickSpeedSigma * rng_.normal());
   ball_->SetLinearVelocity(b2Vec2(static_cast<float>(std::cos(heading) * speed * kM), static_cast<float>(std::sin(heading) * speed * kM)));
 }
 
@@ -221,15 +281,21 @@ void World::step(double dt) {
 
 CameraView World::camera(int i) const {
   const SimRobot& r = robot(i);
-  Vec3 position{};
-  Mat3 rotation{};
-  cameraInBody(r.angles, position, rotation);
-  Mat3 body = multiply(rotZ(r.theta), rotY(r.bodyPitch));
-  if (r.fallen) body = multiply(body, rotX(1.4));  // lying on its side
-  const Vec3 p = sim::apply(body, position);
+  motion::BodyPose pose;
+  pose.pitch = r.bodyPitch;
+  pose.height = r.fallen ? 60.0 : r.bodyHeight;
+  Eigen::Isometry3d body = Eigen::Translation3d(r.x, r.y, 0.0) * Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ()) *
+                           motion::bodyInGround(pose);
+  if (r.fallen) body.rotate(Eigen::AngleAxisd(1.4, Eigen::Vector3d::UnitX()));  // lying on its side
+  const Eigen::Isometry3d cam = body * motion::cameraInBody(model_, r.angles);
   CameraView view;
-  view.position = {r.x + p[0], r.y + p[1], std::max(30.0, (r.fallen ? 60.0 : r.bodyHeight) + p[2])};
-  view.rotation = multiply(body, rotation);
+  view.position = {cam.translation().x(), cam.translation().y(), std::max(30.0, cam.translation().z())};
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) view.rotation[static_cast<std::size_t>(3 * row + col)] = cam.linear()(row, col);
+  view.width = model_.camera.width;
+  view.height = model_.camera.height;
+  view.fovX = model_.camera.fovX;
+  view.fovY = model_.camera.fovY;
   return view;
 }
 

@@ -1,11 +1,12 @@
 // Physics glue: legs move the body, still legs do not, the ball rolls, slows, rebounds, and
-// kicks act only in the contact phase within reach.
+// kicks act only in the contact phase within reach. Feet come from the motion library's
+// kinematics and kicks from its ball-effect table (the same ones the firmware plays).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 
-#include "../../../platform/sim/src/body_kinematics.hpp"
+#include "trot/motion/kinematics.hpp"
 #include "trot/sim/world.hpp"
 
 using namespace trot;
@@ -28,7 +29,20 @@ World makeWorld(double slip = 0.0, double noise = 0.0) {
   WorldOptions o;
   o.slip = slip;
   o.gaitNoise = noise;
+  o.kickDirectionSigmaRad = 0.0;
+  o.kickSpeedSigma = 0.0;
   return World(loadField(defaultFieldPath()), o, 1);
+}
+
+std::array<Eigen::Vector3d, 4> feetOf(const World& w, int r) {
+  return motion::footPositions(w.robotModel(), w.robot(r).angles);
+}
+
+hal::JointTargets playing(const char* name, std::uint16_t step) {
+  hal::JointTargets t = stand();
+  std::strncpy(t.motion.data(), name, t.motion.size() - 1);
+  t.motionStep = step;
+  return t;
 }
 
 void run(World& w, int steps) {
@@ -48,7 +62,7 @@ TEST(World, StillLegsDoNotMove) {
   EXPECT_NEAR(w.robot(r).y, start.y, 1e-3);
   EXPECT_NEAR(w.robot(r).theta, start.theta, 1e-4);
   double meanZ = 0.0;
-  for (const auto& f : footPositions(w.robot(r).angles)) meanZ += f[2] / 4.0;
+  for (const auto& f : feetOf(w, r)) meanZ += f.z() / 4.0;
   EXPECT_NEAR(w.robot(r).bodyHeight, -meanZ, 1.0);
 }
 
@@ -58,12 +72,12 @@ TEST(World, StanceFeetPushingBackMoveTheBodyForward) {
   w.setTargets(r, stand(0.2F));
   run(w, 200);  // settle at the start of the stroke
   const double x0 = w.robot(r).x;
-  const auto before = footPositions(w.robot(r).angles);
+  const auto before = feetOf(w, r);
   w.setTargets(r, stand(-0.2F));
   run(w, 200);
-  const auto after = footPositions(w.robot(r).angles);
+  const auto after = feetOf(w, r);
   double stroke = 0.0;
-  for (std::size_t l = 0; l < 4; ++l) stroke += (before[l][0] - after[l][0]) / 4.0;
+  for (std::size_t l = 0; l < 4; ++l) stroke += (before[l].x() - after[l].x()) / 4.0;
   EXPECT_GT(stroke, 40.0);
   EXPECT_NEAR(w.robot(r).x - x0, stroke, 2.0);
   EXPECT_NEAR(w.robot(r).y, -1000.0, 1.0);
@@ -81,19 +95,23 @@ TEST(World, StanceFeetPushingBackMoveTheBodyForward) {
 TEST(World, BallRollsSlowsAndRebounds) {
   World w = makeWorld();
   w.placeBall(2000.0, 0.0);
-  // Kick it with a robot: the forward kick's contact phase, ball within reach.
+  // Kick it with a robot: the FC forward shot's contact phase (steps 24..65, point 235 mm ahead,
+  // reach 50 mm, 1800 mm/s), ball within reach.
+  const motion::KeyframeMotion* shot = w.motions().find("shot_fc_forward");
+  ASSERT_NE(shot, nullptr);
+  ASSERT_TRUE(shot->hasContact);
   const int r = w.addRobot(Uniform::Red, 1, 1800.0, 0.0, 0.0);
-  w.placeBall(1990.0, 0.0);
-  hal::JointTargets t = stand();
-  std::strncpy(t.motion.data(), "kick_forward", t.motion.size() - 1);
-  t.motionStep = 5;  // before contact: nothing happens
-  w.setTargets(r, t);
-  run(w, 1);
+  w.placeBall(1800.0 + shot->effect.pointX, 0.0);
+  w.setTargets(r, playing("shot_fc_forward", static_cast<std::uint16_t>(shot->contactFirst - 5)));
+  run(w, 1);  // before contact: nothing happens
   EXPECT_LT(w.ballSpeed(), 1.0);
-  t.motionStep = 25;
-  w.setTargets(r, t);
+  w.setTargets(r, playing("shot_fc_forward", static_cast<std::uint16_t>(shot->contactFirst)));
   run(w, 1);
-  EXPECT_GT(w.ballSpeed(), 1500.0);
+  EXPECT_NEAR(w.ballSpeed(), shot->effect.speedMmPerS, 50.0);
+  EXPECT_EQ(w.robot(r).kicks, 1);
+  // One kick per motion, however long the contact phase lasts.
+  w.setTargets(r, playing("shot_fc_forward", static_cast<std::uint16_t>(shot->contactFirst + 1)));
+  run(w, 1);
   EXPECT_EQ(w.robot(r).kicks, 1);
   // It reaches the yellow goal's back wall (x = 3000) and comes back, slowing down.
   double maxX = 0.0;
@@ -112,13 +130,65 @@ TEST(World, KickOutOfReachDoesNothing) {
   World w = makeWorld();
   const int r = w.addRobot(Uniform::Blue, 2, 0.0, 0.0, 0.0);
   w.placeBall(800.0, 0.0);
-  hal::JointTargets t = stand();
-  std::strncpy(t.motion.data(), "kick_forward", t.motion.size() - 1);
-  for (std::uint16_t s = 0; s < 60; ++s) {
-    t.motionStep = s;
-    w.setTargets(r, t);
+  const motion::KeyframeMotion* shot = w.motions().find("shot_fc_forward");
+  ASSERT_NE(shot, nullptr);
+  for (int s = 0; s < shot->totalSteps; ++s) {
+    w.setTargets(r, playing("shot_fc_forward", static_cast<std::uint16_t>(s)));
     w.step(kDt);
   }
   EXPECT_EQ(w.robot(r).kicks, 0);
   EXPECT_NEAR(w.ballX(), 800.0, 1e-3);
+}
+
+TEST(World, UnknownMotionDoesNothing) {
+  World w = makeWorld();
+  const int r = w.addRobot(Uniform::Blue, 2, 0.0, 0.0, 0.0);
+  w.placeBall(230.0, 0.0);
+  for (std::uint16_t s = 0; s < 100; ++s) {
+    w.setTargets(r, playing("kick_forward", s));  // not a motion of the library
+    w.step(kDt);
+  }
+  EXPECT_EQ(w.robot(r).kicks, 0);
+  EXPECT_NEAR(w.ballX(), 230.0, 1e-3);
+}
+
+TEST(World, ShotGoesAlongItsDirectionInTheFrameOfTheMotionStart) {
+  World w = makeWorld();
+  const motion::KeyframeMotion* shot = w.motions().find("shot_nl_left");
+  ASSERT_NE(shot, nullptr);
+  const double theta = 0.5;
+  const int r = w.addRobot(Uniform::Red, 1, 0.0, 0.0, theta);
+  const double c = std::cos(theta), s = std::sin(theta);
+  w.placeBall(c * shot->effect.pointX - s * shot->effect.pointY, s * shot->effect.pointX + c * shot->effect.pointY);
+  w.setTargets(r, playing("shot_nl_left", 0));
+  run(w, 1);
+  w.setTargets(r, playing("shot_nl_left", static_cast<std::uint16_t>(shot->contactFirst)));
+  const double bx = w.ballX(), by = w.ballY();
+  run(w, 20);
+  EXPECT_EQ(w.robot(r).kicks, 1);
+  const double heading = std::atan2(w.ballY() - by, w.ballX() - bx);
+  EXPECT_NEAR(std::remainder(heading - theta - shot->effect.directionRad, 2 * 3.14159265358979), 0.0, 0.05);
+}
+
+TEST(World, TrapHoldsTheBallDuringItsContactPhase) {
+  World w = makeWorld();
+  const motion::KeyframeMotion* trap = w.motions().find("trap");
+  ASSERT_NE(trap, nullptr);
+  ASSERT_EQ(trap->effect.speedMmPerS, 0.0F);
+  const int r = w.addRobot(Uniform::Red, 1, 0.0, 0.0, 0.0);
+  w.setTargets(r, stand());
+  run(w, 200);
+  w.placeBall(trap->effect.pointX + 60.0, 0.0);
+  for (int s = 0; s < trap->contactFirst; ++s) {
+    w.setTargets(r, playing("trap", static_cast<std::uint16_t>(s)));
+    w.step(kDt);
+  }
+  // A slow ball rolling at the robot is stopped in the contact phase and stays.
+  w.setBallVelocity(-200.0, 0.0);
+  for (int s = trap->contactFirst; s <= trap->contactLast; ++s) {
+    w.setTargets(r, playing("trap", static_cast<std::uint16_t>(s)));
+    w.step(kDt);
+    EXPECT_LT(w.ballSpeed(), 10.0) << "step " << s;
+  }
+  EXPECT_EQ(w.lastTouch(), r);
 }

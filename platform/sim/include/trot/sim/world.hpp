@@ -3,13 +3,19 @@
 // robot's joints follow their targets through a servo lag; its body moves only as its stance
 // feet push it (leg odometry from the joint angles, with configurable slip and gait noise), so a
 // robot that does not move its legs does not move. Kicks and traps touch the ball only in the
-// contact phase of a motion, from the ball-effect table (ball_effects.hpp).
+// contact phase of a motion, from the motion library's ball-effect table
+// (trot/motion/motion_file.hpp), and the feet and camera come from the motion library's
+// kinematics (trot/motion/kinematics.hpp) on the one robot model (data/robots/ers7.yaml).
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "trot/framework/field_model.hpp"
 #include "trot/hal/types.hpp"
+#include "trot/motion/kinematics.hpp"
+#include "trot/motion/motion_file.hpp"
+#include "trot/motion/robot_model.hpp"
 #include "trot/sim/renderer.hpp"
 #include "trot/util/rng.hpp"
 
@@ -24,6 +30,10 @@ struct WorldOptions {
   double servoTimeConstantS = 0.03;  // first-order lag of the joint servos
   double ballDamping = 0.5;          // 1/s: rolling friction of the ball on carpet
   double ballRestitution = 0.6;      // rebound off robots and goal walls
+  double kickDirectionSigmaRad = 0.05;  // s.d. of a shot's direction around its effect's
+  double kickSpeedSigma = 0.1;          // relative s.d. of a shot's speed
+  std::string robotFile;  // robot model; empty: motion::defaultRobotModelPath()
+  std::string motionDir;  // motion files; empty: motion::defaultMotionDir()
 };
 
 struct SimRobot {
@@ -40,6 +50,11 @@ struct SimRobot {
   bool fallen = false;
   std::array<bool, hal::kJointCount> jointStuck{};
   bool kickDone = false;  // the current motion already touched the ball
+  // The robot's pose when the playing motion started (ball effects are in that frame).
+  double motionStartX = 0.0, motionStartY = 0.0, motionStartTheta = 0.0;
+  std::array<char, 32> lastMotion{};
+  std::uint16_t lastMotionStep = 0;
+  bool holding = false;  // a hold effect (trap, catch, save) has the ball
   // Figures for the match summary.
   double distanceMm = 0.0;
   int kicks = 0;
@@ -67,6 +82,7 @@ class World {
   double ballY() const;
   double ballSpeed() const;  // mm/s
   void placeBall(double x, double y);
+  void setBallVelocity(double vx, double vy);  // mm/s
   void placeRobot(int i, double x, double y, double theta);
   void setRemoved(int i, bool removed);
   // The robot that touched the ball last (-1: none yet).
@@ -76,6 +92,8 @@ class World {
   // The scene as robot `viewer` sees it (its own body left out).
   const Scene& scene(int viewer);
   const FieldModel& field() const { return field_; }
+  const motion::RobotModel& robotModel() const { return model_; }
+  const motion::MotionLibrary& motions() const { return library_; }
   double time() const { return time_; }
 
  private:
@@ -84,6 +102,8 @@ class World {
 
   FieldModel field_;
   WorldOptions options_;
+  motion::RobotModel model_;
+  motion::MotionLibrary library_;
   Rng rng_;
   std::unique_ptr<b2World> physics_;
   b2Body* ball_ = nullptr;
