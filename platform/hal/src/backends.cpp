@@ -3,6 +3,7 @@
 #include <mutex>
 #include <utility>
 
+#include "bridge/bridge_backend.hpp"
 #include "null/null_backend.hpp"
 
 namespace trot::hal {
@@ -35,14 +36,15 @@ void registerBackend(std::string_view name, BackendFactory factory) {
 std::vector<std::string> backendNames() {
   Registry& r = registry();
   std::lock_guard lock(r.mutex);
-  std::vector<std::string> names{"null"};
+  std::vector<std::string> names{"null", "bridge"};
   for (const auto& [n, f] : r.factories)
-    if (n != "null") names.push_back(n);
+    if (n != "null" && n != "bridge") names.push_back(n);
   return names;
 }
 
 std::unique_ptr<Backend> makeBackend(const BackendOptions& options, std::string& error) {
   if (options.kind == "null") return makeNull(options, error);
+  if (options.kind == "bridge") return BridgeBackend::create(options, error);
   BackendFactory factory = nullptr;
   {
     Registry& r = registry();

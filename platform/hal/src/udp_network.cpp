@@ -69,6 +69,14 @@ bool UdpNetwork::send(std::uint16_t port, const std::uint8_t* data, std::size_t 
   if (sendFd_ < 0) {
     sendFd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
     if (sendFd_ < 0) return false;
+    const int yes = 1;
+    ::setsockopt(sendFd_, SOL_SOCKET, SO_BROADCAST, &yes, sizeof yes);
+    // Sent from the bound address, so that receivers (a hub, teammates) can tell robots apart
+    // when several share one host on different loopback addresses.
+    sockaddr_in local{};
+    local.sin_family = AF_INET;
+    if (::inet_pton(AF_INET, bindAddress_.c_str(), &local.sin_addr) == 1 && local.sin_addr.s_addr != htonl(INADDR_ANY))
+      ::bind(sendFd_, reinterpret_cast<sockaddr*>(&local), sizeof local);
   }
   sockaddr_in address{};
   address.sin_family = AF_INET;

@@ -1,46 +1,17 @@
 #include "trot/protocol/gamecontroller.hpp"
 
-#include <bit>
+#include <array>
 #include <cstring>
+
+#include "byte_cursor.hpp"
 
 namespace trot::protocol::gc {
 namespace {
 constexpr std::array<char, 4> kDataHeader = {'R', 'G', 'm', 'e'};
 constexpr std::array<char, 4> kReturnHeader = {'R', 'G', 'r', 't'};
 
-// Little-endian field cursor over a buffer whose size has been checked by the caller.
-struct Reader {
-  const std::uint8_t* p;
-  std::size_t at = 0;
-  std::uint8_t u8() { return p[at++]; }
-  std::uint16_t u16() {
-    const auto v = static_cast<std::uint16_t>(p[at] | (p[at + 1] << 8));
-    at += 2;
-    return v;
-  }
-  std::int16_t i16() { return static_cast<std::int16_t>(u16()); }
-  float f32() {
-    std::uint32_t v = 0;
-    for (int i = 3; i >= 0; --i) v = (v << 8) | p[at + static_cast<std::size_t>(i)];
-    at += 4;
-    return std::bit_cast<float>(v);
-  }
-};
-
-struct Writer {
-  std::uint8_t* p;
-  std::size_t at = 0;
-  void u8(std::uint8_t v) { p[at++] = v; }
-  void u16(std::uint16_t v) {
-    p[at++] = static_cast<std::uint8_t>(v & 0xFFU);
-    p[at++] = static_cast<std::uint8_t>(v >> 8);
-  }
-  void i16(std::int16_t v) { u16(static_cast<std::uint16_t>(v)); }
-  void f32(float f) {
-    const auto v = std::bit_cast<std::uint32_t>(f);
-    for (int i = 0; i < 4; ++i) p[at++] = static_cast<std::uint8_t>(v >> (8 * i));
-  }
-};
+using Reader = ByteReader;
+using Writer = ByteWriter;
 
 ParseResult fail(Error error, std::size_t offset, std::string_view field, int value) {
   return ParseResult{error, offset, field, value};

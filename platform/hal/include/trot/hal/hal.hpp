@@ -73,6 +73,16 @@ class Network {
   virtual bool send(std::uint16_t port, const std::uint8_t* data, std::size_t size) = 0;
 };
 
+// Network settings a backend imposes: a bridge daemon decides where a robot's UDP ports live
+// (each simulated robot gets its own loopback address). Empty / zero fields keep the config.
+struct NetworkSettings {
+  std::string bindAddress;
+  std::string sendAddress;
+  std::uint16_t gameControllerPort = 0;
+  std::uint16_t returnPort = 0;
+  std::uint16_t teamPortBase = 0;
+};
+
 // A whole backend: one object per robot.
 class Backend {
  public:
@@ -95,6 +105,9 @@ class Backend {
   // Real time: start producing frames; stop() wakes any waiter.
   virtual void start() {}
   virtual void stop() {}
+  virtual NetworkSettings networkSettings() const { return {}; }
+  // Why the backend stopped delivering frames (daemon gone silent, session ended), or empty.
+  virtual std::string failure() const { return {}; }
 };
 
 struct BackendOptions {
@@ -104,6 +117,8 @@ struct BackendOptions {
   TimeNs motionPeriod = 5 * kNsPerMs;
   TimeNs cameraPeriod = 40 * kNsPerMs;
   std::string connect;           // bridge address
+  int connectTimeoutMs = 10000;  // bridge: how long to retry connecting
+  int silenceTimeoutMs = 5000;   // bridge: no frame for this long means the daemon is gone
   int team = 1;
   int player = 1;
 };
