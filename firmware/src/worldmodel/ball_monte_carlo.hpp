@@ -49,6 +49,7 @@ class TwoSetTracker final : public BallTracker {
   struct Sample {
     Vec2 value;
     float s = 0.0F;
+    float age = 0.0F;  // frames since drawn (positions only)
   };
   Vec2 velocityUpdate(const Vec2* observedVelocity);
   Vec2 randomPosition(const Vec2* observation);

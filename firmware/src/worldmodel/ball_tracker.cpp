@@ -32,10 +32,14 @@ std::string_view ballMethodName(BallMethod method) {
 BallTrackerParams literalBallParams(BallTrackerParams base) {
   base.injectNearObservation = false;
   base.velocityWindow = 2;
+  base.twoSetsVelocityWindow = 2;
   base.velocityMinObservations = 2;
   base.diffusion = 0.0F;
   base.diffusionV = 0.0F;
   base.drawVelocity = false;
+  base.ageCorrection = false;
+  base.gateDistance = 0.0F;
+  base.velocityBreak = 0.0F;
   return base;
 }
 

@@ -9,14 +9,14 @@ TwoSetTracker::TwoSetTracker(const BallTrackerParams& params, std::uint64_t seed
       positions_(static_cast<std::size_t>(std::max(1, params.samples))),
       velocities_(static_cast<std::size_t>(std::max(1, params.samples))),
       cumulative_(velocities_.size()),
-      velocityObserver_(params.velocityWindow, params.velocityMaxGap, params.velocityMinObservations) {
+      velocityObserver_(params.twoSetsVelocityWindow, params.velocityMaxGap, params.velocityMinObservations, params.velocityBreak) {
   reset();
 }
 
 void TwoSetTracker::reset() {
   rng_.reseed(seed_);
-  for (auto& sample : positions_) sample = {randomPosition(nullptr), 0.0F};
-  for (auto& sample : velocities_) sample = {randomVelocity(nullptr), 0.0F};
+  for (auto& sample : positions_) sample = {randomPosition(nullptr), 0.0F, 0.0F};
+  for (auto& sample : velocities_) sample = {randomVelocity(nullptr), 0.0F, 0.0F};
   velocityObserver_.reset();
   estimate_ = {};
   velocityValid_ = false;
@@ -67,7 +67,7 @@ Vec2 TwoSetTracker::velocityUpdate(const Vec2* observedVelocity) {
   float vx = 0, vy = 0, w = 0;
   for (auto& sample : velocities_) {
     if (sample.s < avgScore * static_cast<float>(rng_.uniform())) {
-      sample = {randomVelocity(observedVelocity), 0.0F};
+      sample = {randomVelocity(observedVelocity), 0.0F, 0.0F};
     } else if (sample.s > params_.thresholdV) {
       vx += sample.s * sample.value.x;
       vy += sample.s * sample.value.y;
@@ -88,7 +88,11 @@ const BallEstimate& TwoSetTracker::update(const Vec2* observation, std::int64_t 
   Vec2 vo;
   const bool haveVelocity = observation != nullptr && velocityObserver_.add(frame, *observation, vo);
   const Vec2* observedVelocity = haveVelocity ? &vo : nullptr;
+  // A change of motion: the old velocities are history, draw the set anew around v_o.
+  if (haveVelocity && velocityObserver_.broke())
+    for (auto& sample : velocities_) sample = {randomVelocity(observedVelocity), 0.0F, 0.0F};
 
+  const Vec2 previous = estimate_.velocity;
   const Vec2 ve = velocityUpdate(observedVelocity);
   if (params_.drawVelocity) {
     float running = 0.0F;
@@ -100,20 +104,45 @@ const BallEstimate& TwoSetTracker::update(const Vec2* observation, std::int64_t 
   // The printed motion step has no noise: all samples share v_e and move rigidly, so samples
   // placed by an early, wrong v_e never fall away from the cloud. A little diffusion lets them.
   const float spread = params_.diffusion * std::sqrt(static_cast<float>(dt));
+  // Age correction: v_e improves as observations come in; a sample drawn `age` frames ago is
+  // moved as if today's v_e had held since, i.e. by v_e plus the change of v_e times its age.
+  // `previous` is the velocity the samples moved by last frame (0 before any was known).
+  const Vec2 change = params_.ageCorrection ? Vec2{ve.x - previous.x, ve.y - previous.y} : Vec2{};
+  const auto frames = static_cast<float>(dt);
   for (auto& sample : positions_) {
     const Vec2 v = params_.drawVelocity ? drawVelocity(ve) : ve;
-    sample.value.x += v.x * static_cast<float>(dt);
-    sample.value.y += v.y * static_cast<float>(dt);
+    sample.value.x += v.x * frames + change.x * sample.age;
+    sample.value.y += v.y * frames + change.y * sample.age;
+    sample.age += frames;
     if (spread > 0.0F) {
       sample.value.x += rng_.normalf(0.0F, spread);
       sample.value.y += rng_.normalf(0.0F, spread);
     }
-    if (!params_.region.contains(sample.value)) sample = {randomPosition(observation), 0.0F};
+    if (!params_.region.contains(sample.value)) sample = {randomPosition(observation), 0.0F, 0.0F};
   }
   if (observation != nullptr) {
+    // A sample far beyond the noise of the observation is as good as out of the field. But when
+    // most of the set is that far, the observation itself may be the outlier: then only a
+    // detected change of motion (the velocity fit broke) clears the set.
+    float gate2 = params_.gateDistance * params_.gateDistance;
+    if (gate2 > 0.0F && !velocityObserver_.broke()) {
+      std::size_t far = 0;
+      for (const auto& sample : positions_) {
+        const float dx = sample.value.x - observation->x;
+        const float dy = sample.value.y - observation->y;
+        far += dx * dx + dy * dy > gate2 ? 1U : 0U;
+      }
+      if (2 * far > positions_.size()) gate2 = 0.0F;
+    }
     for (auto& sample : positions_) {
-      const float d = length({sample.value.x - observation->x, sample.value.y - observation->y});
-      sample.s = stepScore(sample.s, d, params_.tau, params_.maxUp, params_.maxDown);
+      const float dx = sample.value.x - observation->x;
+      const float dy = sample.value.y - observation->y;
+      const float d2 = dx * dx + dy * dy;
+      if (gate2 > 0.0F && d2 > gate2) {
+        sample = {randomPosition(observation), 0.0F, 0.0F};
+        continue;
+      }
+      sample.s = stepScore(sample.s, std::sqrt(d2), params_.tau, params_.maxUp, params_.maxDown);
     }
   }
   float total = 0.0F;
@@ -122,7 +151,7 @@ const BallEstimate& TwoSetTracker::update(const Vec2* observation, std::int64_t 
   float px = 0, py = 0, w = 0;
   for (auto& sample : positions_) {
     if (sample.s < avgScore * static_cast<float>(rng_.uniform())) {
-      sample = {randomPosition(observation), 0.0F};
+      sample = {randomPosition(observation), 0.0F, 0.0F};
     } else if (sample.s > params_.threshold) {
       px += sample.s * sample.value.x;
       py += sample.s * sample.value.y;

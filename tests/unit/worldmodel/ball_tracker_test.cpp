@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
 #include "trot/firmware/worldmodel/ball_experiment.hpp"
 #include "trot/firmware/worldmodel/ball_tracker.hpp"
+#include "trot/util/rng.hpp"
 
 namespace trot::worldmodel {
 namespace {
@@ -129,6 +131,57 @@ TEST(BallExperiment, TwoSetsPredictFarBetterThanHoldingTheLastObservation) {
   spec.trials = 20;
   spec.seed = 5;
   for (const auto& r : runBallExperiment(spec)) EXPECT_LT(r.prediction, 0.5 * r.holdLast) << (r.obstacle ? "obstacle" : "clear");
+}
+
+// The paper's ordering (section 3.3.4): at 150 samples the two-set method beats the
+// position-only one, and its tracking error is below the raw observations' while the ball is
+// seen. Three seeds of 20 trials: each below the raw error, and all 60 together by 5 % below
+// position-only (measured: 45.8 against 50.7 mm; per seed 49.2/50.5, 45.0/55.2, 43.1/46.5).
+TEST(BallExperiment, TwoSetsBeatPositionOnlyAt150Samples) {
+  double twoSum = 0.0, posSum = 0.0;
+  for (const std::uint64_t seed : {1U, 2U, 3U}) {
+    BallExperimentSpec spec;
+    spec.sampleCounts = {150};
+    spec.methods = {BallMethod::PositionOnly, BallMethod::TwoSets};
+    spec.trials = 20;
+    spec.seed = seed;
+    const BallExperimentRow* pos = nullptr;
+    const BallExperimentRow* two = nullptr;
+    const auto rows = runBallExperiment(spec);
+    for (const auto& r : rows)
+      if (!r.obstacle) (r.method == BallMethod::TwoSets ? two : pos) = &r;
+    ASSERT_TRUE(pos != nullptr && two != nullptr);
+    std::printf("seed %d: two-sets %.1f mm, pos %.1f mm, raw %.1f mm\n", static_cast<int>(seed), two->tracking, pos->tracking, two->raw);
+    EXPECT_LT(two->tracking, 0.95 * two->raw) << "seed " << seed;
+    twoSum += two->tracking / 3.0;
+    posSum += pos->tracking / 3.0;
+  }
+  EXPECT_LT(twoSum, 0.95 * posSum);
+}
+
+// Fig. 3.8 (right): kicked at (400, 900), rebounds at (-220, 1400) and (-50, 500). Three to six
+// frames after each rebound the two-set method is about as close as the Kalman filter.
+TEST(BallExperiment, TwoSetsFollowReboundsAboutAsWellAsKalman) {
+  BallScenarioSpec scenario;
+  double two = 0.0, kalman = 0.0;
+  const int trials = 20;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<int> rebounds;
+    const BallScenario s = makeReboundScenario(scenario, Rng::stream(9, static_cast<std::uint64_t>(trial)).next(), &rebounds);
+    ASSERT_EQ(rebounds.size(), 2U);
+    for (const BallMethod m : {BallMethod::TwoSets, BallMethod::Kalman}) {
+      BallTrackerParams p;
+      p.samples = 300;
+      auto tracker = makeBallTracker(m, p, Rng::stream(9, 100 + static_cast<std::uint64_t>(trial)).next());
+      const BallRunErrors e = runBallScenario(*tracker, s);
+      double sum = 0.0;
+      for (const int f : rebounds)
+        for (int k = 3; k <= 6; ++k) sum += e.perFrame[static_cast<std::size_t>(f + k)];
+      (m == BallMethod::TwoSets ? two : kalman) += sum / 8.0 / trials;
+    }
+  }
+  std::printf("error 3-6 frames after a rebound: two-sets %.1f mm, kalman %.1f mm\n", two, kalman);
+  EXPECT_LT(two, 1.2 * kalman);
 }
 
 }  // namespace

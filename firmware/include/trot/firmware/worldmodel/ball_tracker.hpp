@@ -50,12 +50,21 @@ struct BallTrackerParams {
   float injectSigma = 60.0F;          // mm
   float injectSigmaV = 8.0F;          // mm/frame, around the observed velocity
   int velocityWindow = 6;             // observations in the velocity fit; 2 = (p_o - p_last)/dt
+  int twoSetsVelocityWindow = 16;     // the same for two-sets, whose break detection (below)
+                                      // restarts the fit at a rebound, so it can afford a long one
   int velocityMaxGap = 12;            // frames; older observations leave the fit
   int velocityMinObservations = 3;    // v_o needs this many; 2 = from the second sighting on
-  float diffusion = 12.0F;            // mm per frame of position noise in the motion step
+  float diffusion = 25.0F;            // mm per frame of position noise in the motion step
   float diffusionV = 1.5F;            // mm/frame per frame of velocity noise
   bool drawVelocity = true;           // move each position sample by a velocity drawn from the
                                       // velocity set by score, not all by the mean v_e
+  bool ageCorrection = true;          // two-sets: a position sample moves as if the current v_e
+                                      // had held since it was drawn (p = p_birth + v_e * age)
+  float gateDistance = 250.0F;        // mm; a position sample farther from the observation is
+                                      // randomised like one out of the field (0: off)
+  float velocityBreak = 180.0F;       // mm (scaled by the extrapolation's uncertainty); two
+                                      // observations in a row this far off the fitted line
+                                      // restart the fit and the velocity set (0: off)
   // Kalman filter.
   float kalmanAccelSigma = 4.0F;        // mm/frame^2, white acceleration
   float kalmanRadialSigma = 64.0F;      // mm, along the line of sight (distance is the weak part)
