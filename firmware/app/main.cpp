@@ -49,7 +49,11 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario, "scenario config layer (YAML)")->check(CLI::ExistingFile);
   app.add_option("--set", overrides, "override a config key: key=value (repeatable)");
   app.add_flag("--dump-config", dumpConfig, "print the effective configuration and exit");
-  app.add_option("--connect", backendOptions.connect, "bridge: the hardware daemon's address");
+  app.add_option("--connect", backendOptions.connect, "bridge: the hardware daemon's address (unix:PATH, tcp:HOST:PORT)");
+  app.add_option("--connect-timeout-ms", backendOptions.connectTimeoutMs, "bridge: how long to retry connecting")
+      ->check(CLI::Range(0, 600000));
+  app.add_option("--silence-timeout-ms", backendOptions.silenceTimeoutMs, "bridge: a daemon silent this long is gone")
+      ->check(CLI::Range(10, 600000));
   app.add_option("--team", backendOptions.team, "team number")->check(CLI::Range(1, 254));
   app.add_option("--player", backendOptions.player, "player number")->check(CLI::Range(1, 20));
   app.add_option("--behaviors", behaviorsDir, "folder of Lua behaviours");
@@ -77,6 +81,8 @@ int main(int argc, char** argv) {
   spdlog::set_level(spdlog::level::from_str(config.getString("log.level")));
   backendOptions.motionPeriod = config.getInt("motion.period_ms") * trot::hal::kNsPerMs;
   backendOptions.cameraPeriod = config.getInt("cognition.period_ms") * trot::hal::kNsPerMs;
+  backendOptions.bindAddress = config.getString("network.bind_address");
+  backendOptions.sendAddress = config.getString("network.send_address");
 
   std::string error;
   auto backend = trot::hal::makeBackend(backendOptions, error);
@@ -84,6 +90,14 @@ int main(int argc, char** argv) {
     std::cerr << "trot-firmware: " << error << "\n";
     return 2;
   }
+  // A bridge daemon decides where this robot's ports are (several robots share one host).
+  const trot::hal::NetworkSettings network = backend->networkSettings();
+  if (!network.bindAddress.empty()) config.applyOverride("network.bind_address=" + network.bindAddress);
+  if (!network.sendAddress.empty()) config.applyOverride("network.send_address=" + network.sendAddress);
+  if (network.gameControllerPort != 0)
+    config.applyOverride("network.gamecontroller_port=" + std::to_string(network.gameControllerPort));
+  if (network.returnPort != 0) config.applyOverride("network.return_port=" + std::to_string(network.returnPort));
+  if (network.teamPortBase != 0) config.applyOverride("network.team_port_base=" + std::to_string(network.teamPortBase));
   trot::firmware::RuntimeOptions options;
   options.seed = backendOptions.seed;
   options.team = backendOptions.team;
@@ -101,7 +115,8 @@ int main(int argc, char** argv) {
     nlohmann::json realtime;
     if (backend->ownsTime()) {
       if (cycles == 0) {
-        while (!gStop) runtime.runLockstep(runtime.cognitionCycles() + 25);
+        while (!gStop && runtime.runLockstep(runtime.cognitionCycles() + 25)) {
+        }
       } else {
         runtime.runLockstep(cycles);
       }
@@ -111,10 +126,16 @@ int main(int argc, char** argv) {
                   {"memory_locked", report.memoryLocked}, {"memory_lock_error", report.memoryLockError}};
     }
     runtime.writeStatsToLog();
+    const std::string failure = backend->failure();
     if (printStats) {
       auto stats = runtime.statsJson();
       if (!realtime.is_null()) stats["realtime"] = realtime;
+      stats["backend_failure"] = failure;
       std::cout << stats.dump(2) << std::endl;
+    }
+    if (!failure.empty()) {
+      std::cerr << "trot-firmware: " << failure << "\n";
+      return 3;
     }
   } catch (const std::exception& e) {
     std::cerr << "trot-firmware: " << e.what() << "\n";

@@ -30,6 +30,9 @@ ConfigSchema makeConfigSchema() {
   s.addInt("network.team_port_base", 10000, 1, 65000, "team messages use this plus the team number");
   s.addString("network.bind_address", "127.0.0.1", {}, "address debug and game ports bind to");
   s.addDouble("gamecontroller.timeout_s", 5.0, 0.1, 600.0, "after this silence the robot falls back to its buttons");
+  s.addInt("gamecontroller.return_period_ms", 1000, 40, 60000, "how often return data goes to the GameController");
+  s.addInt("stage.GameControllerReturnSender.budget_us", 200, 10, 1000000, "budget of the GameController return stage");
+  s.addString("network.send_address", "127.0.0.1", {}, "where datagrams go (a broadcast address on a robot's LAN)");
   behaviors::declareBehaviorConfig(s);
   motion::declareMotionConfig(s);
   worldmodel::declareWorldModelConfig(s);

@@ -3,6 +3,7 @@
 #include "builtin_behavior.hpp"
 #include "trot/behaviors/lua_behavior.hpp"
 #include "gamecontroller/receiver.hpp"
+#include "gamecontroller/return_sender.hpp"
 #include "trot/motion/motion_control.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
@@ -65,6 +66,7 @@ std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
   worldmodel::addWorldModelModules(modules, env, &add);  // checks what the modules above write
   addBehavior(modules, env);
   worldmodel::addTeamSender(modules, env, &add);  // sends what the behaviour wrote
+  add(modules, env.config, makeGameControllerReturnSender(env));
   return modules;
 }
 

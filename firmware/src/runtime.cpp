@@ -39,6 +39,7 @@ Runtime::Runtime(const Config& config, hal::Backend& backend, RuntimeOptions opt
   auto& identity = cognition_->blackboard().get<RobotIdentity>();
   identity.team = static_cast<std::uint8_t>(options_.team);
   identity.player = static_cast<std::uint8_t>(options_.player);
+  openNetwork();
   if (!options_.logPath.empty()) {
     std::string error;
     if (!log_.open(options_.logPath, kMaxLogFrameBytes, error)) throw std::runtime_error(error);
@@ -47,6 +48,18 @@ Runtime::Runtime(const Config& config, hal::Backend& backend, RuntimeOptions opt
 }
 
 Runtime::~Runtime() { log_.close(); }
+
+void Runtime::openNetwork() {
+  // The ports this robot listens on; sending needs no setup. A port that cannot be opened is
+  // reported and the robot plays on without it (buttons instead of the GameController, no team).
+  const auto gameController = static_cast<std::uint16_t>(config_.getInt("network.gamecontroller_port"));
+  const auto team = static_cast<std::uint16_t>(config_.getInt("network.team_port_base") + options_.team);
+  for (const auto port : {gameController, team}) {
+    std::string error;
+    if (!backend_.network().open(port, error))
+      spdlog::error("network: cannot listen on UDP port {} ({}); playing on without it", port, error);
+  }
+}
 
 void Runtime::writeHeader() {
   std::uint8_t* payload = log_.begin(FrameKind::Header);
@@ -182,11 +195,8 @@ bool Runtime::cognitionCycle() {
   cognition_->stampRequest(++requestSequence_, now);
   requests_.publish(bb.get<MotionRequest>());
 
-  if (bb.has<NetworkOutbox>()) {
-    const auto& outbox = bb.get<NetworkOutbox>();
-    for (const auto& packet : outbox.pool.packets)
-      backend_.network().send(packet.port, outbox.pool.data(packet), packet.size);
-  }
+  if (bb.has<NetworkOutbox>()) sendPool(bb.get<NetworkOutbox>().pool);
+  if (bb.has<GameControllerReturn>()) sendPool(bb.get<GameControllerReturn>().pool);
 
   logCognitionCycle();
   const hal::TimeNs elapsed = clock.costNow() - costStart;
@@ -206,12 +216,18 @@ void Runtime::logCognitionCycle() {
   if (size > 0) log_.finish(size);
 }
 
-void Runtime::runLockstep(std::uint64_t cycles) {
+template <class Pool>
+void Runtime::sendPool(const Pool& pool) {
+  for (const auto& packet : pool.packets) backend_.network().send(packet.port, pool.data(packet), packet.size);
+}
+
+bool Runtime::runLockstep(std::uint64_t cycles) {
   while (cognitionCycleCount_.load() < cycles) {
-    if (!backend_.advance()) break;
+    if (!backend_.advance()) return false;
     motionCycle();
     cognitionCycle();
   }
+  return true;
 }
 
 RealtimeReport Runtime::runRealtime(std::uint64_t cycles, const std::atomic<bool>& stop) {
@@ -223,7 +239,9 @@ RealtimeReport Runtime::runRealtime(std::uint64_t cycles, const std::atomic<bool
     spdlog::warn("real time: memory locking refused ({}); page faults may add latency", report.memoryLockError);
   }
   std::atomic<bool> done{false};
-  auto finished = [&] { return stop.load() || done.load() || (cycles > 0 && cognitionCycleCount_.load() >= cycles); };
+  auto finished = [&] {
+    return stop.load() || done.load() || !backend_.alive() || (cycles > 0 && cognitionCycleCount_.load() >= cycles);
+  };
   auto raise = [&](int priority) {
     sched_param param{};
     param.sched_priority = priority;

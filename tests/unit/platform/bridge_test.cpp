@@ -270,7 +270,8 @@ TEST(BridgeSession, LockstepCarriesSensorsCameraAndTargets) {
   EXPECT_TRUE(departures.empty());
   EXPECT_EQ(frames.load(), kSteps / 8);
   EXPECT_TRUE(targetsEchoed.load());
-  EXPECT_NE(client->failure().find("the match is over"), std::string::npos) << client->failure();
+  EXPECT_FALSE(client->alive());
+  EXPECT_EQ(client->failure(), "") << "a finished session is not a failure";
 }
 
 TEST(BridgeSession, SilentFirmwareIsDroppedWithItsNameAndStep) {
@@ -323,6 +324,7 @@ TEST(BridgeSession, FirmwareReportsASilentDaemon) {
   ASSERT_NE(client, nullptr) << error;
   // The daemon never sends a step.
   EXPECT_FALSE(client->advance());
+  EXPECT_FALSE(client->alive());
   EXPECT_NE(client->failure().find("went silent"), std::string::npos) << client->failure();
   EXPECT_NE(client->failure().find(s.address), std::string::npos) << client->failure();
 }

@@ -47,7 +47,8 @@ class Runtime {
   bool cognitionCycle();
 
   // Lockstep: advance the backend one motion step at a time until `cognitionCycles` have run.
-  void runLockstep(std::uint64_t cognitionCycles);
+  // False when the backend stopped first (a bridge daemon ended the session or went silent).
+  bool runLockstep(std::uint64_t cognitionCycles);
   // Real time: two threads until `cognitionCycles` have run (0: until stop is set).
   RealtimeReport runRealtime(std::uint64_t cognitionCycles, const std::atomic<bool>& stop);
 
@@ -65,6 +66,9 @@ class Runtime {
     MotionInfo info;
   };
   void writeHeader();
+  void openNetwork();
+  template <class Pool>
+  void sendPool(const Pool& pool);
   void logCognitionCycle();
 
   const Config& config_;

@@ -105,8 +105,8 @@ bool BridgeBackend::handshake(std::string& error) {
   networkSettings_.gameControllerPort = plan.gameControllerPort;
   networkSettings_.returnPort = plan.returnPort;
   networkSettings_.teamPortBase = plan.teamPortBase;
-  network_ = std::make_unique<UdpNetwork>(networkSettings_.bindAddress.empty() ? "127.0.0.1" : networkSettings_.bindAddress,
-                                          networkSettings_.sendAddress.empty() ? "127.0.0.1" : networkSettings_.sendAddress);
+  network_ = std::make_unique<UdpNetwork>(networkSettings_.bindAddress.empty() ? options_.bindAddress : networkSettings_.bindAddress,
+                                          networkSettings_.sendAddress.empty() ? options_.sendAddress : networkSettings_.sendAddress);
   spdlog::info("bridge: connected to {} as {} ({}; network {} -> {})", options_.connect, pb::text(welcome.text),
                lockstep_ ? "lockstep" : "real time", networkSettings_.bindAddress, networkSettings_.sendAddress);
   return true;
@@ -119,7 +119,19 @@ void BridgeBackend::fail(std::string message) {
     failed_ = true;
     failure_ = std::move(message);
   }
+  alive_.store(false, std::memory_order_release);
   spdlog::error("{}", failure_);
+  changed_.notify_all();
+}
+
+void BridgeBackend::end(std::string message) {
+  {
+    std::lock_guard lock(mutex_);
+    if (failed_) return;
+    failed_ = true;  // no more frames, but nothing went wrong: failure() stays empty
+  }
+  alive_.store(false, std::memory_order_release);
+  spdlog::info("{}", message);
   changed_.notify_all();
 }
 
@@ -224,8 +236,14 @@ bool BridgeBackend::receiveStep(int timeoutMs) {
         parsed = pb::decode(link_.payload(), header.payloadSize, bye);
         if (!parsed.ok()) break;
         const char* reasons[] = {"the match is over", "this robot was removed", "the daemon shut down", "protocol error"};
-        fail("bridge " + options_.connect + ": session ended by the daemon after step " + std::to_string(lastStep_) + ": " +
-             reasons[static_cast<int>(bye.reason)] + (pb::text(bye.text).empty() ? "" : " (" + std::string(pb::text(bye.text)) + ")"));
+        std::string message = "bridge " + options_.connect + ": session ended by the daemon after step " +
+                              std::to_string(lastStep_) + ": " + reasons[static_cast<int>(bye.reason)] +
+                              (pb::text(bye.text).empty() ? "" : " (" + std::string(pb::text(bye.text)) + ")");
+        if (bye.reason == pb::ByeReason::Finished) {
+          end(std::move(message));
+        } else {
+          fail(std::move(message));
+        }
         return false;
       }
       default:

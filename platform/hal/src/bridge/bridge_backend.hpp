@@ -48,6 +48,7 @@ class BridgeBackend final : public Backend, Clock, Camera, JointSensors, JointAc
   void start() override;
   void stop() override;
   NetworkSettings networkSettings() const override { return networkSettings_; }
+  bool alive() const override { return alive_.load(std::memory_order_acquire); }
   std::string failure() const override;
 
  private:
@@ -65,6 +66,7 @@ class BridgeBackend final : public Backend, Clock, Camera, JointSensors, JointAc
   bool receiveStep(int timeoutMs);
   bool sendActuators(std::uint32_t sequence);
   void fail(std::string message);
+  void end(std::string message);  // the daemon ended the session properly
   void readerLoop();
 
   BackendOptions options_;
@@ -95,6 +97,7 @@ class BridgeBackend final : public Backend, Clock, Camera, JointSensors, JointAc
   std::uint64_t frameReadSequence_ = 0;
   bool stopping_ = false;
   bool failed_ = false;
+  std::atomic<bool> alive_{true};
   std::string failure_;
   std::thread reader_;
   HeldImu imu_;

@@ -49,4 +49,13 @@ struct NetworkOutbox {
   TROT_FIELDS(pool)
 };
 
+// GameController return data (32 bytes to the return port), kept apart from the team's outbox
+// so that each has one writer.
+struct GameControllerReturn {
+  TROT_REPRESENTATION(GameControllerReturn);
+  PacketPool<1, 64> pool;
+  std::uint32_t sent = 0;
+  TROT_FIELDS(pool, sent)
+};
+
 }  // namespace trot

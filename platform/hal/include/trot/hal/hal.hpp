@@ -106,6 +106,8 @@ class Backend {
   virtual void start() {}
   virtual void stop() {}
   virtual NetworkSettings networkSettings() const { return {}; }
+  // False once the backend will deliver no more frames. Cheap: the loops poll it.
+  virtual bool alive() const { return true; }
   // Why the backend stopped delivering frames (daemon gone silent, session ended), or empty.
   virtual std::string failure() const { return {}; }
 };
@@ -119,6 +121,8 @@ struct BackendOptions {
   std::string connect;           // bridge address
   int connectTimeoutMs = 10000;  // bridge: how long to retry connecting
   int silenceTimeoutMs = 5000;   // bridge: no frame for this long means the daemon is gone
+  std::string bindAddress = "127.0.0.1";  // UDP ports bind here unless the daemon says otherwise
+  std::string sendAddress = "127.0.0.1";  // datagrams go here unless the daemon says otherwise
   int team = 1;
   int player = 1;
 };
