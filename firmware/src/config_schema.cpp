@@ -4,6 +4,7 @@
 #include "trot/motion/motion_control.hpp"
 #include "trot/firmware/worldmodel/world_modules.hpp"
 #include "trot/vision/vision_module.hpp"
+#include "health/health_monitor.hpp"
 
 namespace trot::firmware {
 
@@ -36,6 +37,7 @@ ConfigSchema makeConfigSchema() {
   behaviors::declareBehaviorConfig(s);
   motion::declareMotionConfig(s);
   worldmodel::declareWorldModelConfig(s);
+  declareHealthConfig(s);
   vision::declareVisionConfig(s);
   return s;
 }

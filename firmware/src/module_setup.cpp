@@ -4,6 +4,7 @@
 #include "trot/behaviors/lua_behavior.hpp"
 #include "gamecontroller/receiver.hpp"
 #include "gamecontroller/return_sender.hpp"
+#include "health/health_monitor.hpp"
 #include "trot/motion/motion_control.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
@@ -64,6 +65,7 @@ std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
   add(modules, env.config, vision::makeVision(vision::visionParametersFrom(env.config)));
   add(modules, env.config, makeGameControllerReceiver(env));
   worldmodel::addWorldModelModules(modules, env, &add);  // checks what the modules above write
+  add(modules, env.config, makeHealthMonitor(env));
   addBehavior(modules, env);
   worldmodel::addTeamSender(modules, env, &add);  // sends what the behaviour wrote
   add(modules, env.config, makeGameControllerReturnSender(env));

@@ -131,6 +131,8 @@ bool Runtime::motionCycle() {
   MotionFeedback& feedback = feedback_.writeSlot();
   feedback.joints.angles = jointFrame_.angles;
   feedback.joints.timestamp = jointFrame_.timestamp;
+  feedback.joints.targets = request.angles;
+  feedback.joints.stiffness = request.stiffness;
   feedback.info = bb.get<MotionInfo>();
   feedback.info.watchdogActive = watchdogActive_;
   feedback.info.watchdogTrips = watchdogTrips_;

@@ -11,7 +11,7 @@
 namespace trot::firmware {
 
 constexpr std::uint32_t kFrameMagic = 0x52465254;  // "TRFR" little-endian
-constexpr std::uint32_t kLogFormatVersion = 1;
+constexpr std::uint32_t kLogFormatVersion = 2;  // 2: JointAngles carries targets and stiffness
 
 enum class FrameKind : std::uint8_t { Header = 1, Cognition = 2, Stats = 3 };
 

@@ -36,8 +36,10 @@ struct CameraImage {
 struct JointAngles {
   TROT_REPRESENTATION(JointAngles);
   std::array<float, hal::kJointCount> angles{};
+  std::array<float, hal::kJointCount> targets{};    // what motion commanded in that cycle
+  std::array<float, hal::kJointCount> stiffness{};  // and how hard
   hal::TimeNs timestamp = 0;
-  TROT_FIELDS(angles, timestamp)
+  TROT_FIELDS(angles, targets, stiffness, timestamp)
 };
 
 struct InertialData {
