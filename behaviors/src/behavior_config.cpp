@@ -5,7 +5,8 @@
 namespace trot::behaviors {
 
 void declareBehaviorConfig(ConfigSchema& s) {
-  s.addString("behavior.engine", "lua", {"lua", "builtin"}, "which behaviour runs: the Lua behaviours or the built-in head scan");
+  s.addString("behavior.engine", "lua", {"lua", "builtin", "chaser"},
+              "which behaviour runs: the Lua behaviours, the built-in head scan, or the built-in trivial chaser");
   s.addString("behavior.lua.dir", "", {}, "behaviour folder (empty: --behaviors DIR, else the shipped behaviors/lua)");
   s.addString("behavior.lua.entry", "main.lua", {}, "script loaded after the core, relative to the folder");
   s.addString("behavior.lua.root", "team", {}, "behaviour or strategy function each decision cycle runs");

@@ -33,6 +33,10 @@ void addBehavior(std::vector<ModuleEntry>& modules, const ModuleEnvironment& env
     add(modules, env.config, makeBuiltinBehavior(env));
     return;
   }
+  if (env.config.getString("behavior.engine") == "chaser") {
+    add(modules, env.config, makeChaserBehavior(env));
+    return;
+  }
   const auto settings = behaviors::luaBehaviorSettings(env.config, env.behaviorsDir, env.seed);
   add(modules, env.config, behaviors::makeLuaBehavior(settings, modules, cognitionInputs()));
 }

@@ -31,6 +31,8 @@ struct MatchOptions {
   double gcSilenceAfter = -1.0;  // failure injection: the GameController goes silent (s of sim time)
   int players = 4;
   std::vector<std::string> overrides;
+  std::string redStrategy = "lua";   // lua: the Lua behaviours; chaser: the built-in trivial chaser
+  std::string blueStrategy = "lua";
 };
 
 // Team messages between in-process robots (real bytes, in-memory delivery, seeded loss) and
@@ -100,6 +102,11 @@ int runMatch(const MatchOptions& o) {
   spdlog::set_level(spdlog::level::warn);  // eight robots' start-up and exit lines would drown the score
   config.applyOverride("log.image_every=25");
   for (const auto& s : o.overrides) config.applyOverride(s);
+  // Each team's behaviour (--red-strategy / --blue-strategy) is its own copy of the config.
+  Config redConfig = config;
+  Config blueConfig = config;
+  redConfig.applyOverride("behavior.engine=" + o.redStrategy);
+  blueConfig.applyOverride("behavior.engine=" + o.blueStrategy);
   std::filesystem::create_directories(o.out);
 
   sim::World world(field, sim::WorldOptions{}, o.seed);
@@ -129,8 +136,9 @@ int runMatch(const MatchOptions& o) {
       ro.team = b.team;
       ro.player = p;
       if (index == 0) ro.logPath = (std::filesystem::path(o.out) / "red1.log").string();
-      ro.configDump = config.dump();
-      player.runtime = std::make_unique<firmware::Runtime>(config, *player.backend, ro);
+      const Config& teamConfig = team == sim::Uniform::Red ? redConfig : blueConfig;
+      ro.configDump = teamConfig.dump();
+      player.runtime = std::make_unique<firmware::Runtime>(teamConfig, *player.backend, ro);
       players.push_back(std::move(player));
     }
   }
@@ -219,6 +227,7 @@ int runMatch(const MatchOptions& o) {
   nlohmann::json summary = {
       {"seed", o.seed},
       {"minutes", o.minutes},
+      {"strategies", {{"red", o.redStrategy}, {"blue", o.blueStrategy}}},
       {"score", {{"red", referee.score(sim::Uniform::Red)}, {"blue", referee.score(sim::Uniform::Blue)}}},
       {"goals", goals},
       {"penalties", penalties},
@@ -263,6 +272,9 @@ void setup(CLI::App& root) {
   cmd->add_option("--team-loss", o->teamLoss, "fraction of team messages dropped")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--gc-silence-after", o->gcSilenceAfter, "failure injection: stop GameController packets after this many simulated seconds");
   cmd->add_option("--set", o->overrides, "firmware config override key=value (repeatable)");
+  cmd->add_option("--red-strategy", o->redStrategy, "red team's behaviour: lua or chaser (the built-in trivial chaser)")
+      ->check(CLI::IsMember({"lua", "chaser"}));
+  cmd->add_option("--blue-strategy", o->blueStrategy, "blue team's behaviour: lua or chaser")->check(CLI::IsMember({"lua", "chaser"}));
   cmd->callback([o] {
     try {
       trot::tools::exitCode() = runMatch(*o);
