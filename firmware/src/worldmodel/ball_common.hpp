@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "fast_math.hpp"
 #include "trot/firmware/worldmodel/ball_tracker.hpp"
 
 namespace trot::worldmodel::detail {
@@ -14,7 +15,7 @@ inline bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 // s := max(s - maxdown, min(s + maxup, exp(-tau * distance))): the report's bounded score step.
 inline float stepScore(float s, float distance, float tau, float maxUp, float maxDown) {
-  const float score = std::exp(-tau * distance);
+  const float score = fastNegExp(tau * distance);
   return std::max(s - maxDown, std::min(s + maxUp, score));
 }
 

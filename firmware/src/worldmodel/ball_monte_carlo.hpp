@@ -54,13 +54,17 @@ class TwoSetTracker final : public BallTracker {
   Vec2 velocityUpdate(const Vec2* observedVelocity);
   Vec2 randomPosition(const Vec2* observation);
   Vec2 randomVelocity(const Vec2* observedVelocity);
-  Vec2 drawVelocity(Vec2 fallback);
+  void drawVelocities();
+  Vec2 drawnVelocity(std::size_t sample, Vec2 fallback);
   BallTrackerParams params_;
   Rng rng_;
   std::uint64_t seed_;
   std::vector<Sample> positions_;
   std::vector<Sample> velocities_;
   std::vector<float> cumulative_;  // running sum of velocity scores, for drawing by score
+  std::vector<std::uint32_t> drawn_;  // this frame's velocity index per position sample
+  std::size_t drawOffset_ = 0;
+  bool drawnValid_ = false;
   VelocityObserver velocityObserver_;
   BallEstimate estimate_;
   bool velocityValid_ = false;

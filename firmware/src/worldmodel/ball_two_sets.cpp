@@ -9,6 +9,7 @@ TwoSetTracker::TwoSetTracker(const BallTrackerParams& params, std::uint64_t seed
       positions_(static_cast<std::size_t>(std::max(1, params.samples))),
       velocities_(static_cast<std::size_t>(std::max(1, params.samples))),
       cumulative_(velocities_.size()),
+      drawn_(positions_.size()),
       velocityObserver_(params.twoSetsVelocityWindow, params.velocityMaxGap, params.velocityMinObservations, params.velocityBreak) {
   reset();
 }
@@ -25,25 +26,44 @@ void TwoSetTracker::reset() {
 
 Vec2 TwoSetTracker::randomPosition(const Vec2* observation) {
   if (params_.injectNearObservation && observation != nullptr)
-    return {rng_.normalf(observation->x, params_.injectSigma), rng_.normalf(observation->y, params_.injectSigma)};
+    return {observation->x + params_.injectSigma * quickNormal(rng_), observation->y + params_.injectSigma * quickNormal(rng_)};
   return {rng_.uniformf(params_.region.minX, params_.region.maxX), rng_.uniformf(params_.region.minY, params_.region.maxY)};
 }
 
 Vec2 TwoSetTracker::randomVelocity(const Vec2* observedVelocity) {
   if (params_.injectNearObservation && observedVelocity != nullptr)
-    return {rng_.normalf(observedVelocity->x, params_.injectSigmaV), rng_.normalf(observedVelocity->y, params_.injectSigmaV)};
+    return {observedVelocity->x + params_.injectSigmaV * quickNormal(rng_), observedVelocity->y + params_.injectSigmaV * quickNormal(rng_)};
   return {rng_.uniformf(-params_.maxSpeed, params_.maxSpeed), rng_.uniformf(-params_.maxSpeed, params_.maxSpeed)};
 }
 
-Vec2 TwoSetTracker::drawVelocity(Vec2 fallback) {
+// Draws one velocity per position sample by score: stratified (one uniform offset, then n evenly
+// spaced points through the cumulative scores, in one pass), handed out from a random starting
+// sample so that which position gets which velocity changes every frame. Costs O(n), where a
+// binary search per sample cost half of the update.
+void TwoSetTracker::drawVelocities() {
+  const std::size_t n = drawn_.size();
   const float total = cumulative_.back();
+  drawnValid_ = total > 0.0F;
+  if (!drawnValid_) return;
+  const float step = total / static_cast<float>(n);
+  float u = static_cast<float>(rng_.uniform()) * step;
+  std::size_t k = 0;
+  const std::size_t last = cumulative_.size() - 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (k < last && cumulative_[k] <= u) ++k;
+    drawn_[i] = static_cast<std::uint32_t>(k);
+    u += step;
+  }
+  drawOffset_ = static_cast<std::size_t>(rng_.below(n));
+}
+
+Vec2 TwoSetTracker::drawnVelocity(std::size_t sample, Vec2 fallback) {
   // Before any velocity scores above t_v, the set is still the prior: draw from all of it, so
   // the position samples spread over the possible motions instead of standing still.
-  if (!(total > 0.0F)) return velocityValid_ ? fallback : velocities_[rng_.below(velocities_.size())].value;
-  const float u = static_cast<float>(rng_.uniform()) * total;
-  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), u);
-  const auto index = static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - cumulative_.begin(), static_cast<std::ptrdiff_t>(cumulative_.size()) - 1));
-  return velocities_[index].value;
+  if (!drawnValid_) return velocityValid_ ? fallback : velocities_[rng_.below(velocities_.size())].value;
+  std::size_t j = sample + drawOffset_;
+  if (j >= drawn_.size()) j -= drawn_.size();
+  return velocities_[drawn_[j]].value;
 }
 
 // VelocityUpdate of Fig. 3.6. The printed step 1 tests p_o; v_o is what is scored, so the
@@ -51,8 +71,8 @@ Vec2 TwoSetTracker::drawVelocity(Vec2 fallback) {
 Vec2 TwoSetTracker::velocityUpdate(const Vec2* observedVelocity) {
   if (params_.diffusionV > 0.0F) {
     for (auto& sample : velocities_) {
-      sample.value.x += rng_.normalf(0.0F, params_.diffusionV);
-      sample.value.y += rng_.normalf(0.0F, params_.diffusionV);
+      sample.value.x += params_.diffusionV * quickNormal(rng_);
+      sample.value.y += params_.diffusionV * quickNormal(rng_);
     }
   }
   if (observedVelocity != nullptr) {
@@ -100,6 +120,7 @@ const BallEstimate& TwoSetTracker::update(const Vec2* observation, std::int64_t 
       running += velocities_[i].s > params_.thresholdV ? velocities_[i].s : 0.0F;
       cumulative_[i] = running;
     }
+    drawVelocities();
   }
   // The printed motion step has no noise: all samples share v_e and move rigidly, so samples
   // placed by an early, wrong v_e never fall away from the cloud. A little diffusion lets them.
@@ -109,14 +130,15 @@ const BallEstimate& TwoSetTracker::update(const Vec2* observation, std::int64_t 
   // `previous` is the velocity the samples moved by last frame (0 before any was known).
   const Vec2 change = params_.ageCorrection ? Vec2{ve.x - previous.x, ve.y - previous.y} : Vec2{};
   const auto frames = static_cast<float>(dt);
-  for (auto& sample : positions_) {
-    const Vec2 v = params_.drawVelocity ? drawVelocity(ve) : ve;
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    Sample& sample = positions_[i];
+    const Vec2 v = params_.drawVelocity ? drawnVelocity(i, ve) : ve;
     sample.value.x += v.x * frames + change.x * sample.age;
     sample.value.y += v.y * frames + change.y * sample.age;
     sample.age += frames;
     if (spread > 0.0F) {
-      sample.value.x += rng_.normalf(0.0F, spread);
-      sample.value.y += rng_.normalf(0.0F, spread);
+      sample.value.x += spread * quickNormal(rng_);
+      sample.value.y += spread * quickNormal(rng_);
     }
     if (!params_.region.contains(sample.value)) sample = {randomPosition(observation), 0.0F, 0.0F};
   }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "fast_math.hpp"
 #include "trot/firmware/worldmodel/observation_model.hpp"
 
 namespace trot::worldmodel {
@@ -60,7 +61,7 @@ float SelfLocalisation::lineDistance(Vec2 p) const {
   const float cy = std::clamp(fy, 0.0F, static_cast<float>(mapHeight_ - 1));
   const int i = static_cast<int>(cx + 0.5F);
   const int j = static_cast<int>(cy + 0.5F);
-  const float outside = std::hypot(fx - cx, fy - cy) * mapCell_;
+  const float outside = fx == cx && fy == cy ? 0.0F : std::hypot(fx - cx, fy - cy) * mapCell_;
   return lineMap_[static_cast<std::size_t>(j) * static_cast<std::size_t>(mapWidth_) + static_cast<std::size_t>(i)] + outside;
 }
 
@@ -96,7 +97,7 @@ void SelfLocalisation::predict(const Pose2& d) {
   const float limitX = field_.halfLength() + field_.fringeEnd;
   const float limitY = field_.halfWidth() + field_.fringeSide;
   for (auto& p : particles_) {
-    const Pose2 noisy{d.x + rng_.normalf(0.0F, sigmaT), d.y + rng_.normalf(0.0F, sigmaT), d.theta + rng_.normalf(0.0F, sigmaR)};
+    const Pose2 noisy{d.x + sigmaT * detail::quickNormal(rng_), d.y + sigmaT * detail::quickNormal(rng_), d.theta + sigmaR * detail::quickNormal(rng_)};
     p.pose = applyMotion(p.pose, noisy);
     // A robot cannot leave the carpet; keeping particles on it keeps the line map meaningful.
     p.pose.x = std::clamp(p.pose.x, -limitX, limitX);
@@ -194,28 +195,52 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   }
 
   const float exponent = 1.0F / static_cast<float>(count);
+  // Per observation, once: the measured direction as a unit vector and the Gaussian exponent
+  // scales, so a particle costs one sine/cosine, a fast atan2 per landmark and table exps.
+  std::array<Prepared, LandmarkPercepts{}.landmarks.capacity()> prepared{};
+  for (std::size_t k = 0; k < observations_.size(); ++k) {
+    const Observation& o = observations_[k];
+    prepared[k] = {std::cos(o.bearing), std::sin(o.bearing), 0.5F / (o.bearingSigma * o.bearingSigma),
+                   o.distance > 0.0F ? 0.5F / (o.distanceSigma * o.distanceSigma) : 0.0F};
+  }
+  const float floor = params_.outlierFloor;
+  const float keep = 1.0F - floor;
+  const float lineScale = 0.5F / (params_.linePointSigma * params_.linePointSigma);
   double sum = 0.0;
   double perObservation = 0.0;
   for (auto& particle : particles_) {
+    const float c = std::cos(particle.pose.theta);
+    const float s = std::sin(particle.pose.theta);
     double w = 1.0;
-    for (const Observation& o : observations_) {
-      w *= gaussianLikelihood(wrapAngle(o.bearing - expectedBearing(particle.pose, o.target)), o.bearingSigma, params_.outlierFloor);
-      if (o.distance > 0.0F)
-        w *= gaussianLikelihood(o.distance - expectedDistance(particle.pose, o.target), o.distanceSigma, params_.outlierFloor);
+    for (std::size_t k = 0; k < observations_.size(); ++k) {
+      const Observation& o = observations_[k];
+      const Prepared& q = prepared[k];
+      const float dx = o.target.x - particle.pose.x;
+      const float dy = o.target.y - particle.pose.y;
+      // The target in the particle's frame, then its angle from the measured direction.
+      const float rx = c * dx + s * dy;
+      const float ry = -s * dx + c * dy;
+      const float error = detail::fastAtan2(q.cosBearing * ry - q.sinBearing * rx, q.cosBearing * rx + q.sinBearing * ry);
+      float l = floor + keep * detail::fastNegExp(error * error * q.bearingScale);
+      if (q.distanceScale > 0.0F) {
+        const float e = o.distance - std::sqrt(dx * dx + dy * dy);
+        l *= floor + keep * detail::fastNegExp(e * e * q.distanceScale);
+      }
+      w *= static_cast<double>(l);
     }
     if (usedLines > 0) {
-      // One sine and cosine per particle, not per point.
-      const float c = std::cos(particle.pose.theta);
-      const float s = std::sin(particle.pose.theta);
+      float lw = 1.0F;  // at most 10 factors >= floor: no underflow in float
       for (int i = 0; i < usedLines; ++i) {
         const Vec2 p = lines[static_cast<std::size_t>(i)];
         const Vec2 f{particle.pose.x + c * p.x - s * p.y, particle.pose.y + s * p.x + c * p.y};
-        w *= gaussianLikelihood(lineDistance(f), params_.linePointSigma, params_.outlierFloor);
+        const float e = lineDistance(f);
+        lw *= floor + keep * detail::fastNegExp(e * e * lineScale);
       }
+      w *= static_cast<double>(lw);
     }
     particle.weight = static_cast<float>(w);
     sum += w;
-    perObservation += w > 0.0 ? std::exp(std::log(w) * static_cast<double>(exponent)) : 0.0;
+    perObservation += w > 0.0 ? static_cast<double>(std::exp2(std::log2(static_cast<float>(w)) * exponent)) : 0.0;
   }
   const auto n = static_cast<double>(particles_.size());
   const auto fit = static_cast<float>(perObservation / n);
@@ -271,18 +296,22 @@ void SelfLocalisation::computeEstimate(float fit, float badFraction, bool around
     if (particles_[i].weight > particles_[best].weight) best = i;
   // Without fresh weights (all equal) the previous estimate marks the cluster.
   const Pose2 centre = aroundBest ? particles_[best].pose : estimate_.pose;
-  double w = 0, x = 0, y = 0, c = 0, s = 0;
+  // Inside the cluster headings are within 0.7 rad of the centre's, so the mean of the offsets
+  // is the mean heading (no sine and cosine per particle).
+  double w = 0, x = 0, y = 0, t = 0;
   for (const auto& p : particles_) {
-    if (std::hypot(p.pose.x - centre.x, p.pose.y - centre.y) > 600.0F || std::fabs(wrapAngle(p.pose.theta - centre.theta)) > 0.7F) continue;
+    const float dx = p.pose.x - centre.x;
+    const float dy = p.pose.y - centre.y;
+    const float dt = wrapAngle(p.pose.theta - centre.theta);
+    if (dx * dx + dy * dy > 600.0F * 600.0F || std::fabs(dt) > 0.7F) continue;
     const double pw = p.weight;
     w += pw;
     x += pw * static_cast<double>(p.pose.x);
     y += pw * static_cast<double>(p.pose.y);
-    c += pw * std::cos(static_cast<double>(p.pose.theta));
-    s += pw * std::sin(static_cast<double>(p.pose.theta));
+    t += pw * static_cast<double>(dt);
   }
   if (!(w > 0.0)) return;
-  const Pose2 mean{static_cast<float>(x / w), static_cast<float>(y / w), static_cast<float>(std::atan2(s, c))};
+  const Pose2 mean{static_cast<float>(x / w), static_cast<float>(y / w), wrapAngle(centre.theta + static_cast<float>(t / w))};
   std::array<double, 9> cov{};
   double total = 0.0;
   for (const auto& p : particles_) {

@@ -9,6 +9,11 @@
 namespace trot::worldmodel {
 
 inline float wrapAngle(float a) {
+  constexpr float kPi = std::numbers::pi_v<float>;
+  // The common cases (already wrapped, or one turn off) without fmod.
+  if (a >= -kPi && a < kPi) return a;
+  if (a >= kPi && a < 3.0F * kPi) return a - 2.0F * kPi;
+  if (a < -kPi && a >= -3.0F * kPi) return a + 2.0F * kPi;
   if (!std::isfinite(a)) return 0.0F;
   a = std::fmod(a + std::numbers::pi_v<float>, 2.0F * std::numbers::pi_v<float>);
   if (a < 0.0F) a += 2.0F * std::numbers::pi_v<float>;

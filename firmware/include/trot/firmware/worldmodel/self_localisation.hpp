@@ -71,6 +71,12 @@ class SelfLocalisation {
     float distance = 0.0F;  // 0: bearing only
     float distanceSigma = 0.0F;
   };
+  struct Prepared {
+    float cosBearing = 1.0F;
+    float sinBearing = 0.0F;
+    float bearingScale = 0.0F;   // 1 / (2 sigma^2)
+    float distanceScale = 0.0F;  // 0: bearing only
+  };
   bool toObservation(const Landmark& landmark, Observation& out) const;
   Pose2 poseFromObservation(const Observation& observation);
   void computeEstimate(float fit, float badFraction, bool aroundBest = true);

@@ -1,0 +1,65 @@
+#pragma once
+// Cheap approximations for the per-particle and per-sample inner loops of the world model,
+// where exp, atan2 and Gaussian draws dominated the cost. Each one is far more accurate than the
+// noise models it feeds (errors stated below); none allocates.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include "trot/util/rng.hpp"
+
+namespace trot::worldmodel::detail {
+
+// exp(-x) for x >= 0 from a table with linear interpolation: relative error below 2e-5 up to
+// x = kNegExpMax, 0 beyond (exp(-16) = 1e-7, far below every likelihood floor).
+inline constexpr float kNegExpMax = 16.0F;
+inline constexpr int kNegExpCells = 2048;
+inline const std::array<float, kNegExpCells + 2>& negExpTable() {
+  static const std::array<float, kNegExpCells + 2> table = [] {
+    std::array<float, kNegExpCells + 2> t{};
+    for (int i = 0; i <= kNegExpCells + 1; ++i)
+      t[static_cast<std::size_t>(i)] = static_cast<float>(std::exp(-static_cast<double>(i) * kNegExpMax / kNegExpCells));
+    return t;
+  }();
+  return table;
+}
+inline float fastNegExp(float x) {
+  if (!(x < kNegExpMax)) return 0.0F;  // also NaN
+  if (x <= 0.0F) return x == 0.0F ? 1.0F : std::exp(-x);
+  const float f = x * (static_cast<float>(kNegExpCells) / kNegExpMax);
+  const int i = static_cast<int>(f);
+  const float a = f - static_cast<float>(i);
+  const auto& t = negExpTable();
+  return t[static_cast<std::size_t>(i)] + a * (t[static_cast<std::size_t>(i) + 1] - t[static_cast<std::size_t>(i)]);
+}
+
+// atan2 by octant reduction and a degree-9 odd polynomial for atan on [0, 1] (Abramowitz and
+// Stegun 4.4.49 form): absolute error below 2e-5 rad. atan2(0, 0) = 0.
+inline float fastAtan2(float y, float x) {
+  const float ax = std::fabs(x);
+  const float ay = std::fabs(y);
+  const float big = ax > ay ? ax : ay;
+  if (!(big > 0.0F)) return 0.0F;
+  const float small = ax > ay ? ay : ax;
+  const float z = small / big;
+  const float z2 = z * z;
+  float r = z * (0.9998660F + z2 * (-0.3302995F + z2 * (0.1801410F + z2 * (-0.0851330F + z2 * 0.0208351F))));
+  if (ay > ax) r = std::numbers::pi_v<float> / 2.0F - r;
+  if (x < 0.0F) r = std::numbers::pi_v<float> - r;
+  return y < 0.0F ? -r : r;
+}
+
+// A zero-mean, unit-variance draw from one 64-bit word: the sum of four 16-bit uniforms
+// (Irwin-Hall), scaled. Bell-shaped with tails cut at 3.46 sigma: for motion and diffusion noise
+// the difference from a Gaussian is far below what the models know about the real noise, and it
+// costs one generator step instead of a logarithm and a square root.
+inline float quickNormal(Rng& rng) {
+  const std::uint64_t bits = rng.next();
+  const auto lane = [bits](int k) { return static_cast<float>((bits >> (16 * k)) & 0xFFFFU); };
+  const float sum = lane(0) + lane(1) + lane(2) + lane(3);  // mean 4 * 32767.5
+  // Variance of one lane ~ 65536^2 / 12; of the sum 4x that; sd = 65536 / sqrt(3).
+  return (sum - 131070.0F) * (1.7320508F / 65536.0F);
+}
+
+}  // namespace trot::worldmodel::detail
