@@ -8,4 +8,4 @@ world:
   game: {state: playing}
 expect:
   - {ticks: [1, 3], behavior: carefulApproach}
-  - {ticks: [2, 120], some: true, behavior: strongShot, requests: {motion: {kind: keyframe, name: shot_strong_forward}}}
+  - {ticks: [2, 120], some: true, behavior: strongShot, requests: {motion: {kind: keyframe, name: chest_shot}}}

@@ -6,15 +6,18 @@ local shots = require("lib.shots")
 
 local K = {}
 
-K.catchRangeMm = 130        -- ball this close in front can be caught
-K.shootRangeMm = 200
+K.catchRangeMm = 200        -- ball this close in front can be caught (catch reaches 70 mm around x 150)
+K.shootRangeMm = 300        -- the far areas end at x 270, |y| 95
 K.catchTimeoutS = 2.5       -- regulation time for continuous catching (the rules)
 
 -- Approach point behind the ball on the line from the target goal, reached through a field
 -- that attracts to it and repels from the ball (so the robot walks around, not into, it).
+K.approachBehindMm = 320     -- the approach point, behind the ball on the line from the goal
+K.finalBehindMm = 190        -- the last step puts the ball at x ~ 190: a near or far area
+
 function K.approachTarget(bx, by, tx, ty)
   local ang = math.atan(ty - by, tx - bx)
-  local behind = 180
+  local behind = K.approachBehindMm
   return bx - behind * math.cos(ang), by - behind * math.sin(ang), ang
 end
 
@@ -25,10 +28,33 @@ function K.approachField(bx, by, ax, ay)
   }
 end
 
+-- The robot's own ball estimate is fresh and plausible: trust it in the robot frame, which does
+-- not depend on the self pose (often poor in a match).
+function K.ownBallFresh(w)
+  return w.ball.confidence > 0 and w.ball.age < 1.0 and w.ball.distance < 5000
+end
+
+local function clamp(v, lo, hi) return math.max(lo, math.min(hi, v)) end
+
+-- Walk at a ball seen in the robot frame: turn to it, go forward while roughly facing it,
+-- side-step when close, so it comes into a shootable area (x ~ 190 mm, centred).
+function K.walkAtBall(bx, by)
+  local bearing = math.atan(by, bx)
+  local d = math.sqrt(bx * bx + by * by)
+  local vx = math.abs(bearing) < 0.6 and clamp(1.2 * (bx - K.finalBehindMm), -100, 250) or 0
+  local vy = d < 500 and clamp(2.0 * by, -150, 150) or 0
+  trot.walk(vx, vy, clamp(1.8 * bearing, -1.5, 1.5))
+  trot.lookAt(bx, by)
+end
+
 K.approach = Behavior("approach")
 function K.approach.init() K.approach.setState("walk") end
 function K.approach.walk()
   local w = world
+  if K.ownBallFresh(w) and (w.self.confidence < 0.5 or w.ball.distance < 700) then
+    K.walkAtBall(w.ball.x, w.ball.y)
+    return
+  end
   local bx, by = field.ball(w)
   if bx == nil then return end
   local ax, ay, ang = K.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
@@ -37,7 +63,8 @@ function K.approach.walk()
     local hx, hy = potential.descend(K.approachField(bx, by, ax, ay), w.self.x, w.self.y, 150, 2)
     trot.walkTo(hx, hy, ang)
   else
-    trot.walkTo(ax + 60 * math.cos(ang), ay + 60 * math.sin(ang), ang)
+    local close = K.approachBehindMm - K.finalBehindMm
+    trot.walkTo(ax + close * math.cos(ang), ay + close * math.sin(ang), ang)
   end
   if w.ball.seen then trot.lookAt(w.ball.x, w.ball.y) else trot.headScan(0) end
 end
@@ -70,7 +97,7 @@ local function goalBearing()
 end
 
 K.shoot = makeShot("shoot", function()
-  return shots.select(world.ball.x, world.ball.y, goalBearing()) or shots.select(100, 0, goalBearing())
+  return shots.select(world.ball.x, world.ball.y, goalBearing()) or shots.select(170, 0, goalBearing())
 end)
 K.strongShot = makeShot("strongShot", function() return shots.strong end)
 K.shotAfterCatch = makeShot("shotAfterCatch", function() return shots.afterCatch end)
@@ -107,13 +134,13 @@ function K.carefulApproach.walk()
   if field.dist(w.self.x, w.self.y, ax, ay) > 80 then
     trot.walkTo(ax, ay, ang)
   else
-    trot.walk(60, w.ball.y * 0.5, 0)
+    trot.walk(60, w.ball.y * 0.8, 0)
   end
   trot.lookAt(w.ball.x, w.ball.y)
 end
 
 function K.canCatch(w)
-  return w.ball.seen and w.ball.x > 0 and w.ball.distance < K.catchRangeMm and math.abs(w.ball.y) < 60
+  return w.ball.seen and w.ball.x > 120 and w.ball.distance < K.catchRangeMm and math.abs(w.ball.y) < 50
 end
 function K.canShoot(w)
   return w.ball.seen and shots.area(w.ball.x, w.ball.y) ~= nil and w.ball.distance < K.shootRangeMm

@@ -52,11 +52,13 @@ end
 K.guardDown = NonstopBehavior("guard_down")
 function K.guardDown.init()
   local w = world
-  local side = "center"
+  -- The motion library has guard_down_left and guard_down_right: a ball coming straight at
+  -- the robot takes the side it leans to.
+  local side = w.ball.y >= 0 and "left" or "right"
   if w.ball.vx < 0 then
     local t = w.ball.x / -w.ball.vx  -- frames until it reaches the robot's y axis
     local y = w.ball.y + w.ball.vy * t
-    if y > 80 then side = "left" elseif y < -80 then side = "right" end
+    side = y >= 0 and "left" or "right"
   end
   memory.guardSide = side
   K.guardDown.setState("dive")
@@ -68,10 +70,10 @@ function K.guardDown.dive()
   end
 end
 
--- Stands up: pushing the ball away with the legs when it is near, else quickly.
+-- Stands up on the side it dived to, stretching the front leg up (guard_up_left/right).
 K.guardUp = NonstopBehavior("guard_up")
 function K.guardUp.init()
-  memory.guardUp = (world.ball.seen and world.ball.distance < 250) and "guard_up_push" or "guard_up_quick"
+  memory.guardUp = "guard_up_" .. (memory.guardSide or "left")
   K.guardUp.setState("rise")
 end
 function K.guardUp.rise()

@@ -21,10 +21,14 @@ end
 
 function A.AtFG(w, active)
   search.note(w)
-  if w.self.confidence < A.localizeBelow and not w.ball.seen then return positioning.localize end
-  if not ballKnown(w) then return searchProcess(w) end
+  -- A fresh own ball needs no self pose: go for it (localize only when the ball is not known).
+  local own = ball.ownBallFresh(w)
+  if not own and w.self.confidence < A.localizeBelow then return positioning.localize end
+  if not own and not ballKnown(w) then return searchProcess(w) end
   if not active then return positioning.support end
-  if ball.canCatch(w) and #w.opponents > 0 then return ball.shootAfterCatch end
+  -- The catch-and-turn of 6.1.3 (ball.shootAfterCatch) needs the ball to stay under the chin
+  -- while the robot turns, which the simulator does not model after the catch's contact phase:
+  -- the attacker shoots straight from the approach.
   if ball.canShoot(w) then return ball.shoot end
   return ball.approach
 end
@@ -32,7 +36,8 @@ end
 function A.AtMAX(w)
   search.note(w)
   if not ballKnown(w) then return searchProcess(w) end
-  if ball.canShoot(w) and w.ball.distance < 150 then return ball.strongShot end
+  -- The strong shot is the chest shot: ball in the far centre area (x 200..270, |y| < 35).
+  if ball.canShoot(w) and w.ball.x > 200 and math.abs(w.ball.y) < 35 then return ball.strongShot end
   return ball.carefulApproach
 end
 

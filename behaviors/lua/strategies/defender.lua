@@ -37,6 +37,11 @@ function D.clearApproach.walk()
   local ax, ay, ang = ball.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
   ax = math.min(ax, D.maxX)
   if field.inOwnPenaltyArea(ax, ay, 50) then ax = -field.halfLength + field.penaltyDepth + 80 end
+  if field.dist(w.self.x, w.self.y, ax, ay) < 250 then
+    -- The last step, as the attacker's approach: the ball comes into a shootable area.
+    local close = ball.approachBehindMm - ball.finalBehindMm
+    ax, ay = math.min(ax + close * math.cos(ang), D.maxX), ay + close * math.sin(ang)
+  end
   trot.walkTo(ax, ay, ang)
   if w.ball.seen then trot.lookAt(w.ball.x, w.ball.y) end
 end
