@@ -1,5 +1,7 @@
 // Simulator speed: one camera frame (208x160 YUYV + labels), one physics step of the 4-vs-4
 // world, and one lockstep step of a robot's whole firmware over the sim backend.
+// BM_RenderFrameReference is the renderer as it was before the per-row rewrite
+// (tests/support/reference_renderer.hpp), measured in the same run as the baseline.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -10,6 +12,7 @@
 #include "trot/sim/renderer.hpp"
 #include "trot/sim/sim_backend.hpp"
 #include "trot/sim/world.hpp"
+#include "../../tests/support/reference_renderer.hpp"
 
 using namespace trot;
 using namespace trot::sim;
@@ -25,12 +28,13 @@ void fillTeams(World& world) {
 }
 
 // A camera at a forward's kick-off place looking over the opponents' half: goal, beacons, robots.
-void BM_RenderFrame(benchmark::State& state) {
+template <class R>
+void renderFrame(benchmark::State& state) {
   const FieldModel field = loadField(defaultFieldPath());
   World world(field, WorldOptions{}, 1);
   fillTeams(world);
   world.placeBall(600.0, 100.0);
-  Renderer renderer(field, RenderOptions{}, 1);
+  R renderer(field, RenderOptions{}, 1);
   std::vector<std::uint8_t> yuyv(208 * 160 * 2), labels(208 * 160);
   VisibleObjects visible;
   const CameraView camera = cameraLookingAt(-300.0, 0.0, 250.0, 0.0, 0.2);
@@ -41,7 +45,10 @@ void BM_RenderFrame(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+void BM_RenderFrame(benchmark::State& state) { renderFrame<Renderer>(state); }
 BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMicrosecond);
+void BM_RenderFrameReference(benchmark::State& state) { renderFrame<reference::ReferenceRenderer>(state); }
+BENCHMARK(BM_RenderFrameReference)->Unit(benchmark::kMicrosecond);
 
 void BM_WorldStep8Robots(benchmark::State& state) {
   World world(loadField(defaultFieldPath()), WorldOptions{}, 1);

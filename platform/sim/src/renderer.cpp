@@ -2,16 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 namespace trot::sim {
 namespace {
 using V3 = std::array<double, 3>;
 
-V3 rotate(const std::array<double, 9>& r, const V3& v) {
-  return {r[0] * v[0] + r[1] * v[1] + r[2] * v[2], r[3] * v[0] + r[4] * v[1] + r[5] * v[2],
-          r[6] * v[0] + r[7] * v[1] + r[8] * v[2]};
-}
 V3 rotateBack(const std::array<double, 9>& r, const V3& v) {
   return {r[0] * v[0] + r[3] * v[1] + r[6] * v[2], r[1] * v[0] + r[4] * v[1] + r[7] * v[2],
           r[2] * v[0] + r[5] * v[1] + r[8] * v[2]};
@@ -22,7 +19,6 @@ std::array<double, 3> yuvFromRgb(double r, double g, double b) {
   return {0.299 * r + 0.587 * g + 0.114 * b, 128.0 - 0.169 * r - 0.331 * g + 0.5 * b,
           128.0 + 0.5 * r - 0.419 * g - 0.081 * b};
 }
-std::uint8_t clampByte(double v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0)); }
 
 // Slab test for a ray against an axis-aligned box (in the box's own frame).
 bool rayBox(const V3& o, const V3& d, const V3& half, double& tHit) {
@@ -33,8 +29,9 @@ bool rayBox(const V3& o, const V3& d, const V3& half, double& tHit) {
       if (o[i] < -half[i] || o[i] > half[i]) return false;
       continue;
     }
-    double a = (-half[i] - o[i]) / d[i];
-    double b = (half[i] - o[i]) / d[i];
+    const double inv = 1.0 / d[i];
+    double a = (-half[i] - o[i]) * inv;
+    double b = (half[i] - o[i]) * inv;
     if (a > b) std::swap(a, b);
     t0 = std::max(t0, a);
     t1 = std::min(t1, b);
@@ -42,6 +39,34 @@ bool rayBox(const V3& o, const V3& d, const V3& half, double& tHit) {
   }
   tHit = t0;
   return t0 > 0.0;
+}
+// One row of YUYV from per-pixel colour codes and light: Y = Y(colour) * light + noise, U and V
+// averaged over the pixel pair with the light capped at 1, then (optionally) the 3-tap
+// horizontal blur [1 2 1] / 4 on Y. `noise` holds (Y0, Y1, U, V) per pixel pair; `yuv` is
+// (Y, U - 128, V - 128) by colour code. The restrict pointers let the byte stores not alias.
+void shadeRow(const std::uint8_t* __restrict colour, const float* __restrict light, const float* __restrict noise,
+              const std::array<float, 3>* __restrict yuv, std::int32_t* __restrict y, std::uint8_t* __restrict out, int w,
+              bool blur) {
+  auto level = [](float value) { return static_cast<std::int32_t>(std::min(std::max(value, 0.0F), 255.0F)); };
+  for (int u = 0; u < w; u += 2) {
+    const auto k = static_cast<std::size_t>(u);
+    const float* n = noise + 2 * k;
+    const auto& yuv0 = yuv[colour[k]];
+    const auto& yuv1 = yuv[colour[k + 1]];
+    const float l0 = light[k], l1 = light[k + 1];
+    const float c0 = std::min(l0, 1.0F), c1 = std::min(l1, 1.0F);
+    y[k] = level(yuv0[0] * l0 + n[0]);
+    y[k + 1] = level(yuv1[0] * l1 + n[1]);
+    out[2 * k + 1] = static_cast<std::uint8_t>(level(128.0F + 0.5F * (yuv0[1] * c0 + yuv1[1] * c1) + n[2]));
+    out[2 * k + 3] = static_cast<std::uint8_t>(level(128.0F + 0.5F * (yuv0[2] * c0 + yuv1[2] * c1) + n[3]));
+  }
+  if (!blur || w < 3) {
+    for (int u = 0; u < w; ++u) out[2 * u] = static_cast<std::uint8_t>(y[u]);
+    return;
+  }
+  out[0] = static_cast<std::uint8_t>(y[0]);
+  for (int u = 1; u + 1 < w; ++u) out[2 * u] = static_cast<std::uint8_t>((y[u - 1] + 2 * y[u] + y[u + 1] + 2) >> 2);
+  out[2 * (w - 1)] = static_cast<std::uint8_t>(y[w - 1]);
 }
 }  // namespace
 
@@ -66,7 +91,9 @@ bool project(const CameraView& camera, const std::array<double, 3>& point, doubl
 Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t seed)
     : field_(field), lines_(field.lines()), options_(options), rng_(Rng::stream(seed, 0x52454E44)) {
   auto set = [&](SymbolicColor c, double r, double g, double b) {
-    yuvOf_[static_cast<std::size_t>(c)] = yuvFromRgb(r, g, b);
+    const auto yuv = yuvFromRgb(r, g, b);
+    yuvOf_[static_cast<std::size_t>(c)] = {static_cast<float>(yuv[0]), static_cast<float>(yuv[1] - 128.0),
+                                           static_cast<float>(yuv[2] - 128.0)};
   };
   set(SymbolicColor::None, 150, 150, 155);  // the hall beyond the carpet
   set(SymbolicColor::White, 235, 235, 235);
@@ -79,25 +106,56 @@ Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t
   set(SymbolicColor::Pink, 240, 100, 175);
   set(SymbolicColor::Black, 25, 25, 25);
   buildGround();
+  // Uniform noise in [-a, a]: 16 random bits per value, as one draw per pixel pair used to give.
+  // kNoisePairs start offsets, plus a tail so that a row read from any of them never wraps.
+  auto uniform = [](std::uint64_t bits, double amplitude) {
+    return static_cast<float>((static_cast<double>(bits & 0xFFFF) / 32767.5 - 1.0) * amplitude);
+  };
+  noise_.resize(4 * (kNoisePairs + hal::kMaxCameraWidth / 2));
+  for (std::size_t i = 0; i < noise_.size(); i += 4) {
+    const std::uint64_t r = rng_.next();
+    noise_[i] = uniform(r, options_.noiseY);
+    noise_[i + 1] = uniform(r >> 16, options_.noiseY);
+    noise_[i + 2] = uniform(r >> 32, options_.noiseUV);
+    noise_[i + 3] = uniform(r >> 48, options_.noiseUV);
+  }
 }
 
 void Renderer::buildGround() {
-  const double extX = field_.halfLength() + field_.fringeEnd, extY = field_.halfWidth() + field_.fringeSide;
+  extX_ = field_.halfLength() + field_.fringeEnd;
+  extY_ = field_.halfWidth() + field_.fringeSide;
+  const double extX = extX_, extY = extY_;
   groundW_ = static_cast<int>(std::ceil(2.0 * extX / kGroundCellMm));
   groundH_ = static_cast<int>(std::ceil(2.0 * extY / kGroundCellMm));
   groundLabel_.resize(static_cast<std::size_t>(groundW_) * static_cast<std::size_t>(groundH_));
-  groundLight_.resize(groundLabel_.size());
-  const double var = options_.lightingVariation;
   for (int j = 0; j < groundH_; ++j)
     for (int i = 0; i < groundW_; ++i) {
       const double x = -extX + (i + 0.5) * kGroundCellMm, y = -extY + (j + 0.5) * kGroundCellMm;
-      const auto at = static_cast<std::size_t>(j) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(i);
-      groundLabel_[at] = static_cast<std::uint8_t>(groundColour(x, y));
-      // Hall lighting: brightest over the centre, dimmer towards the corners and the goals.
-      groundLight_[at] = static_cast<float>(
-          1.0 - var * (0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(x / extX, -1.0, 1.0)) *
-                                 std::cos(0.5 * std::numbers::pi * std::clamp(y / extY, -1.0, 1.0))));
+      groundLabel_[static_cast<std::size_t>(j) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(i)] =
+          static_cast<std::uint8_t>(groundColour(x, y));
     }
+  // Hall lighting: brightest over the centre, dimmer towards the corners and the goals,
+  // 1 - var * (0.5 - 0.5 * cos(pi x / extX) * cos(pi/2 y / extY)): one factor per cell column
+  // and one per cell row.
+  const double var = options_.lightingVariation;
+  lightBase_ = static_cast<float>(1.0 - 0.5 * var);
+  lightX_.resize(static_cast<std::size_t>(groundW_));
+  lightY_.resize(static_cast<std::size_t>(groundH_));
+  for (int i = 0; i < groundW_; ++i) {
+    const double x = -extX + (i + 0.5) * kGroundCellMm;
+    lightX_[static_cast<std::size_t>(i)] = static_cast<float>(0.5 * var * std::cos(std::numbers::pi * std::clamp(x / extX, -1.0, 1.0)));
+  }
+  for (int j = 0; j < groundH_; ++j) {
+    const double y = -extY + (j + 0.5) * kGroundCellMm;
+    lightY_[static_cast<std::size_t>(j)] = static_cast<float>(std::cos(0.5 * std::numbers::pi * std::clamp(y / extY, -1.0, 1.0)));
+  }
+}
+
+float Renderer::lightAt(double x, double y) const {
+  constexpr double kInvCell = 1.0 / kGroundCellMm;
+  const auto gi = static_cast<std::size_t>(std::clamp((x + extX_) * kInvCell, 0.0, static_cast<double>(groundW_ - 1)));
+  const auto gj = static_cast<std::size_t>(std::clamp((y + extY_) * kInvCell, 0.0, static_cast<double>(groundH_ - 1)));
+  return lightBase_ + lightX_[gi] * lightY_[gj];
 }
 
 SymbolicColor Renderer::groundColour(double x, double y) const {
@@ -130,15 +188,18 @@ void Renderer::buildSolids(const Scene& scene, const CameraView& camera, Visible
   auto add = [&](Solid s) {
     if (solidCount_ >= static_cast<int>(solids_.size())) return;
     // Screen rectangle from the eight corners of the solid's bounding box.
-    const double hx = s.shape == Solid::Shape::Box ? std::abs(s.half[0] * s.cosYaw) + std::abs(s.half[1] * s.sinYaw) : s.half[0];
-    const double hy = s.shape == Solid::Shape::Box ? std::abs(s.half[0] * s.sinYaw) + std::abs(s.half[1] * s.cosYaw) : s.half[0];
+    // A box's own corners (turned by its yaw); a cylinder's or a sphere's axis-aligned bounding box.
+    const bool box = s.shape == Solid::Shape::Box;
+    const double ax = s.half[0], ay = box ? s.half[1] : s.half[0];
+    const double cs = box ? s.cosYaw : 1.0, sn = box ? s.sinYaw : 0.0;
     const double z0 = s.shape == Solid::Shape::Cylinder ? s.center[2] : s.center[2] - (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
     const double z1 = s.shape == Solid::Shape::Cylinder ? s.center[2] + s.half[2] : s.center[2] + (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
     double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
     bool behind = false;
     bool anyInFront = false;
     for (int c = 0; c < 8; ++c) {
-      const V3 p{s.center[0] + ((c & 1) ? hx : -hx), s.center[1] + ((c & 2) ? hy : -hy), (c & 4) ? z1 : z0};
+      const double lx = (c & 1) ? ax : -ax, ly = (c & 2) ? ay : -ay;
+      const V3 p{s.center[0] + cs * lx - sn * ly, s.center[1] + sn * lx + cs * ly, (c & 4) ? z1 : z0};
       double u = 0.0, v = 0.0;
       if (!project(camera, p, u, v)) {
         behind = true;
@@ -200,73 +261,132 @@ void Renderer::buildSolids(const Scene& scene, const CameraView& camera, Visible
   }
 }
 
-void Renderer::castRay(const V3& o, const V3& d, const int* candidates, int count, Hit& hit) const {
-  hit = Hit{};
-  if (d[2] < 0.0) {
-    const double t = -o[2] / d[2];
-    const double x = o[0] + t * d[0], y = o[1] + t * d[1];
-    hit.t = t;
-    const double extX = field_.halfLength() + field_.fringeEnd, extY = field_.halfWidth() + field_.fringeSide;
-    // Compare in double before converting: a ray grazing the horizon hits the ground so far away
-    // that the cell index would overflow an int.
-    const double ci = (x + extX) / kGroundCellMm, cj = (y + extY) / kGroundCellMm;
-    if (ci >= 0.0 && cj >= 0.0 && ci < groundW_ && cj < groundH_) {
-      const int i = static_cast<int>(ci), j = static_cast<int>(cj);
-      const auto at = static_cast<std::size_t>(j) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(i);
-      hit.colour = static_cast<SymbolicColor>(groundLabel_[at]);
-      hit.light = groundLight_[at];
-    } else {
-      hit.colour = SymbolicColor::None;
-      hit.light = 1.0 - options_.lightingVariation;
+void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int w) {
+  // The ground. A pixel's ray is base + column_[u] * step; it meets the carpet plane at
+  // t = -o.z / d.z when it points down. Cell coordinates are affine in d / d.z, so one division
+  // per pixel. Compared in double before converting: a ray grazing the horizon meets the ground
+  // so far away that the cell index would overflow an int. Everything the loop reads is a local
+  // first: its byte stores could alias any member.
+  const double invCell = 1.0 / kGroundCellMm;
+  const double gx = (o[0] + extX_) * invCell, gy = (o[1] + extY_) * invCell, gz = -o[2] * invCell, oz = o[2];
+  const double bx = base[0], by = base[1], bz = base[2], sx = step[0], sy = step[1], sz = step[2];
+  const float hallLight = static_cast<float>(1.0 - options_.lightingVariation);
+  const float lightBase = lightBase_;
+  const double maxI = groundW_, maxJ = groundH_;
+  const auto cellsPerRow = static_cast<std::size_t>(groundW_);
+  const std::uint8_t* const label = groundLabel_.data();
+  const float* const lightX = lightX_.data();
+  const float* const lightY = lightY_.data();
+  const double* const column = column_.data();
+  double* const rowT = rowT_.data();
+  float* const rowLight = rowLight_.data();
+  std::uint8_t* const rowColour = rowColour_.data();
+  constexpr auto kNone = static_cast<std::uint8_t>(SymbolicColor::None);
+  for (int u = 0; u < w; ++u) {
+    const auto k = static_cast<std::size_t>(u);
+    const double a = column[k];
+    const double dz = bz + a * sz;
+    if (dz >= 0.0) {  // at or above the horizon: the hall wall, nothing underneath
+      rowT[k] = 1e300;
+      rowColour[k] = kNone;
+      rowLight[k] = 1.0F;
+      continue;
     }
-    hit.object = -1;
+    const double q = 1.0 / dz;
+    const double ci = gx + gz * (bx + a * sx) * q, cj = gy + gz * (by + a * sy) * q;
+    rowT[k] = -oz * q;
+    if (ci >= 0.0 && cj >= 0.0 && ci < maxI && cj < maxJ) {
+      const auto i = static_cast<std::size_t>(ci), j = static_cast<std::size_t>(cj);
+      rowColour[k] = label[j * cellsPerRow + i];
+      rowLight[k] = lightBase + lightX[i] * lightY[j];
+    } else {
+      rowColour[k] = kNone;
+      rowLight[k] = hallLight;
+    }
   }
-  for (int k = 0; k < count; ++k) {
-    const Solid& s = solids_[static_cast<std::size_t>(candidates[k])];
-    double t = 0.0;
-    switch (s.shape) {
+  rowObjectsFrom_ = w;
+  rowObjectsTo_ = 0;
+
+  // The solids over this row, in order; a hit replaces what is there only when strictly nearer.
+  for (int s = 0; s < solidCount_; ++s) {
+    const Solid& solid = solids_[static_cast<std::size_t>(s)];
+    if (v < solid.v0 || v > solid.v1) continue;
+    const int u1 = std::min(solid.u1, w - 1);
+    if (solid.u0 > u1) continue;
+    if (rowObjectsFrom_ > rowObjectsTo_) std::fill(rowObject_.begin(), rowObject_.begin() + w, std::int8_t{-1});
+    rowObjectsFrom_ = std::min(rowObjectsFrom_, solid.u0);
+    rowObjectsTo_ = std::max(rowObjectsTo_, u1 + 1);
+    const auto object = static_cast<std::int8_t>(solid.object);
+    const auto colour = static_cast<std::uint8_t>(solid.colour);
+    const V3& e = solid.eye;
+    switch (solid.shape) {
       case Solid::Shape::Sphere: {
-        const V3 oc{o[0] - s.center[0], o[1] - s.center[1], o[2] - s.center[2]};
-        const double b = oc[0] * d[0] + oc[1] * d[1] + oc[2] * d[2];
-        const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        const double c = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - s.half[0] * s.half[0];
-        const double disc = b * b - dd * c;
-        if (disc < 0.0) continue;
-        t = (-b - std::sqrt(disc)) / dd;
-        if (t <= 0.0 || t >= hit.t) continue;
-        const V3 n{(oc[0] + t * d[0]) / s.half[0], (oc[1] + t * d[1]) / s.half[0], (oc[2] + t * d[2]) / s.half[0]};
-        // Light from above and a little behind the camera: the ball's top is bright, its base dark.
-        const double lambert = std::max(0.0, 0.25 * n[0] + 0.15 * n[1] + 0.95 * n[2]);
-        hit = Hit{t, s.colour, 0.55 + 0.5 * lambert, s.object};
+        const double r = solid.half[0], invR = 1.0 / r;
+        for (int u = solid.u0; u <= u1; ++u) {
+          const auto k = static_cast<std::size_t>(u);
+          const double a = column_[k];
+          const V3 d{base[0] + a * step[0], base[1] + a * step[1], base[2] + a * step[2]};
+          const double b = e[0] * d[0] + e[1] * d[1] + e[2] * d[2];
+          const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+          const double disc = b * b - dd * solid.c;
+          if (disc < 0.0) continue;
+          const double t = (-b - std::sqrt(disc)) / dd;
+          if (t <= 0.0 || t >= rowT_[k]) continue;
+          const double nx = (e[0] + t * d[0]) * invR, ny = (e[1] + t * d[1]) * invR, nz = (e[2] + t * d[2]) * invR;
+          // Light from above and a little behind the camera: the ball's top is bright, its base dark.
+          const double lambert = std::max(0.0, 0.25 * nx + 0.15 * ny + 0.95 * nz);
+          rowT_[k] = t;
+          rowColour_[k] = colour;
+          rowObject_[k] = object;
+          rowLight_[k] = static_cast<float>(0.55 + 0.5 * lambert) * lightAt(o[0] + t * d[0], o[1] + t * d[1]);
+        }
         break;
       }
       case Solid::Shape::Cylinder: {
-        const double ox = o[0] - s.center[0], oy = o[1] - s.center[1];
-        const double a = d[0] * d[0] + d[1] * d[1];
-        if (a < 1e-12) continue;
-        const double b = ox * d[0] + oy * d[1];
-        const double c = ox * ox + oy * oy - s.half[0] * s.half[0];
-        const double disc = b * b - a * c;
-        if (disc < 0.0) continue;
-        t = (-b - std::sqrt(disc)) / a;
-        if (t <= 0.0 || t >= hit.t) continue;
-        const double z = o[2] + t * d[2] - s.center[2];
-        if (z < 0.0 || z > s.half[2]) continue;
-        SymbolicColor colour = SymbolicColor::White;
-        if (s.beacon >= 0) {
-          const auto& beacon = field_.beacons[static_cast<std::size_t>(s.beacon)];
-          if (z >= field_.beaconWhiteHeight + field_.beaconBandHeight) colour = beacon.top;
-          else if (z >= field_.beaconWhiteHeight) colour = beacon.bottom;
+        const auto* beacon = solid.beacon >= 0 ? &field_.beacons[static_cast<std::size_t>(solid.beacon)] : nullptr;
+        const double white = field_.beaconWhiteHeight, band = field_.beaconBandHeight;
+        for (int u = solid.u0; u <= u1; ++u) {
+          const auto k = static_cast<std::size_t>(u);
+          const double a = column_[k];
+          const double dx = base[0] + a * step[0], dy = base[1] + a * step[1], dz = base[2] + a * step[2];
+          const double qa = dx * dx + dy * dy;
+          if (qa < 1e-12) continue;
+          const double b = e[0] * dx + e[1] * dy;
+          const double disc = b * b - qa * solid.c;
+          if (disc < 0.0) continue;
+          const double t = (-b - std::sqrt(disc)) / qa;
+          if (t <= 0.0 || t >= rowT_[k]) continue;
+          const double z = e[2] + t * dz;
+          if (z < 0.0 || z > solid.half[2]) continue;
+          SymbolicColor c = SymbolicColor::White;
+          if (beacon != nullptr) {
+            if (z >= white + band) c = beacon->top;
+            else if (z >= white) c = beacon->bottom;
+          }
+          rowT_[k] = t;
+          rowColour_[k] = static_cast<std::uint8_t>(c);
+          rowObject_[k] = object;
+          rowLight_[k] = lightAt(o[0] + t * dx, o[1] + t * dy);
         }
-        hit = Hit{t, colour, 1.0, s.object};
         break;
       }
       case Solid::Shape::Box: {
-        const V3 rel{o[0] - s.center[0], o[1] - s.center[1], o[2] - s.center[2]};
-        const V3 lo{s.cosYaw * rel[0] + s.sinYaw * rel[1], -s.sinYaw * rel[0] + s.cosYaw * rel[1], rel[2]};
-        const V3 ld{s.cosYaw * d[0] + s.sinYaw * d[1], -s.sinYaw * d[0] + s.cosYaw * d[1], d[2]};
-        if (!rayBox(lo, ld, s.half, t) || t >= hit.t) continue;
-        hit = Hit{t, s.colour, 0.95, s.object};
+        // The row's rays in the box's frame (turned by -yaw about z): still base + a * step.
+        const double cs = solid.cosYaw, sn = solid.sinYaw;
+        const V3 lb{cs * base[0] + sn * base[1], -sn * base[0] + cs * base[1], base[2]};
+        const V3 ls{cs * step[0] + sn * step[1], -sn * step[0] + cs * step[1], step[2]};
+        for (int u = solid.u0; u <= u1; ++u) {
+          const auto k = static_cast<std::size_t>(u);
+          const double a = column_[k];
+          const V3 ld{lb[0] + a * ls[0], lb[1] + a * ls[1], lb[2] + a * ls[2]};
+          double t = 0.0;
+          if (!rayBox(e, ld, solid.half, t) || t >= rowT_[k]) continue;
+          const double dx = base[0] + a * step[0], dy = base[1] + a * step[1];
+          rowT_[k] = t;
+          rowColour_[k] = colour;
+          rowObject_[k] = object;
+          rowLight_[k] = 0.95F * lightAt(o[0] + t * dx, o[1] + t * dy);
+        }
         break;
       }
     }
@@ -278,62 +398,55 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
   buildSolids(scene, camera, visible);
   const int w = std::min<int>(camera.width, static_cast<int>(hal::kMaxCameraWidth)) & ~1;
   const int h = std::min<int>(camera.height, static_cast<int>(hal::kMaxCameraHeight));
+  if (w <= 0 || h <= 0) {
+    visible.count = 0;
+    return;
+  }
+  const auto rowPixels = static_cast<std::size_t>(w);
   const double fx = focal(camera.width, camera.fovX), fy = focal(camera.height, camera.fovY);
   const double cx = camera.width / 2.0, cy = camera.height / 2.0;
-  std::array<int, 64> rowSolids{};
+  const V3& o = camera.position;
+  const auto& R = camera.rotation;
+  // The camera in each solid's frame, once per frame.
+  for (int k = 0; k < solidCount_; ++k) {
+    Solid& s = solids_[static_cast<std::size_t>(k)];
+    const V3 rel{o[0] - s.center[0], o[1] - s.center[1], o[2] - s.center[2]};
+    switch (s.shape) {
+      case Solid::Shape::Sphere:
+        s.eye = rel;
+        s.c = rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2] - s.half[0] * s.half[0];
+        break;
+      case Solid::Shape::Cylinder:
+        s.eye = rel;
+        s.c = rel[0] * rel[0] + rel[1] * rel[1] - s.half[0] * s.half[0];
+        break;
+      case Solid::Shape::Box:
+        s.eye = {s.cosYaw * rel[0] + s.sinYaw * rel[1], -s.sinYaw * rel[0] + s.cosYaw * rel[1], rel[2]};
+        break;
+    }
+  }
+  // Camera ray of pixel (u, v): R * (1, column_[u], row) with column_[u] = -(u + 0.5 - cx) / fx,
+  // row = -(v + 0.5 - cy) / fy, so along a row it is base + column_[u] * step.
+  for (int u = 0; u < w; ++u) column_[static_cast<std::size_t>(u)] = -(u + 0.5 - cx) / fx;
+  const V3 step{R[1], R[4], R[7]};
   for (int v = 0; v < h; ++v) {
-    int rowCount = 0;
-    for (int k = 0; k < solidCount_; ++k) {
-      const Solid& s = solids_[static_cast<std::size_t>(k)];
-      if (v >= s.v0 && v <= s.v1) rowSolids[static_cast<std::size_t>(rowCount++)] = k;
-    }
-    std::uint8_t* row = yuyv + static_cast<std::size_t>(v) * static_cast<std::size_t>(w) * 2;
-    for (int u = 0; u < w; u += 2) {
-      const std::uint64_t noise = rng_.next();
-      std::array<double, 3> sum{};
-      for (int half = 0; half < 2; ++half) {
-        const int px = u + half;
-        int count = 0;
-        for (int k = 0; k < rowCount; ++k) {
-          const Solid& s = solids_[static_cast<std::size_t>(rowSolids[static_cast<std::size_t>(k)])];
-          if (px >= s.u0 && px <= s.u1) rowCandidates_[static_cast<std::size_t>(count++)] = rowSolids[static_cast<std::size_t>(k)];
-        }
-        const V3 dc{1.0, -(px + 0.5 - cx) / fx, -(v + 0.5 - cy) / fy};
-        const V3 d = rotate(camera.rotation, dc);
-        Hit hit;
-        castRay(camera.position, d, rowCandidates_.data(), count, hit);
-        double light = hit.light;
-        if (hit.object >= 0 && hit.t < 1e299) {
-          // Objects take the hall lighting of the carpet below them.
-          const double extX = field_.halfLength() + field_.fringeEnd, extY = field_.halfWidth() + field_.fringeSide;
-          const int gi = static_cast<int>(std::clamp((camera.position[0] + hit.t * d[0] + extX) / kGroundCellMm, 0.0,
-                                                     static_cast<double>(groundW_ - 1)));
-          const int gj = static_cast<int>(std::clamp((camera.position[1] + hit.t * d[1] + extY) / kGroundCellMm, 0.0,
-                                                     static_cast<double>(groundH_ - 1)));
-          light *= groundLight_[static_cast<std::size_t>(gj) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(gi)];
-        }
-        const auto& yuv = yuvOf_[static_cast<std::size_t>(hit.colour)];
-        const double n = (static_cast<double>((noise >> (16 * half)) & 0xFFFF) / 32767.5 - 1.0) * options_.noiseY;
-        row[2 * px] = clampByte(yuv[0] * light + n);
-        sum[1] += 128.0 + (yuv[1] - 128.0) * std::min(light, 1.0);
-        sum[2] += 128.0 + (yuv[2] - 128.0) * std::min(light, 1.0);
-        if (labels != nullptr) labels[static_cast<std::size_t>(v) * static_cast<std::size_t>(w) + static_cast<std::size_t>(px)] =
-            static_cast<std::uint8_t>(hit.colour);
-        if (hit.object >= 0) ++visible.objects[static_cast<std::size_t>(hit.object)].pixels;
-      }
-      const double nu = (static_cast<double>((noise >> 32) & 0xFFFF) / 32767.5 - 1.0) * options_.noiseUV;
-      const double nv = (static_cast<double>((noise >> 48) & 0xFFFF) / 32767.5 - 1.0) * options_.noiseUV;
-      row[2 * u + 1] = clampByte(sum[1] / 2.0 + nu);
-      row[2 * u + 3] = clampByte(sum[2] / 2.0 + nv);
-    }
-    if (options_.blur) {
-      std::copy(row, row + 2 * w, rowScratch_.begin());
-      for (int u = 1; u + 1 < w; ++u) {
-        const int l = rowScratch_[static_cast<std::size_t>(2 * (u - 1))];
-        const int c = rowScratch_[static_cast<std::size_t>(2 * u)];
-        const int r = rowScratch_[static_cast<std::size_t>(2 * (u + 1))];
-        row[2 * u] = static_cast<std::uint8_t>((l + 2 * c + r + 2) / 4);
-      }
+    const double b = -(v + 0.5 - cy) / fy;
+    const V3 base{R[0] + b * R[2], R[3] + b * R[5], R[6] + b * R[8]};
+    traceRow(o, base, step, v, w);
+
+    std::uint8_t* row = yuyv + static_cast<std::size_t>(v) * rowPixels * 2;
+    const std::size_t n = static_cast<std::size_t>(rng_.next() % kNoisePairs);
+    shadeRow(rowColour_.data(), rowLight_.data(), noise_.data() + 4 * n, yuvOf_.data(), rowY_.data(), row, w, options_.blur);
+    if (labels != nullptr)
+      std::memcpy(labels + static_cast<std::size_t>(v) * rowPixels, rowColour_.data(), rowPixels);
+    // Pixels per object, counted by runs (an object covers neighbouring pixels), over the part
+    // of the row that solids covered.
+    for (int u = rowObjectsFrom_; u < rowObjectsTo_;) {
+      const int object = rowObject_[static_cast<std::size_t>(u)];
+      int end = u + 1;
+      while (end < rowObjectsTo_ && rowObject_[static_cast<std::size_t>(end)] == object) ++end;
+      if (object >= 0) visible.objects[static_cast<std::size_t>(object)].pixels += end - u;
+      u = end;
     }
   }
   // Keep only what is in view, in candidate order.

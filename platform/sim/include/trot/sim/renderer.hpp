@@ -96,35 +96,56 @@ class Renderer {
     int object = -1;  // index into the frame's visible-object candidates
     int beacon = -1;  // for beacon cylinders: which beacon, for its bands
     int u0 = 0, u1 = 0, v0 = 0, v1 = 0;  // screen rectangle that may contain it
-  };
-  struct Hit {
-    double t = 1e300;
-    SymbolicColor colour = SymbolicColor::None;
-    double light = 1.0;
-    int object = -1;
+    // Per frame: the camera in the solid's frame (box: turned by -yaw; others: relative to the
+    // centre) and the constant term of the quadric (sphere, cylinder).
+    std::array<double, 3> eye{};
+    double c = 0.0;
   };
   void buildSolids(const Scene& scene, const CameraView& camera, VisibleObjects& visible);
-  void castRay(const std::array<double, 3>& origin, const std::array<double, 3>& dir, const int* candidates,
-               int candidateCount, Hit& hit) const;
   SymbolicColor groundColour(double x, double y) const;
-  // The carpet precomputed at kGroundCellMm: its colour and the hall lighting, so a ground pixel
-  // costs one lookup instead of line tests and trigonometry.
+  // One image row: the ground (or the hall or the sky) under every pixel, then each solid whose
+  // screen rectangle covers the row, nearest hit wins (a depth test per pixel).
+  void traceRow(const std::array<double, 3>& origin, const std::array<double, 3>& base, const std::array<double, 3>& step,
+                int v, int w);
+  // The hall lighting at a field point, clamped to the carpet's edge (objects take the lighting
+  // of the carpet below them).
+  inline float lightAt(double x, double y) const;
+
+  // The carpet precomputed at kGroundCellMm: its colour per cell, and the hall lighting as
+  // lightBase_ + lightX_[i] * lightY_[j] (it is separable), so a ground pixel costs lookups
+  // instead of line tests and trigonometry.
   static constexpr double kGroundCellMm = 10.0;
   void buildGround();
   std::vector<std::uint8_t> groundLabel_;
-  std::vector<float> groundLight_;
+  std::vector<float> lightX_;
+  std::vector<float> lightY_;
+  float lightBase_ = 1.0F;
   int groundW_ = 0;
   int groundH_ = 0;
+  double extX_ = 0.0;  // half extent of the carpet (field plus fringe), mm
+  double extY_ = 0.0;
+
+  // Sensor noise, drawn once at construction: (Y0, Y1, U, V) offsets for one YUYV pixel pair.
+  // Each row reads consecutive entries from one of kNoisePairs offsets drawn from the seeded Rng.
+  static constexpr std::size_t kNoisePairs = 4096;
+  std::vector<float> noise_;  // 4 floats per entry
 
   FieldModel field_;
   std::vector<LineSegment> lines_;
   RenderOptions options_;
   Rng rng_;
-  std::array<std::array<double, 3>, 16> yuvOf_{};  // by SymbolicColor code; 0 = background wall
+  std::array<std::array<float, 3>, 16> yuvOf_{};  // by SymbolicColor code; 0 = background wall
   std::array<Solid, 64> solids_{};
   int solidCount_ = 0;
-  std::array<std::uint8_t, hal::kMaxCameraWidth * 2> rowScratch_{};
-  std::array<int, 64> rowCandidates_{};
+  // One row's worth of per-pixel state, and the per-column ray slope.
+  std::array<double, hal::kMaxCameraWidth> column_{};
+  std::array<double, hal::kMaxCameraWidth> rowT_{};
+  std::array<float, hal::kMaxCameraWidth> rowLight_{};
+  std::array<std::uint8_t, hal::kMaxCameraWidth> rowColour_{};
+  std::array<std::int8_t, hal::kMaxCameraWidth> rowObject_{};
+  std::array<std::int32_t, hal::kMaxCameraWidth> rowY_{};
+  int rowObjectsFrom_ = 0;  // the columns [from, to) of this row that solids covered
+  int rowObjectsTo_ = 0;
 };
 
 }  // namespace trot::sim
