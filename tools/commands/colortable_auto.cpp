@@ -7,12 +7,15 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <numbers>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "colortable_images.hpp"
 #include "command_registry.hpp"
 #include "trot/framework/field_model.hpp"
 #include "trot/sim/renderer.hpp"
@@ -29,6 +32,8 @@ struct AutoOptions {
   std::string output;
   std::string field;
   std::string keepDir;
+  std::string dumpDir;
+  std::string ballCsv;
   int trainFrames = 200;
   int testFrames = 500;
   std::uint64_t seed = 1;
@@ -108,6 +113,88 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
 }
 
+
+// BGR display colour of a symbolic colour (first of a mask), for the diagnostic overlays.
+cv::Vec3b displayColor(trot::SymbolicColor c) {
+  switch (c) {
+    case trot::SymbolicColor::White: return {235, 235, 235};
+    case trot::SymbolicColor::Green: return {60, 140, 40};
+    case trot::SymbolicColor::DarkBlue: return {150, 40, 25};
+    case trot::SymbolicColor::LightBlue: return {230, 170, 80};
+    case trot::SymbolicColor::Orange: return {10, 120, 255};
+    case trot::SymbolicColor::Yellow: return {40, 210, 230};
+    case trot::SymbolicColor::Red: return {40, 30, 205};
+    case trot::SymbolicColor::Pink: return {175, 100, 240};
+    case trot::SymbolicColor::Black: return {25, 25, 25};
+    default: return {90, 90, 90};
+  }
+}
+cv::Vec3b displayMask(trot::vision::ColorMask m) {
+  if (m == 0) return {90, 90, 90};
+  // Several colours: the first, tinted magenta so multi-label cells stand out.
+  for (std::size_t c = 1; c <= trot::kSymbolicColorCount; ++c)
+    if (trot::vision::hasColor(m, static_cast<trot::SymbolicColor>(c))) {
+      cv::Vec3b v = displayColor(static_cast<trot::SymbolicColor>(c));
+      if ((m & (m - 1)) != 0) v = {static_cast<std::uint8_t>(v[0] / 2 + 127), static_cast<std::uint8_t>(v[1] / 2),
+                                   static_cast<std::uint8_t>(v[2] / 2 + 127)};
+      return v;
+    }
+  return {90, 90, 90};
+}
+
+const char* rejectionName(trot::vision::BallRejection r) {
+  using R = trot::vision::BallRejection;
+  switch (r) {
+    case R::None: return "accepted";
+    case R::TooSmall: return "too_small";
+    case R::LowFill: return "low_fill";
+    case R::EdgeTooSmall: return "edge_too_small";
+    case R::BeaconBoundary: return "beacon_boundary";
+    case R::Uniform: return "uniform";
+    case R::NoGreen: return "no_green";
+  }
+  return "?";
+}
+
+// Camera picture | table classification | simulator labels, 3x, with the true ball (green
+// circle), the ball found (red circle) and every orange blob's box (cyan), plus the reasons.
+void dumpFrame(const std::string& dir, const std::string& name, const Frame& f, const trot::vision::ColorTable& table,
+               const trot::vision::Segmenter& segmenter, const trot::vision::VisionResult& result,
+               const trot::sim::VisibleObject* ball, double radiusPx, const std::string& note) {
+  const int w = f.view.width, h = f.view.height;
+  cv::Mat camera = trot::tools::yuyvToBgr(f.yuyv.data(), w, h);
+  cv::Mat classified(h, w, CV_8UC3), labels(h, w, CV_8UC3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t p = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+      const std::size_t pair = p & ~std::size_t{1};
+      classified.at<cv::Vec3b>(y, x) = displayMask(table.lookup(f.yuyv[p * 2], f.yuyv[pair * 2 + 1], f.yuyv[pair * 2 + 3]));
+      labels.at<cv::Vec3b>(y, x) = displayColor(static_cast<trot::SymbolicColor>(f.labels[p]));
+    }
+  constexpr int kScale = 3;
+  cv::Mat row;
+  cv::hconcat(std::vector<cv::Mat>{camera, classified, labels}, row);
+  cv::resize(row, row, {}, kScale, kScale, cv::INTER_NEAREST);
+  for (int panel = 0; panel < 3; ++panel) {
+    const int ox = panel * w * kScale;
+    for (std::size_t r = 0; r < segmenter.colorBlobCount(trot::SymbolicColor::Orange) && r < 6; ++r) {
+      const auto& b = segmenter.colorBlob(trot::SymbolicColor::Orange, r);
+      cv::rectangle(row, {ox + b.x0 * kScale, b.y0 * kScale}, {ox + (b.x1 + 1) * kScale - 1, (b.y1 + 1) * kScale - 1},
+                    {255, 255, 0}, 1);
+    }
+    if (ball != nullptr)
+      cv::circle(row, {ox + static_cast<int>(ball->u * kScale), static_cast<int>(ball->v * kScale)},
+                 std::max(2, static_cast<int>(radiusPx * kScale)), {0, 255, 0}, 1);
+    if (result.ball.seen)
+      cv::circle(row, {ox + static_cast<int>((result.ball.centerPx.x + 0.5F) * kScale), static_cast<int>((result.ball.centerPx.y + 0.5F) * kScale)},
+                 std::max(2, static_cast<int>(result.ball.diameterPx / 2.0F * kScale)), {0, 0, 255}, 1);
+  }
+  std::string text = note;
+  for (const auto r : result.ballRejections) text += std::string(" ") + rejectionName(r);
+  cv::putText(row, text, {4, h * kScale - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {255, 255, 255}, 1);
+  cv::imwrite((std::filesystem::path(dir) / (name + ".png")).string(), row);
+}
+
 nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, const trot::vision::ColorTable& table,
                         double light, std::uint64_t stream) {
   trot::Rng rng = trot::Rng::stream(o.seed, stream);
@@ -122,11 +209,26 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
   int beaconEligible = 0, beaconFound = 0, falseBeacons = 0;
   int goalEligible = 0, goalFound = 0, falseGoals = 0;
   std::vector<double> distanceErrors;
+  std::uint64_t backgroundPixels = 0, backgroundColoured = 0;  // unlabelled (hall, sky) pixels given a colour
+  std::FILE* csv = nullptr;
+  if (!o.ballCsv.empty()) {
+    const std::string path = o.ballCsv + "." + std::to_string(static_cast<int>(std::lround(light * 100))) + ".csv";
+    csv = std::fopen(path.c_str(), "w");
+    if (csv == nullptr) throw std::runtime_error(path + ": cannot write");
+    std::fprintf(csv, "frame,true_mm,seen_mm,true_diameter_px,diameter_px,w,h,three_point,fill,row\n");
+  }
+  std::map<std::string, int> missReasons;  // eligible balls not found: why (first candidate's verdict)
+  if (!o.dumpDir.empty()) std::filesystem::create_directories(o.dumpDir);
   Frame f;
   for (int i = 0; i < o.testFrames; ++i) {
     randomFrame(rng, field, renderer, light, f);
     const auto yuv = toYuv(f);
     colors.addImage(table, yuv.data(), f.labels.data(), f.labels.size());
+    for (std::size_t p = 0; p < f.labels.size(); ++p)
+      if (f.labels[p] == 0) {
+        ++backgroundPixels;
+        if (table.lookup(yuv[p * 3], yuv[p * 3 + 1], yuv[p * 3 + 2]) != 0) ++backgroundColoured;
+      }
     const float height = static_cast<float>(f.view.position[2]);
     trot::vision::CameraModel camera(trot::vision::CameraIntrinsics{f.view.width, f.view.height},
                                      trot::vision::cameraPoseFromAngles(height, static_cast<float>(f.pitch), 0.0F));
@@ -166,7 +268,27 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
       ++ballEligible;
       if (matches) ++ballFound;
     }
+    if ((eligible && !matches) || (result.ball.seen && !matches)) {
+      std::string why;
+      if (result.ball.seen) why = eligible ? "off_target" : "false_ball";
+      else if (result.ballRejections.empty()) why = "no_orange_blob";
+      else why = rejectionName(result.ballRejections[0]);
+      ++missReasons[why];
+      if (!o.dumpDir.empty()) {
+        char name[64];
+        std::snprintf(name, sizeof name, "light%03d_frame%04d_%s", static_cast<int>(std::lround(light * 100)), i, why.c_str());
+        char note[96];
+        std::snprintf(note, sizeof note, "d=%.0fmm r=%.1fpx px=%d", trueDistance, radiusPx, ball != nullptr ? ball->pixels : 0);
+        dumpFrame(o.dumpDir, name, f, table, segmenter, result, ball, radiusPx, note);
+      }
+    }
     if (matches) distanceErrors.push_back(std::abs(result.ball.distanceMm - trueDistance) / trueDistance);
+    if (matches && csv != nullptr && !result.objects.empty()) {
+      const auto& b = result.objects[0];
+      std::fprintf(csv, "%d,%.1f,%.1f,%.2f,%.2f,%d,%d,%d,%.3f,%.1f\n", i, trueDistance, static_cast<double>(result.ball.distanceMm),
+                   2.0 * radiusPx, static_cast<double>(result.ball.diameterPx), b.w, b.h, b.threePointCircle ? 1 : 0,
+                   static_cast<double>(b.confidence), static_cast<double>(result.ball.centerPx.y));
+    }
     if (result.ball.seen && !matches) ++falseBallFrames;
     for (const auto& l : result.landmarks.landmarks) {
       if (l.type == trot::LandmarkType::Beacon && !beaconVisible[l.id]) {
@@ -197,10 +319,12 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
         if (l.type == trot::LandmarkType::GoalCenter && l.id == g) ++goalFound;
     }
   }
+  if (csv != nullptr) std::fclose(csv);
   const auto ratio = [](int a, int b) { return b == 0 ? std::nan("") : static_cast<double>(a) / b; };
   return {{"light", light},
           {"frames", o.testFrames},
           {"color_accuracy", colors.accuracy()},
+          {"background_coloured", backgroundPixels == 0 ? 0.0 : static_cast<double>(backgroundColoured) / static_cast<double>(backgroundPixels)},
           {"ball_eligible_frames", ballEligible},
           {"ball_recall", ratio(ballFound, ballEligible)},
           {"false_ball_frame_rate", ratio(falseBallFrames, o.testFrames)},
@@ -210,7 +334,8 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
           {"false_beacons", falseBeacons},
           {"goal_eligible", goalEligible},
           {"goal_recall", ratio(goalFound, goalEligible)},
-          {"false_goals", falseGoals}};
+          {"false_goals", falseGoals},
+          {"ball_misses", missReasons}};
 }
 
 int runAuto(const AutoOptions& o) {
@@ -258,6 +383,8 @@ void setup(CLI::App& root) {
   cmd->add_option("-o,--output", o->output, "colour-table file to write")->required();
   cmd->add_option("--field", o->field, "field file (default data/fields/fll2006.yaml)");
   cmd->add_option("--keep", o->keepDir, "also write the training frames here as NAME.png (--yuv-png) + NAME.labels.png");
+  cmd->add_option("--dump", o->dumpDir, "write an overlay PNG (camera | table | labels) of every missed or false ball here");
+  cmd->add_option("--ball-csv", o->ballCsv, "write every ball found to PREFIX.<light%>.csv (truth and estimate)");
   cmd->add_option("--train-frames", o->trainFrames, "frames to learn from")->check(CLI::Range(1, 100000));
   cmd->add_option("--test-frames", o->testFrames, "frames to score under each light")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->seed, "run seed (training and test frames come from different streams)");

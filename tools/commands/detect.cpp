@@ -35,6 +35,8 @@ const char* kindName(trot::vision::ObjectKind k) {
     case trot::vision::ObjectKind::Beacon: return "beacon";
     case trot::vision::ObjectKind::Goal: return "goal";
     case trot::vision::ObjectKind::Player: return "player";
+    case trot::vision::ObjectKind::GoalPostLeft:
+    case trot::vision::ObjectKind::GoalPostRight: return "goal_post";
   }
   return "?";
 }
@@ -118,6 +120,10 @@ int detect(const DetectOptions& o) {
           if (c != trot::SymbolicColor::None) colors.push_back(std::string(trot::symbolicColorName(c)));
         p["colors"] = colors;
         if (obj.kind == trot::vision::ObjectKind::Beacon || obj.kind == trot::vision::ObjectKind::Goal) p["id"] = obj.id;
+        if (obj.kind == trot::vision::ObjectKind::GoalPostLeft || obj.kind == trot::vision::ObjectKind::GoalPostRight) {
+          p["id"] = obj.id;  // which goal; left and right as seen from the field looking at it
+          p["side"] = obj.kind == trot::vision::ObjectKind::GoalPostLeft ? "left" : "right";
+        }
         if (obj.kind == trot::vision::ObjectKind::Ball) {
           p["center"] = {obj.centerPx.x, obj.centerPx.y};
           p["diameter_px"] = obj.diameterPx;

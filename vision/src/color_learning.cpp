@@ -44,11 +44,21 @@ ColorTable learnColorTable(const ColorSamples& samples, const LearningParameters
   // radius: only the neighbourhood of each sample is visited.
   constexpr std::uint8_t kFar = 255;
   std::array<std::vector<std::uint8_t>, kSymbolicColorCount + 1> nearest;
+  // A cell sampled both as background and as colours belongs to the majority: the colours seed
+  // it only when their samples there outnumber the background's, the background only when it
+  // outnumbers them. (Under varied light the bright hall and the darkest white share cells; the
+  // hall is far more common there, and a tie must not make it white.)
+  const auto backgroundOwns = [&](std::size_t cell) {
+    std::uint64_t colours = 0;
+    for (std::size_t c = 1; c <= kSymbolicColorCount; ++c) colours += samples.counts_[c][cell];
+    return static_cast<std::uint64_t>(samples.counts_[0][cell]) > colours;
+  };
   for (std::size_t c = 0; c <= kSymbolicColorCount; ++c) {
     nearest[c].assign(ColorTable::kCellCount, kFar);
     const auto& counts = samples.counts_[c];
     for (std::size_t cell = 0; cell < ColorTable::kCellCount; ++cell) {
       if (counts[cell] < std::max<std::uint32_t>(parameters.minSamplesPerCell, 1)) continue;
+      if (samples.counts_[0][cell] != 0 && backgroundOwns(cell) != (c == 0)) continue;
       const int y = static_cast<int>(cell >> 12);
       const int u = static_cast<int>((cell >> 6) & 63U);
       const int v = static_cast<int>(cell & 63U);

@@ -46,6 +46,14 @@ int skyLineRow(const CameraModel& camera, const RecognitionParameters& parameter
   return row >= static_cast<float>(height) ? height : static_cast<int>(row);
 }
 
+namespace {
+struct GoalModelSide {
+  int from;
+  int to;
+  ObjectKind kind;
+};
+}  // namespace
+
 struct Recognizer::Frame {
   const Segmenter& segments;
   const std::uint8_t* yuyv;
@@ -87,7 +95,7 @@ struct Recognizer::Frame {
 };
 
 Recognizer::Recognizer(const RecognitionParameters& parameters, std::size_t maxBlobs)
-    : parameters_(parameters), usedBlob_(maxBlobs, 0) {}
+    : parameters_(parameters), usedBlob_(maxBlobs, 0), bottomRow_(640, -1) {}
 
 void Recognizer::recognize(const Segmenter& segments, const std::uint8_t* yuyv, const ColorTable& table,
                            const CameraModel& camera, VisionResult& out) {
@@ -241,7 +249,14 @@ void Recognizer::findBall(const Frame& f, VisionResult& out) {
     out.ballRejections.push_back(BallRejection::None);
 
     const float diameterPx = circle.radius * 2.0F;
-    const float theta = std::max(diameterPx / f.camera.fx(), 1e-4F);
+    // The angle the ball spans, between the rays through the two ends of a diameter (on a line
+    // through the centre, so the plane of the two rays holds the ball's centre): away from the
+    // optical axis a ball's image is stretched (up to 1/cos^2 of the angle off the axis, 28 % at
+    // the image edge), which diameter / focal length would read as a nearer ball.
+    const bool wide = threePoint || b.width() >= b.height();
+    const float rx = wide ? circle.radius : 0.0F;
+    const float ry = wide ? 0.0F : circle.radius;
+    const float theta = std::max(f.camera.angleBetween(circle.cx - rx, circle.cy - ry, circle.cx + rx, circle.cy + ry), 1e-4F);
     const float toCentre = p.ballDiameterMm / 2.0F / std::sin(theta / 2.0F);
     const Eigen::Vector3f centre = f.camera.position() + toCentre * f.camera.ray(circle.cx, circle.cy);
     const float distance = std::hypot(centre.x(), centre.y());
@@ -440,8 +455,88 @@ void Recognizer::findGoals(const Frame& f, VisionResult& out) {
       l.distanceSigmaMm = o.distanceSigmaMm;
       l.confidence = o.confidence;
       out.landmarks.landmarks.push_back(l);
+      findGoalPosts(f, gi, index, g, out);
       break;
     }
+  }
+}
+
+void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t blobIndex, const Blob& g, VisionResult& out) {
+  const RecognitionParameters& p = parameters_;
+  if (g.width() < 3 || static_cast<std::size_t>(g.x1) >= bottomRow_.size()) return;
+  // The goal's bottom outline: per column, the lowest row of the blob.
+  std::fill(bottomRow_.begin() + g.x0, bottomRow_.begin() + g.x1 + 1, -1);
+  const auto& runs = f.segments.runs();
+  for (std::size_t i = static_cast<std::size_t>(g.firstRun); i < f.segments.runCount(); ++i) {
+    const Run& r = runs[i];
+    if (static_cast<std::int32_t>(r.y) > g.y1) break;
+    if (r.blob != blobIndex) continue;
+    for (int x = r.x0; x <= r.x1; ++x) bottomRow_[static_cast<std::size_t>(x)] = std::max<std::int32_t>(bottomRow_[static_cast<std::size_t>(x)], r.y);
+  }
+  // The front posts are the goal's nearest points, so the outline is lowest at their feet: the
+  // left post is the lowest point of the left half, the right post of the right half. The outline
+  // must rise again towards the blob's end (else the post may lie beyond the image edge or behind
+  // something), and green must lie below the foot.
+  const float drop = std::max(1.0F, p.goalPostMinDropPx * f.scale);
+  const int split = static_cast<int>(std::lround(g.cx));
+  const GoalModelSide sides[2] = {{g.x0, std::max(g.x0, split), ObjectKind::GoalPostLeft},
+                                  {std::min(g.x1, split), g.x1, ObjectKind::GoalPostRight}};
+  for (const GoalModelSide& side : sides) {
+    const bool left = side.kind == ObjectKind::GoalPostLeft;
+    std::int32_t best = -1;
+    int first = -1;
+    int last = -1;
+    for (int x = side.from; x <= side.to; ++x) {
+      const std::int32_t row = bottomRow_[static_cast<std::size_t>(x)];
+      if (row > best) {
+        best = row;
+        first = last = x;
+      } else if (row == best && last == x - 1) {
+        last = x;
+      }
+    }
+    if (best < 0 || best >= f.height - 1) continue;
+    // Where the blob ends on this side: the outline there must be higher than the foot, and the
+    // blob must not run into the image edge (the post could be beyond it).
+    const int endColumn = left ? g.x0 : g.x1;
+    const bool atImageEdge = left ? g.touchesLeft : g.touchesRight;
+    const int footColumn = left ? first : last;
+    if (footColumn == endColumn && atImageEdge) continue;
+    if (atImageEdge && static_cast<float>(best - bottomRow_[static_cast<std::size_t>(endColumn)]) < drop) continue;
+    const int reach = std::max(3, static_cast<int>(std::lround(4.0F * f.scale)));
+    if (!f.vertical(footColumn, best + 1, best + reach, SymbolicColor::Green)) continue;
+    // The post is the outer side of the plateau at the foot; its foot meets the ground there.
+    const float px = left ? static_cast<float>(footColumn) - 0.5F : static_cast<float>(footColumn) + 0.5F;
+    Vec2 foot;
+    if (!f.camera.intersectPlane(px, static_cast<float>(best) + 0.5F, 0.0F, foot)) continue;
+    DetectedObject o;
+    o.kind = side.kind;
+    o.id = static_cast<std::uint8_t>(goal);
+    o.colors = {g.color, SymbolicColor::None};
+    o.x = footColumn;
+    o.y = g.y0;
+    o.w = 1;
+    o.h = best - g.y0 + 1;
+    o.distanceMm = std::hypot(foot.x, foot.y);
+    o.bearing = std::atan2(foot.y, foot.x);
+    // One row of foot error at this range (ground projection), at least 5 %.
+    Vec2 nearer;
+    const float rowError = f.camera.intersectPlane(px, static_cast<float>(best) + 1.5F, 0.0F, nearer)
+                               ? std::abs(o.distanceMm - std::hypot(nearer.x, nearer.y))
+                               : 0.2F * o.distanceMm;
+    o.distanceSigmaMm = std::max(rowError, 0.05F * o.distanceMm);
+    o.confidence = atImageEdge ? 0.6F : 0.8F;
+    o.centerPx = {px, static_cast<float>(best) + 0.5F};
+    out.objects.push_back(o);
+    Landmark l;
+    l.type = left ? LandmarkType::GoalPostLeft : LandmarkType::GoalPostRight;
+    l.id = o.id;
+    l.bearing = o.bearing;
+    l.distanceMm = o.distanceMm;
+    l.bearingSigma = 1.5F / f.camera.fx();
+    l.distanceSigmaMm = o.distanceSigmaMm;
+    l.confidence = o.confidence;
+    out.landmarks.landmarks.push_back(l);
   }
 }
 

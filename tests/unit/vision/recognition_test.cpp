@@ -26,17 +26,24 @@ struct Scene {
     const int horizon = static_cast<int>(camera.horizonRow(104.0F));
     image.rect(0, horizon + 1, image.width - 1, image.height - 1, SymbolicColor::Green);
   }
-  // Image position and pixel radius of a ball lying at (x, y) in the robot frame.
+  // Image position and (about) the pixel radius of a ball lying at (x, y) in the robot frame.
   bool ballAt(float x, float y, float& px, float& py, float& radiusPx) {
     if (!camera.project(Eigen::Vector3f(x, y, 40.0F), px, py)) return false;
     const float distance = (Eigen::Vector3f(x, y, 40.0F) - camera.position()).norm();
     radiusPx = std::tan(std::asin(40.0F / distance)) * camera.fx();
     return true;
   }
-  void drawBall(float x, float y) {
-    float px = 0.0F, py = 0.0F, r = 0.0F;
-    ASSERT_TRUE(ballAt(x, y, px, py, r));
-    image.disc(px, py, r, SymbolicColor::Orange);
+  // The ball as the camera sees it: every pixel whose ray meets the sphere (off the optical axis
+  // its image is stretched, as in the simulator's renderer and a real lens).
+  void drawBall(float x, float y, SymbolicColor color = SymbolicColor::Orange) {
+    const Eigen::Vector3f centre(x, y, 40.0F);
+    const Eigen::Vector3f oc = camera.position() - centre;
+    for (int row = 0; row < image.height; ++row)
+      for (int col = 0; col < image.width; ++col) {
+        const Eigen::Vector3f d = camera.ray(static_cast<float>(col), static_cast<float>(row));
+        const float b = oc.dot(d);
+        if (b < 0.0F && b * b - (oc.squaredNorm() - 40.0F * 40.0F) >= 0.0F) image.set(col, row, color);
+      }
   }
   // Rows of heights z at ground distance d, straight ahead.
   float rowAt(float d, float z) {
@@ -96,6 +103,30 @@ TEST(Ball, WholeBallOnGreenGivesDistanceAndBearing) {
   const DetectedObject* ball = s.find(ObjectKind::Ball);
   ASSERT_NE(ball, nullptr);
   EXPECT_FALSE(ball->threePointCircle);
+}
+
+// The defect behind a 14 % median distance error: diameter / focal length is the angle only on
+// the optical axis. Near the image corner the ball's image is up to a quarter larger.
+TEST(Ball, DistanceHoldsAwayFromTheOpticalAxis) {
+  for (const float tiltDeg : {0.0F, 15.0F, 30.0F}) {
+    for (const float bearingDeg : {0.0F, 15.0F, 24.0F}) {
+      for (const float d : {400.0F, 900.0F, 1800.0F}) {
+        Scene s;
+        s.camera = CameraModel(CameraIntrinsics{}, cameraPoseFromAngles(250.0F, tiltDeg * kPi / 180.0F, 0.0F));
+        s.image.fill(SymbolicColor::Green);
+        const float a = bearingDeg * kPi / 180.0F;
+        s.drawBall(d * std::cos(a), d * std::sin(a));
+        s.run();
+        const std::string where = "tilt " + std::to_string(tiltDeg) + " bearing " + std::to_string(bearingDeg) + " d " + std::to_string(d);
+        float px = 0.0F, py = 0.0F, r = 0.0F;
+        if (!s.ballAt(d * std::cos(a), d * std::sin(a), px, py, r) || py - r < 1.0F || py + r > 158.0F) continue;  // not wholly in view
+        ASSERT_TRUE(s.result.ball.seen) << where;
+        // One pixel of diameter, and 3 % beyond.
+        EXPECT_NEAR(s.result.ball.distanceMm, d, d * (0.03F + 1.0F / (2.0F * r))) << where;
+        EXPECT_NEAR(s.result.ball.bearing, a, 0.02F) << where;
+      }
+    }
+  }
 }
 
 TEST(Ball, TooSmallIsRefused) {
@@ -272,12 +303,108 @@ TEST(Goal, GreenBelowAndNoneAboveIsAGoal) {
   Scene s;
   drawGoal(s, 2500.0F, SymbolicColor::Yellow);
   s.run();
-  ASSERT_EQ(s.result.landmarks.landmarks.size(), 1U);
+  ASSERT_EQ(s.result.landmarks.landmarks.size(), 3U);  // the goal and its two posts
   const Landmark& l = s.result.landmarks.landmarks[0];
   EXPECT_EQ(l.type, LandmarkType::GoalCenter);
   EXPECT_EQ(l.id, 1);
   EXPECT_NEAR(l.distanceMm, 2500.0F, 0.1F * 2500.0F);
   EXPECT_NEAR(l.bearing, 0.0F, 0.03F);
+}
+
+
+// A goal as the camera sees it (data/fields: 800 wide, 300 high, 300 deep, 10 mm walls), its
+// mouth at ground distance `d`, centred `y` to the left: every pixel whose ray meets a wall.
+void drawGoalBoxes(Scene& s, float d, float y, SymbolicColor color) {
+  struct Box {
+    Eigen::Vector3f lo, hi;
+  };
+  const Box boxes[] = {{{d + 290.0F, y - 400.0F, 0.0F}, {d + 300.0F, y + 400.0F, 300.0F}},    // back
+                       {{d, y + 400.0F, 0.0F}, {d + 300.0F, y + 410.0F, 300.0F}},             // left side
+                       {{d, y - 410.0F, 0.0F}, {d + 300.0F, y - 400.0F, 300.0F}},             // right side
+                       {{d, y - 400.0F, 290.0F}, {d + 300.0F, y + 400.0F, 300.0F}}};          // top
+  const Eigen::Vector3f o = s.camera.position();
+  for (int row = 0; row < s.image.height; ++row)
+    for (int col = 0; col < s.image.width; ++col) {
+      const Eigen::Vector3f r = s.camera.ray(static_cast<float>(col), static_cast<float>(row));
+      for (const Box& b : boxes) {
+        float t0 = 0.0F, t1 = 1e9F;
+        for (int i = 0; i < 3; ++i) {
+          if (std::abs(r[i]) < 1e-9F) {
+            if (o[i] < b.lo[i] || o[i] > b.hi[i]) t0 = 2e9F;
+            continue;
+          }
+          const float a = (b.lo[i] - o[i]) / r[i], c = (b.hi[i] - o[i]) / r[i];
+          t0 = std::max(t0, std::min(a, c));
+          t1 = std::min(t1, std::max(a, c));
+        }
+        if (t0 <= t1) {
+          s.image.set(col, row, color);
+          break;
+        }
+      }
+    }
+}
+
+const Landmark* landmarkOf(const VisionResult& r, LandmarkType type) {
+  for (const auto& l : r.landmarks.landmarks)
+    if (l.type == type) return &l;
+  return nullptr;
+}
+
+TEST(GoalPost, BothPostsOfAGoalAhead) {
+  for (const float y : {0.0F, 300.0F, -500.0F}) {
+    Scene s;
+    drawGoalBoxes(s, 2000.0F, y, SymbolicColor::Yellow);
+    s.run();
+    const Landmark* left = landmarkOf(s.result, LandmarkType::GoalPostLeft);
+    const Landmark* right = landmarkOf(s.result, LandmarkType::GoalPostRight);
+    ASSERT_NE(left, nullptr) << y;
+    ASSERT_NE(right, nullptr) << y;
+    EXPECT_EQ(left->id, 1);
+    EXPECT_EQ(right->id, 1);
+    EXPECT_NEAR(left->bearing, std::atan2(y + 400.0F, 2000.0F), 0.02F) << y;
+    EXPECT_NEAR(right->bearing, std::atan2(y - 400.0F, 2000.0F), 0.02F) << y;
+    EXPECT_NEAR(left->distanceMm, std::hypot(2000.0F, y + 400.0F), 0.1F * 2000.0F) << y;
+    EXPECT_NEAR(right->distanceMm, std::hypot(2000.0F, y - 400.0F), 0.1F * 2000.0F) << y;
+    EXPECT_GT(left->distanceSigmaMm, 0.0F);
+    EXPECT_GT(left->bearingSigma, 0.0F);
+  }
+}
+
+TEST(GoalPost, SeenFromTheSideTheFrontPostIsTheLowestPoint) {
+  // From off to the left of the goal its left side wall shows beyond the left post (its back
+  // corner 9 px further left); the post is still the goal's nearest point, not the blob's end.
+  Scene s;
+  drawGoalBoxes(s, 1200.0F, -700.0F, SymbolicColor::LightBlue);
+  s.run();
+  const Landmark* left = landmarkOf(s.result, LandmarkType::GoalPostLeft);
+  ASSERT_NE(left, nullptr);
+  EXPECT_EQ(left->id, 0);
+  EXPECT_NEAR(left->bearing, std::atan2(-300.0F, 1200.0F), 0.015F);
+  EXPECT_NEAR(left->distanceMm, std::hypot(1200.0F, 300.0F), 0.08F * 1200.0F);
+}
+
+TEST(GoalPost, APostBeyondTheImageEdgeIsNotReported) {
+  Scene s;
+  drawGoalBoxes(s, 1000.0F, 500.0F, SymbolicColor::Yellow);  // the left post is out of view
+  s.run();
+  ASSERT_NE(landmarkOf(s.result, LandmarkType::GoalCenter), nullptr);
+  EXPECT_EQ(landmarkOf(s.result, LandmarkType::GoalPostLeft), nullptr);
+  const Landmark* right = landmarkOf(s.result, LandmarkType::GoalPostRight);
+  ASSERT_NE(right, nullptr);
+  EXPECT_NEAR(right->bearing, std::atan2(100.0F, 1000.0F), 0.02F);
+}
+
+TEST(GoalPost, NoGreenBelowThePostIsNotReported) {
+  Scene s;
+  drawGoalBoxes(s, 2000.0F, 0.0F, SymbolicColor::Yellow);
+  float px = 0.0F, py = 0.0F;
+  ASSERT_TRUE(s.camera.project(Eigen::Vector3f(2000.0F, -400.0F, 0.0F), px, py));
+  // Something not green under the right post (a robot's white leg, say).
+  s.image.rect(static_cast<int>(px) - 3, static_cast<int>(py) + 1, static_cast<int>(px) + 3, 159, SymbolicColor::White);
+  s.run();
+  EXPECT_NE(landmarkOf(s.result, LandmarkType::GoalPostLeft), nullptr);
+  EXPECT_EQ(landmarkOf(s.result, LandmarkType::GoalPostRight), nullptr);
 }
 
 TEST(Goal, GreenAboveIsRefused) {

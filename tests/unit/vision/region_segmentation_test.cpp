@@ -86,5 +86,26 @@ TEST(ColorLearning, BackgroundSamplesKeepCellsEmpty) {
   score.addImage(t, yuv, labels, 2);
   EXPECT_DOUBLE_EQ(score.accuracy(), 1.0);
 }
+
+// The defect behind half the balls lost under bright light: the bright hall (background) and the
+// darkest white shared table cells, and a tie at distance zero went to white, so the hall behind
+// a ball read as "white around it" (a uniform). A sampled cell now belongs to its majority.
+TEST(ColorLearning, ACellSampledAsBothGoesToTheMajority) {
+  ColorSamples samples;
+  samples.add(150, 128, 128, SymbolicColor::White, 3);      // cell (37, 32, 32): a few dark whites
+  samples.add(220, 128, 128, SymbolicColor::White, 50);     // cell (55, 32, 32): white proper
+  samples.add(100, 100, 100, SymbolicColor::Orange, 5);     // cell (25, 25, 25)
+  const std::uint8_t hall[] = {150, 129, 129};
+  const std::uint8_t none[] = {0};
+  for (int i = 0; i < 40; ++i) samples.addImage(hall, none, 1, true);  // same cell, 40 times background
+  const std::uint8_t dimOrange[] = {101, 101, 101};
+  for (int i = 0; i < 2; ++i) samples.addImage(dimOrange, none, 1, true);  // minority background
+  const ColorTable t = learnColorTable(samples, LearningParameters{});
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(37, 32, 32)), 0);  // the hall's cell is background
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(38, 32, 32)), 0);  // and so are its neighbours
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(55, 32, 32)), colorBit(SymbolicColor::White));
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 25)), colorBit(SymbolicColor::Orange));  // colours outnumber it
+  EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 26)), colorBit(SymbolicColor::Orange));
+}
 }  // namespace
 }  // namespace trot::vision

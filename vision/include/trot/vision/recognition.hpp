@@ -51,6 +51,10 @@ struct RecognitionParameters {
   std::size_t goalCount = 2;
   float goalHeightMm = 300.0F;
   float goalMinAreaPx = 40.0F;
+  // Goal posts: the lowest point of the goal's bottom outline in its left and right half (the
+  // front posts are the goal's nearest points), reported when it lies inside the image, at
+  // least this many rows below the outline where the blob ends, with green below it.
+  float goalPostMinDropPx = 2.0F;
   // Players (2.2): red or blue uniform, edge over 3 px, area over 5 px, white beside.
   float playerMinLongerSidePx = 3.0F;
   float playerMinAreaPx = 5.0F;
@@ -62,7 +66,7 @@ struct RecognitionParameters {
   float skyElevationDeg = 25.0F;
 };
 
-enum class ObjectKind : std::uint8_t { Ball, Beacon, Goal, Player };
+enum class ObjectKind : std::uint8_t { Ball, Beacon, Goal, Player, GoalPostLeft, GoalPostRight };
 
 // One recognised object with its image evidence, for `trot detect` and the tests.
 struct DetectedObject {
@@ -125,12 +129,14 @@ class Recognizer {
   void findBall(const Frame& f, VisionResult& out);
   void findBeacons(const Frame& f, VisionResult& out);
   void findGoals(const Frame& f, VisionResult& out);
+  void findGoalPosts(const Frame& f, std::size_t goal, std::int32_t blobIndex, const Blob& g, VisionResult& out);
   void findPlayers(const Frame& f, VisionResult& out);
   void findLinePoints(const Frame& f, VisionResult& out);
   bool ballDiameterFromEdgePoints(const Frame& f, std::int32_t blobIndex, const Blob& blob, Circle& circle) const;
 
   RecognitionParameters parameters_;
   std::vector<std::uint8_t> usedBlob_;  // blobs taken by a beacon, so goals skip them
+  std::vector<std::int32_t> bottomRow_;  // per column: lowest row of the goal blob (-1: none)
 };
 
 }  // namespace trot::vision
