@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   std::vector<spdlog::sink_ptr> sinks{std::make_shared<spdlog::sinks::stderr_color_sink_mt>()};
   if (!humanLog.empty()) sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(humanLog, true));
   auto logger = std::make_shared<spdlog::logger>("trot", sinks.begin(), sinks.end());
+  logger->flush_on(spdlog::level::info);  // a test or an operator tailing the log sees events as they happen
   spdlog::set_default_logger(logger);
 
   const trot::ConfigSchema schema = trot::firmware::makeConfigSchema();

@@ -14,3 +14,11 @@ if(TROT_HOST_TOOLS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/main_job.sh $<TARGET_FILE:trot>)
   set_tests_properties(integration.main_job_default_match PROPERTIES LABELS "integration" TIMEOUT 900)
 endif()
+# Hardware in the loop: the real trot-firmware binary over the bridge against `trot match`.
+if(TROT_HOST_TOOLS)
+  foreach(hil match robot_lost failures)
+    add_test(NAME hil.${hil}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_${hil}.sh $<TARGET_FILE:trot> $<TARGET_FILE:trot-firmware>)
+    set_tests_properties(hil.${hil} PROPERTIES LABELS "integration;hil" TIMEOUT 300)
+  endforeach()
+endif()

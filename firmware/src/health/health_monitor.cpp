@@ -172,7 +172,7 @@ void declareHealthConfig(ConfigSchema& s) {
   s.addInt("health.camera_dark_y", 12, 0, 255, "an image darker than this mean Y counts as a dark (off) camera");
   s.addInt("health.camera_frames", 5, 1, 1000, "frames in a row before a camera fault is reported");
   s.addInt("health.fall_frames", 5, 1, 1000, "frames in a row with gravity off the up axis before a fall is reported");
-  s.addDouble("health.joint_error_rad", 0.3, 0.01, 3.0, "mean error to target above which a stiff joint counts as stuck");
+  s.addDouble("health.joint_error_rad", 0.15, 0.01, 3.0, "mean error to target above which a stiff joint counts as stuck (walking: about 0.06)");
   s.addDouble("health.team_silence_s", 3.0, 0.2, 600.0, "no teammate heard for this long (after one was) is team silence");
   s.addInt("stage.HealthMonitor.budget_us", 300, 10, 1000000, "budget of the health monitor stage");
 }

@@ -198,6 +198,15 @@ void Referee::encode() {
   gc::encode(data_, bytes_);
 }
 
+void Referee::withdraw(int robot) {
+  if (robot < 0 || robot >= world_.robotCount()) return;
+  penaltyLeft_[static_cast<std::size_t>(robot)] = 0.0;
+  world_.setRemoved(robot, true);
+  info(world_.robot(robot)).penalty = static_cast<std::uint8_t>(gc::Penalty::RequestForPickup);
+  info(world_.robot(robot)).secsTillUnpenalised = 0;
+  encode();
+}
+
 void Referee::receiveReturn(const std::uint8_t* bytes, std::size_t size) {
   gc::ReturnData back;
   if (gc::parseReturn(bytes, size, back).ok() && (back.teamNum == options_.redTeam || back.teamNum == options_.blueTeam))

@@ -154,6 +154,14 @@ bool BridgeBackend::sendActuators(std::uint32_t sequence) {
   std::lock_guard lock(sendMutex_);
   const auto status = link_.send(pb::Kind::Actuators, sequence, pb::encode(out, link_.sendPayload()), kSendTimeoutMs);
   if (status == bridge::Link::Status::Ok) return true;
+  // A daemon that removed this robot said why before closing.
+  pb::Bye bye;
+  if (status == bridge::Link::Status::Closed && link_.receive(0) == bridge::Link::Status::Ok && link_.header().kind == pb::Kind::Bye &&
+      pb::decode(link_.payload(), link_.header().payloadSize, bye).ok()) {
+    fail("bridge " + options_.connect + ": the daemon removed this robot at step " + std::to_string(sequence) + ": " +
+         std::string(pb::text(bye.text)));
+    return false;
+  }
   fail("bridge " + options_.connect + ": cannot send actuator frame " + std::to_string(sequence) + " (" +
        std::string(bridge::statusName(status)) + ")");
   return false;

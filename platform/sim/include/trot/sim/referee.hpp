@@ -45,6 +45,9 @@ class Referee {
   bool step(double dt);
   const std::array<std::uint8_t, protocol::gc::kDataSize>& packet() const { return bytes_; }
   void receiveReturn(const std::uint8_t* bytes, std::size_t size);
+  // Takes robot `robot` out for the rest of the match (its firmware went silent or left); the
+  // GameController shows it as picked up.
+  void withdraw(int robot);
 
   protocol::gc::State state() const { return data_.state; }
   bool finished() const { return data_.state == protocol::gc::State::Finished; }

@@ -38,6 +38,7 @@ class SimBackend final : public hal::PacedBackend {
   int robotIndex() const { return robot_; }
   void setButtons(const hal::ButtonState& state) { buttons_.set(state); }
   void setFailures(const Failures& failures);
+  const Failures& failures() const { return failures_; }
   const VisibleObjects& lastVisible() const { return visible_; }
   const std::vector<std::uint8_t>& lastLabels() const { return labels_; }
   std::uint64_t framesRendered() const { return frames_; }
