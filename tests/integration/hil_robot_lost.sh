@@ -24,7 +24,7 @@ grep -q "red 2 went silent" "$work/match.err" || fail "the frozen robot was not 
 [[ "$(json "$summary" "len(j['removed'])")" == 2 ]] || fail "summary does not list two removed robots"
 [[ "$(json "$summary" "sorted((r['team'], r['player']) for r in j['removed'])")" == "[('red', 1), ('red', 2)]" ]] || fail "wrong robots removed"
 # The match went on to full time after the removal.
-[[ "$(json "$summary" "j["sim_time_s"] > 5 + min(r['time_s'] for r in j['removed'])")" == True ]] || fail "match did not go on"
+[[ "$(json "$summary" "j['sim_time_s'] > 5 + min(r['time_s'] for r in j['removed'])")" == True ]] || fail "match did not go on"
 # The frozen firmware, once thawed, says it was removed and exits non-zero.
 [[ "$frozen_rc" == 3 ]] || fail "frozen firmware exited $frozen_rc, expected 3"
 grep -q "removed this robot" "$work/fw-1-2.err" || fail "the frozen firmware did not say it was removed"
