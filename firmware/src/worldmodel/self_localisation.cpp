@@ -74,6 +74,7 @@ void SelfLocalisation::resetUniform() {
   wSlow_ = wFast_ = 0.0F;
   smoothedFit_ = 0.0F;
   computeEstimate(0.0F, 0.0F);
+  estimateValid_ = false;  // the mean of a uniform set is no cluster to stay with
 }
 
 void SelfLocalisation::resetTo(const Pose2& pose, float spreadMm, float spreadRad) {
@@ -171,17 +172,30 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   }
   // Line points: a spread of at most maxLinePoints valid ones.
   const std::size_t lineCount = linePoints.points.size();
-  const std::size_t stride = std::max<std::size_t>(1, (lineCount + static_cast<std::size_t>(std::max(1, params_.maxLinePoints)) - 1) /
-                                                          static_cast<std::size_t>(std::max(1, params_.maxLinePoints)));
-  std::array<Vec2, 48> lines{};
-  int usedLines = 0;
-  for (std::size_t i = 0; i < lineCount; i += stride) {
+  // Points beyond linePointMaxRange are not bad, only too uncertain to use: skip them first,
+  // then take a spread of at most maxLinePoints of the rest.
+  std::array<Vec2, 48> near{};
+  std::size_t nearCount = 0;
+  for (std::size_t i = 0; i < lineCount; ++i) {
     const Vec2 p = linePoints.points[i];
-    ++total;
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::hypot(p.x, p.y) > params_.maxDistanceMm) {
+    const float range = std::sqrt(p.x * p.x + p.y * p.y);
+    if (!std::isfinite(range) || range > params_.maxDistanceMm) {
+      ++total;
       ++bad;
       continue;
     }
+    if (range <= params_.linePointMaxRange) near[nearCount++] = p;
+  }
+  const std::size_t lineStride = std::max<std::size_t>(1, (nearCount + static_cast<std::size_t>(std::max(1, params_.maxLinePoints)) - 1) /
+                                                             static_cast<std::size_t>(std::max(1, params_.maxLinePoints)));
+  std::array<Vec2, 48> lines{};
+  std::array<float, 48> lineScales{};
+  int usedLines = 0;
+  for (std::size_t i = 0; i < nearCount; i += lineStride) {
+    const Vec2 p = near[i];
+    ++total;
+    const float sigma = params_.linePointSigma + params_.linePointSigmaPerMm * std::sqrt(p.x * p.x + p.y * p.y);
+    lineScales[static_cast<std::size_t>(usedLines)] = 0.5F / (sigma * sigma);
     lines[static_cast<std::size_t>(usedLines++)] = p;
   }
   rejected_ += static_cast<std::uint64_t>(bad);
@@ -194,7 +208,8 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     return;
   }
 
-  const float exponent = 1.0F / static_cast<float>(count);
+  const float lineExponent = usedLines > 0 ? std::min(1.0F, params_.linePointsWorth / static_cast<float>(usedLines)) : 1.0F;
+  const float exponent = 1.0F / (static_cast<float>(observations_.size()) + lineExponent * static_cast<float>(usedLines));
   // Per observation, once: the measured direction as a unit vector and the Gaussian exponent
   // scales, so a particle costs one sine/cosine, a fast atan2 per landmark and table exps.
   std::array<Prepared, LandmarkPercepts{}.landmarks.capacity()> prepared{};
@@ -205,7 +220,6 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   }
   const float floor = params_.outlierFloor;
   const float keep = 1.0F - floor;
-  const float lineScale = 0.5F / (params_.linePointSigma * params_.linePointSigma);
   double sum = 0.0;
   double perObservation = 0.0;
   for (auto& particle : particles_) {
@@ -234,9 +248,9 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
         const Vec2 p = lines[static_cast<std::size_t>(i)];
         const Vec2 f{particle.pose.x + c * p.x - s * p.y, particle.pose.y + s * p.x + c * p.y};
         const float e = lineDistance(f);
-        lw *= floor + keep * detail::fastNegExp(e * e * lineScale);
+        lw *= floor + keep * detail::fastNegExp(e * e * lineScales[static_cast<std::size_t>(i)]);
       }
-      w *= static_cast<double>(lw);
+      w *= static_cast<double>(lineExponent < 1.0F ? std::exp2(std::log2(lw) * lineExponent) : lw);
     }
     particle.weight = static_cast<float>(w);
     sum += w;
@@ -244,6 +258,8 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   }
   const auto n = static_cast<double>(particles_.size());
   const auto fit = static_cast<float>(perObservation / n);
+  ++updates_;
+  fitSum_ += static_cast<double>(fit);
   if (!(sum > 0.0) || !std::isfinite(sum)) {
     for (auto& particle : particles_) particle.weight = 1.0F;
     sum = n;
@@ -254,7 +270,8 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   // probably been moved, and part of the set is drawn from the observations instead.
   wSlow_ = wSlow_ == 0.0F ? fit : wSlow_ + params_.alphaSlow * (fit - wSlow_);
   wFast_ = wFast_ == 0.0F ? fit : wFast_ + params_.alphaFast * (fit - wFast_);
-  float resetFraction = wSlow_ > 0.0F ? std::clamp(1.0F - wFast_ / wSlow_, 0.0F, params_.maxResetFraction) : 0.0F;
+  float resetFraction =
+      wSlow_ > 0.0F ? std::clamp(1.0F - wFast_ / (std::max(1e-3F, params_.resetRatio) * wSlow_), 0.0F, params_.maxResetFraction) : 0.0F;
   // The ratio alone misses a collapse that was there from the start (uniform prior, or a long
   // time lost): a poor absolute fit resets too.
   if (params_.resetFitThreshold > 0.0F && fit < params_.resetFitThreshold)
@@ -264,7 +281,9 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
 
   // Low-variance resampling into the scratch set, with the reset share drawn from observations.
   const std::size_t size = particles_.size();
-  const auto resets = static_cast<std::size_t>(resetFraction * static_cast<float>(size) + 0.5F);
+  // Line points alone never reset: the field is full of lines, and poses drawn uniformly that
+  // happen to fit one frame's points would only scatter the set.
+  const auto resets = observations_.empty() ? std::size_t{0} : static_cast<std::size_t>(resetFraction * static_cast<float>(size) + 0.5F);
   const std::size_t kept = size - resets;
   const double step = 1.0 / static_cast<double>(std::max<std::size_t>(1, kept));
   double target = rng_.uniform() * step;
@@ -294,8 +313,24 @@ void SelfLocalisation::computeEstimate(float fit, float badFraction, bool around
   std::size_t best = 0;
   for (std::size_t i = 1; i < particles_.size(); ++i)
     if (particles_[i].weight > particles_[best].weight) best = i;
-  // Without fresh weights (all equal) the previous estimate marks the cluster.
-  const Pose2 centre = aroundBest ? particles_[best].pose : estimate_.pose;
+  // Without fresh weights (all equal) the previous estimate marks the cluster. With them, the
+  // estimate stays with the cluster at the previous estimate while that holds a good share of
+  // the best particle's cluster's weight: a lucky particle drawn from an ambiguous observation
+  // (anywhere on the circle around one beacon) must not make the estimate jump.
+  auto inCluster = [](const Pose2& p, const Pose2& c) {
+    const float dx = p.x - c.x;
+    const float dy = p.y - c.y;
+    return dx * dx + dy * dy <= 600.0F * 600.0F && std::fabs(wrapAngle(p.theta - c.theta)) <= 0.7F;
+  };
+  Pose2 centre = aroundBest ? particles_[best].pose : estimate_.pose;
+  if (aroundBest && estimateValid_ && params_.keepClusterRatio > 0.0F) {
+    double atBest = 0.0, atPrevious = 0.0;
+    for (const auto& p : particles_) {
+      if (inCluster(p.pose, centre)) atBest += p.weight;
+      if (inCluster(p.pose, estimate_.pose)) atPrevious += p.weight;
+    }
+    if (atPrevious >= static_cast<double>(params_.keepClusterRatio) * atBest) centre = estimate_.pose;
+  }
   // Inside the cluster headings are within 0.7 rad of the centre's, so the mean of the offsets
   // is the mean heading (no sine and cosine per particle).
   double w = 0, x = 0, y = 0, t = 0;
@@ -303,7 +338,7 @@ void SelfLocalisation::computeEstimate(float fit, float badFraction, bool around
     const float dx = p.pose.x - centre.x;
     const float dy = p.pose.y - centre.y;
     const float dt = wrapAngle(p.pose.theta - centre.theta);
-    if (dx * dx + dy * dy > 600.0F * 600.0F || std::fabs(dt) > 0.7F) continue;
+    if (dx * dx + dy * dy > 600.0F * 600.0F || std::fabs(dt) > 0.7F) continue;  // as inCluster
     const double pw = p.weight;
     w += pw;
     x += pw * static_cast<double>(p.pose.x);
@@ -324,6 +359,7 @@ void SelfLocalisation::computeEstimate(float fit, float badFraction, bool around
   }
   for (std::size_t i = 0; i < 9; ++i) estimate_.covariance[i] = static_cast<float>(cov[i] / total);
   estimate_.pose = mean;
+  estimateValid_ = aroundBest || estimateValid_;
   const float spread = std::sqrt(std::max(0.0F, estimate_.covariance[0] + estimate_.covariance[4]));
   const float confidence = std::clamp(fit, 0.0F, 1.0F) * std::exp(-spread / 500.0F) * (1.0F - 0.5F * badFraction);
   estimate_.confidence = std::isfinite(confidence) ? std::clamp(confidence, 0.0F, 1.0F) : 0.0F;

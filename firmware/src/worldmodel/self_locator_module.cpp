@@ -27,13 +27,17 @@ class SelfLocator final : public Module {
   std::string_view statsKey() const override { return "self_locator"; }
   std::string statsJson() const override {
     return "{\"rejected_observations\": " + std::to_string(filter_.rejectedObservations()) +
-           ", \"reset_particles\": " + std::to_string(filter_.resetParticles()) + "}";
+           ", \"reset_particles\": " + std::to_string(filter_.resetParticles()) + ", \"mean_fit\": " + std::to_string(filter_.meanFit()) + "}";
   }
 
  private:
   static LocalisationParams params(const firmware::ModuleEnvironment& env) {
     LocalisationParams p;
     p.particles = static_cast<int>(env.config.getInt("worldmodel.particles"));
+    p.transNoisePerMm = static_cast<float>(env.config.getDouble("worldmodel.odometry_trans_noise"));
+    p.rotNoisePerRad = static_cast<float>(env.config.getDouble("worldmodel.odometry_rot_noise"));
+    p.linePointMaxRange = static_cast<float>(env.config.getDouble("worldmodel.line_point_max_range_mm"));
+    p.resetFitThreshold = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_threshold"));
     return p;
   }
   FieldModel field_;  // before filter_, which refers to it

@@ -96,10 +96,15 @@ LandmarkPercepts perceive(const Pose2& truth, Rng& rng) {
 
 double positionError(const RobotPose& e, const Pose2& truth) { return std::hypot(e.pose.x - truth.x, e.pose.y - truth.y); }
 
-// Stated bound: from a uniform prior, within 20 updates the error is under 150 mm.
+// Stated bound: from a uniform prior, within 20 updates the error is under 150 mm. The odometry
+// here is exact, so the motion noise is the one for a well-calibrated walk (0.1 per mm and per
+// rad), not the default that covers the simulated walk's 1.6x odometry error.
 TEST(SelfLocalisation, ConvergesFromUniformPriorWithin20Updates) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    SelfLocalisation loc(field(), {}, seed);
+    LocalisationParams params;
+    params.transNoisePerMm = 0.1F;
+    params.rotNoisePerRad = 0.1F;
+    SelfLocalisation loc(field(), params, seed);
     Rng rng(100 + seed);
     Pose2 truth{-900.0F, 400.0F, 0.3F};
     for (int i = 0; i < 20; ++i) {

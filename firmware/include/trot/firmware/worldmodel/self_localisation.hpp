@@ -17,24 +17,34 @@ struct LocalisationParams {
   int particles = 200;
   // Motion noise (sigma) = base + gain * motion, per update.
   float transNoiseBase = 2.0F;          // mm
-  float transNoisePerMm = 0.10F;        // mm per mm travelled
+  float transNoisePerMm = 0.40F;        // mm per mm travelled (the simulated walk's odometry
+                                        // was measured 1.6x the true motion: see README)
   float transNoisePerRad = 20.0F;       // mm per rad turned
   float rotNoiseBase = 0.004F;          // rad
-  float rotNoisePerRad = 0.10F;         // rad per rad turned
+  float rotNoisePerRad = 0.40F;         // rad per rad turned
   float rotNoisePerMm = 0.0004F;        // rad per mm travelled
   // Observation noise used when a percept gives none (or less).
   float bearingSigma = 0.08F;           // rad
   float distanceSigmaFraction = 0.15F;  // of the distance
-  float linePointSigma = 100.0F;        // mm, distance to the nearest line
+  float linePointSigma = 50.0F;         // mm, distance to the nearest line, at range 0 ...
+  float linePointSigmaPerMm = 0.12F;    // ... growing with the range (projection errors grow)
+  float linePointMaxRange = 1500.0F;    // mm; farther line points are not used
   int maxLinePoints = 10;               // line points used per frame (spread over the set)
+  float linePointsWorth = 3.0F;         // one frame's line points count as this many independent
+                                        // observations (they share the frame's projection error)
   float outlierFloor = 0.05F;           // uniform part of each likelihood
   float maxDistanceMm = 9000.0F;        // larger measured distances are impossible on this field
   // Sensor resetting (augmented MCL).
   float alphaSlow = 0.02F;
   float alphaFast = 0.3F;
+  float resetRatio = 0.5F;              // reset only when the short-term fit falls below this
+                                        // share of the long-term one (frame-to-frame changes of
+                                        // what is seen make the plain ratio flicker)
   float maxResetFraction = 0.5F;        // of the particles, per update
   float resetFitThreshold = 0.35F;      // below this mean per-observation fit, reset as well
   float resetSpread = 80.0F;            // mm, noise on poses drawn from observations
+  float keepClusterRatio = 0.5F;        // the estimate stays with the cluster at the previous
+                                        // estimate while it holds this share of the best one's weight
 };
 
 class SelfLocalisation {
@@ -98,8 +108,15 @@ class SelfLocalisation {
   float wFast_ = 0.0F;
   float smoothedFit_ = 0.0F;
   RobotPose estimate_;
+  bool estimateValid_ = false;  // computed from weighted particles at least once
   std::uint64_t rejected_ = 0;
   std::uint64_t resetCount_ = 0;
+  std::uint64_t updates_ = 0;
+  double fitSum_ = 0.0;
+
+ public:
+  // Mean per-observation fit over the updates with observations (diagnostics).
+  double meanFit() const { return updates_ > 0 ? fitSum_ / static_cast<double>(updates_) : 0.0; }
 };
 
 }  // namespace trot::worldmodel
