@@ -17,6 +17,8 @@ void declareBehaviorConfig(ConfigSchema& s) {
   s.addInt("behavior.lua.load_wall_us", 500000, 1000, 60000000, "cost-clock budget of loading the scripts");
   s.addBool("behavior.lua.hot_reload", true, "watch the folder (inotify) and swap in edited code between ticks");
   s.addDouble("behavior.lua.error_log_interval_s", 2.0, 0.0, 3600.0, "at most one Lua error log line per this much game time");
+  s.addBool("behavior.lua.log_stats_at_exit", false,
+            "log the lua stats (tick p50/p99/max, errors, heap) at warn level when the robot stops (match figures)");
   s.addInt("stage.LuaBehavior.budget_us", 2000, 10, 1000000, "budget of the Lua behaviour stage");
 }
 
@@ -40,6 +42,7 @@ LuaBehaviorSettings luaBehaviorSettings(const Config& config, const std::string&
   s.limits.loadWallUs = config.getInt("behavior.lua.load_wall_us");
   s.hotReload = config.getBool("behavior.lua.hot_reload");
   s.errorLogIntervalS = config.getDouble("behavior.lua.error_log_interval_s");
+  s.logStatsAtExit = config.getBool("behavior.lua.log_stats_at_exit");
   s.seed = seed;
   return s;
 }

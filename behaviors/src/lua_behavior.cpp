@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <ctime>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -14,6 +15,12 @@ namespace trot::behaviors {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+std::int64_t threadCpuNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
 
 template <std::size_t N>
 void copyName(std::array<char, N>& to, const std::string& from) {
@@ -33,6 +40,12 @@ class LuaBehavior final : public Module {
     spec_.root = settings.root;
     lastError_.reserve(1024);
   }
+  ~LuaBehavior() override {
+    // For match figures: the tick times of every in-process robot (behavior.lua.log_stats_at_exit).
+    if (settings_.logStatsAtExit) spdlog::warn("lua stats at exit (team {} player {}): {}", team_, player_, statsJson());
+  }
+  LuaBehavior(const LuaBehavior&) = delete;
+  LuaBehavior& operator=(const LuaBehavior&) = delete;
 
   std::string_view name() const override { return "LuaBehavior"; }
 
@@ -61,6 +74,10 @@ class LuaBehavior final : public Module {
     world_.frame = &frame;
     world_.motion = read<MotionInfo>(context);
     world_.identity = read<RobotIdentity>(context);
+    if (world_.identity != nullptr) {
+      team_ = world_.identity->team;
+      player_ = world_.identity->player;
+    }
     world_.game = read<GameState>(context);
     world_.pose = read<RobotPose>(context);
     world_.ball = read<BallModel>(context);
@@ -70,6 +87,7 @@ class LuaBehavior final : public Module {
     world_.role = requests_.team.role;
 
     const Clock::time_point t0 = Clock::now();
+    const std::int64_t cpu0 = threadCpuNs();
     bool ok = false;
     bool ticked = false;
     if (watcher_ != nullptr && watcher_->poll()) {
@@ -95,6 +113,7 @@ class LuaBehavior final : public Module {
     if (!ticked) {
       ok = active().tick(world_, requests_);
       tickTime_.add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count());
+      tickCpu_.add(threadCpuNs() - cpu0);
       if (!ok && active().loaded()) {
         ++errors_;
         if (active().error().budget) ++budgetAborts_;
@@ -116,6 +135,9 @@ class LuaBehavior final : public Module {
                         {"tick_us_p50", tickTime_.percentileUs(0.50)},
                         {"tick_us_p99", tickTime_.percentileUs(0.99)},
                         {"tick_us_max", tickTime_.maxUs()},
+                        {"tick_cpu_us_p50", tickCpu_.percentileUs(0.50)},
+                        {"tick_cpu_us_p99", tickCpu_.percentileUs(0.99)},
+                        {"tick_cpu_us_max", tickCpu_.maxUs()},
                         {"ticks", tickTime_.count()},
                         {"reload_us_last", lastReloadUs_},
                         {"reload_us_max", maxReloadUs_},
@@ -193,7 +215,10 @@ class LuaBehavior final : public Module {
   std::unique_ptr<FolderWatcher> watcher_;
   WorldInput world_;
   Requests requests_;
-  LatencyHistogram tickTime_;
+  LatencyHistogram tickTime_;  // wall (steady clock): includes preemption on a loaded host
+  LatencyHistogram tickCpu_;   // the tick's own thread CPU time
+  int team_ = 0;
+  int player_ = 0;
   std::uint64_t reloads_ = 0;
   std::uint64_t reloadFailures_ = 0;
   std::uint64_t errors_ = 0;

@@ -119,7 +119,7 @@ AREAS = {
     "NL": (170, 65), "NC": (170, 0), "NR": (170, -65),
     "FL": (235, 65), "FC": (235, 0), "FR": (235, -65),
 }
-REACH = 50
+REACH = 75  # covers an area's corners (46 mm from its centre) plus 2.5 s.d. of a 10 mm approach error
 DIRECTIONS = {"left": 90, "left_oblique": 45, "forward": 0, "right_oblique": -45, "right": -90}
 
 
@@ -173,8 +173,10 @@ def leg_shot(name, side, far, direction_deg, speed, comment):
     strike[kick] = -5 - 10 * twist + 25 * (1 - twist)
     strike[kick + 1] = 0
     strike[kick + 2] = 40
-    for off in (LH, RH):                   # the hind legs twist the body with the sweep
-        strike[off] = base[off] + (10 if off == (RH if kick == RF else LH) else -10) * twist
+    # The hind legs twist the body a little with the sweep (3 degrees of rotator): more turns the
+    # chest into the path of a ball kicked across it (trot experiment kicks).
+    for off in (LH, RH):
+        strike[off] = base[off] + (3 if off == (RH if kick == RF else LH) else -3) * twist
     m.contact_key(contact_steps(speed, REACH), "linear", strike)
     m.key(14, "smooth", pose(strike, d_lf_knee=15, d_rf_knee=15))
     m.key(28, "smooth", STAND)
@@ -277,9 +279,9 @@ def build():
     push = both_front(hold, rot=-5, abd=12, knee=70)
     push = pose(push, lh_knee=50, rh_knee=50, lh_rot=15, rh_rot=15, tilt=-20, nod=10)
     m.key(8, "smooth", hold)
-    m.contact_key(contact_steps(2000, 45), "linear", push)
+    m.contact_key(contact_steps(2000, 70), "linear", push)
     m.key(26, "smooth", STAND)
-    m.effect = (0, 2000, 45, 150, 0)
+    m.effect = (0, 2000, 70, 150, 0)
     motions.append(m)
 
     m = Motion("long_shot", "shot", False, "long shot after catch (Abe shot, ch. 7.4): end line to end line")
@@ -289,10 +291,10 @@ def build():
     m.key(20, "smooth", wind)
     strike = both_front(wind, rot=15, abd=15, knee=60)
     strike = pose(strike, lh_rot=0, rh_rot=0, lh_knee=40, rh_knee=40, tilt=-5, nod=20)
-    m.contact_key(contact_steps(3000, 45), "linear", strike)
+    m.contact_key(contact_steps(3000, 70), "linear", strike)
     m.key(20, "smooth", pose(strike, tilt=-20))
     m.key(30, "smooth", STAND)
-    m.effect = (0, 3000, 45, 150, 0)
+    m.effect = (0, 3000, 70, 150, 0)
     motions.append(m)
 
     # Trap (ch. 4.2.1): spread the front legs, move the body back, lower head and neck;

@@ -16,7 +16,7 @@ namespace {
 constexpr double kM = 0.001;  // Box2D works in metres; the world in millimetres
 constexpr double kStanceToleranceMm = 10.0;
 constexpr double kBallMinSpeedMmS = 10.0;
-constexpr double kBallLevelFrontMm = 100.0;  // body frame: the front of what stops a ball
+constexpr double kBallLevelFrontMm = 90.0;  // body frame: the front paws (x ~ 72 mm standing) stop a ball
 // Collision categories: goal walls, robot trunks, robots at ball height, the ball.
 constexpr std::uint16_t kWallBits = 0x1, kTrunkBits = 0x2, kBallLevelBits = 0x4, kBallBits = 0x8;
 
@@ -85,7 +85,7 @@ int World::addRobot(Uniform team, int player, double x, double y, double theta) 
   r.body = physics_->CreateBody(&def);
   // Two outlines: the trunk (the model's body, 30 x 18 cm) meets other robots and the goals; at
   // ball height only the legs and the belly behind the front legs stop the ball, so a ball can
-  // sit under the chin between the front paws (the shots' near areas start at x = 140 mm).
+  // sit under the chin in front of the paws (the shots' near areas start at x = 140 mm).
   const double halfLength = model_.body.length / 2.0, halfWidth = model_.body.width / 2.0;
   b2PolygonShape shape;
   shape.SetAsBox(static_cast<float>(halfLength * kM), static_cast<float>(halfWidth * kM));

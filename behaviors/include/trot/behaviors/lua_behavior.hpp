@@ -22,6 +22,7 @@ struct LuaBehaviorSettings {
   std::uint64_t seed = 1;
   bool hotReload = true;
   double errorLogIntervalS = 2.0;  // at most one error line per this much game time
+  bool logStatsAtExit = false;     // warn-level line with the lua stats when the module ends
 };
 
 // Config keys of the behaviour engine (behavior.engine, behavior.lua.*, the stage budget).

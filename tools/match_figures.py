@@ -1,0 +1,136 @@
+#!/usr/bin/env python3
+"""Issue 7's match figures: a series of seeded `trot match` runs, Lua team (red) against a
+chosen opponent (blue, default the built-in chaser), and what they show:
+
+  * the result of every match and the series (wins, draws, losses, goals);
+  * crowding: the share of track samples (every 100 ms from the first kick-off on) in which at
+    most two Lua robots are within 50 cm of the ball (all robots, too);
+  * the Lua behaviour tick time per robot (p50, p99, max, from the firmware's `lua` stats,
+    which every robot logs when it stops: behavior.lua.log_stats_at_exit), wall and thread CPU,
+    errors and budget aborts.
+
+    python3 tools/match_figures.py --trot build/play/bin/trot --matches 3 --minutes 2
+    python3 tools/match_figures.py --trot build/play/bin/trot --matches 3 --minutes 2 --team-loss 1
+
+The Lua wall-clock tick budget is raised to --tick-wall-us (default 200 ms) so that preemption on
+a loaded shared host does not abort ticks (aborts are still counted and printed). Exit status 0;
+the figures are for the README, the ctest asserts only what holds reliably.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+FIRST_PLAYING_S = 8.0  # initial 1 s + ready 5 s + set 2 s
+NEAR_MM = 500.0
+STATS = re.compile(r"lua stats at exit \(team (\d+) player (\d+)\): (\{.*\})")
+
+
+def crowding(track_path, team_robots, all_robots):
+    samples = own_ok = all_ok = 0
+    with open(track_path) as f:
+        for row in csv.DictReader(f):
+            if float(row["t_s"]) < FIRST_PLAYING_S:
+                continue
+            bx, by = float(row["ball_x"]), float(row["ball_y"])
+
+            def near(i):
+                return math.hypot(float(row[f"r{i}_x"]) - bx, float(row[f"r{i}_y"]) - by) < NEAR_MM
+            samples += 1
+            own_ok += sum(near(i) for i in team_robots) <= 2
+            all_ok += sum(near(i) for i in all_robots) <= 2
+    return samples, own_ok, all_ok
+
+
+def run_match(args, seed, out):
+    cmd = [args.trot, "match", "--seed", str(seed), "--minutes", str(args.minutes), "--out", out,
+           "--players", str(args.players), "--red-strategy", "lua", "--blue-strategy", args.opponent,
+           "--team-loss", str(args.team_loss),
+           "--set", f"behavior.lua.tick_wall_us={args.tick_wall_us}",
+           "--set", "behavior.lua.log_stats_at_exit=true"]
+    for s in args.set:
+        cmd += ["--set", s]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"{' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
+    lua = []
+    for line in (p.stderr + p.stdout).splitlines():
+        m = STATS.search(line)
+        if m:
+            j = json.loads(m.group(3))
+            j["team"], j["player"] = int(m.group(1)), int(m.group(2))
+            lua.append(j)
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    return summary, lua
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--trot", default="build/play/bin/trot")
+    ap.add_argument("--matches", type=int, default=3)
+    ap.add_argument("--minutes", type=float, default=2.0)
+    ap.add_argument("--seed", type=int, default=1, help="first seed; match i uses seed + i")
+    ap.add_argument("--players", type=int, default=4)
+    ap.add_argument("--opponent", default="chaser", choices=["chaser", "lua"])
+    ap.add_argument("--team-loss", type=float, default=0.0)
+    ap.add_argument("--tick-wall-us", type=int, default=200000)
+    ap.add_argument("--out", default="match_figures_out")
+    ap.add_argument("--set", action="append", default=[], help="extra firmware config override")
+    args = ap.parse_args()
+
+    n = args.players
+    red, everyone = list(range(n)), list(range(2 * n))
+    wins = draws = losses = gf = ga = 0
+    samples = own_ok = all_ok = 0
+    lua_all = []
+    print(f"Lua (red) vs {args.opponent} (blue): {args.matches} matches of {args.minutes} min, "
+          f"team-message loss {args.team_loss:g}, seeds {args.seed}..{args.seed + args.matches - 1}")
+    print("| seed | red (Lua) | blue | red kicks | blue kicks | <= 2 Lua robots within 50 cm | <= 2 robots within 50 cm | realtime |")
+    print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for i in range(args.matches):
+        seed = args.seed + i
+        out = os.path.join(args.out, f"seed{seed}")
+        os.makedirs(out, exist_ok=True)
+        summary, lua = run_match(args, seed, out)
+        r, b = summary["score"]["red"], summary["score"]["blue"]
+        gf, ga = gf + r, ga + b
+        wins, draws, losses = wins + (r > b), draws + (r == b), losses + (r < b)
+        kicks = {"red": 0, "blue": 0}
+        for robot in summary["robots"]:
+            kicks[robot["team"]] += robot["kicks"]
+        s, o, a = crowding(os.path.join(out, "track.csv"), red, everyone)
+        samples, own_ok, all_ok = samples + s, own_ok + o, all_ok + a
+        lua_all += [j for j in lua if j["team"] == 1]
+        print(f"| {seed} | {r} | {b} | {kicks['red']} | {kicks['blue']} | {100.0 * o / max(1, s):.1f} % | "
+              f"{100.0 * a / max(1, s):.1f} % | {summary.get('realtime_factor', 0):.2f}x |")
+    print(f"series: Lua {wins} wins, {draws} draws, {losses} losses; goals {gf} : {ga}")
+    print(f"at most two Lua robots within 50 cm of the ball: {100.0 * own_ok / max(1, samples):.1f} % of "
+          f"{samples} samples (all robots: {100.0 * all_ok / max(1, samples):.1f} %)")
+    if lua_all:
+        p50 = [j["tick_us_p50"] for j in lua_all]
+        p99 = [j["tick_us_p99"] for j in lua_all]
+        mx = [j["tick_us_max"] for j in lua_all]
+        if "tick_cpu_us_p50" in lua_all[0]:
+            c50 = [j["tick_cpu_us_p50"] for j in lua_all]
+            c99 = [j["tick_cpu_us_p99"] for j in lua_all]
+            cmx = [j["tick_cpu_us_max"] for j in lua_all]
+            print(f"Lua tick (thread CPU, per robot over each match): p50 median {statistics.median(c50):.0f} us "
+                  f"(max {max(c50):.0f}), p99 median {statistics.median(c99):.0f} us (max {max(c99):.0f}), "
+                  f"worst tick {max(cmx):.0f} us")
+        print(f"Lua tick (wall, per robot over each match): p50 median {statistics.median(p50):.0f} us "
+              f"(max {max(p50):.0f}), p99 median {statistics.median(p99):.0f} us (max {max(p99):.0f}), "
+              f"worst tick {max(mx):.0f} us; ticks {sum(j['ticks'] for j in lua_all)}, "
+              f"errors {sum(j['errors'] for j in lua_all)}, budget aborts {sum(j['budget_aborts'] for j in lua_all)}, "
+              f"heap peak {max(j['heap_kib_peak'] for j in lua_all):.0f} KiB")
+    else:
+        print("no lua stats found (is behavior.lua.log_stats_at_exit known to this build?)")
+
+
+if __name__ == "__main__":
+    main()
