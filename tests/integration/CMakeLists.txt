@@ -22,3 +22,8 @@ if(TROT_HOST_TOOLS)
     set_tests_properties(hil.${hil} PROPERTIES LABELS "integration;hil" TIMEOUT 300)
   endforeach()
 endif()
+if(TROT_HOST_TOOLS)
+  add_test(NAME integration.experiment_localization
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_localization.sh $<TARGET_FILE:trot>)
+  set_tests_properties(integration.experiment_localization PROPERTIES LABELS "integration" TIMEOUT 300)
+endif()
