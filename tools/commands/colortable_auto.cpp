@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -209,6 +210,8 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
   int beaconEligible = 0, beaconFound = 0, falseBeacons = 0;
   int goalEligible = 0, goalFound = 0, falseGoals = 0;
   std::vector<double> distanceErrors;
+  int postEligible = 0, postFound = 0, falsePosts = 0, postsReported = 0;
+  std::vector<double> postBearingErrors, postDistanceErrors;
   std::uint64_t backgroundPixels = 0, backgroundColoured = 0;  // unlabelled (hall, sky) pixels given a colour
   std::FILE* csv = nullptr;
   if (!o.ballCsv.empty()) {
@@ -306,6 +309,51 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
         if (!anywhere) ++falseGoals;
       }
     }
+    // Goal posts: eligible when the goal is in view and the post from its foot to its top lies
+    // inside the image; found when a post landmark of that goal and side is reported.
+    const auto toRobot = [&](double x, double y, double& rx, double& ry) {
+      const double ex = x - f.view.position[0], ey = y - f.view.position[1];
+      rx = std::cos(-f.yaw) * ex - std::sin(-f.yaw) * ey;
+      ry = std::sin(-f.yaw) * ex + std::cos(-f.yaw) * ey;
+    };
+    for (int g = 0; g < 2; ++g) {
+      const auto& goal = field.goals[static_cast<std::size_t>(g)];
+      for (int side = 0; side < 2; ++side) {
+        const trot::Vec2 post = side == 0 ? goal.leftPost() : goal.rightPost();
+        const auto type = side == 0 ? trot::LandmarkType::GoalPostLeft : trot::LandmarkType::GoalPostRight;
+        double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+        const bool postEligibleHere = goalVisible[g] && trot::sim::project(f.view, {post.x, post.y, 0.0}, u0, v0) &&
+                                      trot::sim::project(f.view, {post.x, post.y, goal.height}, u1, v1) && u0 >= 3 &&
+                                      u0 <= f.view.width - 3 && v0 < f.view.height - 2 && v1 >= 0;
+        const trot::Landmark* seen = nullptr;
+        for (const auto& l : result.landmarks.landmarks)
+          if (l.type == type && l.id == g) seen = &l;
+        if (postEligibleHere) ++postEligible;
+        if (seen == nullptr) continue;
+        ++postsReported;
+        double rx = 0, ry = 0;
+        toRobot(post.x, post.y, rx, ry);
+        const double bearingError = std::abs(std::remainder(seen->bearing - std::atan2(ry, rx), 2.0 * kPi));
+        if (postEligibleHere) ++postFound;
+        if (bearingError > 10.0 * kPi / 180.0 && std::getenv("TROT_AUTO_DEBUG_POSTS") != nullptr)
+          std::fprintf(stderr, "post frame %d goal %d side %d eligible %d seen %.1f deg %.0f mm truth %.1f deg %.0f mm u0 %.1f v0 %.1f\n", i, g,
+                       side, postEligibleHere ? 1 : 0, seen->bearing * 180.0 / kPi, static_cast<double>(seen->distanceMm),
+                       std::atan2(ry, rx) * 180.0 / kPi, std::hypot(rx, ry), u0, v0);
+        if (bearingError > 10.0 * kPi / 180.0 && !o.dumpDir.empty()) {
+          char name[64];
+          std::snprintf(name, sizeof name, "light%03d_frame%04d_post%d%s", static_cast<int>(std::lround(light * 100)), i, g,
+                        side == 0 ? "left" : "right");
+          char note[96];
+          std::snprintf(note, sizeof note, "post seen %.1f deg, truth %.1f deg", seen->bearing * 180.0 / kPi, std::atan2(ry, rx) * 180.0 / kPi);
+          dumpFrame(o.dumpDir, name, f, table, segmenter, result, ball, radiusPx, note);
+        }
+        if (bearingError > 10.0 * kPi / 180.0) ++falsePosts;  // off by more than 10 degrees: the wrong thing
+        else {
+          postBearingErrors.push_back(bearingError * 180.0 / kPi);
+          postDistanceErrors.push_back(std::abs(seen->distanceMm - std::hypot(rx, ry)) / std::hypot(rx, ry));
+        }
+      }
+    }
     for (int b = 0; b < 8; ++b) {
       if (!beaconVisible[b]) continue;
       ++beaconEligible;
@@ -335,6 +383,12 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
           {"goal_eligible", goalEligible},
           {"goal_recall", ratio(goalFound, goalEligible)},
           {"false_goals", falseGoals},
+          {"post_eligible", postEligible},
+          {"post_recall", ratio(postFound, postEligible)},
+          {"posts_reported", postsReported},
+          {"posts_off_by_over_10deg", falsePosts},
+          {"post_bearing_error_median_deg", median(postBearingErrors)},
+          {"post_distance_error_median", median(postDistanceErrors)},
           {"ball_misses", missReasons}};
 }
 

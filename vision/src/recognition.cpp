@@ -184,10 +184,6 @@ void Recognizer::findBall(const Frame& f, VisionResult& out) {
       reject(BallRejection::LowFill);
       continue;
     }
-    if (b.touchesEdge() && longer <= p.ballMinLongerSideAtEdgePx * f.scale) {
-      reject(BallRejection::EdgeTooSmall);
-      continue;
-    }
     // Centre and diameter: the bounding box when the whole ball is in view, else the circle
     // through three edge points (3.2, Figure 3.1).
     Circle circle{static_cast<float>(b.x0 + b.x1) / 2.0F, static_cast<float>(b.y0 + b.y1) / 2.0F, longer / 2.0F};
@@ -198,6 +194,16 @@ void Recognizer::findBall(const Frame& f, VisionResult& out) {
           fitted.radius * 2.0F <= longer * 6.0F) {
         circle = fitted;
         threePoint = true;
+      }
+    }
+    if (b.touchesEdge() && longer <= p.ballMinLongerSideAtEdgePx * f.scale) {
+      const float circleArea = std::numbers::pi_v<float> * circle.radius * circle.radius;
+      const bool mostlyInView = p.ballEdgeMinCircleShare > 0.0F && threePoint &&
+                                static_cast<float>(b.area) >= p.ballEdgeMinCircleShare * circleArea &&
+                                circle.radius * 2.0F > p.ballMinLongerSidePx * f.scale;
+      if (!mostlyInView) {
+        reject(BallRejection::EdgeTooSmall);
+        continue;
       }
     }
     // A yellow-pink beacon boundary: one of the two colours above, the other below.
@@ -501,10 +507,19 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     const int endColumn = left ? g.x0 : g.x1;
     const bool atImageEdge = left ? g.touchesLeft : g.touchesRight;
     const int footColumn = left ? first : last;
-    if (footColumn == endColumn && atImageEdge) continue;
-    if (atImageEdge && static_cast<float>(best - bottomRow_[static_cast<std::size_t>(endColumn)]) < drop) continue;
+    // Cut by the image edge, the post may lie beyond it: the outline must rise again from the
+    // foot to the edge (the side wall behind the post) by `drop` rows.
+    if (atImageEdge && (footColumn == endColumn || static_cast<float>(best - bottomRow_[static_cast<std::size_t>(endColumn)]) < drop)) continue;
     const int reach = std::max(3, static_cast<int>(std::lround(4.0F * f.scale)));
     if (!f.vertical(footColumn, best + 1, best + reach, SymbolicColor::Green)) continue;
+    // Where the blob ends beside the post, a robot standing in front of the goal may end it:
+    // above the foot no uniform colour may lie just outside (white would catch field lines).
+    const int probeRow = best - std::max(2, (best - g.y0) / 3);
+    const int outward = left ? -1 : 1;
+    bool occluded = false;
+    for (const SymbolicColor c : {SymbolicColor::Red, SymbolicColor::DarkBlue})
+      occluded = occluded || f.horizontal(probeRow, endColumn + outward, endColumn + outward * reach, c);
+    if (occluded) continue;
     // The post is the outer side of the plateau at the foot; its foot meets the ground there.
     const float px = left ? static_cast<float>(footColumn) - 0.5F : static_cast<float>(footColumn) + 0.5F;
     Vec2 foot;
@@ -525,7 +540,8 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
                                ? std::abs(o.distanceMm - std::hypot(nearer.x, nearer.y))
                                : 0.2F * o.distanceMm;
     o.distanceSigmaMm = std::max(rowError, 0.05F * o.distanceMm);
-    o.confidence = atImageEdge ? 0.6F : 0.8F;
+    // Lower than a goal's: about one post in twenty is something else (a robot's edge before it).
+    o.confidence = atImageEdge ? 0.4F : 0.5F;
     o.centerPx = {px, static_cast<float>(best) + 0.5F};
     out.objects.push_back(o);
     Landmark l;

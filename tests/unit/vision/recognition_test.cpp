@@ -148,8 +148,27 @@ TEST(Ball, LowFillIsRefused) {
 }
 
 TEST(Ball, SmallCutAtTheEdgeIsRefused) {
+  // The report's rule alone (ballEdgeMinCircleShare 0): over half in view, yet refused.
+  RecognitionParameters literal;
+  literal.ballEdgeMinCircleShare = 0.0F;
   Scene s;
+  s.recognizer = Recognizer(literal);
   s.image.disc(0.0F, 120.0F, 4.5F, SymbolicColor::Orange);  // 6 px wide, 10 px tall: under 10.1 at the edge
+  s.run();
+  EXPECT_FALSE(s.result.ball.seen);
+  ASSERT_FALSE(s.result.ballRejections.empty());
+  EXPECT_EQ(s.result.ballRejections[0], BallRejection::EdgeTooSmall);
+  // The default also takes it: the circle through three edge points shows over half of it.
+  Scene d;
+  d.image.disc(0.0F, 120.0F, 4.5F, SymbolicColor::Orange);
+  d.run();
+  ASSERT_TRUE(d.result.ball.seen);
+  EXPECT_NEAR(d.result.ball.diameterPx, 9.0F, 1.5F);
+}
+
+TEST(Ball, SmallSliverAtTheEdgeIsRefused) {
+  Scene s;
+  s.image.disc(-2.0F, 120.0F, 4.5F, SymbolicColor::Orange);  // 3 x 9 px: a quarter of the ball in view
   s.run();
   EXPECT_FALSE(s.result.ball.seen);
   ASSERT_FALSE(s.result.ballRejections.empty());

@@ -34,6 +34,12 @@ struct RecognitionParameters {
   float ballMinLongerSidePx = 10.0F;
   float ballMinFill = 0.4F;
   float ballMinLongerSideAtEdgePx = 20.0F;
+  // Beyond the report: a ball cut by the image edge whose side is not over 20 px is still taken
+  // when the circle through three of its edge points shows at least this share of the ball in
+  // view (its area over the circle's) and a diameter over the 10 px edge length. 0 keeps the
+  // report's rule alone. At 208x160 a ball 1.5 m away is 10 px across, so the literal rule
+  // refuses every ball beyond that which the image edge cuts.
+  float ballEdgeMinCircleShare = 0.5F;
   int ballMaxUniformHits = 3;  // "red or white more than three times around" rejects
   int ballCandidates = 6;      // largest orange blobs tried, biggest first
   // Beacons (2.1.2), sizes from the field file.
