@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
-# A short match twice with one seed: summary.json must be identical except realtime_factor
-# (wall-clock), and the outputs must all be there.
+# A short match twice with one seed, once with the per-robot phase on one thread and once on two:
+# summary.json must be identical except realtime_factor (wall-clock), and the outputs must all be
+# there. Hot reload is off so that an edit to the Lua folder during the test cannot differ the runs.
 set -euo pipefail
 trot="$1"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+threads_a=1
+threads_b=2
 for run in a b; do
-  "$trot" match --seed 7 --minutes 0.1 --out "$work/$run" > "$work/$run.stdout"
+  threads="threads_$run"
+  "$trot" match --seed 7 --minutes 0.1 --threads "${!threads}" --set behavior.lua.hot_reload=false --out "$work/$run" > "$work/$run.stdout"
   for f in summary.json field.png heatmap.png track.csv red1.log timing.json; do
     [[ -s "$work/$run/$f" ]] || { echo "missing $run/$f"; exit 1; }
   done
 done
 grep -q "final score: red" "$work/a.stdout"
+grep -q '"threads": 2' "$work/b/timing.json"
 diff <(grep -v realtime_factor "$work/a/summary.json") <(grep -v realtime_factor "$work/b/summary.json")

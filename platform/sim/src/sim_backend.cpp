@@ -7,6 +7,24 @@ namespace trot::sim {
 namespace {
 constexpr double kPsdMaxMm = 900.0;
 constexpr double kPsdHalfConeRad = 0.15;
+
+// The scene as robot `viewer` sees it. Built per thread rather than in the shared World
+// (World::scene), so that the robots of a match can render on parallel threads.
+const Scene& sceneFor(const World& world, int viewer) {
+  thread_local Scene scene;
+  scene.ballX = world.ballX();
+  scene.ballY = world.ballY();
+  scene.skipRobot = viewer;
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    if (static_cast<int>(i) >= world.robotCount()) {
+      scene.robots[i].present = false;
+      continue;
+    }
+    const SimRobot& r = world.robot(static_cast<int>(i));
+    scene.robots[i] = SceneRobot{r.x, r.y, r.theta, r.team, !r.removed};
+  }
+  return scene;
+}
 }  // namespace
 
 SimBackend::SimBackend(const hal::BackendOptions& options, const FieldModel& field)
@@ -94,7 +112,7 @@ void SimBackend::renderFrame(hal::TimeNs /*now*/, std::uint8_t* yuyv, std::uint1
       break;
     case Failures::Camera::Ok:
     case Failures::Camera::Noisy:
-      renderer_.render(world_->scene(robot_), world_->camera(robot_), yuyv, labels_.data(), visible_);
+      renderer_.render(sceneFor(*world_, robot_), world_->camera(robot_), yuyv, labels_.data(), visible_);
       if (failures_.camera == Failures::Camera::Noisy)
         for (std::size_t i = 0; i < bytes; ++i) yuyv[i] = static_cast<std::uint8_t>(rng_.next() & 0xFF);
       std::copy(yuyv, yuyv + bytes, lastImage_.begin());
