@@ -11,6 +11,7 @@ local defender = require("strategies.defender")
 local goalie = require("strategies.goalie")
 local positioning = require("skills.positioning")
 local search = require("skills.search")
+local ball = require("skills.ball")
 
 local roleColours = {
   goalie = { 0, 0, 1 }, attacker = { 1, 0, 0 }, supporter = { 1, 1, 0 }, defender = { 0, 1, 0 }, none = { 0, 0, 0 },
@@ -29,6 +30,7 @@ end
 local function staticChase(w, role, bx, by)
   if bx == nil then return false end
   local d = field.dist(w.self.x, w.self.y, bx, by)
+  if w.ball.confidence > 0 and w.ball.age < 1.0 and w.ball.distance < 500 then return true end  -- at its feet
   if role == "attacker" then return bx > -1200 or d < 600 end
   if role == "defender" then return bx < 0 and d < 1200 end
   if role == "supporter" then
@@ -91,8 +93,9 @@ function team(w)
   if role == "goalie" then return goalie.strategy(w) end
   if role == "defender" then return defender.strategy(w, home) end
   if role == "attacker" then return attacker.AtFG(w, chaser) end
-  -- supporter: goes for the ball when it is the chaser (and becomes attacker), else its home
-  if chaser then return attacker.AtFG(w, true) end
+  -- supporter: goes for the ball when it is the chaser (and becomes attacker), or when its own
+  -- fresh ball is within reach of a few steps (a loose ball next to it), else its home
+  if chaser or (ball.ownBallFresh(w) and w.ball.distance < ball.grabDistanceMm) then return attacker.AtFG(w, true) end
   if field.ball(w) == nil then return search.search end
   memory.home, memory.maxX = { x = home.x, y = home.y }, nil
   return positioning.position

@@ -14,6 +14,7 @@ K.catchTimeoutS = 2.5       -- regulation time for continuous catching (the rule
 -- that attracts to it and repels from the ball (so the robot walks around, not into, it).
 K.approachBehindMm = 320     -- the approach point, behind the ball on the line from the goal
 K.finalBehindMm = 190        -- the last step puts the ball at x ~ 190: a near or far area
+K.grabDistanceMm = 600       -- a supporter goes for its own fresh ball this close
 
 function K.approachTarget(bx, by, tx, ty)
   local ang = math.atan(ty - by, tx - bx)
@@ -142,8 +143,11 @@ end
 function K.canCatch(w)
   return w.ball.seen and w.ball.x > 120 and w.ball.distance < K.catchRangeMm and math.abs(w.ball.y) < 50
 end
+-- Close to the chest the camera loses the ball for a frame or two: a ball seen within the last
+-- 0.2 s still counts.
 function K.canShoot(w)
-  return w.ball.seen and shots.area(w.ball.x, w.ball.y) ~= nil and w.ball.distance < K.shootRangeMm
+  return (w.ball.seen or (w.ball.confidence > 0 and w.ball.age < 0.2)) and shots.area(w.ball.x, w.ball.y) ~= nil
+    and w.ball.distance < K.shootRangeMm
 end
 
 return K

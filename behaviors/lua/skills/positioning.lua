@@ -66,7 +66,8 @@ function K.localize.init() K.localize.setState("look") end
 function K.localize.look()
   trot.stand()
   trot.headScan(2)
-  if K.localize.timeInState() > 3.0 or world.self.confidence > 0.6 then K.localize.setState("finish") end
+  -- Non-stop, so keep it short: in a match the pose is often poor, and 3 s per look lost the ball.
+  if K.localize.timeInState() > 1.5 or world.self.confidence > 0.6 or world.ball.seen then K.localize.setState("finish") end
 end
 
 K.standStill = Behavior("standStill")
