@@ -35,6 +35,7 @@ struct AutoOptions {
   std::string keepDir;
   std::string dumpDir;
   std::string ballCsv;
+  std::string scoreTable;
   int trainFrames = 200;
   int testFrames = 500;
   std::uint64_t seed = 1;
@@ -418,14 +419,17 @@ int runAuto(const AutoOptions& o) {
   parameters.radius = o.radius;
   parameters.multiLabelMargin = o.margin;
   const trot::vision::ColorTable table = trot::vision::learnColorTable(samples, parameters);
-  trot::vision::saveColorTable(o.output, table);
+  trot::vision::ColorTable scored = table;
+  if (!o.scoreTable.empty()) trot::vision::loadColorTable(o.scoreTable, scored);  // score this one instead
+  else trot::vision::saveColorTable(o.output, table);
   const nlohmann::json report = {{"table", o.output},
                                  {"seed", o.seed},
                                  {"training_frames", o.trainFrames},
                                  {"labelled_cells", table.labelledCells()},
                                  {"multi_label_cells", table.multiLabelCells()},
-                                 {"default_light", evaluate(o, field, table, 1.0, 2)},
-                                 {"dark_light", evaluate(o, field, table, o.darkLight, 3)}};
+                                 {"scored_table", o.scoreTable.empty() ? o.output : o.scoreTable},
+                                 {"default_light", evaluate(o, field, scored, 1.0, 2)},
+                                 {"dark_light", evaluate(o, field, scored, o.darkLight, 3)}};
   std::cout << report.dump() << std::endl;
   return 0;
 }
@@ -437,6 +441,7 @@ void setup(CLI::App& root) {
   cmd->add_option("-o,--output", o->output, "colour-table file to write")->required();
   cmd->add_option("--field", o->field, "field file (default data/fields/fll2006.yaml)");
   cmd->add_option("--keep", o->keepDir, "also write the training frames here as NAME.png (--yuv-png) + NAME.labels.png");
+  cmd->add_option("--score-table", o->scoreTable, "score this table instead of the one learnt (which is then not written)");
   cmd->add_option("--dump", o->dumpDir, "write an overlay PNG (camera | table | labels) of every missed or false ball here");
   cmd->add_option("--ball-csv", o->ballCsv, "write every ball found to PREFIX.<light%>.csv (truth and estimate)");
   cmd->add_option("--train-frames", o->trainFrames, "frames to learn from")->check(CLI::Range(1, 100000));
