@@ -194,30 +194,44 @@ void Renderer::buildSolids(const Scene& scene, const CameraView& camera, Visible
     const double cs = box ? s.cosYaw : 1.0, sn = box ? s.sinYaw : 0.0;
     const double z0 = s.shape == Solid::Shape::Cylinder ? s.center[2] : s.center[2] - (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
     const double z1 = s.shape == Solid::Shape::Cylinder ? s.center[2] + s.half[2] : s.center[2] + (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
-    double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
-    bool behind = false;
+    // The corners in the camera frame (x forward). The part in front of the near plane is the
+    // hull of the corners in front and of the points where edges cross the plane, so a solid
+    // beside the camera gets the screen strip it can reach, not the whole image.
+    constexpr double kNear = 1.0;  // mm
+    std::array<V3, 8> pc{};
     bool anyInFront = false;
     for (int c = 0; c < 8; ++c) {
       const double lx = (c & 1) ? ax : -ax, ly = (c & 2) ? ay : -ay;
       const V3 p{s.center[0] + cs * lx - sn * ly, s.center[1] + sn * lx + cs * ly, (c & 4) ? z1 : z0};
-      double u = 0.0, v = 0.0;
-      if (!project(camera, p, u, v)) {
-        behind = true;
-        continue;
-      }
-      anyInFront = true;
-      umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+      pc[static_cast<std::size_t>(c)] =
+          rotateBack(camera.rotation, {p[0] - camera.position[0], p[1] - camera.position[1], p[2] - camera.position[2]});
+      anyInFront |= pc[static_cast<std::size_t>(c)][0] > kNear;
     }
     if (!anyInFront) return;
-    if (behind) {
-      s.u0 = 0, s.u1 = camera.width - 1, s.v0 = 0, s.v1 = camera.height - 1;
-    } else {
-      s.u0 = std::max(0, static_cast<int>(std::floor(umin)) - 1);
-      s.u1 = std::min(camera.width - 1, static_cast<int>(std::ceil(umax)) + 1);
-      s.v0 = std::max(0, static_cast<int>(std::floor(vmin)) - 1);
-      s.v1 = std::min(camera.height - 1, static_cast<int>(std::ceil(vmax)) + 1);
-      if (s.u0 > s.u1 || s.v0 > s.v1) return;
+    const double fx = focal(camera.width, camera.fovX), fy = focal(camera.height, camera.fovY);
+    double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
+    auto include = [&](const V3& q) {
+      const double u = camera.width / 2.0 - fx * q[1] / q[0], v = camera.height / 2.0 - fy * q[2] / q[0];
+      umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+    };
+    for (int c = 0; c < 8; ++c) {
+      const V3& q = pc[static_cast<std::size_t>(c)];
+      if (q[0] > kNear) include(q);
+      for (int bit = 1; bit < 8; bit <<= 1) {  // the three edges to corners with one more bit set
+        if ((c & bit) != 0) continue;
+        const V3& r = pc[static_cast<std::size_t>(c | bit)];
+        if ((q[0] > kNear) == (r[0] > kNear)) continue;
+        const double f = (kNear - q[0]) / (r[0] - q[0]);
+        include({kNear, q[1] + f * (r[1] - q[1]), q[2] + f * (r[2] - q[2])});
+      }
     }
+    // Compared in double before converting: near the plane the projections are huge.
+    const double maxU = camera.width - 1, maxV = camera.height - 1;
+    s.u0 = static_cast<int>(std::clamp(std::floor(umin) - 1.0, 0.0, maxU + 1.0));
+    s.u1 = static_cast<int>(std::clamp(std::ceil(umax) + 1.0, -1.0, maxU));
+    s.v0 = static_cast<int>(std::clamp(std::floor(vmin) - 1.0, 0.0, maxV + 1.0));
+    s.v1 = static_cast<int>(std::clamp(std::ceil(vmax) + 1.0, -1.0, maxV));
+    if (s.u0 > s.u1 || s.v0 > s.v1) return;
     solids_[static_cast<std::size_t>(solidCount_++)] = s;
   };
 
