@@ -3,7 +3,7 @@
 # parallel). Sourced, not run.
 set -euo pipefail
 trot="$1"
-firmware="$2"
+read -r -a firmware <<< "$2"  # the binary, after an emulator (qemu-aarch64 -L ...) for target builds
 port_base="$3"   # distinct per test: team ports port_base+1/+2, GameController port_base+10/+11
 work="$(mktemp -d)"
 pids=()
@@ -25,7 +25,7 @@ start_match() {  # extra args for trot match
 start_firmware() {  # team player [extra args]
   local team="$1" player="$2"
   shift 2
-  "$firmware" --backend bridge --connect "$socket" --team "$team" --player "$player" --stats \
+  "${firmware[@]}" --backend bridge --connect "$socket" --team "$team" --player "$player" --stats \
     --human-log "$work/fw-$team-$player.log" "$@" \
     > "$work/fw-$team-$player.json" 2> "$work/fw-$team-$player.err" &
   pids+=("$!")
