@@ -3,8 +3,10 @@
 // where exp, atan2 and Gaussian draws dominated the cost. Each one is far more accurate than the
 // noise models it feeds (errors stated below); none allocates.
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include "trot/util/rng.hpp"
@@ -48,6 +50,30 @@ inline float fastAtan2(float y, float x) {
   if (ay > ax) r = std::numbers::pi_v<float> / 2.0F - r;
   if (x < 0.0F) r = std::numbers::pi_v<float> - r;
   return y < 0.0F ? -r : r;
+}
+
+// log2 for positive floats: exponent bits plus log2 of the mantissa m in [1, 2) as
+// (2 / ln 2) atanh((m - 1) / (m + 1)), four terms of the series: absolute error below 3e-5.
+// Zero, denormals and negatives give -127.
+inline float fastLog2(float x) {
+  if (!(x >= 1.17549435e-38F)) return -127.0F;
+  const auto bits = std::bit_cast<std::uint32_t>(x);
+  const auto exponent = static_cast<float>(static_cast<int>(bits >> 23) - 127);
+  const float m = std::bit_cast<float>((bits & 0x007FFFFFU) | 0x3F800000U);
+  const float t = (m - 1.0F) / (m + 1.0F);
+  const float t2 = t * t;
+  return exponent + 2.8853900F * t * (1.0F + t2 * (1.0F / 3.0F + t2 * (0.2F + t2 * (1.0F / 7.0F))));
+}
+
+// 2^y: integer part into the exponent bits, 2^f = e^(f ln 2) for f in [0, 1) by its Taylor
+// series to the 6th power: relative error below 2e-5. Below -126 it is 0, above 127 infinity.
+inline float fastExp2(float y) {
+  if (!(y > -126.0F)) return 0.0F;
+  if (y >= 128.0F) return std::numeric_limits<float>::infinity();
+  const float whole = std::floor(y);
+  const float x = (y - whole) * 0.69314718F;
+  const float e = 1.0F + x * (1.0F + x * (0.5F + x * (1.0F / 6.0F + x * (1.0F / 24.0F + x * (1.0F / 120.0F + x * (1.0F / 720.0F))))));
+  return e * std::bit_cast<float>(static_cast<std::uint32_t>(static_cast<int>(whole) + 127) << 23);
 }
 
 // A zero-mean, unit-variance draw from one 64-bit word: the sum of four 16-bit uniforms

@@ -250,11 +250,11 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
         const float e = lineDistance(f);
         lw *= floor + keep * detail::fastNegExp(e * e * lineScales[static_cast<std::size_t>(i)]);
       }
-      w *= static_cast<double>(lineExponent < 1.0F ? std::exp2(std::log2(lw) * lineExponent) : lw);
+      w *= static_cast<double>(lineExponent < 1.0F ? detail::fastExp2(detail::fastLog2(lw) * lineExponent) : lw);
     }
     particle.weight = static_cast<float>(w);
     sum += w;
-    perObservation += w > 0.0 ? static_cast<double>(std::exp2(std::log2(static_cast<float>(w)) * exponent)) : 0.0;
+    perObservation += w > 0.0 ? static_cast<double>(detail::fastExp2(detail::fastLog2(static_cast<float>(w)) * exponent)) : 0.0;
   }
   const auto n = static_cast<double>(particles_.size());
   const auto fit = static_cast<float>(perObservation / n);
