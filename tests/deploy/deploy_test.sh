@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Deploy test against a stand-in robot: Debian's sshd on a loopback port with a key made for
 # the test, the robot's root a temporary folder, the deployed aarch64 firmware run there under
-# qemu-user. Steps: refusal of an untested build, dry run, full deploy (firmware starts and
+# qemu-user in sim-bridge mode: its hardware daemon is `trot sim-daemon` (a simulated body over
+# the bridge protocol, which takes the firmware back after every restart). Steps: refusal of an untested build, dry run, full deploy (firmware starts and
 # reports the deployed commit), --lua-only (the running firmware hot-reloads; latency
 # measured), --config-only (restart with the new config), second full deploy, --rollback.
 #
@@ -24,9 +25,11 @@ command -v rsync >/dev/null || fail "rsync missing"
 work="$(mktemp -d /tmp/trot-deploy-test.XXXXXX)"
 robot="$work/robot"
 sshd_pid=""
+daemon_pid=""
 cleanup() {
   if [[ -f "$robot/run/trot.pid" ]]; then kill "$(cat "$robot/run/trot.pid")" 2>/dev/null || true; fi
   [[ -n "$sshd_pid" ]] && kill "$sshd_pid" 2>/dev/null || true
+  [[ -n "$daemon_pid" ]] && kill "$daemon_pid" 2>/dev/null || true
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -64,13 +67,17 @@ for _ in $(seq 50); do
   sleep 0.2
 done
 
+# The stand-in robot's hardware daemon: a simulated body served over the bridge.
+"$trot" sim-daemon --listen "unix:$work/daemon.sock" >"$work/daemon.log" 2>&1 &
+daemon_pid=$!
+
 # The stand-in robot's service manager: what systemd's `restart trot` does on a robot. The
 # firmware and its data come from the deployed package under the robot's root.
 cat >"$robot/restart.sh" <<EOF
 #!/bin/sh
 r="$robot"
 if [ -f "\$r/run/trot.pid" ]; then kill "\$(cat "\$r/run/trot.pid")" 2>/dev/null; sleep 0.5; fi
-TROT_DATA_DIR="\$r/usr/share/trot/data" nohup ${emulator[*]} "\$r/usr/bin/trot-firmware" --backend null \
+TROT_DATA_DIR="\$r/usr/share/trot/data" nohup ${emulator[*]} "\$r/usr/bin/trot-firmware" --backend bridge --connect "unix:$work/daemon.sock" \
   --robot-config "\$r/etc/trot/robot.yaml" --behaviors "\$r/usr/share/trot/behaviors" \
   >>"\$r/var/log/trot.log" 2>&1 </dev/null &
 echo \$! > "\$r/run/trot.pid"
@@ -116,6 +123,7 @@ grep -q "dry run: would copy" "$work/out" || fail "dry run did not say what it w
 grep -qx "commit=$commit" "$robot/var/lib/trot/version" || fail "version file lacks commit=$commit"
 [[ -x "$robot/usr/bin/trot-firmware" ]] || fail "firmware not installed"
 wait_log "trot-firmware .*(git $commit)" 60 || { cat "$robot/var/log/trot.log"; fail "deployed firmware did not start"; }
+wait_log "bridge: connected to unix:" 60 || { cat "$robot/var/log/trot.log" "$work/daemon.log"; fail "deployed firmware did not connect to its hardware daemon"; }
 echo "deploy_test: full deploy: firmware (git $commit) running under ${emulator[0]}: ok"
 rss_kb=$(awk '/VmHWM/ {print $2}' "/proc/$(cat "$robot/run/trot.pid")/status")
 echo "deploy_test: firmware peak RSS under qemu: $rss_kb kB"

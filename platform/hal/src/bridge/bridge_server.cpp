@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <vector>
 #include <ctime>
 
 #include <spdlog/spdlog.h>
@@ -234,6 +235,10 @@ void Server::finish(pb::ByeReason reason, std::string_view text) {
     (void)peer->link.send(pb::Kind::Bye, peer->sentStep, pb::encode(bye, peer->link.sendPayload()), 200);
     peer->link.close();
   }
+}
+
+void Server::forgetDeparted() {
+  std::erase_if(peers_, [](const std::unique_ptr<Peer>& p) { return !p->link.open(); });
 }
 
 int Server::connected() const {

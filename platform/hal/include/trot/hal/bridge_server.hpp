@@ -62,6 +62,9 @@ class Server {
   // Says goodbye to every robot still connected.
   void finish(protocol::bridge::ByeReason reason, std::string_view text);
 
+  // Forgets robots that left, so that admit() can take new connections for their slots (a
+  // robot's own daemon serves its firmware again after a restart).
+  void forgetDeparted();
   int connected() const;
   bool isConnected(int slot) const;
   std::vector<int> slots() const;
