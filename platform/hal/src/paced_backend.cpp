@@ -3,14 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include "trot/hal/monotonic_clock.hpp"
 
 namespace trot::hal {
 namespace {
-TimeNs monotonicNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<TimeNs>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 }  // namespace
 
 PacedBackend::PacedBackend(const BackendOptions& options)

@@ -7,15 +7,11 @@
 #include <ctime>
 
 #include <spdlog/spdlog.h>
+#include "trot/hal/monotonic_clock.hpp"
 
 namespace trot::hal {
 namespace pb = protocol::bridge;
 namespace {
-TimeNs monotonicNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<TimeNs>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 std::string ipv4(std::uint32_t hostOrder) {
   in_addr a{};
@@ -305,19 +301,10 @@ TimeNs BridgeBackend::now() const {
 
 TimeNs BridgeBackend::costNow() const { return monotonicNs(); }
 
-bool BridgeBackend::waitFrame(CameraFrame& frame, TimeNs deadline) {
+template <class Take>
+bool BridgeBackend::waitFor(Take take, TimeNs deadline) {
   std::unique_lock lock(mutex_);
-  auto take = [&] {
-    if (latestFrame_.sequence <= frameReadSequence_) return false;
-    frame = latestFrame_;
-    frameReadSequence_ = latestFrame_.sequence;
-    heldBuffer_ = latestBuffer_;
-    if (fillBuffer_ == heldBuffer_)
-      for (int b = 0; b < 3; ++b)
-        if (b != latestBuffer_ && b != heldBuffer_) fillBuffer_ = b;
-    return true;
-  };
-  if (lockstep_) return take();
+  if (lockstep_) return take();  // advance() brought the frame in before the loops ask
   while (!take()) {
     if (stopping_ || failed_) return false;
     const TimeNs remaining = deadline - now();
@@ -327,22 +314,30 @@ bool BridgeBackend::waitFrame(CameraFrame& frame, TimeNs deadline) {
   return true;
 }
 
+bool BridgeBackend::waitFrame(CameraFrame& frame, TimeNs deadline) {
+  return waitFor(
+      [&] {
+        if (latestFrame_.sequence <= frameReadSequence_) return false;
+        frame = latestFrame_;
+        frameReadSequence_ = latestFrame_.sequence;
+        heldBuffer_ = latestBuffer_;
+        if (fillBuffer_ == heldBuffer_)
+          for (int b = 0; b < 3; ++b)
+            if (b != latestBuffer_ && b != heldBuffer_) fillBuffer_ = b;
+        return true;
+      },
+      deadline);
+}
+
 bool BridgeBackend::waitFrame(JointSensorFrame& frame, TimeNs deadline) {
-  std::unique_lock lock(mutex_);
-  auto take = [&] {
-    if (sensors_.sequence <= sensorsReadSequence_) return false;
-    frame = sensors_;
-    sensorsReadSequence_ = sensors_.sequence;
-    return true;
-  };
-  if (lockstep_) return take();
-  while (!take()) {
-    if (stopping_ || failed_) return false;
-    const TimeNs remaining = deadline - now();
-    if (remaining <= 0) return false;
-    changed_.wait_for(lock, std::chrono::nanoseconds(remaining));
-  }
-  return true;
+  return waitFor(
+      [&] {
+        if (sensors_.sequence <= sensorsReadSequence_) return false;
+        frame = sensors_;
+        sensorsReadSequence_ = sensors_.sequence;
+        return true;
+      },
+      deadline);
 }
 
 void BridgeBackend::write(const JointTargets& targets) {

@@ -13,15 +13,11 @@
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include "trot/hal/monotonic_clock.hpp"
 
 namespace trot::hal::bridge {
 namespace pb = protocol::bridge;
 namespace {
-std::int64_t monotonicNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 int remainingMs(std::int64_t deadlineNs) {
   const std::int64_t left = deadlineNs - monotonicNs();

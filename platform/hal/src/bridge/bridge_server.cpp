@@ -8,15 +8,11 @@
 #include <ctime>
 
 #include <spdlog/spdlog.h>
+#include "trot/hal/monotonic_clock.hpp"
 
 namespace trot::hal::bridge {
 namespace pb = protocol::bridge;
 namespace {
-TimeNs monotonicNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<TimeNs>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 int leftMs(TimeNs deadline) { return static_cast<int>(std::max<TimeNs>(0, deadline - monotonicNs()) / kNsPerMs); }
 }  // namespace
 
