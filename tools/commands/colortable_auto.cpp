@@ -335,7 +335,7 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
         double rx = 0, ry = 0;
         toRobot(post.x, post.y, rx, ry);
         const double bearingError = std::abs(std::remainder(seen->bearing - std::atan2(ry, rx), 2.0 * kPi));
-        if (postEligibleHere) ++postFound;
+        if (postEligibleHere && bearingError <= 10.0 * kPi / 180.0) ++postFound;  // found: within 10 degrees
         if (bearingError > 10.0 * kPi / 180.0 && std::getenv("TROT_AUTO_DEBUG_POSTS") != nullptr)
           std::fprintf(stderr, "post frame %d goal %d side %d eligible %d seen %.1f deg %.0f mm truth %.1f deg %.0f mm u0 %.1f v0 %.1f\n", i, g,
                        side, postEligibleHere ? 1 : 0, seen->bearing * 180.0 / kPi, static_cast<double>(seen->distanceMm),

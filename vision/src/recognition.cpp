@@ -501,12 +501,21 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
         last = x;
       }
     }
-    if (best < 0 || best >= f.height - 1) continue;
+    if (best < 0) continue;
     // Where the blob ends on this side: the outline there must be higher than the foot, and the
     // blob must not run into the image edge (the post could be beyond it).
     const int endColumn = left ? g.x0 : g.x1;
     const bool atImageEdge = left ? g.touchesLeft : g.touchesRight;
-    const int footColumn = left ? first : last;
+    int footColumn = left ? first : last;
+    // Lowest where the half meets the other half: the goal is seen at a slant with its nearer
+    // post out of view, and the outline falls all the way to the far end, whose column is the
+    // far post (its foot is where the outline ends there).
+    if ((left ? last : first) == (left ? side.to : side.from) && side.from != side.to) {
+      if (atImageEdge) continue;
+      footColumn = endColumn;
+      best = bottomRow_[static_cast<std::size_t>(endColumn)];
+    }
+    if (best < 0 || best >= f.height - 1) continue;
     // Cut by the image edge, the post may lie beyond it: the outline must rise again from the
     // foot to the edge (the side wall behind the post) by `drop` rows.
     if (atImageEdge && (footColumn == endColumn || static_cast<float>(best - bottomRow_[static_cast<std::size_t>(endColumn)]) < drop)) continue;
