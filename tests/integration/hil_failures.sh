@@ -6,7 +6,7 @@
 source "$(dirname "$0")/hil_common.sh" "$@" 10340
 start_match --external 1 --players 2 --minutes 0.7 --seed 7 \
   --failure camera-off:red2@10-13 --failure camera-stuck:red2@14-17 --failure camera-noisy:red2@18-21 \
-  --failure joint-stuck=lf_knee:red2@22-27 --failure fall:red2@28-31 --failure team-loss=1@32-38 --failure gc-silence@40
+  --failure joint-stuck=head_pan:red2@22-27 --failure fall:red2@28-31 --failure team-loss=1@32-38 --failure gc-silence@40
 sleep 0.2
 start_firmware 1 2; robot=$last_pid
 wait "$match_pid" || fail "trot match exited with $?"
