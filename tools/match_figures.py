@@ -86,13 +86,13 @@ def main():
 
     n = args.players
     red, everyone = list(range(n)), list(range(2 * n))
-    wins = draws = losses = gf = ga = 0
+    wins = draws = losses = gf = ga = own = 0
     samples = own_ok = all_ok = 0
     lua_all = []
     print(f"Lua (red) vs {args.opponent} (blue): {args.matches} matches of {args.minutes} min, "
           f"team-message loss {args.team_loss:g}, seeds {args.seed}..{args.seed + args.matches - 1}")
-    print("| seed | red (Lua) | blue | red kicks | blue kicks | <= 2 Lua robots within 50 cm | <= 2 robots within 50 cm | realtime |")
-    print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    print("| seed | red (Lua) | blue | own goals for red | red kicks | blue kicks | <= 2 Lua robots within 50 cm | <= 2 robots within 50 cm | realtime |")
+    print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for i in range(args.matches):
         seed = args.seed + i
         out = os.path.join(args.out, f"seed{seed}")
@@ -100,6 +100,8 @@ def main():
         summary, lua = run_match(args, seed, out)
         r, b = summary["score"]["red"], summary["score"]["blue"]
         gf, ga = gf + r, ga + b
+        og = sum(1 for g in summary["goals"] if g["team"] == "red" and g["own_goal"])
+        own += og
         wins, draws, losses = wins + (r > b), draws + (r == b), losses + (r < b)
         kicks = {"red": 0, "blue": 0}
         for robot in summary["robots"]:
@@ -107,9 +109,10 @@ def main():
         s, o, a = crowding(os.path.join(out, "track.csv"), red, everyone)
         samples, own_ok, all_ok = samples + s, own_ok + o, all_ok + a
         lua_all += [j for j in lua if j["team"] == 1]
-        print(f"| {seed} | {r} | {b} | {kicks['red']} | {kicks['blue']} | {100.0 * o / max(1, s):.1f} % | "
+        print(f"| {seed} | {r} | {b} | {og} | {kicks['red']} | {kicks['blue']} | {100.0 * o / max(1, s):.1f} % | "
               f"{100.0 * a / max(1, s):.1f} % | {summary.get('realtime_factor', 0):.2f}x |")
-    print(f"series: Lua {wins} wins, {draws} draws, {losses} losses; goals {gf} : {ga}")
+    print(f"series: Lua {wins} wins, {draws} draws, {losses} losses; goals {gf} : {ga} "
+          f"({own} of the Lua goals were own goals of the opponent)")
     print(f"at most two Lua robots within 50 cm of the ball: {100.0 * own_ok / max(1, samples):.1f} % of "
           f"{samples} samples (all robots: {100.0 * all_ok / max(1, samples):.1f} %)")
     if lua_all:
