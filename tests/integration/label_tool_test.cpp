@@ -9,10 +9,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
 
 namespace {
 std::string gTrot;
@@ -23,8 +22,9 @@ namespace fs = std::filesystem;
 struct Folder {
   fs::path dir;
   Folder() {
-    dir = fs::temp_directory_path() / ("trot_label_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir = fs::temp_directory_path() /
+          ("trot_label_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir);
     fs::create_directories(dir);
   }
@@ -60,12 +60,12 @@ void labelAndCheck(bool window) {
               "color orange\n"
               "point 3 4\n"
               "color green\n"
-              "drag 10 20 14 22\n"    // 5 x 3 pixels
+              "drag 10 20 14 22\n"  // 5 x 3 pixels
               "color 0\n"
-              "point 12 21\n"         // erase one of them
+              "point 12 21\n"  // erase one of them
               "color white\n"
-              "region 45 10\n"        // the whole right half
-              "next\n"                // saves img0 and opens img1
+              "region 45 10\n"  // the whole right half
+              "next\n"          // saves img0 and opens img1
               "color pink\n"
               "drag 0 0 1 1\n"
               "save\n"
@@ -124,8 +124,9 @@ TEST(LabelTool, BadScriptLineNamesTheLine) {
   Folder f;
   writeImages(f.dir);
   { std::ofstream(f.dir / "bad.txt") << "color orange\npoint 3\n"; }
-  const std::string command = gTrot + " colortable label --no-window --yuv-png --images " + f.dir.string() + " --script " +
-                              (f.dir / "bad.txt").string() + " > " + (f.dir / "out.txt").string() + " 2>&1";
+  const std::string command = gTrot + " colortable label --no-window --yuv-png --images " + f.dir.string() +
+                              " --script " + (f.dir / "bad.txt").string() + " > " + (f.dir / "out.txt").string() +
+                              " 2>&1";
   EXPECT_EQ(run(command), 2);
   std::ifstream out(f.dir / "out.txt");
   const std::string text((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>());

@@ -5,14 +5,13 @@
 // and goal recall. Training frames can be kept as a PNG + labels folder for `train`/`label`.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <cstdlib>
 #include <map>
 #include <memory>
-#include <numbers>
-
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -115,20 +114,29 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
 }
 
-
 // BGR display colour of a symbolic colour (first of a mask), for the diagnostic overlays.
 cv::Vec3b displayColor(trot::SymbolicColor c) {
   switch (c) {
-    case trot::SymbolicColor::White: return {235, 235, 235};
-    case trot::SymbolicColor::Green: return {60, 140, 40};
-    case trot::SymbolicColor::DarkBlue: return {150, 40, 25};
-    case trot::SymbolicColor::LightBlue: return {230, 170, 80};
-    case trot::SymbolicColor::Orange: return {10, 120, 255};
-    case trot::SymbolicColor::Yellow: return {40, 210, 230};
-    case trot::SymbolicColor::Red: return {40, 30, 205};
-    case trot::SymbolicColor::Pink: return {175, 100, 240};
-    case trot::SymbolicColor::Black: return {25, 25, 25};
-    default: return {90, 90, 90};
+    case trot::SymbolicColor::White:
+      return {235, 235, 235};
+    case trot::SymbolicColor::Green:
+      return {60, 140, 40};
+    case trot::SymbolicColor::DarkBlue:
+      return {150, 40, 25};
+    case trot::SymbolicColor::LightBlue:
+      return {230, 170, 80};
+    case trot::SymbolicColor::Orange:
+      return {10, 120, 255};
+    case trot::SymbolicColor::Yellow:
+      return {40, 210, 230};
+    case trot::SymbolicColor::Red:
+      return {40, 30, 205};
+    case trot::SymbolicColor::Pink:
+      return {175, 100, 240};
+    case trot::SymbolicColor::Black:
+      return {25, 25, 25};
+    default:
+      return {90, 90, 90};
   }
 }
 cv::Vec3b displayMask(trot::vision::ColorMask m) {
@@ -137,8 +145,9 @@ cv::Vec3b displayMask(trot::vision::ColorMask m) {
   for (std::size_t c = 1; c <= trot::kSymbolicColorCount; ++c)
     if (trot::vision::hasColor(m, static_cast<trot::SymbolicColor>(c))) {
       cv::Vec3b v = displayColor(static_cast<trot::SymbolicColor>(c));
-      if ((m & (m - 1)) != 0) v = {static_cast<std::uint8_t>(v[0] / 2 + 127), static_cast<std::uint8_t>(v[1] / 2),
-                                   static_cast<std::uint8_t>(v[2] / 2 + 127)};
+      if ((m & (m - 1)) != 0)
+        v = {static_cast<std::uint8_t>(v[0] / 2 + 127), static_cast<std::uint8_t>(v[1] / 2),
+             static_cast<std::uint8_t>(v[2] / 2 + 127)};
       return v;
     }
   return {90, 90, 90};
@@ -147,13 +156,20 @@ cv::Vec3b displayMask(trot::vision::ColorMask m) {
 const char* rejectionName(trot::vision::BallRejection r) {
   using R = trot::vision::BallRejection;
   switch (r) {
-    case R::None: return "accepted";
-    case R::TooSmall: return "too_small";
-    case R::LowFill: return "low_fill";
-    case R::EdgeTooSmall: return "edge_too_small";
-    case R::BeaconBoundary: return "beacon_boundary";
-    case R::Uniform: return "uniform";
-    case R::NoGreen: return "no_green";
+    case R::None:
+      return "accepted";
+    case R::TooSmall:
+      return "too_small";
+    case R::LowFill:
+      return "low_fill";
+    case R::EdgeTooSmall:
+      return "edge_too_small";
+    case R::BeaconBoundary:
+      return "beacon_boundary";
+    case R::Uniform:
+      return "uniform";
+    case R::NoGreen:
+      return "no_green";
   }
   return "?";
 }
@@ -170,7 +186,8 @@ void dumpFrame(const std::string& dir, const std::string& name, const Frame& f, 
     for (int x = 0; x < w; ++x) {
       const std::size_t p = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
       const std::size_t pair = p & ~std::size_t{1};
-      classified.at<cv::Vec3b>(y, x) = displayMask(table.lookup(f.yuyv[p * 2], f.yuyv[pair * 2 + 1], f.yuyv[pair * 2 + 3]));
+      classified.at<cv::Vec3b>(y, x) =
+          displayMask(table.lookup(f.yuyv[p * 2], f.yuyv[pair * 2 + 1], f.yuyv[pair * 2 + 3]));
       labels.at<cv::Vec3b>(y, x) = displayColor(static_cast<trot::SymbolicColor>(f.labels[p]));
     }
   constexpr int kScale = 3;
@@ -188,7 +205,9 @@ void dumpFrame(const std::string& dir, const std::string& name, const Frame& f, 
       cv::circle(row, {ox + static_cast<int>(ball->u * kScale), static_cast<int>(ball->v * kScale)},
                  std::max(2, static_cast<int>(radiusPx * kScale)), {0, 255, 0}, 1);
     if (result.ball.seen)
-      cv::circle(row, {ox + static_cast<int>((result.ball.centerPx.x + 0.5F) * kScale), static_cast<int>((result.ball.centerPx.y + 0.5F) * kScale)},
+      cv::circle(row,
+                 {ox + static_cast<int>((result.ball.centerPx.x + 0.5F) * kScale),
+                  static_cast<int>((result.ball.centerPx.y + 0.5F) * kScale)},
                  std::max(2, static_cast<int>(result.ball.diameterPx / 2.0F * kScale)), {0, 0, 255}, 1);
   }
   std::string text = note;
@@ -255,14 +274,16 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
         double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
         const auto& b = field.beacons[static_cast<std::size_t>(v.index)];
         const bool base = trot::sim::project(f.view, {b.position.x, b.position.y, 0.0}, u0, v0);
-        const bool top = trot::sim::project(f.view, {b.position.x, b.position.y, field.beaconWhiteHeight + 2.0 * field.beaconBandHeight}, u1, v1);
-        beaconVisible[v.index] = base && top && u0 >= 2 && u0 < f.view.width - 2 && v1 >= 0 && v0 < f.view.height && v.pixels >= 40;
+        const bool top = trot::sim::project(
+            f.view, {b.position.x, b.position.y, field.beaconWhiteHeight + 2.0 * field.beaconBandHeight}, u1, v1);
+        beaconVisible[v.index] =
+            base && top && u0 >= 2 && u0 < f.view.width - 2 && v1 >= 0 && v0 < f.view.height && v.pixels >= 40;
       }
       if (v.kind == trot::sim::ObjectKind::Goal && v.index >= 0 && v.index < 2)
         goalVisible[v.index] = v.pixels >= 150 && v.u >= 0 && v.u < f.view.width && v.v < f.view.height;
     }
-    const double radiusPx = trot::vision::CameraIntrinsics{f.view.width, f.view.height}.fx() * field.ballDiameter / 2.0 /
-                            std::max(1.0, std::hypot(trueDistance, height - field.ballDiameter / 2.0));
+    const double radiusPx = trot::vision::CameraIntrinsics{f.view.width, f.view.height}.fx() * field.ballDiameter /
+                            2.0 / std::max(1.0, std::hypot(trueDistance, height - field.ballDiameter / 2.0));
     const bool ballInView = ball != nullptr && ball->pixels > 0;
     const bool eligible = ballInView && ball->pixels >= 0.5 * kPi * radiusPx * radiusPx && trueDistance <= 3000.0;
     const bool matches = result.ball.seen && ballInView &&
@@ -274,23 +295,29 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
     }
     if ((eligible && !matches) || (result.ball.seen && !matches)) {
       std::string why;
-      if (result.ball.seen) why = eligible ? "off_target" : "false_ball";
-      else if (result.ballRejections.empty()) why = "no_orange_blob";
-      else why = rejectionName(result.ballRejections[0]);
+      if (result.ball.seen)
+        why = eligible ? "off_target" : "false_ball";
+      else if (result.ballRejections.empty())
+        why = "no_orange_blob";
+      else
+        why = rejectionName(result.ballRejections[0]);
       ++missReasons[why];
       if (!o.dumpDir.empty()) {
         char name[64];
-        std::snprintf(name, sizeof name, "light%03d_frame%04d_%s", static_cast<int>(std::lround(light * 100)), i, why.c_str());
+        std::snprintf(name, sizeof name, "light%03d_frame%04d_%s", static_cast<int>(std::lround(light * 100)), i,
+                      why.c_str());
         char note[96];
-        std::snprintf(note, sizeof note, "d=%.0fmm r=%.1fpx px=%d", trueDistance, radiusPx, ball != nullptr ? ball->pixels : 0);
+        std::snprintf(note, sizeof note, "d=%.0fmm r=%.1fpx px=%d", trueDistance, radiusPx,
+                      ball != nullptr ? ball->pixels : 0);
         dumpFrame(o.dumpDir, name, f, table, segmenter, result, ball, radiusPx, note);
       }
     }
     if (matches) distanceErrors.push_back(std::abs(result.ball.distanceMm - trueDistance) / trueDistance);
     if (matches && csv != nullptr && !result.objects.empty()) {
       const auto& b = result.objects[0];
-      std::fprintf(csv, "%d,%.1f,%.1f,%.2f,%.2f,%d,%d,%d,%.3f,%.1f\n", i, trueDistance, static_cast<double>(result.ball.distanceMm),
-                   2.0 * radiusPx, static_cast<double>(result.ball.diameterPx), b.w, b.h, b.threePointCircle ? 1 : 0,
+      std::fprintf(csv, "%d,%.1f,%.1f,%.2f,%.2f,%d,%d,%d,%.3f,%.1f\n", i, trueDistance,
+                   static_cast<double>(result.ball.distanceMm), 2.0 * radiusPx,
+                   static_cast<double>(result.ball.diameterPx), b.w, b.h, b.threePointCircle ? 1 : 0,
                    static_cast<double>(b.confidence), static_cast<double>(result.ball.centerPx.y));
     }
     if (result.ball.seen && !matches) ++falseBallFrames;
@@ -298,8 +325,9 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
       if (l.type == trot::LandmarkType::Beacon && !beaconVisible[l.id]) {
         bool anywhere = false;  // seen while only partly in view is no false positive
         for (int k = 0; k < f.visible.count; ++k)
-          anywhere = anywhere || (f.visible.objects[static_cast<std::size_t>(k)].kind == trot::sim::ObjectKind::Beacon &&
-                                  f.visible.objects[static_cast<std::size_t>(k)].index == l.id);
+          anywhere =
+              anywhere || (f.visible.objects[static_cast<std::size_t>(k)].kind == trot::sim::ObjectKind::Beacon &&
+                           f.visible.objects[static_cast<std::size_t>(k)].index == l.id);
         if (!anywhere) ++falseBeacons;
       }
       if (l.type == trot::LandmarkType::GoalCenter) {
@@ -337,18 +365,23 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
         const double bearingError = std::abs(std::remainder(seen->bearing - std::atan2(ry, rx), 2.0 * kPi));
         if (postEligibleHere && bearingError <= 10.0 * kPi / 180.0) ++postFound;  // found: within 10 degrees
         if (bearingError > 10.0 * kPi / 180.0 && std::getenv("TROT_AUTO_DEBUG_POSTS") != nullptr)
-          std::fprintf(stderr, "post frame %d goal %d side %d eligible %d seen %.1f deg %.0f mm truth %.1f deg %.0f mm u0 %.1f v0 %.1f\n", i, g,
-                       side, postEligibleHere ? 1 : 0, seen->bearing * 180.0 / kPi, static_cast<double>(seen->distanceMm),
-                       std::atan2(ry, rx) * 180.0 / kPi, std::hypot(rx, ry), u0, v0);
+          std::fprintf(stderr,
+                       "post frame %d goal %d side %d eligible %d seen %.1f deg %.0f mm truth %.1f deg %.0f mm u0 %.1f "
+                       "v0 %.1f\n",
+                       i, g, side, postEligibleHere ? 1 : 0, seen->bearing * 180.0 / kPi,
+                       static_cast<double>(seen->distanceMm), std::atan2(ry, rx) * 180.0 / kPi, std::hypot(rx, ry), u0,
+                       v0);
         if (bearingError > 10.0 * kPi / 180.0 && !o.dumpDir.empty()) {
           char name[64];
-          std::snprintf(name, sizeof name, "light%03d_frame%04d_post%d%s", static_cast<int>(std::lround(light * 100)), i, g,
-                        side == 0 ? "left" : "right");
+          std::snprintf(name, sizeof name, "light%03d_frame%04d_post%d%s", static_cast<int>(std::lround(light * 100)),
+                        i, g, side == 0 ? "left" : "right");
           char note[96];
-          std::snprintf(note, sizeof note, "post seen %.1f deg, truth %.1f deg", seen->bearing * 180.0 / kPi, std::atan2(ry, rx) * 180.0 / kPi);
+          std::snprintf(note, sizeof note, "post seen %.1f deg, truth %.1f deg", seen->bearing * 180.0 / kPi,
+                        std::atan2(ry, rx) * 180.0 / kPi);
           dumpFrame(o.dumpDir, name, f, table, segmenter, result, ball, radiusPx, note);
         }
-        if (bearingError > 10.0 * kPi / 180.0) ++falsePosts;  // off by more than 10 degrees: the wrong thing
+        if (bearingError > 10.0 * kPi / 180.0)
+          ++falsePosts;  // off by more than 10 degrees: the wrong thing
         else {
           postBearingErrors.push_back(bearingError * 180.0 / kPi);
           postDistanceErrors.push_back(std::abs(seen->distanceMm - std::hypot(rx, ry)) / std::hypot(rx, ry));
@@ -370,27 +403,29 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
   }
   if (csv != nullptr) std::fclose(csv);
   const auto ratio = [](int a, int b) { return b == 0 ? std::nan("") : static_cast<double>(a) / b; };
-  return {{"light", light},
-          {"frames", o.testFrames},
-          {"color_accuracy", colors.accuracy()},
-          {"background_coloured", backgroundPixels == 0 ? 0.0 : static_cast<double>(backgroundColoured) / static_cast<double>(backgroundPixels)},
-          {"ball_eligible_frames", ballEligible},
-          {"ball_recall", ratio(ballFound, ballEligible)},
-          {"false_ball_frame_rate", ratio(falseBallFrames, o.testFrames)},
-          {"ball_distance_error_median", median(distanceErrors)},
-          {"beacon_eligible", beaconEligible},
-          {"beacon_recall", ratio(beaconFound, beaconEligible)},
-          {"false_beacons", falseBeacons},
-          {"goal_eligible", goalEligible},
-          {"goal_recall", ratio(goalFound, goalEligible)},
-          {"false_goals", falseGoals},
-          {"post_eligible", postEligible},
-          {"post_recall", ratio(postFound, postEligible)},
-          {"posts_reported", postsReported},
-          {"posts_off_by_over_10deg", falsePosts},
-          {"post_bearing_error_median_deg", median(postBearingErrors)},
-          {"post_distance_error_median", median(postDistanceErrors)},
-          {"ball_misses", missReasons}};
+  return {
+      {"light", light},
+      {"frames", o.testFrames},
+      {"color_accuracy", colors.accuracy()},
+      {"background_coloured",
+       backgroundPixels == 0 ? 0.0 : static_cast<double>(backgroundColoured) / static_cast<double>(backgroundPixels)},
+      {"ball_eligible_frames", ballEligible},
+      {"ball_recall", ratio(ballFound, ballEligible)},
+      {"false_ball_frame_rate", ratio(falseBallFrames, o.testFrames)},
+      {"ball_distance_error_median", median(distanceErrors)},
+      {"beacon_eligible", beaconEligible},
+      {"beacon_recall", ratio(beaconFound, beaconEligible)},
+      {"false_beacons", falseBeacons},
+      {"goal_eligible", goalEligible},
+      {"goal_recall", ratio(goalFound, goalEligible)},
+      {"false_goals", falseGoals},
+      {"post_eligible", postEligible},
+      {"post_recall", ratio(postFound, postEligible)},
+      {"posts_reported", postsReported},
+      {"posts_off_by_over_10deg", falsePosts},
+      {"post_bearing_error_median_deg", median(postBearingErrors)},
+      {"post_distance_error_median", median(postDistanceErrors)},
+      {"ball_misses", missReasons}};
 }
 
 int runAuto(const AutoOptions& o) {
@@ -420,8 +455,10 @@ int runAuto(const AutoOptions& o) {
   parameters.multiLabelMargin = o.margin;
   const trot::vision::ColorTable table = trot::vision::learnColorTable(samples, parameters);
   trot::vision::ColorTable scored = table;
-  if (!o.scoreTable.empty()) trot::vision::loadColorTable(o.scoreTable, scored);  // score this one instead
-  else trot::vision::saveColorTable(o.output, table);
+  if (!o.scoreTable.empty())
+    trot::vision::loadColorTable(o.scoreTable, scored);  // score this one instead
+  else
+    trot::vision::saveColorTable(o.output, table);
   const nlohmann::json report = {{"table", o.output},
                                  {"seed", o.seed},
                                  {"training_frames", o.trainFrames},
@@ -440,9 +477,12 @@ void setup(CLI::App& root) {
   auto o = std::make_shared<AutoOptions>();
   cmd->add_option("-o,--output", o->output, "colour-table file to write")->required();
   cmd->add_option("--field", o->field, "field file (default data/fields/fll2006.yaml)");
-  cmd->add_option("--keep", o->keepDir, "also write the training frames here as NAME.png (--yuv-png) + NAME.labels.png");
-  cmd->add_option("--score-table", o->scoreTable, "score this table instead of the one learnt (which is then not written)");
-  cmd->add_option("--dump", o->dumpDir, "write an overlay PNG (camera | table | labels) of every missed or false ball here");
+  cmd->add_option("--keep", o->keepDir,
+                  "also write the training frames here as NAME.png (--yuv-png) + NAME.labels.png");
+  cmd->add_option("--score-table", o->scoreTable,
+                  "score this table instead of the one learnt (which is then not written)");
+  cmd->add_option("--dump", o->dumpDir,
+                  "write an overlay PNG (camera | table | labels) of every missed or false ball here");
   cmd->add_option("--ball-csv", o->ballCsv, "write every ball found to PREFIX.<light%>.csv (truth and estimate)");
   cmd->add_option("--train-frames", o->trainFrames, "frames to learn from")->check(CLI::Range(1, 100000));
   cmd->add_option("--test-frames", o->testFrames, "frames to score under each light")->check(CLI::Range(1, 100000));

@@ -5,9 +5,8 @@
 #include <iostream>
 #include <iterator>
 #include <memory>
-#include <numbers>
-
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "colortable_images.hpp"
 #include "command_registry.hpp"
@@ -31,18 +30,24 @@ struct DetectOptions {
 
 const char* kindName(trot::vision::ObjectKind k) {
   switch (k) {
-    case trot::vision::ObjectKind::Ball: return "ball";
-    case trot::vision::ObjectKind::Beacon: return "beacon";
-    case trot::vision::ObjectKind::Goal: return "goal";
-    case trot::vision::ObjectKind::Player: return "player";
+    case trot::vision::ObjectKind::Ball:
+      return "ball";
+    case trot::vision::ObjectKind::Beacon:
+      return "beacon";
+    case trot::vision::ObjectKind::Goal:
+      return "goal";
+    case trot::vision::ObjectKind::Player:
+      return "player";
     case trot::vision::ObjectKind::GoalPostLeft:
-    case trot::vision::ObjectKind::GoalPostRight: return "goal_post";
+    case trot::vision::ObjectKind::GoalPostRight:
+      return "goal_post";
   }
   return "?";
 }
 
 trot::CameraPose poseFrom(const DetectOptions& o) {
-  if (o.robot.empty() && o.headAngles.empty()) return trot::vision::cameraPoseFromAngles(static_cast<float>(o.cameraHeight), 0.0F, 0.0F);
+  if (o.robot.empty() && o.headAngles.empty())
+    return trot::vision::cameraPoseFromAngles(static_cast<float>(o.cameraHeight), 0.0F, 0.0F);
   const auto model = trot::motion::loadRobotModel(o.robot.empty() ? trot::motion::defaultRobotModelPath() : o.robot);
   trot::motion::JointArray joints{};
   if (!o.headAngles.empty()) {
@@ -92,7 +97,8 @@ int detect(const DetectOptions& o) {
     } catch (const std::exception&) {
       rawWidth = 0;
     }
-    if (x == std::string::npos || rawWidth <= 0 || rawHeight <= 0 || rawWidth > 640 || rawHeight > 480 || rawWidth % 2 != 0)
+    if (x == std::string::npos || rawWidth <= 0 || rawHeight <= 0 || rawWidth > 640 || rawHeight > 480 ||
+        rawWidth % 2 != 0)
       throw std::runtime_error("--size " + o.size + ": must be WxH with an even W up to 640 and H up to 480");
   }
   const trot::CameraPose pose = poseFrom(o);
@@ -112,14 +118,18 @@ int detect(const DetectOptions& o) {
       recognizer.recognize(segmenter, yuyv.data(), table, camera, result);
       nlohmann::json percepts = nlohmann::json::array();
       for (const auto& obj : result.objects) {
-        nlohmann::json p = {{"type", kindName(obj.kind)}, {"bbox", {obj.x, obj.y, obj.w, obj.h}},
-                            {"bearing_deg", obj.bearing * kRadToDeg}, {"distance_mm", obj.distanceMm},
-                            {"distance_sigma_mm", obj.distanceSigmaMm}, {"confidence", obj.confidence}};
+        nlohmann::json p = {{"type", kindName(obj.kind)},
+                            {"bbox", {obj.x, obj.y, obj.w, obj.h}},
+                            {"bearing_deg", obj.bearing * kRadToDeg},
+                            {"distance_mm", obj.distanceMm},
+                            {"distance_sigma_mm", obj.distanceSigmaMm},
+                            {"confidence", obj.confidence}};
         nlohmann::json colors = nlohmann::json::array();
         for (const auto c : obj.colors)
           if (c != trot::SymbolicColor::None) colors.push_back(std::string(trot::symbolicColorName(c)));
         p["colors"] = colors;
-        if (obj.kind == trot::vision::ObjectKind::Beacon || obj.kind == trot::vision::ObjectKind::Goal) p["id"] = obj.id;
+        if (obj.kind == trot::vision::ObjectKind::Beacon || obj.kind == trot::vision::ObjectKind::Goal)
+          p["id"] = obj.id;
         if (obj.kind == trot::vision::ObjectKind::GoalPostLeft || obj.kind == trot::vision::ObjectKind::GoalPostRight) {
           p["id"] = obj.id;  // which goal; left and right as seen from the field looking at it
           p["side"] = obj.kind == trot::vision::ObjectKind::GoalPostLeft ? "left" : "right";
@@ -152,8 +162,11 @@ void setup(CLI::App& root) {
   auto* cmd = root.add_subcommand("detect", "run the vision on images; one JSON line of percepts per image");
   auto o = std::make_shared<DetectOptions>();
   cmd->add_option("--table", o->table, "colour-table file")->required();
-  cmd->add_option("--robot", o->robot, "robot model for the camera pose (default data/robots/ers7.yaml with --head-angles)");
-  cmd->add_option("--head-angles", o->headAngles, "head tilt,pan,nod in rad (legs at zero)")->delimiter(',')->expected(3);
+  cmd->add_option("--robot", o->robot,
+                  "robot model for the camera pose (default data/robots/ers7.yaml with --head-angles)");
+  cmd->add_option("--head-angles", o->headAngles, "head tilt,pan,nod in rad (legs at zero)")
+      ->delimiter(',')
+      ->expected(3);
   cmd->add_option("--camera-height", o->cameraHeight, "mm, for a level camera when no robot pose is given")
       ->check(CLI::Range(10.0, 2000.0));
   cmd->add_flag("--yuv-png", o->yuvPng, "the PNG channels already hold Y, U, V");

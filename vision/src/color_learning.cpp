@@ -34,7 +34,9 @@ std::uint32_t ColorSamples::count(SymbolicColor color, std::size_t cell) const {
   return c == 0 || c > kSymbolicColorCount ? 0 : counts_[c][cell];
 }
 
-std::uint64_t ColorSamples::total() const { return std::accumulate(totals_.begin() + 1, totals_.end(), std::uint64_t{0}); }
+std::uint64_t ColorSamples::total() const {
+  return std::accumulate(totals_.begin() + 1, totals_.end(), std::uint64_t{0});
+}
 
 ColorTable learnColorTable(const ColorSamples& samples, const LearningParameters& parameters) {
   constexpr int n = ColorTable::kCellsPerChannel;
@@ -96,7 +98,8 @@ ColorTable learnColorTable(const ColorSamples& samples, const LearningParameters
   return table;
 }
 
-void ColorScore::addImage(const ColorTable& table, const std::uint8_t* yuv, const std::uint8_t* labels, std::size_t pixels) {
+void ColorScore::addImage(const ColorTable& table, const std::uint8_t* yuv, const std::uint8_t* labels,
+                          std::size_t pixels) {
   for (std::size_t i = 0; i < pixels; ++i, yuv += 3) {
     const std::size_t c = labels[i];
     if (c == 0 || c > kSymbolicColorCount) continue;
@@ -109,8 +112,12 @@ void ColorScore::addImage(const ColorTable& table, const std::uint8_t* yuv, cons
   }
 }
 
-std::uint64_t ColorScore::labelledTotal() const { return std::accumulate(labelled.begin(), labelled.end(), std::uint64_t{0}); }
-std::uint64_t ColorScore::correctTotal() const { return std::accumulate(correct.begin(), correct.end(), std::uint64_t{0}); }
+std::uint64_t ColorScore::labelledTotal() const {
+  return std::accumulate(labelled.begin(), labelled.end(), std::uint64_t{0});
+}
+std::uint64_t ColorScore::correctTotal() const {
+  return std::accumulate(correct.begin(), correct.end(), std::uint64_t{0});
+}
 double ColorScore::accuracy() const {
   const std::uint64_t all = labelledTotal();
   return all == 0 ? 0.0 : static_cast<double>(correctTotal()) / static_cast<double>(all);

@@ -41,7 +41,8 @@ int skyLineRow(const CameraModel& camera, const RecognitionParameters& parameter
   const int width = camera.intrinsics().width;
   const int height = camera.intrinsics().height;
   const float elevation = parameters.skyElevationDeg * std::numbers::pi_v<float> / 180.0F;
-  const float row = std::min(camera.elevationRow(0.0F, elevation), camera.elevationRow(static_cast<float>(width - 1), elevation));
+  const float row =
+      std::min(camera.elevationRow(0.0F, elevation), camera.elevationRow(static_cast<float>(width - 1), elevation));
   if (!std::isfinite(row) || row <= 0.0F) return 0;
   return row >= static_cast<float>(height) ? height : static_cast<int>(row);
 }
@@ -108,7 +109,8 @@ void Recognizer::recognize(const Segmenter& segments, const std::uint8_t* yuyv, 
   out.horizonRightRow = camera.horizonRow(static_cast<float>(width - 1));
   const float scale = static_cast<float>(width) / parameters_.referenceWidthPx;
   const Frame f{segments, yuyv, table, camera, width, height, scale, scale * scale};
-  std::fill(usedBlob_.begin(), usedBlob_.begin() + static_cast<std::ptrdiff_t>(std::min(usedBlob_.size(), segments.blobCount())), 0);
+  std::fill(usedBlob_.begin(),
+            usedBlob_.begin() + static_cast<std::ptrdiff_t>(std::min(usedBlob_.size(), segments.blobCount())), 0);
   findBall(f, out);
   findBeacons(f, out);
   findGoals(f, out);
@@ -116,7 +118,8 @@ void Recognizer::recognize(const Segmenter& segments, const std::uint8_t* yuyv, 
   findLinePoints(f, out);
 }
 
-bool Recognizer::ballDiameterFromEdgePoints(const Frame& f, std::int32_t blobIndex, const Blob& blob, Circle& circle) const {
+bool Recognizer::ballDiameterFromEdgePoints(const Frame& f, std::int32_t blobIndex, const Blob& blob,
+                                            Circle& circle) const {
   // Boundary points of the ball that are not on the image border: run ends away from the left
   // and right edges (a run cut by the top or bottom edge still ends on the circle).
   const auto& runs = f.segments.runs();
@@ -262,7 +265,8 @@ void Recognizer::findBall(const Frame& f, VisionResult& out) {
     const bool wide = threePoint || b.width() >= b.height();
     const float rx = wide ? circle.radius : 0.0F;
     const float ry = wide ? 0.0F : circle.radius;
-    const float theta = std::max(f.camera.angleBetween(circle.cx - rx, circle.cy - ry, circle.cx + rx, circle.cy + ry), 1e-4F);
+    const float theta =
+        std::max(f.camera.angleBetween(circle.cx - rx, circle.cy - ry, circle.cx + rx, circle.cy + ry), 1e-4F);
     const float toCentre = p.ballDiameterMm / 2.0F / std::sin(theta / 2.0F);
     const Eigen::Vector3f centre = f.camera.position() + toCentre * f.camera.ray(circle.cx, circle.cy);
     const float distance = std::hypot(centre.x(), centre.y());
@@ -273,7 +277,8 @@ void Recognizer::findBall(const Frame& f, VisionResult& out) {
     ball.bearing = std::atan2(centre.y(), centre.x());
     ball.centerPx = {circle.cx, circle.cy};
     ball.diameterPx = diameterPx;
-    ball.confidence = std::clamp(b.fill() / (std::numbers::pi_v<float> / 4.0F), 0.0F, 1.0F) * (threePoint ? 0.8F : 1.0F);
+    ball.confidence =
+        std::clamp(b.fill() / (std::numbers::pi_v<float> / 4.0F), 0.0F, 1.0F) * (threePoint ? 0.8F : 1.0F);
     // One pixel of diameter error, doubled for a fitted circle.
     ball.distanceSigmaMm = distance * (threePoint ? 2.0F : 1.0F) / std::max(diameterPx, 1.0F) + 0.02F * distance;
     DetectedObject* o = out.objects.emplace();
@@ -342,8 +347,8 @@ void Recognizer::findBeacons(const Frame& f, VisionResult& out) {
           theta = f.camera.angleBetween(cx, static_cast<float>(t.y0) - 0.5F, cx, static_cast<float>(b.y1) + 0.5F);
         } else {
           sizeMm = 100.0F;
-          theta = f.camera.angleBetween(static_cast<float>(b.x0) - 0.5F, static_cast<float>(b.y0), static_cast<float>(b.x1) + 0.5F,
-                                        static_cast<float>(b.y0));
+          theta = f.camera.angleBetween(static_cast<float>(b.x0) - 0.5F, static_cast<float>(b.y0),
+                                        static_cast<float>(b.x1) + 0.5F, static_cast<float>(b.y0));
         }
         if (theta <= 1e-4F) continue;
         const float toCentre = sizeMm / 2.0F / std::tan(theta / 2.0F);
@@ -444,7 +449,8 @@ void Recognizer::findGoals(const Frame& f, VisionResult& out) {
         const Eigen::Vector3f r = f.camera.ray(cx, g.cy);
         o.bearing = std::atan2(r.y(), r.x());
         if (!g.touchesTop) {
-          const float theta = f.camera.angleBetween(cx, static_cast<float>(g.y0) - 0.5F, cx, static_cast<float>(g.y1) + 0.5F);
+          const float theta =
+              f.camera.angleBetween(cx, static_cast<float>(g.y0) - 0.5F, cx, static_cast<float>(g.y1) + 0.5F);
           if (theta > 1e-4F) o.distanceMm = p.goalHeightMm / 2.0F / std::tan(theta / 2.0F);
         }
       }
@@ -467,7 +473,8 @@ void Recognizer::findGoals(const Frame& f, VisionResult& out) {
   }
 }
 
-void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t blobIndex, const Blob& g, VisionResult& out) {
+void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t blobIndex, const Blob& g,
+                               VisionResult& out) {
   const RecognitionParameters& p = parameters_;
   if (g.width() < 3 || static_cast<std::size_t>(g.x1) >= bottomRow_.size()) return;
   // The goal's bottom outline: per column, the lowest row of the blob.
@@ -477,7 +484,8 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     const Run& r = runs[i];
     if (static_cast<std::int32_t>(r.y) > g.y1) break;
     if (r.blob != blobIndex) continue;
-    for (int x = r.x0; x <= r.x1; ++x) bottomRow_[static_cast<std::size_t>(x)] = std::max<std::int32_t>(bottomRow_[static_cast<std::size_t>(x)], r.y);
+    for (int x = r.x0; x <= r.x1; ++x)
+      bottomRow_[static_cast<std::size_t>(x)] = std::max<std::int32_t>(bottomRow_[static_cast<std::size_t>(x)], r.y);
   }
   // The front posts are the goal's nearest points, so the outline is lowest at their feet: the
   // left post is the lowest point of the left half, the right post of the right half. The outline
@@ -518,7 +526,9 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     if (best < 0 || best >= f.height - 1) continue;
     // Cut by the image edge, the post may lie beyond it: the outline must rise again from the
     // foot to the edge (the side wall behind the post) by `drop` rows.
-    if (atImageEdge && (footColumn == endColumn || static_cast<float>(best - bottomRow_[static_cast<std::size_t>(endColumn)]) < drop)) continue;
+    if (atImageEdge &&
+        (footColumn == endColumn || static_cast<float>(best - bottomRow_[static_cast<std::size_t>(endColumn)]) < drop))
+      continue;
     const int reach = std::max(3, static_cast<int>(std::lround(4.0F * f.scale)));
     if (!f.vertical(footColumn, best + 1, best + reach, SymbolicColor::Green)) continue;
     // Where the blob ends beside the post, a robot standing in front of the goal may end it:
@@ -616,7 +626,8 @@ void Recognizer::findLinePoints(const Frame& f, VisionResult& out) {
   constexpr int kMaxGap = 2;  // pixels of neither colour allowed between green and white
   for (int x = spacing / 2; x < f.width && !out.linePoints.points.full(); x += spacing) {
     const float horizon = f.camera.horizonRow(static_cast<float>(x));
-    int y = std::max(f.segments.firstRow(), horizon < 0.0F ? 0 : static_cast<int>(std::min(horizon + 1.0F, static_cast<float>(f.height))));
+    int y = std::max(f.segments.firstRow(),
+                     horizon < 0.0F ? 0 : static_cast<int>(std::min(horizon + 1.0F, static_cast<float>(f.height))));
     int lastGreen = -1000;
     int whiteStart = -1;
     int whiteEnd = -1;

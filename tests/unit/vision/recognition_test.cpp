@@ -1,9 +1,10 @@
+#include "trot/vision/recognition.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "trot/vision/recognition.hpp"
 #include "vision_test_support.hpp"
 
 namespace trot::vision {
@@ -82,8 +83,9 @@ TEST(Circle, ThroughThreePoints) {
   EXPECT_NEAR(c.cx, 0.0F, 1e-4F);
   EXPECT_NEAR(c.cy, 0.0F, 1e-4F);
   EXPECT_NEAR(c.radius, 10.0F, 1e-4F);
-  ASSERT_TRUE(circleThroughPoints(3.0F + 5.0F * std::cos(0.3F), 4.0F + 5.0F * std::sin(0.3F), 3.0F + 5.0F * std::cos(2.0F),
-                                  4.0F + 5.0F * std::sin(2.0F), 3.0F + 5.0F * std::cos(4.0F), 4.0F + 5.0F * std::sin(4.0F), c));
+  ASSERT_TRUE(circleThroughPoints(3.0F + 5.0F * std::cos(0.3F), 4.0F + 5.0F * std::sin(0.3F),
+                                  3.0F + 5.0F * std::cos(2.0F), 4.0F + 5.0F * std::sin(2.0F),
+                                  3.0F + 5.0F * std::cos(4.0F), 4.0F + 5.0F * std::sin(4.0F), c));
   EXPECT_NEAR(c.cx, 3.0F, 1e-3F);
   EXPECT_NEAR(c.cy, 4.0F, 1e-3F);
   EXPECT_NEAR(c.radius, 5.0F, 1e-3F);
@@ -117,9 +119,11 @@ TEST(Ball, DistanceHoldsAwayFromTheOpticalAxis) {
         const float a = bearingDeg * kPi / 180.0F;
         s.drawBall(d * std::cos(a), d * std::sin(a));
         s.run();
-        const std::string where = "tilt " + std::to_string(tiltDeg) + " bearing " + std::to_string(bearingDeg) + " d " + std::to_string(d);
+        const std::string where =
+            "tilt " + std::to_string(tiltDeg) + " bearing " + std::to_string(bearingDeg) + " d " + std::to_string(d);
         float px = 0.0F, py = 0.0F, r = 0.0F;
-        if (!s.ballAt(d * std::cos(a), d * std::sin(a), px, py, r) || py - r < 1.0F || py + r > 158.0F) continue;  // not wholly in view
+        if (!s.ballAt(d * std::cos(a), d * std::sin(a), px, py, r) || py - r < 1.0F || py + r > 158.0F)
+          continue;  // not wholly in view
         ASSERT_TRUE(s.result.ball.seen) << where;
         // One pixel of diameter, and 3 % beyond.
         EXPECT_NEAR(s.result.ball.distanceMm, d, d * (0.03F + 1.0F / (2.0F * r))) << where;
@@ -253,7 +257,9 @@ TEST(Ball, MultiLabelShadeCountsAsOrange) {
   ASSERT_TRUE(s.ballAt(600.0F, 0.0F, px, py, r));
   for (int y = static_cast<int>(py) + 1; y <= static_cast<int>(py + r); ++y)
     for (int x = static_cast<int>(px - r); x <= static_cast<int>(px + r); ++x)
-      if ((static_cast<float>(x) - px) * (static_cast<float>(x) - px) + (static_cast<float>(y) - py) * (static_cast<float>(y) - py) <= r * r)
+      if ((static_cast<float>(x) - px) * (static_cast<float>(x) - px) +
+              (static_cast<float>(y) - py) * (static_cast<float>(y) - py) <=
+          r * r)
         s.image.setLevel(x, y, testing::kOrangeRedLevel);
   s.run();
   ASSERT_TRUE(s.result.ball.seen);
@@ -300,8 +306,8 @@ TEST(Beacon, TooHighIsRefused) {
 
 TEST(Beacon, OfTwoDiagonalBeaconsOnlyTheNearerIsKept) {
   Scene s;
-  s.drawBeacon(1200.0F, 250.0F, SymbolicColor::Pink, SymbolicColor::Yellow);        // beacon 0, near
-  s.drawBeacon(2500.0F, -500.0F, SymbolicColor::Pink, SymbolicColor::LightBlue);    // beacon 3, its diagonal
+  s.drawBeacon(1200.0F, 250.0F, SymbolicColor::Pink, SymbolicColor::Yellow);      // beacon 0, near
+  s.drawBeacon(2500.0F, -500.0F, SymbolicColor::Pink, SymbolicColor::LightBlue);  // beacon 3, its diagonal
   s.run();
   ASSERT_EQ(s.result.landmarks.landmarks.size(), 1U);
   EXPECT_EQ(s.result.landmarks.landmarks[0].id, 0);
@@ -330,17 +336,16 @@ TEST(Goal, GreenBelowAndNoneAboveIsAGoal) {
   EXPECT_NEAR(l.bearing, 0.0F, 0.03F);
 }
 
-
 // A goal as the camera sees it (data/fields: 800 wide, 300 high, 300 deep, 10 mm walls), its
 // mouth at ground distance `d`, centred `y` to the left: every pixel whose ray meets a wall.
 void drawGoalBoxes(Scene& s, float d, float y, SymbolicColor color) {
   struct Box {
     Eigen::Vector3f lo, hi;
   };
-  const Box boxes[] = {{{d + 290.0F, y - 400.0F, 0.0F}, {d + 300.0F, y + 400.0F, 300.0F}},    // back
-                       {{d, y + 400.0F, 0.0F}, {d + 300.0F, y + 410.0F, 300.0F}},             // left side
-                       {{d, y - 410.0F, 0.0F}, {d + 300.0F, y - 400.0F, 300.0F}},             // right side
-                       {{d, y - 400.0F, 290.0F}, {d + 300.0F, y + 400.0F, 300.0F}}};          // top
+  const Box boxes[] = {{{d + 290.0F, y - 400.0F, 0.0F}, {d + 300.0F, y + 400.0F, 300.0F}},  // back
+                       {{d, y + 400.0F, 0.0F}, {d + 300.0F, y + 410.0F, 300.0F}},           // left side
+                       {{d, y - 410.0F, 0.0F}, {d + 300.0F, y - 400.0F, 300.0F}},           // right side
+                       {{d, y - 400.0F, 290.0F}, {d + 300.0F, y + 400.0F, 300.0F}}};        // top
   const Eigen::Vector3f o = s.camera.position();
   for (int row = 0; row < s.image.height; ++row)
     for (int col = 0; col < s.image.width; ++col) {
@@ -492,7 +497,8 @@ TEST(Horizon, LevelCameraHasItInTheMiddleAndTiltMovesItUp) {
   RecognitionParameters p;
   EXPECT_EQ(skyLineRow(level, p), 0);
   CameraModel up(CameraIntrinsics{}, cameraPoseFromAngles(250.0F, -30.0F * kPi / 180.0F, 0.0F));
-  EXPECT_NEAR(up.elevationRow(103.5F, 25.0F * kPi / 180.0F), 79.5F + CameraIntrinsics{}.fy() * std::tan(5.0F * kPi / 180.0F), 0.05F);
+  EXPECT_NEAR(up.elevationRow(103.5F, 25.0F * kPi / 180.0F),
+              79.5F + CameraIntrinsics{}.fy() * std::tan(5.0F * kPi / 180.0F), 0.05F);
   // The corners' rays are lower at the same row, so the sky line (taken over both ends) is higher.
   EXPECT_GT(skyLineRow(up, p), 60);
   EXPECT_LE(static_cast<float>(skyLineRow(up, p)), up.elevationRow(103.5F, 25.0F * kPi / 180.0F));

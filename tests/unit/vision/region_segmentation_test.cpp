@@ -1,7 +1,8 @@
+#include "trot/vision/region_segmentation.hpp"
+
 #include <gtest/gtest.h>
 
 #include "trot/util/rng.hpp"
-#include "trot/vision/region_segmentation.hpp"
 
 namespace trot::vision {
 namespace {
@@ -66,7 +67,8 @@ TEST(ColorLearning, NearestNeighbourWithinRadiusAndMultiLabel) {
   EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 26)), colorBit(SymbolicColor::Orange));
   p.multiLabelMargin = 1.0F;
   const ColorTable both = learnColorTable(samples, p);
-  EXPECT_EQ(both.cell(ColorTable::cellIndex(25, 25, 26)), colorBit(SymbolicColor::Orange) | colorBit(SymbolicColor::Red));
+  EXPECT_EQ(both.cell(ColorTable::cellIndex(25, 25, 26)),
+            colorBit(SymbolicColor::Orange) | colorBit(SymbolicColor::Red));
   // Beyond the radius nothing is learnt.
   EXPECT_EQ(t.cell(ColorTable::cellIndex(25, 25, 20)), 0);
   EXPECT_NE(t.cell(ColorTable::cellIndex(25, 25, 21)), 0);
@@ -92,9 +94,9 @@ TEST(ColorLearning, BackgroundSamplesKeepCellsEmpty) {
 // a ball read as "white around it" (a uniform). A sampled cell now belongs to its majority.
 TEST(ColorLearning, ACellSampledAsBothGoesToTheMajority) {
   ColorSamples samples;
-  samples.add(150, 128, 128, SymbolicColor::White, 3);      // cell (37, 32, 32): a few dark whites
-  samples.add(220, 128, 128, SymbolicColor::White, 50);     // cell (55, 32, 32): white proper
-  samples.add(100, 100, 100, SymbolicColor::Orange, 5);     // cell (25, 25, 25)
+  samples.add(150, 128, 128, SymbolicColor::White, 3);   // cell (37, 32, 32): a few dark whites
+  samples.add(220, 128, 128, SymbolicColor::White, 50);  // cell (55, 32, 32): white proper
+  samples.add(100, 100, 100, SymbolicColor::Orange, 5);  // cell (25, 25, 25)
   const std::uint8_t hall[] = {150, 129, 129};
   const std::uint8_t none[] = {0};
   for (int i = 0; i < 40; ++i) samples.addImage(hall, none, 1, true);  // same cell, 40 times background

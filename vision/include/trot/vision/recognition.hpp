@@ -53,7 +53,8 @@ struct RecognitionParameters {
       BeaconDefinition{SymbolicColor::Pink, SymbolicColor::LightBlue, {-1350.0F, -1950.0F}}};
   std::size_t beaconCount = 4;
   // Goals (2.1.2): green below, none above. Landmark id = index here (field file order).
-  std::array<GoalDefinition, 2> goals = {GoalDefinition{SymbolicColor::LightBlue}, GoalDefinition{SymbolicColor::Yellow}};
+  std::array<GoalDefinition, 2> goals = {GoalDefinition{SymbolicColor::LightBlue},
+                                         GoalDefinition{SymbolicColor::Yellow}};
   std::size_t goalCount = 2;
   float goalHeightMm = 300.0F;
   float goalMinAreaPx = 40.0F;
@@ -93,9 +94,7 @@ struct DetectedObject {
 };
 
 // Why ball candidates were turned down, for tests and statistics.
-enum class BallRejection : std::uint8_t {
-  None, TooSmall, LowFill, EdgeTooSmall, BeaconBoundary, Uniform, NoGreen
-};
+enum class BallRejection : std::uint8_t { None, TooSmall, LowFill, EdgeTooSmall, BeaconBoundary, Uniform, NoGreen };
 
 struct VisionResult {
   BallPercept ball;
@@ -104,7 +103,7 @@ struct VisionResult {
   LinePointPercepts linePoints;
   FixedVector<DetectedObject, 24> objects;
   FixedVector<BallRejection, 8> ballRejections;  // per candidate tried, biggest first
-  float horizonLeftRow = 0.0F;  // horizon at the first and last column
+  float horizonLeftRow = 0.0F;                   // horizon at the first and last column
   float horizonRightRow = 0.0F;
   int firstRow = 0;  // first row segmented (below the sky)
   void clear();
@@ -141,7 +140,7 @@ class Recognizer {
   bool ballDiameterFromEdgePoints(const Frame& f, std::int32_t blobIndex, const Blob& blob, Circle& circle) const;
 
   RecognitionParameters parameters_;
-  std::vector<std::uint8_t> usedBlob_;  // blobs taken by a beacon, so goals skip them
+  std::vector<std::uint8_t> usedBlob_;   // blobs taken by a beacon, so goals skip them
   std::vector<std::int32_t> bottomRow_;  // per column: lowest row of the goal blob (-1: none)
 };
 
