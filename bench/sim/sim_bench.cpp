@@ -6,13 +6,13 @@
 
 #include <vector>
 
+#include "../../tests/support/reference_renderer.hpp"
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/runtime.hpp"
 #include "trot/sim/referee.hpp"
 #include "trot/sim/renderer.hpp"
 #include "trot/sim/sim_backend.hpp"
 #include "trot/sim/world.hpp"
-#include "../../tests/support/reference_renderer.hpp"
 
 using namespace trot;
 using namespace trot::sim;

@@ -7,7 +7,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 std::ptrdiff_t poolSize(int threads, std::size_t robots) {
-  return static_cast<std::ptrdiff_t>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(robots, 1)));
+  return static_cast<std::ptrdiff_t>(
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(robots, 1)));
 }
 }  // namespace
 
@@ -68,7 +69,7 @@ void RobotStepper::step(bool parallel) {
     next_.store(0, std::memory_order_relaxed);
     start_.arrive_and_wait();  // the barrier orders next_ and everything before it for the workers
     work();
-    done_.arrive_and_wait();   // and everything the workers did before the code after it
+    done_.arrive_and_wait();  // and everything the workers did before the code after it
   }
   wallS_ += seconds(begin, Clock::now());
 }

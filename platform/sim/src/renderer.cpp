@@ -45,8 +45,8 @@ bool rayBox(const V3& o, const V3& d, const V3& half, double& tHit) {
 // horizontal blur [1 2 1] / 4 on Y. `noise` holds (Y0, Y1, U, V) per pixel pair; `yuv` is
 // (Y, U - 128, V - 128) by colour code. The restrict pointers let the byte stores not alias.
 void shadeRow(const std::uint8_t* __restrict colour, const float* __restrict light, const float* __restrict noise,
-              const std::array<float, 3>* __restrict yuv, std::int32_t* __restrict y, std::uint8_t* __restrict out, int w,
-              bool blur) {
+              const std::array<float, 3>* __restrict yuv, std::int32_t* __restrict y, std::uint8_t* __restrict out,
+              int w, bool blur) {
   auto level = [](float value) { return static_cast<std::int32_t>(std::min(std::max(value, 0.0F), 255.0F)); };
   for (int u = 0; u < w; u += 2) {
     const auto k = static_cast<std::size_t>(u);
@@ -143,11 +143,13 @@ void Renderer::buildGround() {
   lightY_.resize(static_cast<std::size_t>(groundH_));
   for (int i = 0; i < groundW_; ++i) {
     const double x = -extX + (i + 0.5) * kGroundCellMm;
-    lightX_[static_cast<std::size_t>(i)] = static_cast<float>(0.5 * var * std::cos(std::numbers::pi * std::clamp(x / extX, -1.0, 1.0)));
+    lightX_[static_cast<std::size_t>(i)] =
+        static_cast<float>(0.5 * var * std::cos(std::numbers::pi * std::clamp(x / extX, -1.0, 1.0)));
   }
   for (int j = 0; j < groundH_; ++j) {
     const double y = -extY + (j + 0.5) * kGroundCellMm;
-    lightY_[static_cast<std::size_t>(j)] = static_cast<float>(std::cos(0.5 * std::numbers::pi * std::clamp(y / extY, -1.0, 1.0)));
+    lightY_[static_cast<std::size_t>(j)] =
+        static_cast<float>(std::cos(0.5 * std::numbers::pi * std::clamp(y / extY, -1.0, 1.0)));
   }
 }
 
@@ -192,8 +194,12 @@ void Renderer::buildSolids(const Scene& scene, const CameraView& camera, Visible
     const bool box = s.shape == Solid::Shape::Box;
     const double ax = s.half[0], ay = box ? s.half[1] : s.half[0];
     const double cs = box ? s.cosYaw : 1.0, sn = box ? s.sinYaw : 0.0;
-    const double z0 = s.shape == Solid::Shape::Cylinder ? s.center[2] : s.center[2] - (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
-    const double z1 = s.shape == Solid::Shape::Cylinder ? s.center[2] + s.half[2] : s.center[2] + (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
+    const double z0 = s.shape == Solid::Shape::Cylinder
+                          ? s.center[2]
+                          : s.center[2] - (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
+    const double z1 = s.shape == Solid::Shape::Cylinder
+                          ? s.center[2] + s.half[2]
+                          : s.center[2] + (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
     // The corners in the camera frame (x forward). The part in front of the near plane is the
     // hull of the corners in front and of the points where edges cross the plane, so a solid
     // beside the camera gets the screen strip it can reach, not the whole image.
@@ -203,8 +209,8 @@ void Renderer::buildSolids(const Scene& scene, const CameraView& camera, Visible
     for (int c = 0; c < 8; ++c) {
       const double lx = (c & 1) ? ax : -ax, ly = (c & 2) ? ay : -ay;
       const V3 p{s.center[0] + cs * lx - sn * ly, s.center[1] + sn * lx + cs * ly, (c & 4) ? z1 : z0};
-      pc[static_cast<std::size_t>(c)] =
-          rotateBack(camera.rotation, {p[0] - camera.position[0], p[1] - camera.position[1], p[2] - camera.position[2]});
+      pc[static_cast<std::size_t>(c)] = rotateBack(
+          camera.rotation, {p[0] - camera.position[0], p[1] - camera.position[1], p[2] - camera.position[2]});
       anyInFront |= pc[static_cast<std::size_t>(c)][0] > kNear;
     }
     if (!anyInFront) return;
@@ -246,18 +252,40 @@ void Renderer::buildSolids(const Scene& scene, const CameraView& camera, Visible
     const double wall = 10.0;
     const double backX = goal.x + out * (goal.depth - wall / 2.0);
     const double midX = goal.x + out * goal.depth / 2.0;
-    add(Solid{Solid::Shape::Box, {backX, 0, goal.height / 2.0}, {wall / 2.0, goal.width / 2.0, goal.height / 2.0}, 1, 0, goal.colour, id});
+    add(Solid{Solid::Shape::Box,
+              {backX, 0, goal.height / 2.0},
+              {wall / 2.0, goal.width / 2.0, goal.height / 2.0},
+              1,
+              0,
+              goal.colour,
+              id});
     for (double side : {-1.0, 1.0})
-      add(Solid{Solid::Shape::Box, {midX, side * (goal.width / 2.0 + wall / 2.0), goal.height / 2.0},
-                {goal.depth / 2.0, wall / 2.0, goal.height / 2.0}, 1, 0, goal.colour, id});
-    add(Solid{Solid::Shape::Box, {midX, 0, goal.height - wall / 2.0}, {goal.depth / 2.0, goal.width / 2.0, wall / 2.0}, 1, 0, goal.colour, id});
+      add(Solid{Solid::Shape::Box,
+                {midX, side * (goal.width / 2.0 + wall / 2.0), goal.height / 2.0},
+                {goal.depth / 2.0, wall / 2.0, goal.height / 2.0},
+                1,
+                0,
+                goal.colour,
+                id});
+    add(Solid{Solid::Shape::Box,
+              {midX, 0, goal.height - wall / 2.0},
+              {goal.depth / 2.0, goal.width / 2.0, wall / 2.0},
+              1,
+              0,
+              goal.colour,
+              id});
   }
 
   for (std::size_t b = 0; b < field_.beacons.size(); ++b) {
     const auto& beacon = field_.beacons[b];
     const int id = candidate(ObjectKind::Beacon, static_cast<int>(b), {beacon.position.x, beacon.position.y, 0.0});
-    Solid s{Solid::Shape::Cylinder, {beacon.position.x, beacon.position.y, 0.0},
-            {field_.beaconRadius, 0.0, field_.beaconWhiteHeight + 2.0 * field_.beaconBandHeight}, 1, 0, SymbolicColor::White, id};
+    Solid s{Solid::Shape::Cylinder,
+            {beacon.position.x, beacon.position.y, 0.0},
+            {field_.beaconRadius, 0.0, field_.beaconWhiteHeight + 2.0 * field_.beaconBandHeight},
+            1,
+            0,
+            SymbolicColor::White,
+            id};
     s.beacon = static_cast<int>(b);
     add(s);
   }
@@ -270,8 +298,13 @@ void Renderer::buildSolids(const Scene& scene, const CameraView& camera, Visible
     const SymbolicColor uniform = robot.uniform == Uniform::Red ? SymbolicColor::Red : SymbolicColor::DarkBlue;
     add(Solid{Solid::Shape::Box, {robot.x, robot.y, 150.0}, {150.0, 90.0, 45.0}, c, s, uniform, id});
     add(Solid{Solid::Shape::Box, {robot.x, robot.y, 55.0}, {120.0, 70.0, 50.0}, c, s, SymbolicColor::White, id});
-    add(Solid{Solid::Shape::Box, {robot.x + 185.0 * c, robot.y + 185.0 * s, 235.0}, {40.0, 40.0, 40.0}, c, s,
-              SymbolicColor::White, id});
+    add(Solid{Solid::Shape::Box,
+              {robot.x + 185.0 * c, robot.y + 185.0 * s, 235.0},
+              {40.0, 40.0, 40.0},
+              c,
+              s,
+              SymbolicColor::White,
+              id});
   }
 }
 
@@ -374,8 +407,10 @@ void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int 
           if (z < 0.0 || z > solid.half[2]) continue;
           SymbolicColor c = SymbolicColor::White;
           if (beacon != nullptr) {
-            if (z >= white + band) c = beacon->top;
-            else if (z >= white) c = beacon->bottom;
+            if (z >= white + band)
+              c = beacon->top;
+            else if (z >= white)
+              c = beacon->bottom;
           }
           rowT_[k] = t;
           rowColour_[k] = static_cast<std::uint8_t>(c);
@@ -450,9 +485,9 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
 
     std::uint8_t* row = yuyv + static_cast<std::size_t>(v) * rowPixels * 2;
     const std::size_t n = static_cast<std::size_t>(rng_.next() % kNoisePairs);
-    shadeRow(rowColour_.data(), rowLight_.data(), noise_.data() + 4 * n, yuvOf_.data(), rowY_.data(), row, w, options_.blur);
-    if (labels != nullptr)
-      std::memcpy(labels + static_cast<std::size_t>(v) * rowPixels, rowColour_.data(), rowPixels);
+    shadeRow(rowColour_.data(), rowLight_.data(), noise_.data() + 4 * n, yuvOf_.data(), rowY_.data(), row, w,
+             options_.blur);
+    if (labels != nullptr) std::memcpy(labels + static_cast<std::size_t>(v) * rowPixels, rowColour_.data(), rowPixels);
     // Pixels per object, counted by runs (an object covers neighbouring pixels), over the part
     // of the row that solids covered.
     for (int u = rowObjectsFrom_; u < rowObjectsTo_;) {
