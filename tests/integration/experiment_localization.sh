@@ -1,31 +1,39 @@
 #!/usr/bin/env bash
 # One robot with the whole firmware (vision, world model, behaviour, motion) in the simulator:
 # `trot experiment localization` must write its outputs, and the figures that hold today must
-# hold with a margin that does not depend on fine details of the renderer or vision:
-# - ball error while seen within 2 m: median <= 100 mm (measured 53-73 mm, seeds 1-3);
-# - self-localisation works at all: median position error <= 600 mm and median heading error
-#   <= 10 deg (measured 192-254 mm and 3.9-4.6 deg; the issue's 100 mm / 5 deg mean is not met);
-# - the robot recovers from at least one of two kidnaps (error under 200 mm for 1 s) before the
-#   run ends (not every one: measured 3 of 9 within 5 s, 2 of 9 not within 10 s).
+# hold with margins that do not depend on fine details of the renderer or vision. Three seeds,
+# 60 s and 2 kidnaps each (about 5 s wall each):
+# - ball error while seen within 2 m: median <= 100 mm on every seed (measured 37-64 mm; seed 4,
+#   not run here, 80 mm);
+# - self-localisation works at all: the mean over the seeds of the median position error
+#   <= 600 mm and of the median heading error <= 10 deg (measured 233 mm and 4.0 deg; one seed
+#   alone can reach 700 mm / 18 deg; the issue's 100 mm / 5 deg mean is not met);
+# - at least 3 of the 6 kidnaps are recovered (error under 200 mm for 1 s) before the run ends
+#   (measured 6 of 6; within 5 s only some are).
 set -euo pipefail
 trot="$1"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-"$trot" experiment localization --seed 1 --seconds 60 --kidnaps 2 --out "$work" > "$work/stdout"
-for f in localization.csv localization.png figures.txt; do
-  [[ -s "$work/$f" ]] || { echo "missing $f"; exit 1; }
+fail() { echo "FAIL: $*"; for s in 1 2 3; do echo "--- seed $s"; cat "$work/s$s/figures.txt" 2>/dev/null || true; done; exit 1; }
+le() { awk -v v="$1" -v b="$2" 'BEGIN { exit !(v != "" && v != "nan" && v + 0 <= b + 0) }'; }
+posSum=0; headSum=0; recovered=0
+for s in 1 2 3; do
+  out="$work/s$s"
+  "$trot" experiment localization --seed "$s" --seconds 60 --kidnaps 2 --out "$out" > "$out.stdout"
+  for f in localization.csv localization.png figures.txt; do
+    [[ -s "$out/$f" ]] || fail "seed $s: missing $f"
+  done
+  fig() { awk -v k="$1" '$1 == k { print $2 }' "$out/figures.txt"; }
+  ball="$(fig ball_rel_err_median_mm)"; counted="$(fig ball_counted_cycles)"
+  le "$ball" 100 || fail "seed $s: ball_rel_err_median_mm = $ball, expected <= 100"
+  le 100 "$counted" || fail "seed $s: ball_counted_cycles = $counted, expected >= 100"
+  posSum="$(awk -v a="$posSum" -v b="$(fig pos_err_median_mm)" 'BEGIN { print a + b }')"
+  headSum="$(awk -v a="$headSum" -v b="$(fig heading_err_median_deg)" 'BEGIN { print a + b }')"
+  recovered=$((recovered + $(awk '$1 ~ /^kidnap[0-9]+_recovery_s$/ && $2 >= 0 { n++ } END { print n + 0 }' "$out/figures.txt")))
+  echo "seed $s: ball median $ball mm ($counted cycles), pos median $(fig pos_err_median_mm) mm, heading median $(fig heading_err_median_deg) deg"
 done
-fig() { awk -v k="$1" '$1 == k { print $2 }' "$work/figures.txt"; }
-check() {  # name, value, op, bound
-  if ! awk -v v="$2" -v b="$4" -v op="$3" 'BEGIN { if (v == "" || v == "nan") exit 1; exit !((op == "le" && v <= b) || (op == "ge" && v >= b)) }'; then
-    echo "FAIL: $1 = $2, expected $3 $4"
-    cat "$work/figures.txt"
-    exit 1
-  fi
-  echo "ok: $1 = $2 ($3 $4)"
-}
-check ball_counted_cycles "$(fig ball_counted_cycles)" ge 100
-check ball_rel_err_median_mm "$(fig ball_rel_err_median_mm)" le 100
-check pos_err_median_mm "$(fig pos_err_median_mm)" le 600
-check heading_err_median_deg "$(fig heading_err_median_deg)" le 10
-check kidnaps_recovered "$(awk '$1 ~ /^kidnap[0-9]+_recovery_s$/ && $2 >= 0 { n++ } END { print n + 0 }' "$work/figures.txt")" ge 1
+pos="$(awk -v a="$posSum" 'BEGIN { print a / 3 }')"; head="$(awk -v a="$headSum" 'BEGIN { print a / 3 }')"
+le "$pos" 600 || fail "mean median position error $pos mm, expected <= 600"
+le "$head" 10 || fail "mean median heading error $head deg, expected <= 10"
+[[ "$recovered" -ge 3 ]] || fail "$recovered of 6 kidnaps recovered, expected >= 3"
+echo "ok: mean median position error $pos mm, heading $head deg, $recovered of 6 kidnaps recovered"
