@@ -408,6 +408,19 @@ TEST(GoalPost, SeenFromTheSideTheFrontPostIsTheLowestPoint) {
   EXPECT_NEAR(left->distanceMm, std::hypot(1200.0F, 300.0F), 0.08F * 1200.0F);
 }
 
+TEST(GoalPost, AtASlantTheVisiblePostIsFoundAndTheOtherNot) {
+  // The goal off to the right and near: its right post is far out of view (-54 degrees).
+  for (const float d : {750.0F, 900.0F}) {
+    Scene s;
+    drawGoalBoxes(s, d, -650.0F, SymbolicColor::Yellow);
+    s.run();
+    const Landmark* left = landmarkOf(s.result, LandmarkType::GoalPostLeft);
+    ASSERT_NE(left, nullptr) << d;
+    EXPECT_NEAR(left->bearing, std::atan2(-250.0F, d), 0.03F) << d;
+    EXPECT_EQ(landmarkOf(s.result, LandmarkType::GoalPostRight), nullptr) << d;
+  }
+}
+
 TEST(GoalPost, APostBeyondTheImageEdgeIsNotReported) {
   Scene s;
   drawGoalBoxes(s, 1000.0F, 500.0F, SymbolicColor::Yellow);  // the left post is out of view
