@@ -3,6 +3,8 @@
 // (waypoints and turns on the spot, head scanning), is teleported ("kidnapped") a few times, and
 // every cognition cycle the firmware's RobotPose and BallModel are compared with the world's
 // truth. Writes localization.csv, localization.png and figures.txt and prints the figures.
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,11 +15,9 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
-#include <sstream>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <spdlog/spdlog.h>
+#include <sstream>
 
 #include "command_registry.hpp"
 #include "trot/behaviors/lua_behavior.hpp"
@@ -63,9 +63,9 @@ struct Options {
   std::uint64_t seed = 1;
   double seconds = 90.0;
   int kidnaps = 3;
-  double warmupS = 8.0;       // excluded from the steady-state error: the prior is uniform
+  double warmupS = 8.0;          // excluded from the steady-state error: the prior is uniform
   double recoveryWindowS = 8.0;  // after a kidnap, excluded from the steady-state error
-  double ballEveryS = 6.0;    // the ball is placed anew in front of the robot this often
+  double ballEveryS = 6.0;       // the ball is placed anew in front of the robot this often
   std::string out = "results/localization";
   std::vector<std::string> overrides;
 };
@@ -78,12 +78,12 @@ struct Sample {
   double confidence = 0;
   int phase = 0;  // 0 steady, 1 warm-up, 2 recovering from a kidnap
   bool ballSeen = false;
-  bool ballCounted = false;        // seen, within 2 m, not just placed
-  double ballDist = 0;             // true distance robot-ball (mm)
-  double ballRelErr = 0;           // BallModel.position vs true ball in the true robot frame
-  double ballFieldErr = 0;         // BallModel.fieldPosition vs true ball
+  bool ballCounted = false;                 // seen, within 2 m, not just placed
+  double ballDist = 0;                      // true distance robot-ball (mm)
+  double ballRelErr = 0;                    // BallModel.position vs true ball in the true robot frame
+  double ballFieldErr = 0;                  // BallModel.fieldPosition vs true ball
   double bx = 0, by = 0, bex = 0, bey = 0;  // true / estimated robot-frame ball
-  double ox = 0, oy = 0, oth = 0;  // odometry (MotionInfo)
+  double ox = 0, oy = 0, oth = 0;           // odometry (MotionInfo)
 };
 
 struct Kidnap {
@@ -107,8 +107,8 @@ struct PerceptStats {
   std::vector<double> beaconBearing, beaconDistanceRel, goalBearing, postBearing, lineDistance;
   std::array<std::vector<double>, 5> lineByRange;  // 0-0.5, 0.5-1, 1-1.5, 1.5-2, > 2 m
   int frames = 0, framesWithLandmark = 0;
-  void add(const FieldModel& field, const std::vector<LineSegment>& lines, double x, double y, double theta, const LandmarkPercepts& lm,
-           const LinePointPercepts& lp) {
+  void add(const FieldModel& field, const std::vector<LineSegment>& lines, double x, double y, double theta,
+           const LandmarkPercepts& lm, const LinePointPercepts& lp) {
     ++frames;
     framesWithLandmark += lm.landmarks.empty() ? 0 : 1;
     for (const Landmark& l : lm.landmarks) {
@@ -119,7 +119,9 @@ struct PerceptStats {
       } else {
         if (l.id >= field.goals.size()) continue;
         const GoalModel& g = field.goals[l.id];
-        target = l.type == LandmarkType::GoalCenter ? g.center() : (l.type == LandmarkType::GoalPostLeft ? g.leftPost() : g.rightPost());
+        target = l.type == LandmarkType::GoalCenter
+                     ? g.center()
+                     : (l.type == LandmarkType::GoalPostLeft ? g.leftPost() : g.rightPost());
       }
       const double bearing = std::fabs(wrap(std::atan2(target.y - y, target.x - x) - theta - l.bearing)) * 180.0 / kPi;
       if (l.type == LandmarkType::Beacon) {
@@ -164,12 +166,13 @@ void writeTour(const std::filesystem::path& dir) {
   const std::filesystem::path core = dir / "core";
   std::error_code ec;
   std::filesystem::remove_all(core, ec);
-  std::filesystem::create_directory_symlink(std::filesystem::absolute(std::filesystem::path(behaviors::defaultBehaviorsDir()) / "core"), core);
+  std::filesystem::create_directory_symlink(
+      std::filesystem::absolute(std::filesystem::path(behaviors::defaultBehaviorsDir()) / "core"), core);
 }
 
 // Field view (truth black, estimate red, kidnaps blue) above the error against time.
-void writePlot(const std::string& path, const FieldModel& field, const std::vector<Sample>& samples, const std::vector<Kidnap>& kidnaps,
-               double seconds) {
+void writePlot(const std::string& path, const FieldModel& field, const std::vector<Sample>& samples,
+               const std::vector<Kidnap>& kidnaps, double seconds) {
   const int width = 1100;
   const double scale = 1000.0 / (field.length + 2.0 * field.fringeEnd);
   const int fieldH = static_cast<int>((field.width + 2.0 * field.fringeSide) * scale) + 20;
@@ -180,7 +183,8 @@ void writePlot(const std::string& path, const FieldModel& field, const std::vect
                      10 + static_cast<int>((field.halfWidth() + field.fringeSide - y) * scale));
   };
   cv::rectangle(image, fp(-field.halfLength() - field.fringeEnd, field.halfWidth() + field.fringeSide),
-                fp(field.halfLength() + field.fringeEnd, -field.halfWidth() - field.fringeSide), {120, 200, 120}, cv::FILLED);
+                fp(field.halfLength() + field.fringeEnd, -field.halfWidth() - field.fringeSide), {120, 200, 120},
+                cv::FILLED);
   for (const auto& l : field.lines()) cv::line(image, fp(l.from.x, l.from.y), fp(l.to.x, l.to.y), {255, 255, 255}, 2);
   cv::circle(image, fp(0, 0), static_cast<int>(field.centerCircleDiameter / 2.0 * scale), {255, 255, 255}, 2);
   for (std::size_t i = 1; i < samples.size(); ++i) {
@@ -194,14 +198,16 @@ void writePlot(const std::string& path, const FieldModel& field, const std::vect
   for (const auto& k : kidnaps) {
     cv::arrowedLine(image, fp(k.fromX, k.fromY), fp(k.toX, k.toY), {200, 80, 0}, 2, cv::LINE_8, 0, 0.05);
   }
-  cv::putText(image, "truth (black), firmware RobotPose (red), kidnaps (blue arrows)", {50, fieldH + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-              {0, 0, 0});
+  cv::putText(image, "truth (black), firmware RobotPose (red), kidnaps (blue arrows)", {50, fieldH + 5},
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0});
 
   auto panel = [&](int top, const char* title, double maxValue, double line1, double line2, auto value) {
     const cv::Rect plot(70, top + 25, width - 100, plotH - 55);
     cv::rectangle(image, plot, {0, 0, 0}, 1);
     auto px = [&](double t) { return plot.x + static_cast<int>(t / seconds * plot.width); };
-    auto py = [&](double v) { return plot.y + plot.height - static_cast<int>(std::min(v, maxValue) / maxValue * plot.height); };
+    auto py = [&](double v) {
+      return plot.y + plot.height - static_cast<int>(std::min(v, maxValue) / maxValue * plot.height);
+    };
     cv::putText(image, title, {plot.x, top + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0});
     for (int k = 0; k <= 4; ++k) {
       const double v = maxValue * k / 4.0;
@@ -211,10 +217,12 @@ void writePlot(const std::string& path, const FieldModel& field, const std::vect
     }
     for (int t = 0; t <= static_cast<int>(seconds); t += 10) {
       cv::line(image, {px(t), plot.y + plot.height}, {px(t), plot.y + plot.height + 5}, {0, 0, 0});
-      cv::putText(image, std::to_string(t) + " s", {px(t) - 10, plot.y + plot.height + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0});
+      cv::putText(image, std::to_string(t) + " s", {px(t) - 10, plot.y + plot.height + 20}, cv::FONT_HERSHEY_SIMPLEX,
+                  0.4, {0, 0, 0});
     }
     for (const double l : {line1, line2})
-      for (int x = plot.x; x < plot.x + plot.width; x += 12) cv::line(image, {x, py(l)}, {std::min(x + 6, plot.x + plot.width), py(l)}, {0, 0, 0});
+      for (int x = plot.x; x < plot.x + plot.width; x += 12)
+        cv::line(image, {x, py(l)}, {std::min(x + 6, plot.x + plot.width), py(l)}, {0, 0, 0});
     for (const auto& k : kidnaps) cv::line(image, {px(k.t), plot.y}, {px(k.t), plot.y + plot.height}, {200, 80, 0}, 1);
     for (std::size_t i = 1; i < samples.size(); ++i) {
       const double a = value(samples[i - 1]);
@@ -225,8 +233,8 @@ void writePlot(const std::string& path, const FieldModel& field, const std::vect
   };
   panel(fieldH + 20, "position error (mm); dashed 100 and 200 mm; blue: kidnaps", 1000.0, 100.0, 200.0,
         [](const Sample& s) { return s.posErr; });
-  panel(fieldH + 20 + plotH, "heading error (deg, dashed 5) and ball error while seen within 2 m (dots, mm / 10)", 50.0, 5.0, 10.0,
-        [](const Sample& s) { return s.headErr * 180.0 / kPi; });
+  panel(fieldH + 20 + plotH, "heading error (deg, dashed 5) and ball error while seen within 2 m (dots, mm / 10)", 50.0,
+        5.0, 10.0, [](const Sample& s) { return s.headErr * 180.0 / kPi; });
   // Ball errors as dots in the second panel (mm / 10 on the same axis).
   {
     const cv::Rect plot(70, fieldH + 20 + plotH + 25, width - 100, plotH - 55);
@@ -279,7 +287,8 @@ int run(const Options& o) {
   const double dt = static_cast<double>(config.getInt("motion.period_ms")) / 1000.0;
   std::vector<double> kidnapTimes;
   for (int k = 0; k < o.kidnaps; ++k)
-    kidnapTimes.push_back(o.warmupS + (o.seconds - o.warmupS) * (static_cast<double>(k) + 0.4) / static_cast<double>(o.kidnaps));
+    kidnapTimes.push_back(o.warmupS +
+                          (o.seconds - o.warmupS) * (static_cast<double>(k) + 0.4) / static_cast<double>(o.kidnaps));
   std::vector<Kidnap> kidnaps;
   std::vector<Sample> samples;
   PerceptStats percepts;
@@ -299,10 +308,12 @@ int run(const Options& o) {
       const sim::SimRobot& r = world.robot(index);
       percepts.add(field, fieldLines, r.x, r.y, r.theta, bb.get<LandmarkPercepts>(), bb.get<LinePointPercepts>());
       if (std::getenv("TROT_LOC_DEBUG") != nullptr) {
-        std::cerr << "t=" << t << " true " << r.x << "," << r.y << "," << r.theta << " est " << pose.pose.x << "," << pose.pose.y << ","
-                  << pose.pose.theta << " conf " << pose.confidence << " lines " << bb.get<LinePointPercepts>().points.size() << " |";
+        std::cerr << "t=" << t << " true " << r.x << "," << r.y << "," << r.theta << " est " << pose.pose.x << ","
+                  << pose.pose.y << "," << pose.pose.theta << " conf " << pose.confidence << " lines "
+                  << bb.get<LinePointPercepts>().points.size() << " |";
         for (const Landmark& l : bb.get<LandmarkPercepts>().landmarks)
-          std::cerr << " " << static_cast<int>(l.type) << "/" << static_cast<int>(l.id) << " b=" << l.bearing << " d=" << l.distanceMm;
+          std::cerr << " " << static_cast<int>(l.type) << "/" << static_cast<int>(l.id) << " b=" << l.bearing
+                    << " d=" << l.distanceMm;
         std::cerr << "\n";
       }
       Sample s;
@@ -376,7 +387,8 @@ int run(const Options& o) {
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (samples[i].t < k.t || samples[i].posErr >= 200.0) continue;
       bool stays = true;
-      for (std::size_t j = i; j < samples.size() && samples[j].t < samples[i].t + 1.0; ++j) stays = stays && samples[j].posErr < 200.0;
+      for (std::size_t j = i; j < samples.size() && samples[j].t < samples[i].t + 1.0; ++j)
+        stays = stays && samples[j].posErr < 200.0;
       if (stays) {
         k.recoveryS = samples[i].t - k.t;
         break;
@@ -387,7 +399,8 @@ int run(const Options& o) {
   for (std::size_t i = 0; i < samples.size() && convergenceS < 0.0; ++i) {
     if (samples[i].posErr >= 200.0) continue;
     bool stays = true;
-    for (std::size_t j = i; j < samples.size() && samples[j].t < samples[i].t + 1.0; ++j) stays = stays && samples[j].posErr < 200.0;
+    for (std::size_t j = i; j < samples.size() && samples[j].t < samples[i].t + 1.0; ++j)
+      stays = stays && samples[j].posErr < 200.0;
     if (stays) convergenceS = samples[i].t;
   }
 
@@ -403,7 +416,8 @@ int run(const Options& o) {
     bool jump = false;
     for (const auto& k : kidnaps) jump = jump || (k.t >= a.t && k.t <= e.t);
     if (jump || i % 25 != 0) continue;
-    auto rel = [](double x0, double y0, double t0, double x1, double y1, double t1, double& rx, double& ry, double& rt) {
+    auto rel = [](double x0, double y0, double t0, double x1, double y1, double t1, double& rx, double& ry,
+                  double& rt) {
       const double c = std::cos(t0), sn = std::sin(t0);
       rx = c * (x1 - x0) + sn * (y1 - y0);
       ry = -sn * (x1 - x0) + c * (y1 - y0);
@@ -414,7 +428,8 @@ int run(const Options& o) {
     rel(a.ox, a.oy, a.oth, e.ox, e.oy, e.oth, ox, oy, ot);
     odoTrans.push_back(std::hypot(ox - tx, oy - ty));
     if (std::getenv("TROT_LOC_DEBUG") != nullptr)
-      std::cerr << "odo t=" << a.t << " true " << tx << "," << ty << "," << tt << " odo " << ox << "," << oy << "," << ot << "\n";
+      std::cerr << "odo t=" << a.t << " true " << tx << "," << ty << "," << tt << " odo " << ox << "," << oy << ","
+                << ot << "\n";
     odoRot.push_back(std::fabs(wrap(ot - tt)) * 180.0 / kPi);
     trueDist += std::hypot(tx, ty);
     trueTurn += std::fabs(tt);
@@ -435,14 +450,17 @@ int run(const Options& o) {
 
   {
     std::ofstream csv(out / "localization.csv");
-    csv << "t_s,true_x,true_y,true_theta,est_x,est_y,est_theta,pos_err_mm,heading_err_deg,confidence,phase,ball_seen,ball_counted,"
-           "ball_dist_mm,ball_true_rel_x,ball_true_rel_y,ball_est_rel_x,ball_est_rel_y,ball_rel_err_mm,ball_field_err_mm\n";
+    csv << "t_s,true_x,true_y,true_theta,est_x,est_y,est_theta,pos_err_mm,heading_err_deg,confidence,phase,ball_seen,"
+           "ball_counted,"
+           "ball_dist_mm,ball_true_rel_x,ball_true_rel_y,ball_est_rel_x,ball_est_rel_y,ball_rel_err_mm,ball_field_err_"
+           "mm\n";
     csv << std::fixed << std::setprecision(3);
     for (const auto& s : samples)
-      csv << s.t << ',' << s.tx << ',' << s.ty << ',' << s.tth << ',' << s.ex << ',' << s.ey << ',' << s.eth << ',' << s.posErr << ','
-          << s.headErr * 180.0 / kPi << ',' << s.confidence << ',' << (s.phase == 0 ? "steady" : (s.phase == 1 ? "warmup" : "recovery")) << ','
-          << (s.ballSeen ? 1 : 0) << ',' << (s.ballCounted ? 1 : 0) << ',' << s.ballDist << ',' << s.bx << ',' << s.by << ',' << s.bex << ','
-          << s.bey << ',' << s.ballRelErr << ',' << s.ballFieldErr << '\n';
+      csv << s.t << ',' << s.tx << ',' << s.ty << ',' << s.tth << ',' << s.ex << ',' << s.ey << ',' << s.eth << ','
+          << s.posErr << ',' << s.headErr * 180.0 / kPi << ',' << s.confidence << ','
+          << (s.phase == 0 ? "steady" : (s.phase == 1 ? "warmup" : "recovery")) << ',' << (s.ballSeen ? 1 : 0) << ','
+          << (s.ballCounted ? 1 : 0) << ',' << s.ballDist << ',' << s.bx << ',' << s.by << ',' << s.bex << ',' << s.bey
+          << ',' << s.ballRelErr << ',' << s.ballFieldErr << '\n';
   }
   writePlot((out / "localization.png").string(), field, samples, kidnaps, o.seconds);
 
@@ -473,7 +491,8 @@ int run(const Options& o) {
   fig << "ball_rel_err_median_mm " << percentile(ballRel, 0.5) << "\n";
   fig << "ball_rel_err_p90_mm " << percentile(ballRel, 0.9) << "\n";
   fig << "ball_field_err_median_mm " << percentile(ballField, 0.5) << "\n";
-  fig << "percept_frames_with_landmark_pct " << 100.0 * percepts.framesWithLandmark / std::max(1, percepts.frames) << "\n";
+  fig << "percept_frames_with_landmark_pct " << 100.0 * percepts.framesWithLandmark / std::max(1, percepts.frames)
+      << "\n";
   fig << "percept_beacons " << percepts.beaconBearing.size() << "\n";
   fig << "percept_beacon_bearing_err_median_deg " << percentile(percepts.beaconBearing, 0.5) << "\n";
   fig << "percept_beacon_bearing_err_p90_deg " << percentile(percepts.beaconBearing, 0.9) << "\n";
@@ -490,38 +509,44 @@ int run(const Options& o) {
   for (std::size_t k = 0; k < percepts.lineByRange.size(); ++k) {
     const char* names[] = {"0_500", "500_1000", "1000_1500", "1500_2000", "2000_up"};
     fig << "percept_line_points_" << names[k] << "mm " << percepts.lineByRange[k].size() << " median_err_mm "
-        << percentile(percepts.lineByRange[k], 0.5) << " p90_err_mm " << percentile(percepts.lineByRange[k], 0.9) << "\n";
+        << percentile(percepts.lineByRange[k], 0.5) << " p90_err_mm " << percentile(percepts.lineByRange[k], 0.9)
+        << "\n";
   }
   fig << "odometry_windows_1s " << odoTrans.size() << "\n";
   fig << "odometry_true_speed_mm_s " << trueDist / std::max<double>(1.0, static_cast<double>(odoTrans.size())) << "\n";
-  fig << "odometry_true_turn_deg_s " << trueTurn * 180.0 / kPi / std::max<double>(1.0, static_cast<double>(odoTrans.size())) << "\n";
+  fig << "odometry_true_turn_deg_s "
+      << trueTurn * 180.0 / kPi / std::max<double>(1.0, static_cast<double>(odoTrans.size())) << "\n";
   fig << "odometry_trans_err_per_s_median_mm " << percentile(odoTrans, 0.5) << "\n";
   fig << "odometry_rot_err_per_s_median_deg " << percentile(odoRot, 0.5) << "\n";
   const nlohmann::json stats = runtime.statsJson();
   if (stats.contains("self_locator")) {
     const auto& sl = stats["self_locator"];
-    fig << "self_locator_reset_particles_per_cycle " << sl.value("reset_particles", 0.0) / std::max<double>(1.0, static_cast<double>(samples.size())) << "\n";
+    fig << "self_locator_reset_particles_per_cycle "
+        << sl.value("reset_particles", 0.0) / std::max<double>(1.0, static_cast<double>(samples.size())) << "\n";
     fig << "self_locator_rejected_observations " << sl.value("rejected_observations", 0.0) << "\n";
-    fig << std::setprecision(3) << "self_locator_mean_fit " << sl.value("mean_fit", 0.0) << "\n" << std::setprecision(1);
+    fig << std::setprecision(3) << "self_locator_mean_fit " << sl.value("mean_fit", 0.0) << "\n"
+        << std::setprecision(1);
   }
   std::ofstream(out / "figures.txt") << fig.str();
-  std::cout << fig.str() << "wrote " << (out / "localization.csv").string() << ", " << (out / "localization.png").string() << " and "
-            << (out / "figures.txt").string() << "\n";
+  std::cout << fig.str() << "wrote " << (out / "localization.csv").string() << ", "
+            << (out / "localization.png").string() << " and " << (out / "figures.txt").string() << "\n";
   return 0;
 }
 
 void setup(CLI::App& root) {
   CLI::App& group = trot::tools::subcommandGroup(root, "experiment", "reproduce the papers' experiments");
-  auto* cmd = group.add_subcommand("localization",
-                                   "one robot with the whole firmware in the simulator: self-localisation and ball error against the truth, "
-                                   "kidnap recovery");
+  auto* cmd = group.add_subcommand(
+      "localization",
+      "one robot with the whole firmware in the simulator: self-localisation and ball error against the truth, "
+      "kidnap recovery");
   auto o = std::make_shared<Options>();
   cmd->add_option("--seed", o->seed, "seed of the run");
   cmd->add_option("--seconds", o->seconds, "simulated time")->check(CLI::Range(5.0, 3600.0));
   cmd->add_option("--kidnaps", o->kidnaps, "teleports of the robot, spread over the run")->check(CLI::Range(0, 100));
   cmd->add_option("--warmup", o->warmupS, "seconds left out of the steady-state error at the start (uniform prior)");
   cmd->add_option("--recovery-window", o->recoveryWindowS, "seconds after a kidnap left out of the steady-state error");
-  cmd->add_option("--ball-every", o->ballEveryS, "seconds between placements of the ball in front of the robot")->check(CLI::Range(1.0, 3600.0));
+  cmd->add_option("--ball-every", o->ballEveryS, "seconds between placements of the ball in front of the robot")
+      ->check(CLI::Range(1.0, 3600.0));
   cmd->add_option("--out", o->out, "output folder (localization.csv, localization.png, figures.txt)");
   cmd->add_option("--set", o->overrides, "firmware config override key=value (repeatable)");
   cmd->callback([o] {

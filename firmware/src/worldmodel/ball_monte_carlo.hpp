@@ -61,7 +61,7 @@ class TwoSetTracker final : public BallTracker {
   std::uint64_t seed_;
   std::vector<Sample> positions_;
   std::vector<Sample> velocities_;
-  std::vector<float> cumulative_;  // running sum of velocity scores, for drawing by score
+  std::vector<float> cumulative_;     // running sum of velocity scores, for drawing by score
   std::vector<std::uint32_t> drawn_;  // this frame's velocity index per position sample
   std::size_t drawOffset_ = 0;
   bool drawnValid_ = false;

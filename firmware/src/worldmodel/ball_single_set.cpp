@@ -22,12 +22,15 @@ void SingleSetTracker::reset() {
 
 void SingleSetTracker::randomize(Sample& sample, const Vec2* observation, const Vec2* observedVelocity) {
   if (params_.injectNearObservation && observation != nullptr) {
-    sample.p = {observation->x + params_.injectSigma * quickNormal(rng_), observation->y + params_.injectSigma * quickNormal(rng_)};
+    sample.p = {observation->x + params_.injectSigma * quickNormal(rng_),
+                observation->y + params_.injectSigma * quickNormal(rng_)};
   } else {
-    sample.p = {rng_.uniformf(params_.region.minX, params_.region.maxX), rng_.uniformf(params_.region.minY, params_.region.maxY)};
+    sample.p = {rng_.uniformf(params_.region.minX, params_.region.maxX),
+                rng_.uniformf(params_.region.minY, params_.region.maxY)};
   }
   if (params_.injectNearObservation && observedVelocity != nullptr) {
-    sample.v = {observedVelocity->x + params_.injectSigmaV * quickNormal(rng_), observedVelocity->y + params_.injectSigmaV * quickNormal(rng_)};
+    sample.v = {observedVelocity->x + params_.injectSigmaV * quickNormal(rng_),
+                observedVelocity->y + params_.injectSigmaV * quickNormal(rng_)};
   } else {
     sample.v = {rng_.uniformf(-params_.maxSpeed, params_.maxSpeed), rng_.uniformf(-params_.maxSpeed, params_.maxSpeed)};
   }

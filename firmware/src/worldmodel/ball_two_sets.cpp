@@ -10,7 +10,8 @@ TwoSetTracker::TwoSetTracker(const BallTrackerParams& params, std::uint64_t seed
       velocities_(static_cast<std::size_t>(std::max(1, params.samples))),
       cumulative_(velocities_.size()),
       drawn_(positions_.size()),
-      velocityObserver_(params.twoSetsVelocityWindow, params.velocityMaxGap, params.velocityMinObservations, params.velocityBreak) {
+      velocityObserver_(params.twoSetsVelocityWindow, params.velocityMaxGap, params.velocityMinObservations,
+                        params.velocityBreak) {
   reset();
 }
 
@@ -26,13 +27,16 @@ void TwoSetTracker::reset() {
 
 Vec2 TwoSetTracker::randomPosition(const Vec2* observation) {
   if (params_.injectNearObservation && observation != nullptr)
-    return {observation->x + params_.injectSigma * quickNormal(rng_), observation->y + params_.injectSigma * quickNormal(rng_)};
-  return {rng_.uniformf(params_.region.minX, params_.region.maxX), rng_.uniformf(params_.region.minY, params_.region.maxY)};
+    return {observation->x + params_.injectSigma * quickNormal(rng_),
+            observation->y + params_.injectSigma * quickNormal(rng_)};
+  return {rng_.uniformf(params_.region.minX, params_.region.maxX),
+          rng_.uniformf(params_.region.minY, params_.region.maxY)};
 }
 
 Vec2 TwoSetTracker::randomVelocity(const Vec2* observedVelocity) {
   if (params_.injectNearObservation && observedVelocity != nullptr)
-    return {observedVelocity->x + params_.injectSigmaV * quickNormal(rng_), observedVelocity->y + params_.injectSigmaV * quickNormal(rng_)};
+    return {observedVelocity->x + params_.injectSigmaV * quickNormal(rng_),
+            observedVelocity->y + params_.injectSigmaV * quickNormal(rng_)};
   return {rng_.uniformf(-params_.maxSpeed, params_.maxSpeed), rng_.uniformf(-params_.maxSpeed, params_.maxSpeed)};
 }
 

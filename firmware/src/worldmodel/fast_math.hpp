@@ -21,7 +21,8 @@ inline const std::array<float, kNegExpCells + 2>& negExpTable() {
   static const std::array<float, kNegExpCells + 2> table = [] {
     std::array<float, kNegExpCells + 2> t{};
     for (int i = 0; i <= kNegExpCells + 1; ++i)
-      t[static_cast<std::size_t>(i)] = static_cast<float>(std::exp(-static_cast<double>(i) * kNegExpMax / kNegExpCells));
+      t[static_cast<std::size_t>(i)] =
+          static_cast<float>(std::exp(-static_cast<double>(i) * kNegExpMax / kNegExpCells));
     return t;
   }();
   return table;
@@ -72,7 +73,9 @@ inline float fastExp2(float y) {
   if (y >= 128.0F) return std::numeric_limits<float>::infinity();
   const float whole = std::floor(y);
   const float x = (y - whole) * 0.69314718F;
-  const float e = 1.0F + x * (1.0F + x * (0.5F + x * (1.0F / 6.0F + x * (1.0F / 24.0F + x * (1.0F / 120.0F + x * (1.0F / 720.0F))))));
+  const float e =
+      1.0F +
+      x * (1.0F + x * (0.5F + x * (1.0F / 6.0F + x * (1.0F / 24.0F + x * (1.0F / 120.0F + x * (1.0F / 720.0F))))));
   return e * std::bit_cast<float>(static_cast<std::uint32_t>(static_cast<int>(whole) + 127) << 23);
 }
 

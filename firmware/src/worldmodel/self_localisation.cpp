@@ -62,13 +62,14 @@ float SelfLocalisation::lineDistance(Vec2 p) const {
   const int i = static_cast<int>(cx + 0.5F);
   const int j = static_cast<int>(cy + 0.5F);
   const float outside = fx == cx && fy == cy ? 0.0F : std::hypot(fx - cx, fy - cy) * mapCell_;
-  return lineMap_[static_cast<std::size_t>(j) * static_cast<std::size_t>(mapWidth_) + static_cast<std::size_t>(i)] + outside;
+  return lineMap_[static_cast<std::size_t>(j) * static_cast<std::size_t>(mapWidth_) + static_cast<std::size_t>(i)] +
+         outside;
 }
 
 void SelfLocalisation::resetUniform() {
   for (auto& p : particles_) {
-    p.pose = {rng_.uniformf(-field_.halfLength(), field_.halfLength()), rng_.uniformf(-field_.halfWidth(), field_.halfWidth()),
-              rng_.uniformf(-kPi, kPi)};
+    p.pose = {rng_.uniformf(-field_.halfLength(), field_.halfLength()),
+              rng_.uniformf(-field_.halfWidth(), field_.halfWidth()), rng_.uniformf(-kPi, kPi)};
     p.weight = 1.0F / static_cast<float>(particles_.size());
   }
   wSlow_ = wFast_ = 0.0F;
@@ -79,7 +80,8 @@ void SelfLocalisation::resetUniform() {
 
 void SelfLocalisation::resetTo(const Pose2& pose, float spreadMm, float spreadRad) {
   for (auto& p : particles_) {
-    p.pose = {rng_.normalf(pose.x, spreadMm), rng_.normalf(pose.y, spreadMm), wrapAngle(rng_.normalf(pose.theta, spreadRad))};
+    p.pose = {rng_.normalf(pose.x, spreadMm), rng_.normalf(pose.y, spreadMm),
+              wrapAngle(rng_.normalf(pose.theta, spreadRad))};
     p.weight = 1.0F / static_cast<float>(particles_.size());
   }
   smoothedFit_ = 0.5F;
@@ -98,7 +100,8 @@ void SelfLocalisation::predict(const Pose2& d) {
   const float limitX = field_.halfLength() + field_.fringeEnd;
   const float limitY = field_.halfWidth() + field_.fringeSide;
   for (auto& p : particles_) {
-    const Pose2 noisy{d.x + sigmaT * detail::quickNormal(rng_), d.y + sigmaT * detail::quickNormal(rng_), d.theta + sigmaR * detail::quickNormal(rng_)};
+    const Pose2 noisy{d.x + sigmaT * detail::quickNormal(rng_), d.y + sigmaT * detail::quickNormal(rng_),
+                      d.theta + sigmaR * detail::quickNormal(rng_)};
     p.pose = applyMotion(p.pose, noisy);
     // A robot cannot leave the carpet; keeping particles on it keeps the line map meaningful.
     p.pose.x = std::clamp(p.pose.x, -limitX, limitX);
@@ -113,7 +116,8 @@ bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const 
       l.distanceMm > params_.maxDistanceMm)
     return false;
   out.bearing = l.bearing;
-  out.bearingSigma = std::isfinite(l.bearingSigma) ? std::max(l.bearingSigma, params_.bearingSigma) : params_.bearingSigma;
+  out.bearingSigma =
+      std::isfinite(l.bearingSigma) ? std::max(l.bearingSigma, params_.bearingSigma) : params_.bearingSigma;
   out.distance = 0.0F;
   out.distanceSigma = 0.0F;
   switch (l.type) {
@@ -127,7 +131,9 @@ bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const 
     case LandmarkType::GoalPostRight: {
       if (l.id >= field_.goals.size()) return false;
       const GoalModel& goal = field_.goals[l.id];
-      out.target = l.type == LandmarkType::GoalCenter ? goal.center() : (l.type == LandmarkType::GoalPostLeft ? goal.leftPost() : goal.rightPost());
+      out.target = l.type == LandmarkType::GoalCenter
+                       ? goal.center()
+                       : (l.type == LandmarkType::GoalPostLeft ? goal.leftPost() : goal.rightPost());
       break;
     }
     default:
@@ -152,7 +158,8 @@ Pose2 SelfLocalisation::poseFromObservation(const Observation& o) {
     pose.x = rng_.uniformf(-field_.halfLength(), field_.halfLength());
     pose.y = rng_.uniformf(-field_.halfWidth(), field_.halfWidth());
   }
-  pose.theta = wrapAngle(std::atan2(o.target.y - pose.y, o.target.x - pose.x) - o.bearing + rng_.normalf(0.0F, o.bearingSigma));
+  pose.theta =
+      wrapAngle(std::atan2(o.target.y - pose.y, o.target.x - pose.x) - o.bearing + rng_.normalf(0.0F, o.bearingSigma));
   pose.x = std::clamp(pose.x, -field_.halfLength() - field_.fringeEnd, field_.halfLength() + field_.fringeEnd);
   pose.y = std::clamp(pose.y, -field_.halfWidth() - field_.fringeSide, field_.halfWidth() + field_.fringeSide);
   return pose;
@@ -186,8 +193,9 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     }
     if (range <= params_.linePointMaxRange) near[nearCount++] = p;
   }
-  const std::size_t lineStride = std::max<std::size_t>(1, (nearCount + static_cast<std::size_t>(std::max(1, params_.maxLinePoints)) - 1) /
-                                                             static_cast<std::size_t>(std::max(1, params_.maxLinePoints)));
+  const std::size_t lineStride =
+      std::max<std::size_t>(1, (nearCount + static_cast<std::size_t>(std::max(1, params_.maxLinePoints)) - 1) /
+                                   static_cast<std::size_t>(std::max(1, params_.maxLinePoints)));
   std::array<Vec2, 48> lines{};
   std::array<float, 48> lineScales{};
   int usedLines = 0;
@@ -208,8 +216,10 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     return;
   }
 
-  const float lineExponent = usedLines > 0 ? std::min(1.0F, params_.linePointsWorth / static_cast<float>(usedLines)) : 1.0F;
-  const float exponent = 1.0F / (static_cast<float>(observations_.size()) + lineExponent * static_cast<float>(usedLines));
+  const float lineExponent =
+      usedLines > 0 ? std::min(1.0F, params_.linePointsWorth / static_cast<float>(usedLines)) : 1.0F;
+  const float exponent =
+      1.0F / (static_cast<float>(observations_.size()) + lineExponent * static_cast<float>(usedLines));
   // Per observation, once: the measured direction as a unit vector and the Gaussian exponent
   // scales, so a particle costs one sine/cosine, a fast atan2 per landmark and table exps.
   std::array<Prepared, LandmarkPercepts{}.landmarks.capacity()> prepared{};
@@ -234,7 +244,8 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
       // The target in the particle's frame, then its angle from the measured direction.
       const float rx = c * dx + s * dy;
       const float ry = -s * dx + c * dy;
-      const float error = detail::fastAtan2(q.cosBearing * ry - q.sinBearing * rx, q.cosBearing * rx + q.sinBearing * ry);
+      const float error =
+          detail::fastAtan2(q.cosBearing * ry - q.sinBearing * rx, q.cosBearing * rx + q.sinBearing * ry);
       float l = floor + keep * detail::fastNegExp(error * error * q.bearingScale);
       if (q.distanceScale > 0.0F) {
         const float e = o.distance - std::sqrt(dx * dx + dy * dy);
@@ -254,7 +265,8 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     }
     particle.weight = static_cast<float>(w);
     sum += w;
-    perObservation += w > 0.0 ? static_cast<double>(detail::fastExp2(detail::fastLog2(static_cast<float>(w)) * exponent)) : 0.0;
+    perObservation +=
+        w > 0.0 ? static_cast<double>(detail::fastExp2(detail::fastLog2(static_cast<float>(w)) * exponent)) : 0.0;
   }
   const auto n = static_cast<double>(particles_.size());
   const auto fit = static_cast<float>(perObservation / n);
@@ -270,8 +282,9 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   // probably been moved, and part of the set is drawn from the observations instead.
   wSlow_ = wSlow_ == 0.0F ? fit : wSlow_ + params_.alphaSlow * (fit - wSlow_);
   wFast_ = wFast_ == 0.0F ? fit : wFast_ + params_.alphaFast * (fit - wFast_);
-  float resetFraction =
-      wSlow_ > 0.0F ? std::clamp(1.0F - wFast_ / (std::max(1e-3F, params_.resetRatio) * wSlow_), 0.0F, params_.maxResetFraction) : 0.0F;
+  float resetFraction = wSlow_ > 0.0F ? std::clamp(1.0F - wFast_ / (std::max(1e-3F, params_.resetRatio) * wSlow_), 0.0F,
+                                                   params_.maxResetFraction)
+                                      : 0.0F;
   // The ratio alone misses a collapse that was there from the start (uniform prior, or a long
   // time lost): a poor absolute fit resets too.
   if (params_.resetFitThreshold > 0.0F && fit < params_.resetFitThreshold)
@@ -283,7 +296,8 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   const std::size_t size = particles_.size();
   // Line points alone never reset: the field is full of lines, and poses drawn uniformly that
   // happen to fit one frame's points would only scatter the set.
-  const auto resets = observations_.empty() ? std::size_t{0} : static_cast<std::size_t>(resetFraction * static_cast<float>(size) + 0.5F);
+  const auto resets = observations_.empty() ? std::size_t{0}
+                                            : static_cast<std::size_t>(resetFraction * static_cast<float>(size) + 0.5F);
   const std::size_t kept = size - resets;
   const double step = 1.0 / static_cast<double>(std::max<std::size_t>(1, kept));
   double target = rng_.uniform() * step;
@@ -298,8 +312,8 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     if (!observations_.empty())
       scratch_[i] = {poseFromObservation(observations_[rng_.below(observations_.size())]), 1.0F};
     else
-      scratch_[i] = {{rng_.uniformf(-field_.halfLength(), field_.halfLength()), rng_.uniformf(-field_.halfWidth(), field_.halfWidth()),
-                      rng_.uniformf(-kPi, kPi)},
+      scratch_[i] = {{rng_.uniformf(-field_.halfLength(), field_.halfLength()),
+                      rng_.uniformf(-field_.halfWidth(), field_.halfWidth()), rng_.uniformf(-kPi, kPi)},
                      1.0F};
   }
   resetCount_ += resets;
@@ -346,7 +360,8 @@ void SelfLocalisation::computeEstimate(float fit, float badFraction, bool around
     t += pw * static_cast<double>(dt);
   }
   if (!(w > 0.0)) return;
-  const Pose2 mean{static_cast<float>(x / w), static_cast<float>(y / w), wrapAngle(centre.theta + static_cast<float>(t / w))};
+  const Pose2 mean{static_cast<float>(x / w), static_cast<float>(y / w),
+                   wrapAngle(centre.theta + static_cast<float>(t / w))};
   std::array<double, 9> cov{};
   double total = 0.0;
   for (const auto& p : particles_) {

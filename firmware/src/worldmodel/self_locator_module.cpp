@@ -27,7 +27,8 @@ class SelfLocator final : public Module {
   std::string_view statsKey() const override { return "self_locator"; }
   std::string statsJson() const override {
     return "{\"rejected_observations\": " + std::to_string(filter_.rejectedObservations()) +
-           ", \"reset_particles\": " + std::to_string(filter_.resetParticles()) + ", \"mean_fit\": " + std::to_string(filter_.meanFit()) + "}";
+           ", \"reset_particles\": " + std::to_string(filter_.resetParticles()) +
+           ", \"mean_fit\": " + std::to_string(filter_.meanFit()) + "}";
   }
 
  private:

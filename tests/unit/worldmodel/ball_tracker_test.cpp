@@ -1,3 +1,5 @@
+#include "trot/firmware/worldmodel/ball_tracker.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,14 +8,14 @@
 #include <numbers>
 
 #include "trot/firmware/worldmodel/ball_experiment.hpp"
-#include "trot/firmware/worldmodel/ball_tracker.hpp"
 #include "trot/util/rng.hpp"
 
 namespace trot::worldmodel {
 namespace {
 
 TEST(BallMethodNames, RoundTrip) {
-  for (const auto m : {BallMethod::TwoSets, BallMethod::TwoSetsLiteral, BallMethod::PositionOnly, BallMethod::PositionVelocity, BallMethod::Kalman}) {
+  for (const auto m : {BallMethod::TwoSets, BallMethod::TwoSetsLiteral, BallMethod::PositionOnly,
+                       BallMethod::PositionVelocity, BallMethod::Kalman}) {
     const auto parsed = parseBallMethod(ballMethodName(m));
     ASSERT_TRUE(parsed.has_value());
     EXPECT_EQ(*parsed, m);
@@ -62,7 +64,8 @@ TEST(KalmanBallTracker, MatchesLeastSquaresLineWithoutProcessNoise) {
 }
 
 TEST(BallTrackers, PredictThroughUnseenFramesAndStayFinite) {
-  for (const auto m : {BallMethod::TwoSets, BallMethod::TwoSetsLiteral, BallMethod::PositionOnly, BallMethod::PositionVelocity, BallMethod::Kalman}) {
+  for (const auto m : {BallMethod::TwoSets, BallMethod::TwoSetsLiteral, BallMethod::PositionOnly,
+                       BallMethod::PositionVelocity, BallMethod::Kalman}) {
     BallTrackerParams p;
     p.samples = 200;
     auto tracker = makeBallTracker(m, p, 7);
@@ -130,7 +133,8 @@ TEST(BallExperiment, TwoSetsPredictFarBetterThanHoldingTheLastObservation) {
   spec.methods = {BallMethod::TwoSets};
   spec.trials = 20;
   spec.seed = 5;
-  for (const auto& r : runBallExperiment(spec)) EXPECT_LT(r.prediction, 0.5 * r.holdLast) << (r.obstacle ? "obstacle" : "clear");
+  for (const auto& r : runBallExperiment(spec))
+    EXPECT_LT(r.prediction, 0.5 * r.holdLast) << (r.obstacle ? "obstacle" : "clear");
 }
 
 // The paper's ordering (section 3.3.4): at 150 samples the two-set method beats the
@@ -151,7 +155,8 @@ TEST(BallExperiment, TwoSetsBeatPositionOnlyAt150Samples) {
     for (const auto& r : rows)
       if (!r.obstacle) (r.method == BallMethod::TwoSets ? two : pos) = &r;
     ASSERT_TRUE(pos != nullptr && two != nullptr);
-    std::printf("seed %d: two-sets %.1f mm, pos %.1f mm, raw %.1f mm\n", static_cast<int>(seed), two->tracking, pos->tracking, two->raw);
+    std::printf("seed %d: two-sets %.1f mm, pos %.1f mm, raw %.1f mm\n", static_cast<int>(seed), two->tracking,
+                pos->tracking, two->raw);
     EXPECT_LT(two->tracking, 0.95 * two->raw) << "seed " << seed;
     twoSum += two->tracking / 3.0;
     posSum += pos->tracking / 3.0;
@@ -167,7 +172,8 @@ TEST(BallExperiment, TwoSetsFollowReboundsAboutAsWellAsKalman) {
   const int trials = 20;
   for (int trial = 0; trial < trials; ++trial) {
     std::vector<int> rebounds;
-    const BallScenario s = makeReboundScenario(scenario, Rng::stream(9, static_cast<std::uint64_t>(trial)).next(), &rebounds);
+    const BallScenario s =
+        makeReboundScenario(scenario, Rng::stream(9, static_cast<std::uint64_t>(trial)).next(), &rebounds);
     ASSERT_EQ(rebounds.size(), 2U);
     for (const BallMethod m : {BallMethod::TwoSets, BallMethod::Kalman}) {
       BallTrackerParams p;

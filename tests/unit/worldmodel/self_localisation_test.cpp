@@ -1,3 +1,5 @@
+#include "trot/firmware/worldmodel/self_localisation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -5,7 +7,6 @@
 #include <numbers>
 
 #include "trot/firmware/worldmodel/observation_model.hpp"
-#include "trot/firmware/worldmodel/self_localisation.hpp"
 #include "trot/util/rng.hpp"
 
 namespace trot::worldmodel {
@@ -52,7 +53,7 @@ TEST(MotionModel, NoiseGrowsWithTheMotion) {
 }
 
 TEST(ObservationModel, HandComputedBearingsAndDistances) {
-  const Pose2 pose{0.0F, 0.0F, kPi / 2};  // centre spot, facing the left side line
+  const Pose2 pose{0.0F, 0.0F, kPi / 2};            // centre spot, facing the left side line
   const Vec2 beacon = field().beacons[0].position;  // yellow_left (1350, 1950)
   EXPECT_NEAR(expectedBearing(pose, beacon), std::atan2(1950.0F, 1350.0F) - kPi / 2, 1e-5F);
   EXPECT_NEAR(expectedDistance(pose, beacon), std::hypot(1350.0F, 1950.0F), 1e-2F);
@@ -64,11 +65,11 @@ TEST(ObservationModel, HandComputedBearingsAndDistances) {
 
 TEST(ObservationModel, LineDistanceMap) {
   SelfLocalisation loc(field(), {}, 1);
-  EXPECT_NEAR(loc.lineDistance({0.0F, 1000.0F}), 0.0F, 1.0F);            // halfway line
-  EXPECT_NEAR(loc.lineDistance({1000.0F, 1800.0F}), 0.0F, 1.0F);         // side line
-  EXPECT_NEAR(loc.lineDistance({1000.0F, 1000.0F}), 800.0F, 30.0F);      // open field
-  EXPECT_NEAR(loc.lineDistance({0.0F, 180.0F}), 0.0F, 30.0F);            // centre circle
-  EXPECT_GT(loc.lineDistance({5000.0F, 0.0F}), 2000.0F);                 // off the map
+  EXPECT_NEAR(loc.lineDistance({0.0F, 1000.0F}), 0.0F, 1.0F);        // halfway line
+  EXPECT_NEAR(loc.lineDistance({1000.0F, 1800.0F}), 0.0F, 1.0F);     // side line
+  EXPECT_NEAR(loc.lineDistance({1000.0F, 1000.0F}), 800.0F, 30.0F);  // open field
+  EXPECT_NEAR(loc.lineDistance({0.0F, 180.0F}), 0.0F, 30.0F);        // centre circle
+  EXPECT_GT(loc.lineDistance({5000.0F, 0.0F}), 2000.0F);             // off the map
 }
 
 // Synthetic percepts from a known pose: every landmark in front (within +-100 deg), with noise.
@@ -79,7 +80,8 @@ LandmarkPercepts perceive(const Pose2& truth, Rng& rng) {
     const float b = expectedBearing(truth, t);
     if (std::fabs(b) > 1.75F) continue;
     const float d = expectedDistance(truth, t);
-    out.landmarks.push_back({LandmarkType::Beacon, i, b + rng.normalf(0.0F, 0.03F), d * (1.0F + rng.normalf(0.0F, 0.08F)), 0.05F, 0.1F * d, 0.9F});
+    out.landmarks.push_back({LandmarkType::Beacon, i, b + rng.normalf(0.0F, 0.03F),
+                             d * (1.0F + rng.normalf(0.0F, 0.08F)), 0.05F, 0.1F * d, 0.9F});
   }
   for (std::uint8_t g = 0; g < 2; ++g) {
     const GoalModel& goal = field().goals[g];
@@ -94,7 +96,9 @@ LandmarkPercepts perceive(const Pose2& truth, Rng& rng) {
   return out;
 }
 
-double positionError(const RobotPose& e, const Pose2& truth) { return std::hypot(e.pose.x - truth.x, e.pose.y - truth.y); }
+double positionError(const RobotPose& e, const Pose2& truth) {
+  return std::hypot(e.pose.x - truth.x, e.pose.y - truth.y);
+}
 
 // Stated bound: from a uniform prior, within 20 updates the error is under 150 mm. The odometry
 // here is exact, so the motion noise is the one for a well-calibrated walk (0.1 per mm and per
@@ -153,7 +157,8 @@ TEST(SelfLocalisation, LinePointsHoldThePoseWithoutLandmarks) {
     LinePointPercepts lines;
     // Points on the halfway line (x = 0) and the left side line (y = 1800), robot frame.
     for (int k = -3; k <= 3; ++k) {
-      lines.points.push_back({-600.0F + rng.normalf(0, 15), -900.0F + 200.0F * static_cast<float>(k) + rng.normalf(0, 15)});
+      lines.points.push_back(
+          {-600.0F + rng.normalf(0, 15), -900.0F + 200.0F * static_cast<float>(k) + rng.normalf(0, 15)});
       lines.points.push_back({200.0F * static_cast<float>(k) + rng.normalf(0, 15), 900.0F + rng.normalf(0, 15)});
     }
     loc.predict({0, 0, 0});

@@ -20,11 +20,11 @@ struct Box {
 };
 
 enum class BallMethod : std::uint8_t {
-  TwoSets,         // Fig. 3.6 with the improvements described in README.md (firmware default)
-  TwoSetsLiteral,  // Fig. 3.6 exactly as printed
-  PositionOnly,    // Fig. 3.2
+  TwoSets,           // Fig. 3.6 with the improvements described in README.md (firmware default)
+  TwoSetsLiteral,    // Fig. 3.6 exactly as printed
+  PositionOnly,      // Fig. 3.2
   PositionVelocity,  // Fig. 3.2 with Fig. 3.5 inserted after step 10
-  Kalman,          // constant-velocity Kalman filter
+  Kalman,            // constant-velocity Kalman filter
 };
 std::optional<BallMethod> parseBallMethod(std::string_view name);
 std::string_view ballMethodName(BallMethod method);
@@ -66,9 +66,9 @@ struct BallTrackerParams {
                                       // observations in a row this far off the fitted line
                                       // restart the fit and the velocity set (0: off)
   // Kalman filter.
-  float kalmanAccelSigma = 4.0F;        // mm/frame^2, white acceleration
-  float kalmanRadialSigma = 64.0F;      // mm, along the line of sight (distance is the weak part)
-  float kalmanTangentialSigma = 15.0F;  // mm, across it
+  float kalmanAccelSigma = 4.0F;           // mm/frame^2, white acceleration
+  float kalmanRadialSigma = 64.0F;         // mm, along the line of sight (distance is the weak part)
+  float kalmanTangentialSigma = 15.0F;     // mm, across it
   float kalmanInitialSpeedSigma = 100.0F;  // mm/frame
 };
 

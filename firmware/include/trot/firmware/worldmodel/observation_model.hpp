@@ -40,7 +40,9 @@ inline Pose2 relativeMotion(const Pose2& from, const Pose2& to) {
 inline float expectedBearing(const Pose2& pose, Vec2 target) {
   return wrapAngle(std::atan2(target.y - pose.y, target.x - pose.x) - pose.theta);
 }
-inline float expectedDistance(const Pose2& pose, Vec2 target) { return std::hypot(target.x - pose.x, target.y - pose.y); }
+inline float expectedDistance(const Pose2& pose, Vec2 target) {
+  return std::hypot(target.x - pose.x, target.y - pose.y);
+}
 
 // A robot-frame point in the field frame.
 inline Vec2 toField(const Pose2& pose, Vec2 p) {

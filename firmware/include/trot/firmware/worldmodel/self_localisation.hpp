@@ -16,13 +16,13 @@ namespace trot::worldmodel {
 struct LocalisationParams {
   int particles = 200;
   // Motion noise (sigma) = base + gain * motion, per update.
-  float transNoiseBase = 2.0F;          // mm
-  float transNoisePerMm = 0.40F;        // mm per mm travelled (the simulated walk's odometry
-                                        // was measured 1.6x the true motion: see README)
-  float transNoisePerRad = 20.0F;       // mm per rad turned
-  float rotNoiseBase = 0.004F;          // rad
-  float rotNoisePerRad = 0.40F;         // rad per rad turned
-  float rotNoisePerMm = 0.0004F;        // rad per mm travelled
+  float transNoiseBase = 2.0F;     // mm
+  float transNoisePerMm = 0.40F;   // mm per mm travelled (the simulated walk's odometry
+                                   // was measured 1.6x the true motion: see README)
+  float transNoisePerRad = 20.0F;  // mm per rad turned
+  float rotNoiseBase = 0.004F;     // rad
+  float rotNoisePerRad = 0.40F;    // rad per rad turned
+  float rotNoisePerMm = 0.0004F;   // rad per mm travelled
   // Observation noise used when a percept gives none (or less).
   float bearingSigma = 0.08F;           // rad
   float distanceSigmaFraction = 0.15F;  // of the distance
@@ -37,14 +37,14 @@ struct LocalisationParams {
   // Sensor resetting (augmented MCL).
   float alphaSlow = 0.02F;
   float alphaFast = 0.3F;
-  float resetRatio = 0.5F;              // reset only when the short-term fit falls below this
-                                        // share of the long-term one (frame-to-frame changes of
-                                        // what is seen make the plain ratio flicker)
-  float maxResetFraction = 0.5F;        // of the particles, per update
-  float resetFitThreshold = 0.35F;      // below this mean per-observation fit, reset as well
-  float resetSpread = 80.0F;            // mm, noise on poses drawn from observations
-  float keepClusterRatio = 0.5F;        // the estimate stays with the cluster at the previous
-                                        // estimate while it holds this share of the best one's weight
+  float resetRatio = 0.5F;          // reset only when the short-term fit falls below this
+                                    // share of the long-term one (frame-to-frame changes of
+                                    // what is seen make the plain ratio flicker)
+  float maxResetFraction = 0.5F;    // of the particles, per update
+  float resetFitThreshold = 0.35F;  // below this mean per-observation fit, reset as well
+  float resetSpread = 80.0F;        // mm, noise on poses drawn from observations
+  float keepClusterRatio = 0.5F;    // the estimate stays with the cluster at the previous
+                                    // estimate while it holds this share of the best one's weight
 };
 
 class SelfLocalisation {
