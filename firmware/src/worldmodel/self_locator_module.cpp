@@ -11,14 +11,21 @@ class SelfLocator final : public Module {
  public:
   explicit SelfLocator(const firmware::ModuleEnvironment& env)
       : field_(loadField(defaultFieldPath())),
-        filter_(field_, params(env), Rng::stream(env.seed, kSelfLocatorStream).next()) {}
+        filter_(field_, params(env), Rng::stream(env.seed, kSelfLocatorStream).next()),
+        odometryScale_(static_cast<float>(env.config.getDouble("worldmodel.odometry_scale"))) {}
   std::string_view name() const override { return "SelfLocator"; }
   void declare(Declarations& d) const override {
     d.reads<LandmarkPercepts>().reads<LinePointPercepts>().reads<MotionInfo>().reads<FrameInfo>().writes<RobotPose>();
   }
   void run(const ModuleContext& context) override {
     const Pose2& odometry = context.read<MotionInfo>().odometry;
-    if (started_) filter_.predict(relativeMotion(lastOdometry_, odometry));
+    if (started_) {
+      Pose2 delta = relativeMotion(lastOdometry_, odometry);
+      delta.x *= odometryScale_;
+      delta.y *= odometryScale_;
+      delta.theta *= odometryScale_;
+      filter_.predict(delta);
+    }
     lastOdometry_ = odometry;
     started_ = true;
     filter_.update(context.read<LandmarkPercepts>(), context.read<LinePointPercepts>());
@@ -43,6 +50,7 @@ class SelfLocator final : public Module {
   }
   FieldModel field_;  // before filter_, which refers to it
   SelfLocalisation filter_;
+  float odometryScale_;
   Pose2 lastOdometry_;
   bool started_ = false;
 };
