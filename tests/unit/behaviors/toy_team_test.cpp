@@ -1,5 +1,6 @@
 // Four robots running the shipped team strategy in a toy kinematic world (no opponents, no
-// simulator: walking integrates the request, a shot motion near the ball kicks it). It checks
+// simulator: walking integrates the request, a shot motion near the ball kicks it along the shot's
+// direction). It checks
 // the team-level properties issue 7 asks of the strategy, with and without team messages:
 // it scores, and at most two robots are within 50 cm of the ball at least 90% of the time.
 // The real figures need the simulator; these are the strategy's own share of them.
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <string_view>
 
 #include "lua_test_support.hpp"
 
@@ -127,8 +129,15 @@ Result play(bool teamComm, int ticks, std::uint64_t seed, const LoadSpec& spec) 
           const double dx = bx - static_cast<double>(r.pose.pose.x);
           const double dy = by - static_cast<double>(r.pose.pose.y);
           if (shot && std::hypot(dx, dy) < 300.0) {
-            bvx = 1800.0 * std::cos(th);
-            bvy = 1800.0 * std::sin(th);
+            // The shot's nominal direction (the motion library's shot_<area>_<direction>).
+            const std::string_view name(q.motion.data());
+            double direction = 0.0;
+            if (name.ends_with("_left_oblique")) direction = M_PI / 4;
+            else if (name.ends_with("_right_oblique")) direction = -M_PI / 4;
+            else if (name.ends_with("_left")) direction = M_PI / 2;
+            else if (name.ends_with("_right")) direction = -M_PI / 2;
+            bvx = 1800.0 * std::cos(th + direction);
+            bvy = 1800.0 * std::sin(th + direction);
           }
         }
         r.motion.kind = MotionKind::Keyframe;
