@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include "frame_wait.hpp"
 #include "trot/hal/monotonic_clock.hpp"
 
 namespace trot::hal {
@@ -88,39 +89,18 @@ void PacedBackend::stop() {
   if (pacer_.joinable()) pacer_.join();
 }
 
-template <class Pred>
-bool PacedBackend::waitUntil(Pred takeIfReady, TimeNs deadline) {
-  std::unique_lock lock(mutex_);
-  if (lockstep_) return takeIfReady();  // the driver advanced time before asking; never block
-  while (!takeIfReady()) {
-    if (stopping_) return false;
-    const TimeNs remaining = deadline - now();
-    if (remaining <= 0) return false;
-    changed_.wait_for(lock, std::chrono::nanoseconds(remaining));
-  }
-  return true;
-}
-
 bool PacedBackend::waitFrame(CameraFrame& frame, TimeNs deadline) {
-  return waitUntil(
-      [&] {
-        if (latestFrame_.sequence <= frameReadSequence_) return false;
-        frame = latestFrame_;
-        frameReadSequence_ = latestFrame_.sequence;
-        return true;
-      },
-      deadline);
+  std::unique_lock lock(mutex_);
+  return waitForFrame(
+      lock, changed_, lockstep_, deadline, [&] { return takeIfNewer(latestFrame_, frameReadSequence_, frame); },
+      [&] { return stopping_; }, [&] { return now(); });
 }
 
 bool PacedBackend::waitFrame(JointSensorFrame& frame, TimeNs deadline) {
-  return waitUntil(
-      [&] {
-        if (sensors_.sequence <= sensorsReadSequence_) return false;
-        frame = sensors_;
-        sensorsReadSequence_ = sensors_.sequence;
-        return true;
-      },
-      deadline);
+  std::unique_lock lock(mutex_);
+  return waitForFrame(
+      lock, changed_, lockstep_, deadline, [&] { return takeIfNewer(sensors_, sensorsReadSequence_, frame); },
+      [&] { return stopping_; }, [&] { return now(); });
 }
 
 void PacedBackend::write(const JointTargets& targets) {

@@ -7,6 +7,7 @@
 #include <ctime>
 
 #include <spdlog/spdlog.h>
+#include "frame_wait.hpp"
 #include "trot/hal/monotonic_clock.hpp"
 
 namespace trot::hal {
@@ -301,43 +302,27 @@ TimeNs BridgeBackend::now() const {
 
 TimeNs BridgeBackend::costNow() const { return monotonicNs(); }
 
-template <class Take>
-bool BridgeBackend::waitFor(Take take, TimeNs deadline) {
-  std::unique_lock lock(mutex_);
-  if (lockstep_) return take();  // advance() brought the frame in before the loops ask
-  while (!take()) {
-    if (stopping_ || failed_) return false;
-    const TimeNs remaining = deadline - now();
-    if (remaining <= 0) return false;
-    changed_.wait_for(lock, std::chrono::nanoseconds(remaining));
-  }
-  return true;
-}
-
 bool BridgeBackend::waitFrame(CameraFrame& frame, TimeNs deadline) {
-  return waitFor(
+  std::unique_lock lock(mutex_);
+  return waitForFrame(
+      lock, changed_, lockstep_, deadline,
       [&] {
-        if (latestFrame_.sequence <= frameReadSequence_) return false;
-        frame = latestFrame_;
-        frameReadSequence_ = latestFrame_.sequence;
+        if (!takeIfNewer(latestFrame_, frameReadSequence_, frame)) return false;
+        // The reader now holds the latest buffer: the next fill must go elsewhere.
         heldBuffer_ = latestBuffer_;
         if (fillBuffer_ == heldBuffer_)
           for (int b = 0; b < 3; ++b)
             if (b != latestBuffer_ && b != heldBuffer_) fillBuffer_ = b;
         return true;
       },
-      deadline);
+      [&] { return stopping_ || failed_; }, [&] { return now(); });
 }
 
 bool BridgeBackend::waitFrame(JointSensorFrame& frame, TimeNs deadline) {
-  return waitFor(
-      [&] {
-        if (sensors_.sequence <= sensorsReadSequence_) return false;
-        frame = sensors_;
-        sensorsReadSequence_ = sensors_.sequence;
-        return true;
-      },
-      deadline);
+  std::unique_lock lock(mutex_);
+  return waitForFrame(
+      lock, changed_, lockstep_, deadline, [&] { return takeIfNewer(sensors_, sensorsReadSequence_, frame); },
+      [&] { return stopping_ || failed_; }, [&] { return now(); });
 }
 
 void BridgeBackend::write(const JointTargets& targets) {

@@ -62,9 +62,6 @@ class BridgeBackend final : public Backend, Clock, Camera, JointSensors, JointAc
   void write(const JointTargets& targets) override;
   void write(const LedState& state) override;
 
-  // Takes a frame when `take` finds one (under the lock), waiting in real time until deadline.
-  template <class Take>
-  bool waitFor(Take take, TimeNs deadline);
   // Reads frames until a Sensors frame has been taken in. Caller holds no lock.
   bool receiveStep(int timeoutMs);
   bool sendActuators(std::uint32_t sequence);

@@ -47,8 +47,6 @@ class PacedBackend : public Backend, protected Clock, protected Camera, protecte
 
  private:
   void stepLocked();
-  template <class Pred>
-  bool waitUntil(Pred ready, TimeNs deadline);
 
   BackendOptions options_;
   bool lockstep_;
