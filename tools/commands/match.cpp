@@ -230,7 +230,7 @@ int runMatch(const MatchOptions& o) {
     // The firmware processes get their frames first, so they work while the in-process robots run.
     if (o.external > 0) {
       for (auto& p : players)
-        if (!p.runtime) p.backend->advance();
+        if (!p.runtime && p.removedReason.empty()) p.backend->advance();  // nobody renders for a robot that left
       bridge.sendStep();
     }
     stepper.step((step + 1) % stepsPerFrame == 0);

@@ -3,18 +3,13 @@
 #include "trot/protocol/gamecontroller.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
+#include "trot/representations/health.hpp"
 #include "trot/representations/network.hpp"
 #include "trot/representations/world.hpp"
 
 namespace trot::firmware {
 namespace {
 namespace gc = protocol::gc;
-
-// Lying on the ground: gravity no longer along the body's up axis.
-bool lyingDown(const InertialData& inertial) {
-  const float up = inertial.acceleration[2];
-  return up < 0.5F * 9.81F;
-}
 
 class GameControllerReturnSender final : public Module {
  public:
@@ -27,7 +22,7 @@ class GameControllerReturnSender final : public Module {
         .reads<RobotIdentity>()
         .reads<RobotPose>()
         .reads<BallModel>()
-        .reads<InertialData>()
+        .reads<RobotHealth>()
         .writes<GameControllerReturn>();
   }
 
@@ -43,7 +38,7 @@ class GameControllerReturnSender final : public Module {
     gc::ReturnData data;
     data.playerNum = identity.player;
     data.teamNum = identity.team;
-    data.fallen = lyingDown(context.read<InertialData>()) ? 1 : 0;
+    data.fallen = context.read<RobotHealth>().fallen ? 1 : 0;  // the health monitor's one notion of a fall
     data.pose = {pose.x, pose.y, pose.theta};
     data.ballAge = ball.lastSeen > 0 ? static_cast<float>(ball.age) * 1e-9F : -1.0F;
     data.ball = {ball.position.x, ball.position.y};
