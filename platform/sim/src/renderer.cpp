@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <numbers>
+#include <utility>
 
 namespace trot::sim {
 namespace {
@@ -20,53 +22,31 @@ std::array<double, 3> yuvFromRgb(double r, double g, double b) {
           128.0 + 0.5 * r - 0.419 * g - 0.081 * b};
 }
 
-// Slab test for a ray against an axis-aligned box (in the box's own frame).
-bool rayBox(const V3& o, const V3& d, const V3& half, double& tHit) {
-  double t0 = 0.0;
-  double t1 = 1e300;
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (std::abs(d[i]) < 1e-12) {
-      if (o[i] < -half[i] || o[i] > half[i]) return false;
-      continue;
-    }
-    const double inv = 1.0 / d[i];
-    double a = (-half[i] - o[i]) * inv;
-    double b = (half[i] - o[i]) * inv;
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-    if (t0 > t1) return false;
-  }
-  tHit = t0;
-  return t0 > 0.0;
+// `take ? value : old` for a byte, as a mask: GCC does not vectorise a select between bytes, and
+// the box loop stores three of them per pixel.
+template <class Byte>
+Byte blendByte(bool take, Byte value, Byte old) {
+  const auto mask = static_cast<Byte>(-static_cast<int>(take));
+  return static_cast<Byte>((old & ~mask) | (value & mask));
 }
-// One row of YUYV from per-pixel colour codes and light: Y = Y(colour) * light + noise, U and V
-// averaged over the pixel pair with the light capped at 1, then (optionally) the 3-tap
-// horizontal blur [1 2 1] / 4 on Y. `noise` holds (Y0, Y1, U, V) per pixel pair; `yuv` is
-// (Y, U - 128, V - 128) by colour code. The restrict pointers let the byte stores not alias.
-void shadeRow(const std::uint8_t* __restrict colour, const float* __restrict light, const float* __restrict noise,
-              const std::array<float, 3>* __restrict yuv, std::int32_t* __restrict y, std::uint8_t* __restrict out,
-              int w, bool blur) {
-  auto level = [](float value) { return static_cast<std::int32_t>(std::min(std::max(value, 0.0F), 255.0F)); };
-  for (int u = 0; u < w; u += 2) {
-    const auto k = static_cast<std::size_t>(u);
-    const float* n = noise + 2 * k;
-    const auto& yuv0 = yuv[colour[k]];
-    const auto& yuv1 = yuv[colour[k + 1]];
-    const float l0 = light[k], l1 = light[k + 1];
-    const float c0 = std::min(l0, 1.0F), c1 = std::min(l1, 1.0F);
-    y[k] = level(yuv0[0] * l0 + n[0]);
-    y[k + 1] = level(yuv1[0] * l1 + n[1]);
-    out[2 * k + 1] = static_cast<std::uint8_t>(level(128.0F + 0.5F * (yuv0[1] * c0 + yuv1[1] * c1) + n[2]));
-    out[2 * k + 3] = static_cast<std::uint8_t>(level(128.0F + 0.5F * (yuv0[2] * c0 + yuv1[2] * c1) + n[3]));
+
+// The carpet's colour at a field point: a line (or the centre circle) is white, the rest green,
+// and beyond the carpet nothing.
+SymbolicColor carpetColour(const FieldModel& field, const std::vector<LineSegment>& lines, double x, double y) {
+  if (std::abs(x) > field.halfLength() + field.fringeEnd || std::abs(y) > field.halfWidth() + field.fringeSide)
+    return SymbolicColor::None;
+  const double halfLine = field.lineWidth / 2.0;
+  const double r = std::hypot(x, y);
+  if (std::abs(r - field.centerCircleDiameter / 2.0) <= halfLine) return SymbolicColor::White;
+  for (const auto& line : lines) {
+    const double ax = line.from.x, ay = line.from.y, bx = line.to.x, by = line.to.y;
+    const double dx = bx - ax, dy = by - ay;
+    const double len2 = dx * dx + dy * dy;
+    const double s = len2 > 0.0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0) : 0.0;
+    const double ex = ax + s * dx - x, ey = ay + s * dy - y;
+    if (ex * ex + ey * ey <= halfLine * halfLine) return SymbolicColor::White;
   }
-  if (!blur || w < 3) {
-    for (int u = 0; u < w; ++u) out[2 * u] = static_cast<std::uint8_t>(y[u]);
-    return;
-  }
-  out[0] = static_cast<std::uint8_t>(y[0]);
-  for (int u = 1; u + 1 < w; ++u) out[2 * u] = static_cast<std::uint8_t>((y[u - 1] + 2 * y[u] + y[u + 1] + 2) >> 2);
-  out[2 * (w - 1)] = static_cast<std::uint8_t>(y[w - 1]);
+  return SymbolicColor::Green;
 }
 }  // namespace
 
@@ -88,12 +68,103 @@ bool project(const CameraView& camera, const std::array<double, 3>& point, doubl
   return true;
 }
 
+struct Renderer::GroundMap {
+  static constexpr double kCellMm = 10.0;
+  double extX = 0.0;  // half extent of the carpet (field plus fringe), mm
+  double extY = 0.0;
+  int cellsX = 0;
+  int cellsY = 0;
+  int wordsPerRow = 0;
+  std::vector<std::uint64_t> white;  // bit i % 64 of word (j, i / 64): cell (i, j) is a line
+  // Hall lighting, brightest over the centre, dimmer towards the corners and the goals:
+  // 1 - var * (0.5 - 0.5 * cos(pi x / extX) * cos(pi/2 y / extY)) = base + lightX[i] * lightY[j].
+  float lightBase = 1.0F;
+  float hallLight = 1.0F;  // beyond the carpet
+  std::vector<float> lightX;
+  std::vector<float> lightY;
+  // The same lighting quantised (see kLightSteps) on a coarser grid, for the ground pixels: over
+  // kLightCells cells it changes by less than one step.
+  static constexpr int kLightCells = 5;
+  int lightCellsX = 0;
+  std::vector<std::uint8_t> lightQ;
+
+  GroundMap(const FieldModel& field, double variation) {
+    const std::vector<LineSegment> lines = field.lines();
+    extX = field.halfLength() + field.fringeEnd;
+    extY = field.halfWidth() + field.fringeSide;
+    cellsX = static_cast<int>(std::ceil(2.0 * extX / kCellMm));
+    cellsY = static_cast<int>(std::ceil(2.0 * extY / kCellMm));
+    wordsPerRow = (cellsX + 63) / 64;
+    white.assign(static_cast<std::size_t>(wordsPerRow) * static_cast<std::size_t>(cellsY), 0);
+    for (int j = 0; j < cellsY; ++j)
+      for (int i = 0; i < cellsX; ++i) {
+        const double x = -extX + (i + 0.5) * kCellMm, y = -extY + (j + 0.5) * kCellMm;
+        if (carpetColour(field, lines, x, y) == SymbolicColor::White)
+          white[static_cast<std::size_t>(j * wordsPerRow + i / 64)] |= std::uint64_t{1} << (i % 64);
+      }
+    lightBase = static_cast<float>(1.0 - 0.5 * variation);
+    hallLight = static_cast<float>(1.0 - variation);
+    lightX.resize(static_cast<std::size_t>(cellsX));
+    lightY.resize(static_cast<std::size_t>(cellsY));
+    for (int i = 0; i < cellsX; ++i) {
+      const double x = -extX + (i + 0.5) * kCellMm;
+      lightX[static_cast<std::size_t>(i)] =
+          static_cast<float>(0.5 * variation * std::cos(std::numbers::pi * std::clamp(x / extX, -1.0, 1.0)));
+    }
+    for (int j = 0; j < cellsY; ++j) {
+      const double y = -extY + (j + 0.5) * kCellMm;
+      lightY[static_cast<std::size_t>(j)] =
+          static_cast<float>(std::cos(0.5 * std::numbers::pi * std::clamp(y / extY, -1.0, 1.0)));
+    }
+    lightCellsX = (cellsX + kLightCells - 1) / kLightCells;
+    const int lightCellsY = (cellsY + kLightCells - 1) / kLightCells;
+    lightQ.resize(static_cast<std::size_t>(lightCellsX) * static_cast<std::size_t>(lightCellsY));
+    for (int j = 0; j < lightCellsY; ++j)
+      for (int i = 0; i < lightCellsX; ++i) {
+        const auto ci = static_cast<std::size_t>(std::min(i * kLightCells + kLightCells / 2, cellsX - 1));
+        const auto cj = static_cast<std::size_t>(std::min(j * kLightCells + kLightCells / 2, cellsY - 1));
+        lightQ[static_cast<std::size_t>(j * lightCellsX + i)] = quantiseLight(lightBase + lightX[ci] * lightY[cj]);
+      }
+  }
+};
+
+std::shared_ptr<const Renderer::GroundMap> Renderer::sharedGround(const FieldModel& field, double variation) {
+  // Keyed by everything the map is built from; held weakly, so a map lives as long as some
+  // renderer uses it. Called at construction only, never in the render loop.
+  std::vector<double> key{field.length,     field.width,     field.lineWidth, field.centerCircleDiameter,
+                          field.fringeSide, field.fringeEnd, variation};
+  for (const auto& line : field.lines()) key.insert(key.end(), {line.from.x, line.from.y, line.to.x, line.to.y});
+  static std::mutex mutex;
+  static std::vector<std::pair<std::vector<double>, std::weak_ptr<const GroundMap>>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (auto& [k, map] : cache)
+    if (k == key)
+      if (auto alive = map.lock()) return alive;
+  std::erase_if(cache, [](const auto& entry) { return entry.second.expired(); });
+  auto map = std::make_shared<const GroundMap>(field, variation);
+  cache.emplace_back(std::move(key), map);
+  return map;
+}
+
+std::uint8_t Renderer::quantiseLight(float light) {
+  return static_cast<std::uint8_t>(std::clamp(light * kLightSteps + 0.5F, 0.0F, 255.0F));
+}
+
 Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t seed)
-    : field_(field), lines_(field.lines()), options_(options), rng_(Rng::stream(seed, 0x52454E44)) {
+    : ground_(sharedGround(field, options.lightingVariation)),
+      field_(field),
+      lines_(field.lines()),
+      options_(options),
+      rng_(Rng::stream(seed, 0x52454E44)) {
   auto set = [&](SymbolicColor c, double r, double g, double b) {
     const auto yuv = yuvFromRgb(r, g, b);
-    yuvOf_[static_cast<std::size_t>(c)] = {static_cast<float>(yuv[0]), static_cast<float>(yuv[1] - 128.0),
-                                           static_cast<float>(yuv[2] - 128.0)};
+    const auto code = static_cast<std::size_t>(c);
+    for (int q = 0; q < 256; ++q) {
+      const double light = static_cast<double>(q) / kLightSteps, chroma = std::min(light, 1.0);
+      shade_[code][static_cast<std::size_t>(q)] = Shade{static_cast<std::int16_t>(std::floor(yuv[0] * light)),
+                                                        static_cast<std::int16_t>(std::floor((yuv[1] - 128.0) * chroma)),
+                                                        static_cast<std::int16_t>(std::floor((yuv[2] - 128.0) * chroma)), 0};
+    }
   };
   set(SymbolicColor::None, 150, 150, 155);  // the hall beyond the carpet
   set(SymbolicColor::White, 235, 235, 235);
@@ -105,12 +176,11 @@ Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t
   set(SymbolicColor::Red, 205, 30, 40);
   set(SymbolicColor::Pink, 240, 100, 175);
   set(SymbolicColor::Black, 25, 25, 25);
-  buildGround();
-  // Uniform noise in [-a, a]: 16 random bits per value, as one draw per pixel pair used to give.
-  // kNoisePairs start offsets, plus a tail so that a row read from any of them never wraps.
+  // Uniform integer noise in [-a, a], 16 random bits per value.
   auto uniform = [](std::uint64_t bits, double amplitude) {
-    return static_cast<float>((static_cast<double>(bits & 0xFFFF) / 32767.5 - 1.0) * amplitude);
+    return static_cast<std::int16_t>(std::lround((static_cast<double>(bits & 0xFFFF) / 32767.5 - 1.0) * amplitude));
   };
+  // kNoisePairs start offsets, plus a tail so that a row read from any of them never wraps.
   noise_.resize(4 * (kNoisePairs + hal::kMaxCameraWidth / 2));
   for (std::size_t i = 0; i < noise_.size(); i += 4) {
     const std::uint64_t r = rng_.next();
@@ -121,60 +191,55 @@ Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t
   }
 }
 
-void Renderer::buildGround() {
-  extX_ = field_.halfLength() + field_.fringeEnd;
-  extY_ = field_.halfWidth() + field_.fringeSide;
-  const double extX = extX_, extY = extY_;
-  groundW_ = static_cast<int>(std::ceil(2.0 * extX / kGroundCellMm));
-  groundH_ = static_cast<int>(std::ceil(2.0 * extY / kGroundCellMm));
-  groundLabel_.resize(static_cast<std::size_t>(groundW_) * static_cast<std::size_t>(groundH_));
-  for (int j = 0; j < groundH_; ++j)
-    for (int i = 0; i < groundW_; ++i) {
-      const double x = -extX + (i + 0.5) * kGroundCellMm, y = -extY + (j + 0.5) * kGroundCellMm;
-      groundLabel_[static_cast<std::size_t>(j) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(i)] =
-          static_cast<std::uint8_t>(groundColour(x, y));
-    }
-  // Hall lighting: brightest over the centre, dimmer towards the corners and the goals,
-  // 1 - var * (0.5 - 0.5 * cos(pi x / extX) * cos(pi/2 y / extY)): one factor per cell column
-  // and one per cell row.
-  const double var = options_.lightingVariation;
-  lightBase_ = static_cast<float>(1.0 - 0.5 * var);
-  lightX_.resize(static_cast<std::size_t>(groundW_));
-  lightY_.resize(static_cast<std::size_t>(groundH_));
-  for (int i = 0; i < groundW_; ++i) {
-    const double x = -extX + (i + 0.5) * kGroundCellMm;
-    lightX_[static_cast<std::size_t>(i)] =
-        static_cast<float>(0.5 * var * std::cos(std::numbers::pi * std::clamp(x / extX, -1.0, 1.0)));
-  }
-  for (int j = 0; j < groundH_; ++j) {
-    const double y = -extY + (j + 0.5) * kGroundCellMm;
-    lightY_[static_cast<std::size_t>(j)] =
-        static_cast<float>(std::cos(0.5 * std::numbers::pi * std::clamp(y / extY, -1.0, 1.0)));
-  }
-}
-
 float Renderer::lightAt(double x, double y) const {
-  constexpr double kInvCell = 1.0 / kGroundCellMm;
-  const auto gi = static_cast<std::size_t>(std::clamp((x + extX_) * kInvCell, 0.0, static_cast<double>(groundW_ - 1)));
-  const auto gj = static_cast<std::size_t>(std::clamp((y + extY_) * kInvCell, 0.0, static_cast<double>(groundH_ - 1)));
-  return lightBase_ + lightX_[gi] * lightY_[gj];
+  const GroundMap& g = *ground_;
+  constexpr double kInvCell = 1.0 / GroundMap::kCellMm;
+  const auto gi = static_cast<std::size_t>(std::clamp((x + g.extX) * kInvCell, 0.0, static_cast<double>(g.cellsX - 1)));
+  const auto gj = static_cast<std::size_t>(std::clamp((y + g.extY) * kInvCell, 0.0, static_cast<double>(g.cellsY - 1)));
+  return g.lightBase + g.lightX[gi] * g.lightY[gj];
 }
 
-SymbolicColor Renderer::groundColour(double x, double y) const {
-  if (std::abs(x) > field_.halfLength() + field_.fringeEnd || std::abs(y) > field_.halfWidth() + field_.fringeSide)
-    return SymbolicColor::None;
-  const double halfLine = field_.lineWidth / 2.0;
-  const double r = std::hypot(x, y);
-  if (std::abs(r - field_.centerCircleDiameter / 2.0) <= halfLine) return SymbolicColor::White;
-  for (const auto& line : lines_) {
-    const double ax = line.from.x, ay = line.from.y, bx = line.to.x, by = line.to.y;
-    const double dx = bx - ax, dy = by - ay;
-    const double len2 = dx * dx + dy * dy;
-    const double s = len2 > 0.0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0) : 0.0;
-    const double ex = ax + s * dx - x, ey = ay + s * dy - y;
-    if (ex * ex + ey * ey <= halfLine * halfLine) return SymbolicColor::White;
+// One row of YUYV from the row's colour codes and quantised light: Y = Y(colour) * light + noise,
+// U and V averaged over the pixel pair with the light capped at 1, then (optionally) the 3-tap
+// horizontal blur [1 2 1] / 4 on Y. `noise` holds (Y0, Y1, U, V) per pixel pair.
+void Renderer::shadeRow(std::uint8_t* out, const std::int16_t* noise, int w) {
+  auto level = [](int value) { return static_cast<std::uint8_t>(std::clamp(value, 0, 255)); };
+  const std::uint8_t* colour = rowColour_.data();
+  const std::uint8_t* light = rowLight_.data();
+  std::uint8_t* y = rowY_.data();
+  std::uint8_t* uOut = rowU_.data();
+  std::uint8_t* vOut = rowV_.data();
+  const int pairs = w / 2;
+  for (int p = 0; p < pairs; ++p) {
+    const auto k = static_cast<std::size_t>(2 * p);
+    const std::int16_t* n = noise + 4 * static_cast<std::size_t>(p);
+    const Shade& s0 = shade_[colour[k]][light[k]];
+    const Shade& s1 = shade_[colour[k + 1]][light[k + 1]];
+    y[k] = level(s0.y + n[0]);
+    y[k + 1] = level(s1.y + n[1]);
+    uOut[p] = level(128 + ((s0.u + s1.u) >> 1) + n[2]);
+    vOut[p] = level(128 + ((s0.v + s1.v) >> 1) + n[3]);
   }
-  return SymbolicColor::Green;
+  // Interleave into YUYV; the blur's edge pixels (the row's first and last) keep their value.
+  const bool blur = options_.blur && w >= 4;
+  auto pack = [&](int p, int b0, int b1) {
+    std::uint8_t* o = out + 4 * static_cast<std::size_t>(p);
+    o[0] = static_cast<std::uint8_t>(b0);
+    o[1] = uOut[p];
+    o[2] = static_cast<std::uint8_t>(b1);
+    o[3] = vOut[p];
+  };
+  if (!blur) {
+    for (int p = 0; p < pairs; ++p) pack(p, y[2 * p], y[2 * p + 1]);
+    return;
+  }
+  pack(0, y[0], (y[0] + 2 * y[1] + y[2] + 2) >> 2);
+  for (int p = 1; p + 1 < pairs; ++p) {
+    const int u = 2 * p;
+    pack(p, (y[u - 1] + 2 * y[u] + y[u + 1] + 2) >> 2, (y[u] + 2 * y[u + 1] + y[u + 2] + 2) >> 2);
+  }
+  const int last = 2 * (pairs - 1);
+  pack(pairs - 1, (y[last - 1] + 2 * y[last] + y[last + 1] + 2) >> 2, y[last + 1]);
 }
 
 void Renderer::buildSolids(const Scene& scene, const CameraView& camera, VisibleObjects& visible) {
@@ -311,44 +376,57 @@ void Renderer::buildSolids(const Scene& scene, const CameraView& camera, Visible
 void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int w) {
   // The ground. A pixel's ray is base + column_[u] * step; it meets the carpet plane at
   // t = -o.z / d.z when it points down. Cell coordinates are affine in d / d.z, so one division
-  // per pixel. Compared in double before converting: a ray grazing the horizon meets the ground
-  // so far away that the cell index would overflow an int. Everything the loop reads is a local
-  // first: its byte stores could alias any member.
-  const double invCell = 1.0 / kGroundCellMm;
-  const double gx = (o[0] + extX_) * invCell, gy = (o[1] + extY_) * invCell, gz = -o[2] * invCell, oz = o[2];
-  const double bx = base[0], by = base[1], bz = base[2], sx = step[0], sy = step[1], sz = step[2];
-  const float hallLight = static_cast<float>(1.0 - options_.lightingVariation);
-  const float lightBase = lightBase_;
-  const double maxI = groundW_, maxJ = groundH_;
-  const auto cellsPerRow = static_cast<std::size_t>(groundW_);
-  const std::uint8_t* const label = groundLabel_.data();
-  const float* const lightX = lightX_.data();
-  const float* const lightY = lightY_.data();
-  const double* const column = column_.data();
-  double* const rowT = rowT_.data();
-  float* const rowLight = rowLight_.data();
-  std::uint8_t* const rowColour = rowColour_.data();
+  // per pixel; this first pass has no branches and no lookups, so the compiler vectorises it.
+  // In float: cell coordinates stay below 1000, and a ray grazing the horizon gives a huge or
+  // infinite coordinate, which the carpet test sends to the hall.
+  const GroundMap& g = *ground_;
+  const auto invCell = static_cast<float>(1.0 / GroundMap::kCellMm);
+  const float gx = static_cast<float>(o[0] + g.extX) * invCell, gy = static_cast<float>(o[1] + g.extY) * invCell;
+  const float gz = static_cast<float>(-o[2]) * invCell, oz = static_cast<float>(o[2]);
+  const auto bx = static_cast<float>(base[0]), by = static_cast<float>(base[1]), bz = static_cast<float>(base[2]);
+  const auto sx = static_cast<float>(step[0]), sy = static_cast<float>(step[1]), sz = static_cast<float>(step[2]);
+  constexpr float kHorizon = 1e-20F;
+  const auto maxI = static_cast<float>(g.cellsX), maxJ = static_cast<float>(g.cellsY);
+  const int bitsPerRow = 64 * g.wordsPerRow;
+  const auto lightCellsX = g.lightCellsX;
+  const float lightScale = 1.0F / GroundMap::kLightCells;
+  {
+    const float* __restrict column = columnF_.data();
+    float* __restrict rowT = rowT_.data();
+    std::int32_t* __restrict cells = rowCell_.data();
+    std::int32_t* __restrict lightCells = rowLightCell_.data();
+    for (int u = 0; u < w; ++u) {
+      const float a = column[u];
+      // At or above the horizon the ray is taken to meet the ground 1e20 ray lengths away:
+      // beyond the carpet, and behind every solid.
+      const float q = 1.0F / std::min(bz + a * sz, -kHorizon);
+      const float ci = gx + gz * (bx + a * sx) * q, cj = gy + gz * (by + a * sy) * q;
+      rowT[u] = -oz * q;
+      const bool onCarpet = (ci >= 0.0F) & (cj >= 0.0F) & (ci < maxI) & (cj < maxJ);
+      // Clamped before converting: a ray near the horizon gives a coordinate no int can hold
+      // (std::max(0, NaN) is 0).
+      const float fi = std::min(std::max(0.0F, ci), maxI - 1.0F), fj = std::min(std::max(0.0F, cj), maxJ - 1.0F);
+      const auto i = static_cast<std::int32_t>(fi), j = static_cast<std::int32_t>(fj);
+      cells[u] = onCarpet ? j * bitsPerRow + i : -1;
+      lightCells[u] = static_cast<std::int32_t>(fj * lightScale) * lightCellsX + static_cast<std::int32_t>(fi * lightScale);
+    }
+  }
+  const std::uint64_t* const lineBits = g.white.data();
+  const std::uint8_t* const lightQ = g.lightQ.data();
+  const std::uint8_t hallLight = quantiseLight(g.hallLight), skyLight = quantiseLight(1.0F);
   constexpr auto kNone = static_cast<std::uint8_t>(SymbolicColor::None);
+  constexpr auto kWhite = static_cast<std::uint8_t>(SymbolicColor::White);
+  constexpr auto kGreen = static_cast<std::uint8_t>(SymbolicColor::Green);
   for (int u = 0; u < w; ++u) {
     const auto k = static_cast<std::size_t>(u);
-    const double a = column[k];
-    const double dz = bz + a * sz;
-    if (dz >= 0.0) {  // at or above the horizon: the hall wall, nothing underneath
-      rowT[k] = 1e300;
-      rowColour[k] = kNone;
-      rowLight[k] = 1.0F;
-      continue;
-    }
-    const double q = 1.0 / dz;
-    const double ci = gx + gz * (bx + a * sx) * q, cj = gy + gz * (by + a * sy) * q;
-    rowT[k] = -oz * q;
-    if (ci >= 0.0 && cj >= 0.0 && ci < maxI && cj < maxJ) {
-      const auto i = static_cast<std::size_t>(ci), j = static_cast<std::size_t>(cj);
-      rowColour[k] = label[j * cellsPerRow + i];
-      rowLight[k] = lightBase + lightX[i] * lightY[j];
+    const std::int32_t cell = rowCell_[k];
+    if (cell >= 0) {
+      const auto bit = static_cast<std::uint32_t>(cell);
+      rowColour_[k] = ((lineBits[bit / 64] >> (bit % 64)) & 1U) != 0 ? kWhite : kGreen;
+      rowLight_[k] = lightQ[static_cast<std::size_t>(rowLightCell_[k])];
     } else {
-      rowColour[k] = kNone;
-      rowLight[k] = hallLight;
+      rowColour_[k] = kNone;  // above the horizon the hall wall, below it the floor beyond the carpet
+      rowLight_[k] = bz + columnF_[k] * sz >= 0.0F ? skyLight : hallLight;
     }
   }
   rowObjectsFrom_ = w;
@@ -365,6 +443,7 @@ void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int 
     rowObjectsTo_ = std::max(rowObjectsTo_, u1 + 1);
     const auto object = static_cast<std::int8_t>(solid.object);
     const auto colour = static_cast<std::uint8_t>(solid.colour);
+    const std::uint8_t light = quantiseLight(solid.shape == Solid::Shape::Box ? 0.95F * solid.light : solid.light);
     const V3& e = solid.eye;
     switch (solid.shape) {
       case Solid::Shape::Sphere: {
@@ -382,10 +461,10 @@ void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int 
           const double nx = (e[0] + t * d[0]) * invR, ny = (e[1] + t * d[1]) * invR, nz = (e[2] + t * d[2]) * invR;
           // Light from above and a little behind the camera: the ball's top is bright, its base dark.
           const double lambert = std::max(0.0, 0.25 * nx + 0.15 * ny + 0.95 * nz);
-          rowT_[k] = t;
+          rowT_[k] = static_cast<float>(t);
           rowColour_[k] = colour;
           rowObject_[k] = object;
-          rowLight_[k] = static_cast<float>(0.55 + 0.5 * lambert) * lightAt(o[0] + t * d[0], o[1] + t * d[1]);
+          rowLight_[k] = quantiseLight(static_cast<float>(0.55 + 0.5 * lambert) * solid.light);
         }
         break;
       }
@@ -412,29 +491,46 @@ void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int 
             else if (z >= white)
               c = beacon->bottom;
           }
-          rowT_[k] = t;
+          rowT_[k] = static_cast<float>(t);
           rowColour_[k] = static_cast<std::uint8_t>(c);
           rowObject_[k] = object;
-          rowLight_[k] = lightAt(o[0] + t * dx, o[1] + t * dy);
+          rowLight_[k] = light;
         }
         break;
       }
       case Solid::Shape::Box: {
         // The row's rays in the box's frame (turned by -yaw about z): still base + a * step.
+        // A slab test with no branches, in float, so that it vectorises: a ray parallel to a
+        // slab gets an infinite reciprocal, which spans the slab's whole line when the eye is
+        // between its faces and nothing otherwise.
         const double cs = solid.cosYaw, sn = solid.sinYaw;
-        const V3 lb{cs * base[0] + sn * base[1], -sn * base[0] + cs * base[1], base[2]};
-        const V3 ls{cs * step[0] + sn * step[1], -sn * step[0] + cs * step[1], step[2]};
+        const auto lbx = static_cast<float>(cs * base[0] + sn * base[1]);
+        const auto lby = static_cast<float>(-sn * base[0] + cs * base[1]);
+        const auto lbz = static_cast<float>(base[2]);
+        const auto lsx = static_cast<float>(cs * step[0] + sn * step[1]);
+        const auto lsy = static_cast<float>(-sn * step[0] + cs * step[1]);
+        const auto lsz = static_cast<float>(step[2]);
+        const auto ex = static_cast<float>(e[0]), ey = static_cast<float>(e[1]), ez = static_cast<float>(e[2]);
+        const auto hx = static_cast<float>(solid.half[0]), hy = static_cast<float>(solid.half[1]);
+        const auto hz = static_cast<float>(solid.half[2]);
+        const float* __restrict column = columnF_.data();
+        float* __restrict depth = rowT_.data();
+        std::uint8_t* __restrict colours = rowColour_.data();
+        std::int8_t* __restrict objects = rowObject_.data();
+        std::uint8_t* __restrict lights = rowLight_.data();
         for (int u = solid.u0; u <= u1; ++u) {
-          const auto k = static_cast<std::size_t>(u);
-          const double a = column_[k];
-          const V3 ld{lb[0] + a * ls[0], lb[1] + a * ls[1], lb[2] + a * ls[2]};
-          double t = 0.0;
-          if (!rayBox(e, ld, solid.half, t) || t >= rowT_[k]) continue;
-          const double dx = base[0] + a * step[0], dy = base[1] + a * step[1];
-          rowT_[k] = t;
-          rowColour_[k] = colour;
-          rowObject_[k] = object;
-          rowLight_[k] = 0.95F * lightAt(o[0] + t * dx, o[1] + t * dy);
+          const float a = column[u];
+          const float ix = 1.0F / (lbx + a * lsx), iy = 1.0F / (lby + a * lsy), iz = 1.0F / (lbz + a * lsz);
+          const float x0 = (-hx - ex) * ix, x1 = (hx - ex) * ix;
+          const float y0 = (-hy - ey) * iy, y1 = (hy - ey) * iy;
+          const float z0 = (-hz - ez) * iz, z1 = (hz - ez) * iz;
+          const float enter = std::max(std::max(std::min(x0, x1), std::min(y0, y1)), std::min(z0, z1));
+          const float leave = std::min(std::min(std::max(x0, x1), std::max(y0, y1)), std::max(z0, z1));
+          const bool hit = (enter <= leave) & (enter > 0.0F) & (enter < depth[u]);
+          depth[u] = hit ? enter : depth[u];
+          colours[u] = blendByte(hit, colour, colours[u]);
+          objects[u] = blendByte(hit, object, objects[u]);
+          lights[u] = blendByte(hit, light, lights[u]);
         }
         break;
       }
@@ -460,6 +556,7 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
   for (int k = 0; k < solidCount_; ++k) {
     Solid& s = solids_[static_cast<std::size_t>(k)];
     const V3 rel{o[0] - s.center[0], o[1] - s.center[1], o[2] - s.center[2]};
+    s.light = lightAt(s.center[0], s.center[1]);
     switch (s.shape) {
       case Solid::Shape::Sphere:
         s.eye = rel;
@@ -476,7 +573,10 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
   }
   // Camera ray of pixel (u, v): R * (1, column_[u], row) with column_[u] = -(u + 0.5 - cx) / fx,
   // row = -(v + 0.5 - cy) / fy, so along a row it is base + column_[u] * step.
-  for (int u = 0; u < w; ++u) column_[static_cast<std::size_t>(u)] = -(u + 0.5 - cx) / fx;
+  for (int u = 0; u < w; ++u) {
+    column_[static_cast<std::size_t>(u)] = -(u + 0.5 - cx) / fx;
+    columnF_[static_cast<std::size_t>(u)] = static_cast<float>(column_[static_cast<std::size_t>(u)]);
+  }
   const V3 step{R[1], R[4], R[7]};
   for (int v = 0; v < h; ++v) {
     const double b = -(v + 0.5 - cy) / fy;
@@ -485,8 +585,7 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
 
     std::uint8_t* row = yuyv + static_cast<std::size_t>(v) * rowPixels * 2;
     const std::size_t n = static_cast<std::size_t>(rng_.next() % kNoisePairs);
-    shadeRow(rowColour_.data(), rowLight_.data(), noise_.data() + 4 * n, yuvOf_.data(), rowY_.data(), row, w,
-             options_.blur);
+    shadeRow(row, noise_.data() + 4 * n, w);
     if (labels != nullptr) std::memcpy(labels + static_cast<std::size_t>(v) * rowPixels, rowColour_.data(), rowPixels);
     // Pixels per object, counted by runs (an object covers neighbouring pixels), over the part
     // of the row that solids covered.

@@ -84,7 +84,7 @@ TEST(RendererReference, SameLabelsAndObjectsAsThePerPixelRenderer) {
       for (std::size_t i = 0; i < a.yuyv.size(); i += 2) dy += a.yuyv[i] - b.yuyv[i];
       for (std::size_t i = 1; i < a.yuyv.size(); i += 2) du += a.yuyv[i] - b.yuyv[i];
       EXPECT_LT(std::abs(dy) / (208 * 160), 0.6);
-      EXPECT_LT(std::abs(du) / (208 * 160), 0.6);
+      EXPECT_LT(std::abs(du) / (208 * 160), 0.6) << "signed " << du / (208 * 160) << " y " << dy / (208 * 160);
     }
   }
 }

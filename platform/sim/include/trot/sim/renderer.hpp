@@ -11,6 +11,7 @@
 // Nothing here allocates after construction, so it can run inside the lockstep loop.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "trot/framework/field_model.hpp"
@@ -100,50 +101,58 @@ class Renderer {
     // centre) and the constant term of the quadric (sphere, cylinder).
     std::array<double, 3> eye{};
     double c = 0.0;
+    float light = 1.0F;  // the hall lighting at the solid's centre (its base for beacons, robots)
   };
   void buildSolids(const Scene& scene, const CameraView& camera, VisibleObjects& visible);
-  SymbolicColor groundColour(double x, double y) const;
   // One image row: the ground (or the hall or the sky) under every pixel, then each solid whose
   // screen rectangle covers the row, nearest hit wins (a depth test per pixel).
   void traceRow(const std::array<double, 3>& origin, const std::array<double, 3>& base, const std::array<double, 3>& step,
                 int v, int w);
   // The hall lighting at a field point, clamped to the carpet's edge (objects take the lighting
   // of the carpet below them).
-  inline float lightAt(double x, double y) const;
+  float lightAt(double x, double y) const;
 
-  // The carpet precomputed at kGroundCellMm: its colour per cell, and the hall lighting as
-  // lightBase_ + lightX_[i] * lightY_[j] (it is separable), so a ground pixel costs lookups
-  // instead of line tests and trigonometry.
-  static constexpr double kGroundCellMm = 10.0;
-  void buildGround();
-  std::vector<std::uint8_t> groundLabel_;
-  std::vector<float> lightX_;
-  std::vector<float> lightY_;
-  float lightBase_ = 1.0F;
-  int groundW_ = 0;
-  int groundH_ = 0;
-  double extX_ = 0.0;  // half extent of the carpet (field plus fringe), mm
-  double extY_ = 0.0;
+  // The carpet precomputed at 10 mm cells (white or green, one bit each, and the separable hall
+  // lighting), shared by every renderer of the same field and lighting: in a match the eight
+  // robots' renderers then read one 34 KB map instead of eight byte maps that crowd the cache.
+  struct GroundMap;
+  static std::shared_ptr<const GroundMap> sharedGround(const FieldModel& field, double lightingVariation);
+  std::shared_ptr<const GroundMap> ground_;
 
-  // Sensor noise, drawn once at construction: (Y0, Y1, U, V) offsets for one YUYV pixel pair.
-  // Each row reads consecutive entries from one of kNoisePairs offsets drawn from the seeded Rng.
+  // Sensor noise, drawn once at construction: integer (Y0, Y1, U, V) offsets for one YUYV pixel
+  // pair. Each row reads consecutive entries from one of kNoisePairs offsets drawn from the
+  // seeded Rng.
   static constexpr std::size_t kNoisePairs = 4096;
-  std::vector<float> noise_;  // 4 floats per entry
+  std::vector<std::int16_t> noise_;  // 4 per entry
+
+  // Light is quantised to 1/kLightSteps (0 .. 255 / kLightSteps), so shading is a table lookup
+  // per pixel: Y(colour) * light, and U, V (centred on 0) * min(light, 1).
+  static constexpr int kLightSteps = 64;
+  static std::uint8_t quantiseLight(float light);
+  struct Shade {
+    std::int16_t y, u, v, unused;
+  };
+  std::array<std::array<Shade, 256>, 16> shade_{};  // by colour code and quantised light
+  void shadeRow(std::uint8_t* out, const std::int16_t* noise, int w);
 
   FieldModel field_;
   std::vector<LineSegment> lines_;
   RenderOptions options_;
   Rng rng_;
-  std::array<std::array<float, 3>, 16> yuvOf_{};  // by SymbolicColor code; 0 = background wall
   std::array<Solid, 64> solids_{};
   int solidCount_ = 0;
   // One row's worth of per-pixel state, and the per-column ray slope.
   std::array<double, hal::kMaxCameraWidth> column_{};
-  std::array<double, hal::kMaxCameraWidth> rowT_{};
-  std::array<float, hal::kMaxCameraWidth> rowLight_{};
+  std::array<float, hal::kMaxCameraWidth> columnF_{};
+  std::array<float, hal::kMaxCameraWidth> rowT_{};
+  std::array<std::int32_t, hal::kMaxCameraWidth> rowCell_{};  // the ground cell's bit under each pixel, or -1
+  std::array<std::int32_t, hal::kMaxCameraWidth> rowLightCell_{};
+  std::array<std::uint8_t, hal::kMaxCameraWidth> rowLight_{};  // quantised, see kLightSteps
   std::array<std::uint8_t, hal::kMaxCameraWidth> rowColour_{};
   std::array<std::int8_t, hal::kMaxCameraWidth> rowObject_{};
-  std::array<std::int32_t, hal::kMaxCameraWidth> rowY_{};
+  std::array<std::uint8_t, hal::kMaxCameraWidth> rowY_{};
+  std::array<std::uint8_t, hal::kMaxCameraWidth / 2> rowU_{};
+  std::array<std::uint8_t, hal::kMaxCameraWidth / 2> rowV_{};
   int rowObjectsFrom_ = 0;  // the columns [from, to) of this row that solids covered
   int rowObjectsTo_ = 0;
 };
