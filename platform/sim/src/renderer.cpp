@@ -181,13 +181,16 @@ Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t
     return static_cast<std::int16_t>(std::lround((static_cast<double>(bits & 0xFFFF) / 32767.5 - 1.0) * amplitude));
   };
   // kNoisePairs start offsets, plus a tail so that a row read from any of them never wraps.
-  noise_.resize(4 * (kNoisePairs + hal::kMaxCameraWidth / 2));
-  for (std::size_t i = 0; i < noise_.size(); i += 4) {
+  const std::size_t entries = kNoisePairs + hal::kMaxCameraWidth / 2;
+  noiseY_.resize(2 * entries);
+  noiseU_.resize(entries);
+  noiseV_.resize(entries);
+  for (std::size_t i = 0; i < entries; ++i) {
     const std::uint64_t r = rng_.next();
-    noise_[i] = uniform(r, options_.noiseY);
-    noise_[i + 1] = uniform(r >> 16, options_.noiseY);
-    noise_[i + 2] = uniform(r >> 32, options_.noiseUV);
-    noise_[i + 3] = uniform(r >> 48, options_.noiseUV);
+    noiseY_[2 * i] = uniform(r, options_.noiseY);
+    noiseY_[2 * i + 1] = uniform(r >> 16, options_.noiseY);
+    noiseU_[i] = uniform(r >> 32, options_.noiseUV);
+    noiseV_[i] = uniform(r >> 48, options_.noiseUV);
   }
 }
 
@@ -202,23 +205,34 @@ float Renderer::lightAt(double x, double y) const {
 // One row of YUYV from the row's colour codes and quantised light: Y = Y(colour) * light + noise,
 // U and V averaged over the pixel pair with the light capped at 1, then (optionally) the 3-tap
 // horizontal blur [1 2 1] / 4 on Y. `noise` holds (Y0, Y1, U, V) per pixel pair.
-void Renderer::shadeRow(std::uint8_t* out, const std::int16_t* noise, int w) {
-  auto level = [](int value) { return static_cast<std::uint8_t>(std::clamp(value, 0, 255)); };
+void Renderer::shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w) {
   const std::uint8_t* colour = rowColour_.data();
   const std::uint8_t* light = rowLight_.data();
-  std::uint8_t* y = rowY_.data();
-  std::uint8_t* uOut = rowU_.data();
-  std::uint8_t* vOut = rowV_.data();
   const int pairs = w / 2;
+  // The table lookups (gathers, scalar), then the noise and the clamping (vectorised).
+  std::int16_t* __restrict shadeY = rowShadeY_.data();
+  std::int16_t* __restrict shadeU = rowShadeU_.data();
+  std::int16_t* __restrict shadeV = rowShadeV_.data();
   for (int p = 0; p < pairs; ++p) {
     const auto k = static_cast<std::size_t>(2 * p);
-    const std::int16_t* n = noise + 4 * static_cast<std::size_t>(p);
     const Shade& s0 = shade_[colour[k]][light[k]];
     const Shade& s1 = shade_[colour[k + 1]][light[k + 1]];
-    y[k] = level(s0.y + n[0]);
-    y[k + 1] = level(s1.y + n[1]);
-    uOut[p] = level(128 + ((s0.u + s1.u) >> 1) + n[2]);
-    vOut[p] = level(128 + ((s0.v + s1.v) >> 1) + n[3]);
+    shadeY[k] = s0.y;
+    shadeY[k + 1] = s1.y;
+    shadeU[p] = static_cast<std::int16_t>(s0.u + s1.u);
+    shadeV[p] = static_cast<std::int16_t>(s0.v + s1.v);
+  }
+  auto level = [](int value) { return static_cast<std::uint8_t>(std::min(std::max(value, 0), 255)); };
+  const std::int16_t* __restrict noiseY = noiseY_.data() + 2 * noiseOffset;
+  const std::int16_t* __restrict noiseU = noiseU_.data() + noiseOffset;
+  const std::int16_t* __restrict noiseV = noiseV_.data() + noiseOffset;
+  std::uint8_t* __restrict y = rowY_.data();
+  std::uint8_t* __restrict uOut = rowU_.data();
+  std::uint8_t* __restrict vOut = rowV_.data();
+  for (int k = 0; k < w; ++k) y[k] = level(shadeY[k] + noiseY[k]);
+  for (int p = 0; p < pairs; ++p) {
+    uOut[p] = level(128 + (shadeU[p] >> 1) + noiseU[p]);
+    vOut[p] = level(128 + (shadeV[p] >> 1) + noiseV[p]);
   }
   // Interleave into YUYV; the blur's edge pixels (the row's first and last) keep their value.
   const bool blur = options_.blur && w >= 4;
@@ -387,8 +401,8 @@ void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int 
   const auto sx = static_cast<float>(step[0]), sy = static_cast<float>(step[1]), sz = static_cast<float>(step[2]);
   constexpr float kHorizon = 1e-20F;
   const auto maxI = static_cast<float>(g.cellsX), maxJ = static_cast<float>(g.cellsY);
-  const int bitsPerRow = 64 * g.wordsPerRow;
-  const auto lightCellsX = g.lightCellsX;
+  const auto bitsPerRow = static_cast<float>(64 * g.wordsPerRow);
+  const auto lightCellsX = static_cast<float>(g.lightCellsX);
   const float lightScale = 1.0F / GroundMap::kLightCells;
   {
     const float* __restrict column = columnF_.data();
@@ -406,9 +420,13 @@ void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int 
       // Clamped before converting: a ray near the horizon gives a coordinate no int can hold
       // (std::max(0, NaN) is 0).
       const float fi = std::min(std::max(0.0F, ci), maxI - 1.0F), fj = std::min(std::max(0.0F, cj), maxJ - 1.0F);
-      const auto i = static_cast<std::int32_t>(fi), j = static_cast<std::int32_t>(fj);
-      cells[u] = onCarpet ? j * bitsPerRow + i : -1;
-      lightCells[u] = static_cast<std::int32_t>(fj * lightScale) * lightCellsX + static_cast<std::int32_t>(fi * lightScale);
+      // The indices are products; formed in float (exact below 2^24) because SSE2 has no
+      // vector multiply of 32-bit integers.
+      const auto whole = [](float x) { return static_cast<float>(static_cast<std::int32_t>(x)); };
+      const float cell = whole(fj) * bitsPerRow + whole(fi);
+      const float lightCell = whole(fj * lightScale) * lightCellsX + whole(fi * lightScale);
+      cells[u] = onCarpet ? static_cast<std::int32_t>(cell) : -1;
+      lightCells[u] = static_cast<std::int32_t>(lightCell);
     }
   }
   const std::uint64_t* const lineBits = g.white.data();
@@ -585,7 +603,7 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
 
     std::uint8_t* row = yuyv + static_cast<std::size_t>(v) * rowPixels * 2;
     const std::size_t n = static_cast<std::size_t>(rng_.next() % kNoisePairs);
-    shadeRow(row, noise_.data() + 4 * n, w);
+    shadeRow(row, n, w);
     if (labels != nullptr) std::memcpy(labels + static_cast<std::size_t>(v) * rowPixels, rowColour_.data(), rowPixels);
     // Pixels per object, counted by runs (an object covers neighbouring pixels), over the part
     // of the row that solids covered.

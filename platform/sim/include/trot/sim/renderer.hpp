@@ -119,11 +119,13 @@ class Renderer {
   static std::shared_ptr<const GroundMap> sharedGround(const FieldModel& field, double lightingVariation);
   std::shared_ptr<const GroundMap> ground_;
 
-  // Sensor noise, drawn once at construction: integer (Y0, Y1, U, V) offsets for one YUYV pixel
-  // pair. Each row reads consecutive entries from one of kNoisePairs offsets drawn from the
-  // seeded Rng.
+  // Sensor noise, drawn once at construction: integer offsets for each YUYV pixel pair (two Y,
+  // one U, one V), kept as three planes. Each row reads consecutive pairs from one of
+  // kNoisePairs offsets drawn from the seeded Rng.
   static constexpr std::size_t kNoisePairs = 4096;
-  std::vector<std::int16_t> noise_;  // 4 per entry
+  std::vector<std::int16_t> noiseY_;  // 2 per pair
+  std::vector<std::int16_t> noiseU_;
+  std::vector<std::int16_t> noiseV_;
 
   // Light is quantised to 1/kLightSteps (0 .. 255 / kLightSteps), so shading is a table lookup
   // per pixel: Y(colour) * light, and U, V (centred on 0) * min(light, 1).
@@ -133,7 +135,7 @@ class Renderer {
     std::int16_t y, u, v, unused;
   };
   std::array<std::array<Shade, 256>, 16> shade_{};  // by colour code and quantised light
-  void shadeRow(std::uint8_t* out, const std::int16_t* noise, int w);
+  void shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w);
 
   FieldModel field_;
   std::vector<LineSegment> lines_;
@@ -150,6 +152,9 @@ class Renderer {
   std::array<std::uint8_t, hal::kMaxCameraWidth> rowLight_{};  // quantised, see kLightSteps
   std::array<std::uint8_t, hal::kMaxCameraWidth> rowColour_{};
   std::array<std::int8_t, hal::kMaxCameraWidth> rowObject_{};
+  std::array<std::int16_t, hal::kMaxCameraWidth> rowShadeY_{};  // before noise; U and V summed over the pair
+  std::array<std::int16_t, hal::kMaxCameraWidth / 2> rowShadeU_{};
+  std::array<std::int16_t, hal::kMaxCameraWidth / 2> rowShadeV_{};
   std::array<std::uint8_t, hal::kMaxCameraWidth> rowY_{};
   std::array<std::uint8_t, hal::kMaxCameraWidth / 2> rowU_{};
   std::array<std::uint8_t, hal::kMaxCameraWidth / 2> rowV_{};
