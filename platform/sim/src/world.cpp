@@ -14,7 +14,7 @@
 namespace trot::sim {
 namespace {
 constexpr double kM = 0.001;  // Box2D works in metres; the world in millimetres
-constexpr double kStanceToleranceMm = 10.0;
+constexpr double kStanceToleranceMm = 2.0;
 constexpr double kBallMinSpeedMmS = 10.0;
 constexpr double kBallLevelFrontMm = 90.0;  // body frame: the front paws (x ~ 72 mm standing) stop a ball
 // Collision categories: goal walls, robot trunks, robots at ball height, the ball.
@@ -146,6 +146,28 @@ void World::setRemoved(int i, bool removed) {
   r.feetValid = false;
 }
 
+namespace {
+// Each foot's height above the plane through the four feet's front/hind and left/right means
+// (body frame). In a trot each of those means holds one stance and one swing foot, so the plane
+// is parallel to the ground: the stance feet are the lowest above it, a swing foot higher by its
+// lift. Raw body-frame heights would mix in the body's pitch (the hind legs stand 8 mm longer).
+std::array<double, hal::kLegCount> clearances(const std::array<std::array<double, 3>, hal::kLegCount>& f) {
+  // Leg order LF, RF, LH, RH (motion::legIndex).
+  const double frontZ = (f[0][2] + f[1][2]) / 2.0, hindZ = (f[2][2] + f[3][2]) / 2.0;
+  const double frontX = (f[0][0] + f[1][0]) / 2.0, hindX = (f[2][0] + f[3][0]) / 2.0;
+  const double leftZ = (f[0][2] + f[2][2]) / 2.0, rightZ = (f[1][2] + f[3][2]) / 2.0;
+  const double leftY = (f[0][1] + f[2][1]) / 2.0, rightY = (f[1][1] + f[3][1]) / 2.0;
+  const double dzdx = (frontZ - hindZ) / std::max(1.0, frontX - hindX);
+  const double dzdy = (leftZ - rightZ) / std::max(1.0, leftY - rightY);
+  double mx = 0, my = 0, mz = 0;
+  for (const auto& p : f) mx += p[0] / 4.0, my += p[1] / 4.0, mz += p[2] / 4.0;
+  std::array<double, hal::kLegCount> out{};
+  for (std::size_t l = 0; l < hal::kLegCount; ++l)
+    out[l] = f[l][2] - (mz + dzdx * (f[l][0] - mx) + dzdy * (f[l][1] - my));
+  return out;
+}
+}  // namespace
+
 void World::legOdometry(SimRobot& r, double dt) {
   std::array<std::array<double, 3>, hal::kLegCount> feet{};
   for (motion::Leg leg : motion::kLegs) {
@@ -154,13 +176,17 @@ void World::legOdometry(SimRobot& r, double dt) {
   }
   double minZ = 1e9;
   for (const auto& f : feet) minZ = std::min(minZ, f[2]);
+  // A foot is on the carpet when it is within the tolerance of the lowest, now and one step ago
+  // (a foot that has just landed pushes from the next step on).
+  const auto clear = clearances(feet);
+  const auto prevClear = clearances(r.feet);
+  const double lowest = *std::min_element(clear.begin(), clear.end());
+  const double prevLowest = *std::min_element(prevClear.begin(), prevClear.end());
   std::array<bool, hal::kLegCount> stance{};
-  double prevMinZ = 1e9;
-  for (const auto& f : r.feet) prevMinZ = std::min(prevMinZ, f[2]);
   double cx = 0, cy = 0, px = 0, py = 0, heightSum = 0;
   int n = 0;
   for (std::size_t l = 0; l < hal::kLegCount; ++l) {
-    stance[l] = feet[l][2] <= minZ + kStanceToleranceMm && r.feetValid && r.feet[l][2] <= prevMinZ + kStanceToleranceMm;
+    stance[l] = clear[l] <= lowest + kStanceToleranceMm && r.feetValid && prevClear[l] <= prevLowest + kStanceToleranceMm;
     if (!stance[l]) continue;
     cx += feet[l][0], cy += feet[l][1], px += r.feet[l][0], py += r.feet[l][1], heightSum += feet[l][2];
     ++n;
