@@ -32,6 +32,7 @@ MotionEngine::MotionEngine(const RobotModel& model, const MotionLibrary& library
       library_(library),
       parameters_(parameters),
       walk_(model, parameters.walk),
+      legs_(model),
       head_(model, parameters.head),
       stand_(walk_.standPose()),
       safe_(kSafePose) {
@@ -92,6 +93,12 @@ void MotionEngine::step(const MotionRequest& request, const JointArray& sensors,
     initialised_ = true;
     startReturn();
   }
+  // Odometry from what the legs measurably did this step, whatever plays (shots move the body
+  // too); in safe stance the robot lies down or is held, and the folding legs move nothing.
+  if (mode_ == Mode::Safe || request.kind == MotionKind::SafeStance)
+    legs_.reset();
+  else
+    legs_.update(sensors);
   const bool started = tryStart(request);
   if (!started && mode_ == Mode::Keyframe) {
     const KeyframeMotion& m = library_.at(static_cast<std::size_t>(motion_));

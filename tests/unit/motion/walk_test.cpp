@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <limits>
+
+#include "trot/motion/leg_odometry.hpp"
 #include "trot/motion/walk_engine.hpp"
 
 namespace trot::motion {
@@ -94,6 +97,44 @@ TEST(Walk, FeetLiftInPairs) {
     lfMax = std::max(lfMax, feet[legIndex(Leg::LF)].z());
   }
   EXPECT_NEAR(lfMax, -105.0 + WalkParameters{}.stepHeightMm, 0.5);
+}
+
+// Leg odometry on the walk's own joint angles (no servo lag, no slip) is close to the walk's
+// odometry: the stance feet are told from the swing feet at any stride, and their motion is the
+// body's. It is a little less (3-9 %): for a few steps around each touchdown all four feet are
+// within the stance tolerance, and the two that are just lifting or landing hold the body back.
+TEST(LegOdometry, OnTheWalksAnglesIsTheWalksOdometry) {
+  for (const Pose2& request : {Pose2{150, 0, 0}, Pose2{250, 0, 0}, Pose2{-200, 0, 0}, Pose2{0, 150, 0},
+                               Pose2{0, 0, 1.2F}, Pose2{120, -80, 0.6F}}) {
+    WalkEngine walk(model(), WalkParameters{});
+    LegOdometry legs(model());
+    JointArray angles = walk.standPose();
+    legs.update(angles);
+    for (int i = 0; i < 500; ++i) {
+      walk.step(request, kDt, angles);
+      legs.update(angles);
+    }
+    const Pose2& w = walk.odometry();
+    const Pose2& l = legs.odometry();
+    const float scale = std::hypot(w.x, w.y);
+    EXPECT_NEAR(l.x, w.x, 3.0F + 0.1F * scale) << request.x << " " << request.y << " " << request.theta;
+    EXPECT_NEAR(l.y, w.y, 3.0F + 0.1F * scale) << request.x << " " << request.y << " " << request.theta;
+    EXPECT_NEAR(std::remainder(l.theta - w.theta, 6.2831853F), 0.0F, 0.02F + 0.1F * std::abs(request.theta) * 2.5F)
+        << request.x << " " << request.y << " " << request.theta;
+  }
+}
+
+TEST(LegOdometry, StandingStillAndBadAnglesMoveNothing) {
+  const WalkEngine walk(model(), WalkParameters{});
+  LegOdometry legs(model());
+  for (int i = 0; i < 100; ++i) legs.update(walk.standPose());
+  JointArray bad = walk.standPose();
+  bad[4] = std::numeric_limits<float>::quiet_NaN();
+  legs.update(bad);
+  legs.update(walk.standPose());
+  EXPECT_NEAR(legs.odometry().x, 0.0F, 1e-3);
+  EXPECT_NEAR(legs.odometry().y, 0.0F, 1e-3);
+  EXPECT_NEAR(legs.odometry().theta, 0.0F, 1e-5);
 }
 
 }  // namespace

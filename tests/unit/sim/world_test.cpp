@@ -7,6 +7,8 @@
 #include <cstring>
 
 #include "trot/motion/kinematics.hpp"
+#include "trot/motion/leg_odometry.hpp"
+#include "trot/motion/walk_engine.hpp"
 #include "trot/sim/world.hpp"
 
 using namespace trot;
@@ -191,4 +193,71 @@ TEST(World, TrapHoldsTheBallDuringItsContactPhase) {
     EXPECT_LT(w.ballSpeed(), 10.0) << "step " << s;
   }
   EXPECT_EQ(w.lastTouch(), r);
+}
+
+namespace {
+struct WalkResult {
+  Pose2 commanded, legs, truth;  // walk odometry, leg odometry on the servo angles, the world's
+};
+
+// The walk engine's joints through the world's servos for `seconds` of `request`.
+WalkResult walkInWorld(const Pose2& request, double seconds) {
+  World w = makeWorld(0.0, 0.0);
+  const int r = w.addRobot(Uniform::Red, 1, 0.0, 0.0, 0.0);
+  motion::WalkEngine walk(w.robotModel(), motion::WalkParameters{});
+  motion::LegOdometry legs(w.robotModel());
+  hal::JointTargets t = stand();
+  motion::JointArray a = walk.standPose();
+  std::copy(a.begin(), a.end(), t.angles.begin());
+  w.setTargets(r, t);
+  run(w, 200);
+  legs.update(w.robot(r).angles);
+  const double x0 = w.robot(r).x, y0 = w.robot(r).y;
+  double turned = 0.0, last = w.robot(r).theta;
+  for (int i = 0; i < static_cast<int>(seconds / kDt); ++i) {
+    walk.step(request, static_cast<float>(kDt), a);
+    std::copy(a.begin(), a.end(), t.angles.begin());
+    w.setTargets(r, t);
+    w.step(kDt);
+    legs.update(w.robot(r).angles);
+    turned += std::remainder(w.robot(r).theta - last, 2.0 * 3.14159265358979);
+    last = w.robot(r).theta;
+  }
+  WalkResult out;
+  out.commanded = walk.odometry();
+  out.legs = legs.odometry();
+  out.truth = {static_cast<float>(w.robot(r).x - x0), static_cast<float>(w.robot(r).y - y0), static_cast<float>(turned)};
+  return out;
+}
+}  // namespace
+
+// The body follows the stance feet only: a swing foot low over the carpet (early and late in
+// its swing) does not drag the body back, and the hind legs' longer stance (the body's pitch)
+// does not count as a lift. Before, a straight walk made 68 % of the walk's stride and a
+// sideways one turned by 0.55 rad in 6 s.
+TEST(World, WalkingBodyFollowsItsStanceFeet) {
+  const WalkResult fwd = walkInWorld({150.0F, 0.0F, 0.0F}, 6.0);
+  // The servos' 30 ms lag rounds each touchdown: about 13 % of the stride is lost.
+  EXPECT_GT(fwd.truth.x, 0.82 * fwd.commanded.x);
+  EXPECT_LT(fwd.truth.x, 0.92 * fwd.commanded.x);
+  EXPECT_NEAR(fwd.truth.y, 0.0, 5.0);
+  EXPECT_NEAR(fwd.truth.theta, 0.0, 0.01);
+  const WalkResult side = walkInWorld({0.0F, 120.0F, 0.0F}, 6.0);
+  EXPECT_GT(side.truth.y, 0.82 * side.commanded.y);
+  EXPECT_NEAR(side.truth.x, 0.0, 5.0);
+  EXPECT_NEAR(side.truth.theta, 0.0, 0.01);
+  const WalkResult turn = walkInWorld({0.0F, 0.0F, 1.0F}, 3.0);
+  EXPECT_GT(turn.truth.theta, 0.82 * 2.8);  // the walk's odometry wraps; 2.8 rad asked (fade, acceleration)
+  EXPECT_NEAR(turn.truth.x, 0.0, 5.0);
+}
+
+// The firmware's leg odometry on the joint angles is what the world does with them (no slip).
+TEST(World, LegOdometryMatchesTheWorldsBodyMotion) {
+  for (const Pose2& request : {Pose2{150.0F, 0.0F, 0.0F}, Pose2{250.0F, 0.0F, 0.0F}, Pose2{0.0F, 120.0F, 0.0F},
+                               Pose2{0.0F, 0.0F, 0.8F}, Pose2{100.0F, 0.0F, 0.5F}}) {
+    const WalkResult w = walkInWorld(request, 3.0);
+    EXPECT_NEAR(w.legs.x, w.truth.x, 3.0 + 0.01 * std::abs(w.truth.x)) << request.x << " " << request.y << " " << request.theta;
+    EXPECT_NEAR(w.legs.y, w.truth.y, 3.0 + 0.01 * std::abs(w.truth.y)) << request.x << " " << request.y << " " << request.theta;
+    EXPECT_NEAR(w.legs.theta, w.truth.theta, 0.01) << request.x << " " << request.y << " " << request.theta;
+  }
 }

@@ -12,6 +12,7 @@
 #include <array>
 
 #include "trot/motion/head_control.hpp"
+#include "trot/motion/leg_odometry.hpp"
 #include "trot/motion/motion_control.hpp"
 #include "trot/motion/motion_file.hpp"
 #include "trot/motion/walk_engine.hpp"
@@ -41,7 +42,10 @@ class MotionEngine {
 
   void step(const MotionRequest& request, const JointArray& sensors, MotionOutput& out);
 
-  const Pose2& odometry() const { return walk_.odometry(); }
+  // What the legs did (LegOdometry on the measured joint angles; nothing in safe stance). The
+  // walk's own odometry() is what it asked for.
+  const Pose2& odometry() const { return legs_.odometry(); }
+  const LegOdometry& legOdometry() const { return legs_; }
   const WalkEngine& walk() const { return walk_; }
   const MotionEngineStats& stats() const { return stats_; }
   const JointArray& standPose() const { return stand_; }
@@ -56,6 +60,7 @@ class MotionEngine {
   const MotionLibrary& library_;
   MotionControlParameters parameters_;
   WalkEngine walk_;
+  LegOdometry legs_;
   HeadControl head_;
   JointArray stand_{};
   JointArray safe_{};
