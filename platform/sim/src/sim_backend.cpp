@@ -72,7 +72,8 @@ void SimBackend::simulateStep(hal::TimeNs now, const hal::JointTargets& targets,
   if (r.fallen) {
     imu.acceleration = {0.0F, static_cast<float>(g), 0.0F};
   } else {
-    imu.acceleration = {static_cast<float>(g * std::sin(r.bodyPitch)), 0.0F, static_cast<float>(g * std::cos(r.bodyPitch))};
+    // At rest an accelerometer reads +g along the body's up: nose down (pitch > 0) tips it backwards.
+    imu.acceleration = {static_cast<float>(-g * std::sin(r.bodyPitch)), 0.0F, static_cast<float>(g * std::cos(r.bodyPitch))};
   }
   for (auto& a : imu.acceleration) a += rng_.normalf(0.0F, 0.05F);
   imu.timestamp = now;

@@ -5,6 +5,12 @@
 #include <algorithm>
 #include <vector>
 
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "trot/motion/kinematics.hpp"
+#include "trot/motion/walk_engine.hpp"
 #include "trot/sim/sim_backend.hpp"
 
 using namespace trot;
@@ -69,4 +75,44 @@ TEST(SimBackend, FailureSwitchesShowInTheSensors) {
   EXPECT_NEAR(joints.angles[static_cast<std::size_t>(hal::Joint::HeadPan)], 0.0, 0.02);
   EXPECT_NEAR(joints.angles[static_cast<std::size_t>(hal::Joint::HeadTilt)], -0.5, 0.02);
   EXPECT_NEAR(b.imu().read().acceleration[1], 9.81, 0.5);
+}
+
+// What vision needs: the camera pose the firmware computes from the backend's sensors (joint
+// angles, the accelerometer's tilt; CameraPoseProvider's math) is the one the world renders
+// from, standing in the walk's stance (nose 2.4 degrees down: the hind legs are longer).
+TEST(SimBackend, SensorsGiveTheCameraPoseTheWorldRendersFrom) {
+  SimBackend b(lockstep(), loadField(defaultFieldPath()));
+  const motion::RobotModel& model = b.world().robotModel();
+  const motion::WalkEngine walk(model, motion::WalkParameters{});
+  hal::JointTargets t;
+  std::copy(walk.standPose().begin(), walk.standPose().end(), t.angles.begin());
+  t.angles[0] = -0.3F;  // head tilted down, panned a little
+  t.angles[1] = 0.4F;
+  t.stiffness.fill(1.0F);
+  b.jointActuators().write(t);
+  for (int i = 0; i < 200; ++i) b.advance();
+  hal::JointSensorFrame joints;
+  ASSERT_TRUE(b.jointSensors().waitFrame(joints, 0));
+  motion::JointArray angles{};
+  std::copy(joints.angles.begin(), joints.angles.end(), angles.begin());
+  motion::BodyPose body = motion::bodyPoseFromFeet(model, angles);
+  double pitch = 0.0, roll = 0.0;
+  ASSERT_TRUE(motion::tiltFromAccelerometer(b.imu().read().acceleration, pitch, roll));
+  EXPECT_GT(b.world().robot(0).bodyPitch, 0.03);
+  EXPECT_NEAR(pitch, b.world().robot(0).bodyPitch, 0.01);
+  EXPECT_NEAR(roll, 0.0, 0.01);
+  body.pitch = pitch;
+  body.roll = roll;
+  const Eigen::Isometry3d firmware = motion::cameraInGround(model, angles, body);
+  const CameraView truth = b.world().camera(0);
+  const SimRobot& r = b.world().robot(0);
+  // The world's camera in the robot's ground frame.
+  const Eigen::Vector3d p(truth.position[0] - r.x, truth.position[1] - r.y, truth.position[2]);
+  const Eigen::Vector3d local = Eigen::AngleAxisd(-r.theta, Eigen::Vector3d::UnitZ()) * p;
+  EXPECT_NEAR((firmware.translation() - local).norm(), 0.0, 2.0);
+  Eigen::Matrix3d rotation;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rotation(i, j) = truth.rotation[static_cast<std::size_t>(3 * i + j)];
+  const Eigen::Vector3d axis = Eigen::AngleAxisd(-r.theta, Eigen::Vector3d::UnitZ()) * rotation.col(0);
+  EXPECT_LT(std::acos(std::clamp(axis.dot(firmware.linear().col(0)), -1.0, 1.0)), 0.015);  // IMU and encoder noise
 }
