@@ -126,6 +126,12 @@ def main():
             print(f"Lua tick (thread CPU, per robot over each match): p50 median {statistics.median(c50):.0f} us "
                   f"(max {max(c50):.0f}), p99 median {statistics.median(c99):.0f} us (max {max(c99):.0f}), "
                   f"worst tick {max(cmx):.0f} us")
+        if "gc_cpu_us_p50" in lua_all[0]:
+            g99 = [j["gc_cpu_us_p99"] for j in lua_all]
+            gmx = [j["gc_cpu_us_max"] for j in lua_all]
+            print(f"Lua GC step between ticks (thread CPU, per robot): p99 median {statistics.median(g99):.0f} us "
+                  f"(max {max(g99):.0f}), worst pause {max(gmx):.0f} us "
+                  f"(wall worst {max(j['gc_us_max'] for j in lua_all):.0f} us)")
         print(f"Lua tick (wall, per robot over each match): p50 median {statistics.median(p50):.0f} us "
               f"(max {max(p50):.0f}), p99 median {statistics.median(p99):.0f} us (max {max(p99):.0f}), "
               f"worst tick {max(mx):.0f} us; ticks {sum(j['ticks'] for j in lua_all)}, "

@@ -20,6 +20,7 @@ void* CappedAllocator::allocate(void* ud, void* ptr, std::size_t oldSize, std::s
   void* block = std::realloc(ptr, newSize);
   if (block == nullptr) return nullptr;
   self->used_ = self->used_ - previous + newSize;
+  if (newSize > previous) self->allocated_ += newSize - previous;
   if (self->used_ > self->peak_) self->peak_ = self->used_;
   return block;
 }

@@ -120,6 +120,12 @@ class LuaBehavior final : public Module {
         report(active().error(), frame.time, "tick failed, safe behaviour");
       }
     }
+    // The collector's step for this tick's garbage, after the tick and timed apart (the GC pause).
+    const Clock::time_point g0 = Clock::now();
+    const std::int64_t gcCpu0 = threadCpuNs();
+    active().collectStep();
+    gcTime_.add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - g0).count());
+    gcCpu_.add(threadCpuNs() - gcCpu0);
     write(context, ok);
   }
 
@@ -139,6 +145,12 @@ class LuaBehavior final : public Module {
                         {"tick_cpu_us_p99", tickCpu_.percentileUs(0.99)},
                         {"tick_cpu_us_max", tickCpu_.maxUs()},
                         {"ticks", tickTime_.count()},
+                        {"gc_us_p50", gcTime_.percentileUs(0.50)},
+                        {"gc_us_p99", gcTime_.percentileUs(0.99)},
+                        {"gc_us_max", gcTime_.maxUs()},
+                        {"gc_cpu_us_p50", gcCpu_.percentileUs(0.50)},
+                        {"gc_cpu_us_p99", gcCpu_.percentileUs(0.99)},
+                        {"gc_cpu_us_max", gcCpu_.maxUs()},
                         {"reload_us_last", lastReloadUs_},
                         {"reload_us_max", maxReloadUs_},
                         {"heap_kib_peak", static_cast<double>(active().heap().peak()) / 1024.0},
@@ -217,6 +229,8 @@ class LuaBehavior final : public Module {
   Requests requests_;
   LatencyHistogram tickTime_;  // wall (steady clock): includes preemption on a loaded host
   LatencyHistogram tickCpu_;   // the tick's own thread CPU time
+  LatencyHistogram gcTime_;    // the collector's step after each tick, wall
+  LatencyHistogram gcCpu_;     // and thread CPU time
   int team_ = 0;
   int player_ = 0;
   std::uint64_t reloads_ = 0;

@@ -1,5 +1,6 @@
 #include "trot/behaviors/lua_engine.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "lua_internal.hpp"
@@ -244,7 +245,16 @@ bool LuaEngine::load(const LoadSpec& spec, LuaEngine* carry) {
   refExport_ = ref("export");
   refImport_ = ref("import");
   lua_settop(L_, 0);
+  lua_gc(L_, LUA_GCSTOP);
+  allocatedAtStep_ = heap_->allocated();
   return true;
+}
+
+void LuaEngine::collectStep() {
+  if (L_ == nullptr) return;
+  const std::size_t kib = (heap_->allocated() - allocatedAtStep_ + 1023) / 1024;
+  allocatedAtStep_ = heap_->allocated();
+  if (kib > 0) lua_gc(L_, LUA_GCSTEP, static_cast<int>(std::min<std::size_t>(kib, 1U << 20)));
 }
 
 double LuaEngine::collectGarbage() {

@@ -79,8 +79,10 @@ void BM_TeamTick(benchmark::State& state) {
   Requests requests;
   std::vector<double> us;
   std::vector<double> cpu;
+  std::vector<double> stepCpu;
   us.reserve(1 << 20);
   cpu.reserve(1 << 20);
+  stepCpu.reserve(1 << 20);
   int n = 0;
   for (auto _ : state) {
     world.beginTick(++n);
@@ -94,11 +96,15 @@ void BM_TeamTick(benchmark::State& state) {
       return;
     }
     world.endTick(requests);
+    // The collector's step between ticks, as the firmware runs it (LuaBehavior).
+    const double g0 = threadCpuUs();
+    engine.collectStep();
+    stepCpu.push_back(threadCpuUs() - g0);
     // Walk around the field so that every process (approach, shoot, support) runs.
     if (n % 400 == 0) world.pose().pose = {-800.0F, 300.0F, 0.2F};
   }
-  // The worst pause a full collection of this heap costs (incremental steps run inside ticks
-  // and are part of the tick figures above).
+  // The worst pause a full collection of this heap costs, beside the incremental steps between
+  // ticks (gc_step_cpu_*) that play actually runs.
   std::vector<double> gc;
   std::vector<double> gcCpu;
   for (int i = 0; i < 20; ++i) {
@@ -106,6 +112,7 @@ void BM_TeamTick(benchmark::State& state) {
       world.beginTick(++n);
       engine.tick(world.input(), requests);
       world.endTick(requests);
+      engine.collectStep();
     }
     const double c0 = threadCpuUs();
     gc.push_back(engine.collectGarbage());
@@ -113,6 +120,7 @@ void BM_TeamTick(benchmark::State& state) {
   }
   percentileCounters(state, gc, "full_gc_wall_");
   percentileCounters(state, gcCpu, "full_gc_cpu_");
+  percentileCounters(state, stepCpu, "gc_step_cpu_");
   percentileCounters(state, us, "wall_");
   percentileCounters(state, cpu, "cpu_");
   state.counters["heap_peak_kib"] = static_cast<double>(engine.heap().peak()) / 1024.0;

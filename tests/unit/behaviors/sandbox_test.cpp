@@ -1,6 +1,8 @@
 // Sandbox, budgets, memory cap, read-only world, seeded random numbers.
 #include <gmock/gmock.h>
 
+#include <cstdio>
+
 #include "lua_test_support.hpp"
 
 namespace trot::behaviors {
@@ -125,6 +127,25 @@ TEST(Budget, MemoryCapTurnsIntoAnError) {
   EXPECT_TRUE(r.engine->error().memory);
   EXPECT_LE(r.engine->heap().peak(), 1024U * 1024U);
   EXPECT_GT(r.engine->heap().refusals(), 0U);
+}
+
+// The collector runs between ticks (collectStep), not inside them: garbage piles up while only
+// ticks run, and the steps keep the heap near its live size.
+TEST(Collector, RunsBetweenTicksAndKeepsTheHeapBounded) {
+  const std::string garbage = each("local t = {}\nfor i = 1, 200 do t[i] = {i, tostring(i)} end");
+  ScriptRun stepped;
+  ASSERT_TRUE(stepped.load(garbage)) << stepped.engine->error().text();
+  ScriptRun unstepped;
+  ASSERT_TRUE(unstepped.load(garbage)) << unstepped.engine->error().text();
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_TRUE(stepped.tick()) << stepped.engine->error().text();
+    stepped.engine->collectStep();
+    ASSERT_TRUE(unstepped.tick()) << unstepped.engine->error().text();
+  }
+  std::printf("heap after 300 ticks: %zu KiB with the steps, %zu KiB without\n",
+              stepped.engine->heap().used() / 1024, unstepped.engine->heap().used() / 1024);
+  EXPECT_LT(stepped.engine->heap().used(), 512U * 1024U);
+  EXPECT_GT(unstepped.engine->heap().used(), 3U * stepped.engine->heap().used());
 }
 
 TEST(World, IsReadOnly) {

@@ -15,12 +15,15 @@ class CappedAllocator {
   std::size_t peak() const { return peak_; }
   std::size_t limit() const { return limit_; }
   std::size_t refusals() const { return refusals_; }
+  // Bytes handed out so far, freed or not: what drives the collector's work.
+  std::size_t allocated() const { return allocated_; }
 
  private:
   std::size_t limit_;
   std::size_t used_ = 0;
   std::size_t peak_ = 0;
   std::size_t refusals_ = 0;
+  std::size_t allocated_ = 0;
 };
 
 }  // namespace trot::behaviors

@@ -69,6 +69,11 @@ class LuaEngine {
   void setRecordCalls(bool on) { recordCalls_ = on; }
   // A full garbage collection now; returns its cost-clock duration in µs (the worst GC pause).
   double collectGarbage();
+  // The collector does not run inside ticks (it is stopped after load): this is its
+  // incremental step for what the ticks since the last step allocated, called between ticks so
+  // that the pause can be measured and budgeted apart from the behaviour. Lua's emergency
+  // collection still runs inside a tick if the heap cap is reached.
+  void collectStep();
   const CappedAllocator& heap() const { return *heap_; }
   const EngineLimits& limits() const { return limits_; }
 
@@ -88,6 +93,7 @@ class LuaEngine {
   Rng* rng_;
   std::unique_ptr<CappedAllocator> heap_;
   lua_State* L_ = nullptr;
+  std::size_t allocatedAtStep_ = 0;  // heap_->allocated() at the last collectStep()
   std::vector<std::string> dirs_;
   std::string entry_;
   ScriptError error_;
