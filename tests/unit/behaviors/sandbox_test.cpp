@@ -133,9 +133,12 @@ TEST(Budget, MemoryCapTurnsIntoAnError) {
 // ticks run, and the steps keep the heap near its live size.
 TEST(Collector, RunsBetweenTicksAndKeepsTheHeapBounded) {
   const std::string garbage = each("local t = {}\nfor i = 1, 200 do t[i] = {i, tostring(i)} end");
+  // The wall-clock backstop is lifted: a tick preempted on a loaded test machine must not abort.
   ScriptRun stepped;
+  stepped.limits.tickWallUs = 10'000'000;
   ASSERT_TRUE(stepped.load(garbage)) << stepped.engine->error().text();
   ScriptRun unstepped;
+  unstepped.limits.tickWallUs = 10'000'000;
   ASSERT_TRUE(unstepped.load(garbage)) << unstepped.engine->error().text();
   for (int i = 0; i < 300; ++i) {
     ASSERT_TRUE(stepped.tick()) << stepped.engine->error().text();

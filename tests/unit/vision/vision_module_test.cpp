@@ -7,6 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <new>
+#include <string>
+
+#include <unistd.h>
 
 #include "trot/framework/config.hpp"
 #include "trot/representations/frame.hpp"
@@ -47,8 +50,11 @@ struct Harness {
   }
 };
 
+// One file per test process: ctest runs these tests in parallel, and a shared name let one test
+// read the table while another was rewriting it.
 std::string writeTable() {
-  const auto path = (std::filesystem::temp_directory_path() / "trot_vision_module.ctab").string();
+  const auto path =
+      (std::filesystem::temp_directory_path() / ("trot_vision_module_" + std::to_string(getpid()) + ".ctab")).string();
   saveColorTable(path, testing::paletteTable());
   return path;
 }
