@@ -151,23 +151,40 @@ Eigen::Isometry3d cameraInBody(const RobotModel& model, const JointArray& angles
   return headInBody(model, angles) * Eigen::Translation3d(model.head.camera);
 }
 
-BodyPose bodyPoseFromFeet(const RobotModel& model, const JointArray& angles) {
-  // Least-squares plane z = a + b x + c y through the feet, in the body frame.
-  Eigen::Matrix<double, 4, 3> a;
-  Eigen::Vector4d z;
-  for (Leg leg : kLegs) {
-    const Eigen::Vector3d foot = footPosition(model, leg, angles);
-    const auto i = static_cast<Eigen::Index>(legIndex(leg));
-    a.row(i) << 1.0, foot.x(), foot.y();
-    z[i] = foot.z();
+Eigen::Vector3d supportPlane(const std::array<Eigen::Vector3d, hal::kLegCount>& feet,
+                             std::array<double, hal::kLegCount>* clearance) {
+  const Eigen::Vector3d& lf = feet[legIndex(Leg::LF)];
+  const Eigen::Vector3d& rf = feet[legIndex(Leg::RF)];
+  const Eigen::Vector3d& lh = feet[legIndex(Leg::LH)];
+  const Eigen::Vector3d& rh = feet[legIndex(Leg::RH)];
+  const std::array<Eigen::Vector3d, 4> mid = {(lf + rf) / 2.0, (lh + rh) / 2.0, (lf + lh) / 2.0, (rf + rh) / 2.0};
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& m : mid) {
+    const Eigen::Vector3d row(1.0, m.x(), m.y());
+    normal += row * row.transpose();
+    rhs += row * m.z();
   }
-  const Eigen::Matrix3d normal = a.transpose() * a;
-  const Eigen::Vector3d coefficients = normal.ldlt().solve(a.transpose() * z);
+  Eigen::Vector3d plane = normal.ldlt().solve(rhs);
+  std::array<double, hal::kLegCount> over{};
+  double lowest = 1e300;
+  for (std::size_t l = 0; l < hal::kLegCount; ++l) {
+    over[l] = feet[l].z() - (plane[0] + plane[1] * feet[l].x() + plane[2] * feet[l].y());
+    lowest = std::min(lowest, over[l]);
+  }
+  plane[0] += lowest;
+  if (clearance != nullptr)
+    for (std::size_t l = 0; l < hal::kLegCount; ++l) (*clearance)[l] = over[l] - lowest;
+  return plane;
+}
+
+BodyPose bodyPoseFromFeet(const RobotModel& model, const JointArray& angles) {
+  const Eigen::Vector3d coefficients = supportPlane(footPositions(model, angles));
   const Eigen::Vector3d up = Eigen::Vector3d(-coefficients[1], -coefficients[2], 1.0).normalized();
   BodyPose pose;
   pose.pitch = std::asin(std::clamp(-up.x(), -1.0, 1.0));
   pose.roll = std::atan2(up.y(), up.z());
-  // The plane passes through (0, 0, a) in the body frame; the body centre sits above it.
+  // The plane passes through (0, 0, c0) in the body frame; the body centre sits above it.
   pose.height = -coefficients[0] * up.z();
   return pose;
 }

@@ -4,42 +4,12 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Dense>
-
 namespace trot::motion {
-namespace {
-
-// Each foot's height over the plane through the midpoints of the front, hind, left and right
-// pairs of feet (body frame). In a trot each of those pairs holds one stance and one swing foot
-// (the diagonals alternate), so all four midpoints are half a lift over the carpet and the plane
-// is parallel to it whatever the stride; the stance feet are then the lowest over it and a swing
-// foot is higher by its lift. Raw body-frame heights would mix in the body's pitch (the hind
-// legs stand longer than the front ones), a plane through the feet themselves the stride.
-std::array<double, hal::kLegCount> clearances(const std::array<Eigen::Vector3d, hal::kLegCount>& feet) {
-  const auto& lf = feet[legIndex(Leg::LF)];
-  const auto& rf = feet[legIndex(Leg::RF)];
-  const auto& lh = feet[legIndex(Leg::LH)];
-  const auto& rh = feet[legIndex(Leg::RH)];
-  const std::array<Eigen::Vector3d, 4> mid = {(lf + rf) / 2.0, (lh + rh) / 2.0, (lf + lh) / 2.0, (rf + rh) / 2.0};
-  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& m : mid) {
-    const Eigen::Vector3d row(1.0, m.x(), m.y());
-    a += row * row.transpose();
-    b += row * m.z();
-  }
-  const Eigen::Vector3d plane = a.ldlt().solve(b);
-  std::array<double, hal::kLegCount> out{};
-  for (std::size_t l = 0; l < hal::kLegCount; ++l)
-    out[l] = feet[l].z() - (plane[0] + plane[1] * feet[l].x() + plane[2] * feet[l].y());
-  return out;
-}
-
-}  // namespace
 
 Pose2 LegOdometry::update(const JointArray& measured) {
   const std::array<Eigen::Vector3d, hal::kLegCount> feet = footPositions(model_, measured);
-  const std::array<double, hal::kLegCount> clear = clearances(feet);
+  std::array<double, hal::kLegCount> clear{};
+  supportPlane(feet, &clear);
   bool finite = true;
   for (const Eigen::Vector3d& f : feet) finite = finite && f.allFinite();
   Pose2 delta;

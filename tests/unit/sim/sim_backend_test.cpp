@@ -116,3 +116,44 @@ TEST(SimBackend, SensorsGiveTheCameraPoseTheWorldRendersFrom) {
   const Eigen::Vector3d axis = Eigen::AngleAxisd(-r.theta, Eigen::Vector3d::UnitZ()) * rotation.col(0);
   EXPECT_LT(std::acos(std::clamp(axis.dot(firmware.linear().col(0)), -1.0, 1.0)), 0.015);  // IMU and encoder noise
 }
+
+// Walking too: the camera's height comes from the carpet under the stance feet (the plane
+// through all four feet floated half a lift up: 4.5 mm low on average, 9 mm at worst).
+TEST(SimBackend, WalkingTheSensorsGiveTheCameraPoseTheWorldRendersFrom) {
+  SimBackend b(lockstep(), loadField(defaultFieldPath()));
+  const motion::RobotModel& model = b.world().robotModel();
+  motion::WalkEngine walk(model, motion::WalkParameters{});
+  hal::JointTargets t;
+  motion::JointArray a = walk.standPose();
+  t.stiffness.fill(1.0F);
+  double sumDz = 0, maxDz = 0, sumAx = 0, maxAx = 0; int n = 0;
+  for (int i = 0; i < 1200; ++i) {
+    walk.step({200.0F, 0.0F, 0.3F}, 0.005F, a);
+    a[0] = -0.3F; a[1] = 0.4F;
+    std::copy(a.begin(), a.end(), t.angles.begin());
+    b.jointActuators().write(t);
+    b.advance();
+    if (i < 400) continue;
+    hal::JointSensorFrame joints;
+    b.jointSensors().waitFrame(joints, 0);
+    motion::JointArray angles{};
+    std::copy(joints.angles.begin(), joints.angles.end(), angles.begin());
+    motion::BodyPose body = motion::bodyPoseFromFeet(model, angles);
+    double pitch = 0.0, roll = 0.0;
+    motion::tiltFromAccelerometer(b.imu().read().acceleration, pitch, roll);
+    body.pitch = pitch; body.roll = roll;
+    const Eigen::Isometry3d firmware = motion::cameraInGround(model, angles, body);
+    const CameraView truth = b.world().camera(0);
+    const SimRobot& r = b.world().robot(0);
+    const double dz = firmware.translation().z() - truth.position[2];
+    Eigen::Matrix3d rotation;
+    for (int i2 = 0; i2 < 3; ++i2) for (int j = 0; j < 3; ++j) rotation(i2, j) = truth.rotation[static_cast<std::size_t>(3 * i2 + j)];
+    const Eigen::Vector3d axis = Eigen::AngleAxisd(-r.theta, Eigen::Vector3d::UnitZ()) * rotation.col(0);
+    const double ax = std::acos(std::clamp(axis.dot(firmware.linear().col(0)), -1.0, 1.0));
+    sumDz += dz; maxDz = std::max(maxDz, std::abs(dz)); sumAx += ax; maxAx = std::max(maxAx, ax); ++n;
+  }
+  EXPECT_NEAR(sumDz / n, 0.0, 1.0);
+  EXPECT_LT(maxDz, 6.0);
+  EXPECT_LT(sumAx / n, 0.01);  // IMU and encoder noise
+  EXPECT_LT(maxAx, 0.04);
+}

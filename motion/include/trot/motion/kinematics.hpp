@@ -53,7 +53,15 @@ struct BodyPose {
   double roll = 0.0;    // rad, left side up positive
   double height = 0.0;  // mm, body centre above the ground
 };
-// The body's pose over the ground from the plane through the four feet (least squares).
+// The carpet in the body frame, z = c0 + c1 x + c2 y (mm): the least-squares plane through the
+// midpoints of the front, hind, left and right pairs of feet, moved down to the lowest foot. In
+// a trot each pair holds one stance and one swing foot, so the midpoints are all half a lift up
+// and the plane is the carpet under the stance feet whatever the stride; standing, it is the
+// plane through the feet. (A plane through the feet themselves would float half a lift up and
+// tilt with the stride.) `clearance`, if given, gets each foot's height over it (>= 0).
+Eigen::Vector3d supportPlane(const std::array<Eigen::Vector3d, hal::kLegCount>& feet,
+                             std::array<double, hal::kLegCount>* clearance = nullptr);
+// The body's pose over the ground from supportPlane() of the feet.
 BodyPose bodyPoseFromFeet(const RobotModel& model, const JointArray& angles);
 // Body pitch and roll from an accelerometer reading (m/s^2, body frame, at rest).
 bool tiltFromAccelerometer(const std::array<float, 3>& acceleration, double& pitch, double& roll);
