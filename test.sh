@@ -6,4 +6,4 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 "$root/toolchain/build.sh" host
 cd "$root"
 ctest --preset host "$@"
-"$root/toolchain/cross-test.sh"  # aarch64 build, unit tests under qemu, package, deploy test (TROT_SKIP_CROSS=1 skips)
+"$root/toolchain/cross-test.sh"  # aarch64 and armhf builds, unit tests under qemu, packages; aarch64 deploy and HIL tests (TROT_SKIP_CROSS=1 skips)
