@@ -5,11 +5,11 @@
 # 60 s and 2 kidnaps each (about 5 s wall each):
 # - ball error while seen within 2 m: median <= 100 mm on every seed (measured 37-64 mm; seed 4,
 #   not run here, 80 mm);
-# - self-localisation works at all: the mean over the seeds of the median position error
-#   <= 600 mm and of the median heading error <= 10 deg (measured 233 mm and 4.0 deg; one seed
-#   alone can reach 700 mm / 18 deg; the issue's 100 mm / 5 deg mean is not met);
-# - at least 3 of the 6 kidnaps are recovered (error under 200 mm for 1 s) before the run ends
-#   (measured 6 of 6; within 5 s only some are).
+# - self-localisation: the mean over the seeds of the median position error <= 200 mm and of
+#   the median heading error <= 5 deg (measured 53 mm and 1.4 deg after the leg odometry and
+#   camera pitch fixes; 233 mm and 4.0 deg before);
+# - at least 5 of the 6 kidnaps are recovered (error under 200 mm for 1 s) before the run ends
+#   (measured 6 of 6).
 set -euo pipefail
 trot="$1"
 work="$(mktemp -d)"
@@ -33,7 +33,7 @@ for s in 1 2 3; do
   echo "seed $s: ball median $ball mm ($counted cycles), pos median $(fig pos_err_median_mm) mm, heading median $(fig heading_err_median_deg) deg"
 done
 pos="$(awk -v a="$posSum" 'BEGIN { print a / 3 }')"; head="$(awk -v a="$headSum" 'BEGIN { print a / 3 }')"
-le "$pos" 600 || fail "mean median position error $pos mm, expected <= 600"
-le "$head" 10 || fail "mean median heading error $head deg, expected <= 10"
-[[ "$recovered" -ge 3 ]] || fail "$recovered of 6 kidnaps recovered, expected >= 3"
+le "$pos" 200 || fail "mean median position error $pos mm, expected <= 200"
+le "$head" 5 || fail "mean median heading error $head deg, expected <= 5"
+[[ "$recovered" -ge 5 ]] || fail "$recovered of 6 kidnaps recovered, expected >= 5"
 echo "ok: mean median position error $pos mm, heading $head deg, $recovered of 6 kidnaps recovered"

@@ -4,13 +4,13 @@ namespace trot::worldmodel {
 
 void declareWorldModelConfig(ConfigSchema& s) {
   s.addInt("worldmodel.particles", 200, 10, 5000, "self-localisation particles (allocated once at start-up)");
-  s.addDouble("worldmodel.odometry_trans_noise", 0.4, 0.0, 2.0,
-              "self-localisation motion noise: translation sigma per mm walked (covers odometry scale errors)");
-  s.addDouble("worldmodel.odometry_rot_noise", 0.4, 0.0, 2.0,
+  s.addDouble("worldmodel.odometry_trans_noise", 0.3, 0.0, 2.0,
+              "self-localisation motion noise: translation sigma per mm walked (covers slip)");
+  s.addDouble("worldmodel.odometry_rot_noise", 0.1, 0.0, 2.0,
               "self-localisation motion noise: rotation sigma per rad turned");
   s.addDouble(
       "worldmodel.odometry_scale", 1.0, 0.1, 3.0,
-      "factor on the odometry delta before the motion model (a walk whose odometry over- or under-states its motion)");
+      "factor on the odometry delta before the motion model (1.0: the leg odometry needs none in the simulator)");
   s.addDouble("worldmodel.line_point_max_range_mm", 1500.0, 0.0, 9000.0, "line points farther than this are not used");
   s.addDouble("worldmodel.reset_fit_threshold", 0.35, 0.0, 1.0,
               "sensor resetting also when the mean per-observation fit is below this (0: only augmented MCL)");

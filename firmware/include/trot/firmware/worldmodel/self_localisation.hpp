@@ -17,11 +17,11 @@ struct LocalisationParams {
   int particles = 200;
   // Motion noise (sigma) = base + gain * motion, per update.
   float transNoiseBase = 2.0F;     // mm
-  float transNoisePerMm = 0.40F;   // mm per mm travelled (the simulated walk's odometry
-                                   // was measured 1.6x the true motion: see README)
+  float transNoisePerMm = 0.30F;   // mm per mm travelled (leg odometry is off by about 14 %
+                                   // per second in the simulator, mostly the carpet's slip: README)
   float transNoisePerRad = 20.0F;  // mm per rad turned
   float rotNoiseBase = 0.004F;     // rad
-  float rotNoisePerRad = 0.40F;    // rad per rad turned
+  float rotNoisePerRad = 0.10F;    // rad per rad turned (about 4 % per second measured)
   float rotNoisePerMm = 0.0004F;   // rad per mm travelled
   // Observation noise used when a percept gives none (or less).
   float bearingSigma = 0.08F;           // rad
