@@ -11,12 +11,14 @@ chosen opponent (blue, default the built-in chaser), and what they show:
 
     python3 tools/match_figures.py --trot build/play/bin/trot --matches 3 --minutes 2
     python3 tools/match_figures.py --trot build/play/bin/trot --matches 3 --minutes 2 --team-loss 1
+    python3 tools/match_figures.py --trot build/host/bin/trot --matches 10 --minutes 10 --jobs 2 --threads 1
 
 The Lua wall-clock tick budget is raised to --tick-wall-us (default 200 ms) so that preemption on
 a loaded shared host does not abort ticks (aborts are still counted and printed). Exit status 0;
 the figures are for the README, the ctest asserts only what holds reliably.
 """
 import argparse
+import concurrent.futures
 import csv
 import json
 import math
@@ -55,6 +57,8 @@ def run_match(args, seed, out):
            "--set", "behavior.lua.log_stats_at_exit=true"]
     for s in args.set:
         cmd += ["--set", s]
+    if args.threads > 0:
+        cmd += ["--threads", str(args.threads)]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit(f"{' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
@@ -70,6 +74,21 @@ def run_match(args, seed, out):
     return summary, lua
 
 
+def row(seed, out, summary, lua, red, everyone, totals, lua_all):
+    r, b = summary["score"]["red"], summary["score"]["blue"]
+    og = sum(1 for g in summary["goals"] if g["team"] == "red" and g["own_goal"])
+    kicks = {"red": 0, "blue": 0}
+    for robot in summary["robots"]:
+        kicks[robot["team"]] += robot["kicks"]
+    s, o, a = crowding(os.path.join(out, "track.csv"), red, everyone)
+    for key, value in (("gf", r), ("ga", b), ("own", og), ("wins", r > b), ("draws", r == b), ("losses", r < b),
+                       ("samples", s), ("own_ok", o), ("all_ok", a)):
+        totals[key] += int(value)
+    lua_all += [j for j in lua if j["team"] == 1]
+    print(f"| {seed} | {r} | {b} | {og} | {kicks['red']} | {kicks['blue']} | {100.0 * o / max(1, s):.1f} % | "
+          f"{100.0 * a / max(1, s):.1f} % | {summary.get('realtime_factor', 0):.2f}x |", flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--trot", default="build/play/bin/trot")
@@ -82,35 +101,32 @@ def main():
     ap.add_argument("--tick-wall-us", type=int, default=200000)
     ap.add_argument("--out", default="match_figures_out")
     ap.add_argument("--set", action="append", default=[], help="extra firmware config override")
+    ap.add_argument("--jobs", type=int, default=1, help="matches run side by side")
+    ap.add_argument("--threads", type=int, default=0, help="trot match --threads (0: its default)")
     args = ap.parse_args()
 
     n = args.players
     red, everyone = list(range(n)), list(range(2 * n))
-    wins = draws = losses = gf = ga = own = 0
-    samples = own_ok = all_ok = 0
+    totals = dict.fromkeys(("wins", "draws", "losses", "gf", "ga", "own", "samples", "own_ok", "all_ok"), 0)
     lua_all = []
     print(f"Lua (red) vs {args.opponent} (blue): {args.matches} matches of {args.minutes} min, "
           f"team-message loss {args.team_loss:g}, seeds {args.seed}..{args.seed + args.matches - 1}")
     print("| seed | red (Lua) | blue | own goals for red | red kicks | blue kicks | <= 2 Lua robots within 50 cm | <= 2 robots within 50 cm | realtime |")
     print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
-    for i in range(args.matches):
-        seed = args.seed + i
-        out = os.path.join(args.out, f"seed{seed}")
+    seeds = [args.seed + i for i in range(args.matches)]
+    outs = {seed: os.path.join(args.out, f"seed{seed}") for seed in seeds}
+    for out in outs.values():
         os.makedirs(out, exist_ok=True)
-        summary, lua = run_match(args, seed, out)
-        r, b = summary["score"]["red"], summary["score"]["blue"]
-        gf, ga = gf + r, ga + b
-        og = sum(1 for g in summary["goals"] if g["team"] == "red" and g["own_goal"])
-        own += og
-        wins, draws, losses = wins + (r > b), draws + (r == b), losses + (r < b)
-        kicks = {"red": 0, "blue": 0}
-        for robot in summary["robots"]:
-            kicks[robot["team"]] += robot["kicks"]
-        s, o, a = crowding(os.path.join(out, "track.csv"), red, everyone)
-        samples, own_ok, all_ok = samples + s, own_ok + o, all_ok + a
-        lua_all += [j for j in lua if j["team"] == 1]
-        print(f"| {seed} | {r} | {b} | {og} | {kicks['red']} | {kicks['blue']} | {100.0 * o / max(1, s):.1f} % | "
-              f"{100.0 * a / max(1, s):.1f} % | {summary.get('realtime_factor', 0):.2f}x |")
+    # Matches are independent and each is deterministic in its seed, so they may run side by
+    # side (--jobs); rows are printed in seed order as each one's turn comes.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        futures = {seed: pool.submit(run_match, args, seed, outs[seed]) for seed in seeds}
+        for seed in seeds:
+            out = outs[seed]
+            summary, lua = futures[seed].result()
+            row(seed, out, summary, lua, red, everyone, totals, lua_all)
+    wins, draws, losses, gf, ga, own, samples, own_ok, all_ok = (
+        totals[k] for k in ("wins", "draws", "losses", "gf", "ga", "own", "samples", "own_ok", "all_ok"))
     print(f"series: Lua {wins} wins, {draws} draws, {losses} losses; goals {gf} : {ga} "
           f"({own} of the Lua goals were own goals of the opponent)")
     print(f"at most two Lua robots within 50 cm of the ball: {100.0 * own_ok / max(1, samples):.1f} % of "
