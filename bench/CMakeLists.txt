@@ -8,8 +8,13 @@ foreach(area_dir ${areas})
       add_executable(trot_bench_${area} ${sources})
       target_link_libraries(trot_bench_${area} PRIVATE trot_firmware trot_vision trot_motion trot_behaviors
         trot_hal trot_sim benchmark::benchmark ${OpenCV_LIBS})
-      target_compile_definitions(trot_bench_${area} PRIVATE TROT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      target_compile_definitions(trot_bench_${area} PRIVATE TROT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                 TROT_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
       trot_apply_warnings(trot_bench_${area})
     endif()
   endif()
 endforeach()
+# The match benchmark times the `trot` executable itself.
+if(TARGET trot_bench_match AND TARGET trot)
+  add_dependencies(trot_bench_match trot)
+endif()
