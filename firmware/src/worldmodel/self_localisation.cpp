@@ -107,6 +107,21 @@ void SelfLocalisation::predict(const Pose2& d) {
     p.pose.x = std::clamp(p.pose.x, -limitX, limitX);
     p.pose.y = std::clamp(p.pose.y, -limitY, limitY);
   }
+  // Remembered landmarks move in the robot frame by the inverse of the motion.
+  const float cd = std::cos(d.theta);
+  const float sd = std::sin(d.theta);
+  for (auto& r : recent_) {
+    if (r.key < 0) continue;
+    if (r.hasPoint) {
+      const float px = r.point.x - d.x;
+      const float py = r.point.y - d.y;
+      r.point = {cd * px + sd * py, -sd * px + cd * py};
+      r.observation.bearing = std::atan2(r.point.y, r.point.x);
+      if (r.observation.distance > 0.0F) r.observation.distance = std::max(1.0F, std::hypot(r.point.x, r.point.y));
+    } else {
+      r.observation.bearing = wrapAngle(r.observation.bearing - d.theta);
+    }
+  }
   // Between observations the estimate follows the odometry.
   estimate_.pose = applyMotion(estimate_.pose, d);
 }
@@ -165,17 +180,97 @@ Pose2 SelfLocalisation::poseFromObservation(const Observation& o) {
   return pose;
 }
 
+void SelfLocalisation::remember(const Landmark& l, const Observation& o) {
+  const int key = static_cast<int>(l.type) * 64 + static_cast<int>(l.id);
+  Recent* slot = nullptr;
+  for (auto& r : recent_)
+    if (r.key == key) slot = &r;
+  if (slot == nullptr)
+    for (auto& r : recent_)
+      if (slot == nullptr || r.key < 0 || (slot->key >= 0 && r.age > slot->age)) slot = &r;
+  slot->observation = o;
+  slot->key = key;
+  slot->age = 0;
+  const float distance = o.distance > 0.0F ? o.distance : l.distanceMm;
+  slot->hasPoint = std::isfinite(distance) && distance > 0.0F && distance <= params_.maxDistanceMm;
+  if (slot->hasPoint) slot->point = {distance * std::cos(o.bearing), distance * std::sin(o.bearing)};
+}
+
+// Poses from pairs of remembered landmarks, each checked against all remembered ones (bearing
+// and distance errors within 3 sigma on average); at most pairPoses_.size(), best first.
+void SelfLocalisation::computePairPoses() {
+  pairCount_ = 0;
+  std::array<float, 8> scores{};
+  const float limitX = field_.halfLength() + field_.fringeEnd;
+  const float limitY = field_.halfWidth() + field_.fringeSide;
+  int solves = 0;
+  for (const auto& a : recent_) {
+    if (a.key < 0 || !(a.observation.distance > 0.0F)) continue;
+    for (const auto& b : recent_) {
+      if (b.key < 0 || &a == &b || solves >= 8) continue;
+      const Vec2 ta = a.observation.target;
+      const Vec2 tb = b.observation.target;
+      if (std::hypot(ta.x - tb.x, ta.y - tb.y) < 300.0F) continue;
+      ++solves;
+      std::array<Pose2, 2> candidates{};
+      const int n = posesFromTwoLandmarks(ta, a.observation.bearing, a.observation.distance, tb,
+                                          b.observation.bearing, candidates.data(), 2);
+      for (int i = 0; i < n; ++i) {
+        const Pose2 c = candidates[static_cast<std::size_t>(i)];
+        if (std::fabs(c.x) > limitX || std::fabs(c.y) > limitY) continue;
+        float score = 0.0F;
+        int terms = 0;
+        for (const auto& r : recent_) {
+          if (r.key < 0) continue;
+          const Observation& o = r.observation;
+          const float dx = o.target.x - c.x;
+          const float dy = o.target.y - c.y;
+          const float e = wrapAngle(detail::fastAtan2(dy, dx) - c.theta - o.bearing) / o.bearingSigma;
+          score += e * e;
+          ++terms;
+          if (o.distance > 0.0F) {
+            const float ed = (o.distance - std::sqrt(dx * dx + dy * dy)) / o.distanceSigma;
+            score += ed * ed;
+            ++terms;
+          }
+        }
+        score /= static_cast<float>(std::max(1, terms));
+        if (score > 9.0F) continue;
+        // Insert by score.
+        int at = pairCount_;
+        if (at == static_cast<int>(pairPoses_.size())) {
+          if (score >= scores[static_cast<std::size_t>(at - 1)]) continue;
+          --at;
+        } else {
+          ++pairCount_;
+        }
+        while (at > 0 && scores[static_cast<std::size_t>(at - 1)] > score) {
+          scores[static_cast<std::size_t>(at)] = scores[static_cast<std::size_t>(at - 1)];
+          pairPoses_[static_cast<std::size_t>(at)] = pairPoses_[static_cast<std::size_t>(at - 1)];
+          --at;
+        }
+        scores[static_cast<std::size_t>(at)] = score;
+        pairPoses_[static_cast<std::size_t>(at)] = c;
+      }
+    }
+  }
+}
+
 void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePointPercepts& linePoints) {
   observations_.clear();
+  for (auto& r : recent_)
+    if (r.key >= 0 && ++r.age > params_.pairMemory) r.key = -1;
   int bad = 0;
   int total = 0;
   for (const Landmark& l : landmarks.landmarks) {
     ++total;
     Observation o;
-    if (toObservation(l, o))
+    if (toObservation(l, o)) {
       observations_.push_back(o);
-    else
+      remember(l, o);
+    } else {
       ++bad;
+    }
   }
   // Line points: a spread of at most maxLinePoints valid ones.
   const std::size_t lineCount = linePoints.points.size();
@@ -292,6 +387,23 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   smoothedFit_ += 0.2F * (fit - smoothedFit_);
   computeEstimate(smoothedFit_, badFraction);
 
+  // Landmark pairs: when resetting, and every pairEvery updates to catch a wrong cluster that
+  // fits this frame's few observations well.
+  if (!observations_.empty() && params_.pairMemory > 0 &&
+      (resetFraction > 0.0F ||
+       (params_.pairInject > 0.0F && updates_ % static_cast<std::uint64_t>(std::max(1, params_.pairEvery)) == 0))) {
+    computePairPoses();
+    bool agrees = pairCount_ == 0;
+    for (int i = 0; i < pairCount_ && !agrees; ++i) {
+      const Pose2& q = pairPoses_[static_cast<std::size_t>(i)];
+      agrees = std::hypot(q.x - estimate_.pose.x, q.y - estimate_.pose.y) <= params_.pairAgreeMm &&
+               std::fabs(wrapAngle(q.theta - estimate_.pose.theta)) <= params_.pairAgreeRad;
+    }
+    if (!agrees) resetFraction = std::max(resetFraction, std::min(params_.pairInject, params_.maxResetFraction));
+  } else {
+    pairCount_ = 0;
+  }
+
   // Low-variance resampling into the scratch set, with the reset share drawn from observations.
   const std::size_t size = particles_.size();
   // Line points alone never reset: the field is full of lines, and poses drawn uniformly that
@@ -309,7 +421,13 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     target += step;
   }
   for (std::size_t i = kept; i < size; ++i) {
-    if (!observations_.empty())
+    if (pairCount_ > 0 && rng_.uniform() < static_cast<double>(params_.pairShare)) {
+      const Pose2& q = pairPoses_[rng_.below(static_cast<std::size_t>(pairCount_))];
+      scratch_[i] = {{q.x + params_.pairSpreadMm * detail::quickNormal(rng_),
+                      q.y + params_.pairSpreadMm * detail::quickNormal(rng_),
+                      wrapAngle(q.theta + params_.pairSpreadRad * detail::quickNormal(rng_))},
+                     1.0F};
+    } else if (!observations_.empty())
       scratch_[i] = {poseFromObservation(observations_[rng_.below(observations_.size())]), 1.0F};
     else
       scratch_[i] = {{rng_.uniformf(-field_.halfLength(), field_.halfLength()),

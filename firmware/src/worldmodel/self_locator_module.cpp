@@ -45,6 +45,10 @@ class SelfLocator final : public Module {
     p.transNoisePerMm = static_cast<float>(env.config.getDouble("worldmodel.odometry_trans_noise"));
     p.rotNoisePerRad = static_cast<float>(env.config.getDouble("worldmodel.odometry_rot_noise"));
     p.linePointMaxRange = static_cast<float>(env.config.getDouble("worldmodel.line_point_max_range_mm"));
+    p.linePointSigma = static_cast<float>(env.config.getDouble("worldmodel.line_point_sigma_mm"));
+    p.linePointSigmaPerMm = static_cast<float>(env.config.getDouble("worldmodel.line_point_sigma_per_mm"));
+    p.pairMemory = static_cast<int>(env.config.getInt("worldmodel.pair_memory"));
+    p.pairInject = static_cast<float>(env.config.getDouble("worldmodel.pair_inject"));
     p.resetFitThreshold = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_threshold"));
     return p;
   }

@@ -11,9 +11,18 @@ void declareWorldModelConfig(ConfigSchema& s) {
   s.addDouble(
       "worldmodel.odometry_scale", 1.0, 0.1, 3.0,
       "factor on the odometry delta before the motion model (1.0: the leg odometry needs none in the simulator)");
-  s.addDouble("worldmodel.line_point_max_range_mm", 1500.0, 0.0, 9000.0, "line points farther than this are not used");
+  s.addDouble("worldmodel.line_point_max_range_mm", 2000.0, 0.0, 9000.0, "line points farther than this are not used");
+  s.addDouble("worldmodel.line_point_sigma_mm", 30.0, 1.0, 1000.0,
+              "line point noise (distance to the nearest line) at range 0, mm");
+  s.addDouble("worldmodel.line_point_sigma_per_mm", 0.06, 0.0, 1.0,
+              "line point noise growth per mm of range");
   s.addDouble("worldmodel.reset_fit_threshold", 0.35, 0.0, 1.0,
               "sensor resetting also when the mean per-observation fit is below this (0: only augmented MCL)");
+  s.addInt("worldmodel.pair_memory", 25, 0, 250,
+           "updates a landmark is remembered for poses from landmark pairs (0: no pair resets)");
+  s.addDouble("worldmodel.pair_inject", 0.0, 0.0, 1.0,
+              "share of the particles reset around landmark-pair poses when none is near the estimate (0: off; 0.1 made "
+              "rare jumps to a wrong pair pose)");
   s.addString("worldmodel.ball_method", "two-sets", {"two-sets", "two-sets-literal", "pos", "pos-vel", "kalman"},
               "ball tracker (Jolly Pochie 3.3 variants, or the Kalman filter)");
   s.addInt("worldmodel.ball_samples", 300, 10, 5000, "samples per set of the Monte-Carlo ball tracker");

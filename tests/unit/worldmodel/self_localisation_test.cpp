@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -103,6 +104,73 @@ double positionError(const RobotPose& e, const Pose2& truth) {
 // Stated bound: from a uniform prior, within 20 updates the error is under 150 mm. The odometry
 // here is exact, so the motion noise is the one for a well-calibrated walk (0.1 per mm and per
 // rad), not the default that covers the simulated walk's 1.6x odometry error.
+// Hand-computed: a beacon at (1000, 0) seen straight ahead at 1000 mm and a landmark at
+// (0, 1000) seen at +90 deg. The robot is at a - 1000 (cos t, sin t) and (0, 1000) must lie at
+// t + 90 deg: 1 - cos t + sin t = 0, so t = 0 or t = -90 deg, and t = -90 deg puts the second
+// landmark behind (bearing 180 deg, not 90). The only pose is (0, 0, 0).
+TEST(ObservationModel, PoseFromTwoLandmarksHandComputed) {
+  std::array<Pose2, 2> out{};
+  const int n = posesFromTwoLandmarks({1000.0F, 0.0F}, 0.0F, 1000.0F, {0.0F, 1000.0F}, kPi / 2, out.data(), 2);
+  ASSERT_GE(n, 1);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(out[static_cast<std::size_t>(i)].x, 0.0F, 1.0F);
+    EXPECT_NEAR(out[static_cast<std::size_t>(i)].y, 0.0F, 1.0F);
+    EXPECT_NEAR(out[static_cast<std::size_t>(i)].theta, 0.0F, 1e-3F);
+  }
+  // A beacon and a goal post from an arbitrary pose: the pose is among the solutions, and every
+  // solution reproduces both measurements.
+  const Pose2 truth{-500.0F, 300.0F, 0.3F};
+  const Vec2 a = field().beacons[0].position;
+  const Vec2 b = field().goals[1].leftPost();
+  const int m = posesFromTwoLandmarks(a, expectedBearing(truth, a), expectedDistance(truth, a), b,
+                                      expectedBearing(truth, b), out.data(), 2);
+  ASSERT_GE(m, 1);
+  bool found = false;
+  for (int i = 0; i < m; ++i) {
+    const Pose2& q = out[static_cast<std::size_t>(i)];
+    found = found || (std::hypot(q.x - truth.x, q.y - truth.y) < 1.0F && std::fabs(q.theta - truth.theta) < 1e-3F);
+    EXPECT_NEAR(wrapAngle(expectedBearing(q, a) - expectedBearing(truth, a)), 0.0F, 1e-3F);
+    EXPECT_NEAR(expectedDistance(q, a), expectedDistance(truth, a), 1.0F);
+    EXPECT_NEAR(wrapAngle(expectedBearing(q, b) - expectedBearing(truth, b)), 0.0F, 1e-3F);
+  }
+  EXPECT_TRUE(found);
+  // No distance, or non-finite input: no pose.
+  EXPECT_EQ(posesFromTwoLandmarks(a, 0.1F, 0.0F, b, 0.2F, out.data(), 2), 0);
+  EXPECT_EQ(posesFromTwoLandmarks(a, std::numeric_limits<float>::quiet_NaN(), 900.0F, b, 0.2F, out.data(), 2), 0);
+}
+
+// A kidnapped robot that sees a beacon and then, half a second later (after turning its head,
+// i.e. a body turn here), a goal post: the pair gives the pose, remembered across the frames and
+// moved by the odometry, and the reset draws particles there.
+TEST(SelfLocalisation, LandmarkPairSeenApartGivesThePose) {
+  SelfLocalisation loc(field(), {}, 5);
+  loc.resetTo({1500.0F, -900.0F, 0.0F}, 50.0F, 0.05F);  // confidently somewhere else
+  Pose2 truth{-700.0F, 500.0F, 1.0F};
+  const Vec2 beacon = field().beacons[0].position;
+  const Vec2 post = field().goals[0].rightPost();
+  LandmarkPercepts first;
+  first.landmarks.push_back({LandmarkType::Beacon, 0, expectedBearing(truth, beacon), expectedDistance(truth, beacon),
+                             0.02F, 50.0F, 1.0F});
+  loc.update(first, {});
+  for (int i = 0; i < 10; ++i) {
+    const Pose2 turn{20.0F, 0.0F, 0.25F};
+    truth = applyMotion(truth, turn);
+    loc.predict(turn);
+    loc.update({}, {});
+  }
+  LandmarkPercepts second;
+  second.landmarks.push_back({LandmarkType::GoalPostRight, 0, expectedBearing(truth, post), 0.0F, 0.02F, 0.0F, 1.0F});
+  loc.update(second, {});
+  ASSERT_GE(loc.pairPoseCount(), 1);
+  double best = 1e9;
+  for (int i = 0; i < loc.pairPoseCount(); ++i)
+    best = std::min(best, static_cast<double>(std::hypot(loc.pairPose(i).x - truth.x, loc.pairPose(i).y - truth.y)));
+  EXPECT_LT(best, 50.0);
+  int near = 0;
+  for (const auto& p : loc.particles()) near += std::hypot(p.pose.x - truth.x, p.pose.y - truth.y) < 200.0F ? 1 : 0;
+  EXPECT_GT(near, 10);
+}
+
 TEST(SelfLocalisation, ConvergesFromUniformPriorWithin20Updates) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     LocalisationParams params;

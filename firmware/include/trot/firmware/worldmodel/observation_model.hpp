@@ -58,4 +58,52 @@ inline float gaussianLikelihood(float error, float sigma, float floor) {
   return floor + (1.0F - floor) * std::exp(-0.5F * z * z);
 }
 
+// Poses from two landmarks: landmark a seen at bearingA and distance distanceA, landmark b at
+// bearingB (bearing only). The robot is on the circle of radius distanceA around a; the heading
+// theta puts it at a - distanceA (cos(theta + bearingA), sin(theta + bearingA)), and b must then
+// appear at bearingB. The roots in theta of that bearing error are found by a scan over the
+// circle and bisection (usually one or two). Writes at most `capacity` poses, returns how many.
+inline int posesFromTwoLandmarks(Vec2 a, float bearingA, float distanceA, Vec2 b, float bearingB, Pose2* out,
+                                 int capacity) {
+  constexpr float kPi = std::numbers::pi_v<float>;
+  if (!(distanceA > 0.0F) || !std::isfinite(distanceA) || !std::isfinite(bearingA) || !std::isfinite(bearingB))
+    return 0;
+  auto position = [&](float theta) {
+    return Vec2{a.x - distanceA * std::cos(theta + bearingA), a.y - distanceA * std::sin(theta + bearingA)};
+  };
+  auto error = [&](float theta) {
+    const Vec2 p = position(theta);
+    return wrapAngle(std::atan2(b.y - p.y, b.x - p.x) - theta - bearingB);
+  };
+  constexpr int kSteps = 48;
+  int count = 0;
+  float t0 = -kPi;
+  float e0 = error(t0);
+  for (int i = 1; i <= kSteps && count < capacity; ++i) {
+    const float t1 = -kPi + 2.0F * kPi * static_cast<float>(i) / static_cast<float>(kSteps);
+    const float e1 = error(t1);
+    // A sign change of the error, not its jump from +pi to -pi.
+    if ((e0 <= 0.0F) != (e1 <= 0.0F) && std::fabs(e0 - e1) < kPi) {
+      float lo = t0, hi = t1, elo = e0;
+      for (int k = 0; k < 20; ++k) {
+        const float mid = 0.5F * (lo + hi);
+        const float em = error(mid);
+        if ((em <= 0.0F) == (elo <= 0.0F)) {
+          lo = mid;
+          elo = em;
+        } else {
+          hi = mid;
+        }
+      }
+      const float theta = 0.5F * (lo + hi);
+      const Vec2 p = position(theta);
+      // Too close to b, its bearing says nothing.
+      if (std::hypot(b.x - p.x, b.y - p.y) > 100.0F) out[count++] = {p.x, p.y, wrapAngle(theta)};
+    }
+    t0 = t1;
+    e0 = e1;
+  }
+  return count;
+}
+
 }  // namespace trot::worldmodel

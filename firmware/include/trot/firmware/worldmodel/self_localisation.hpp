@@ -3,6 +3,7 @@
 // beacon (bearing + distance), goal post and goal centre (bearing) and field-line point
 // observations, and sensor resetting (augmented MCL: short- and long-term likelihood averages)
 // so that a kidnapped robot recovers.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -26,9 +27,9 @@ struct LocalisationParams {
   // Observation noise used when a percept gives none (or less).
   float bearingSigma = 0.08F;           // rad
   float distanceSigmaFraction = 0.15F;  // of the distance
-  float linePointSigma = 50.0F;         // mm, distance to the nearest line, at range 0 ...
-  float linePointSigmaPerMm = 0.12F;    // ... growing with the range (projection errors grow)
-  float linePointMaxRange = 1500.0F;    // mm; farther line points are not used
+  float linePointSigma = 30.0F;         // mm, distance to the nearest line, at range 0 ...
+  float linePointSigmaPerMm = 0.06F;    // ... growing with the range (projection errors grow)
+  float linePointMaxRange = 2000.0F;    // mm; farther line points are not used
   int maxLinePoints = 10;               // line points used per frame (spread over the set)
   float linePointsWorth = 3.0F;         // one frame's line points count as this many independent
                                         // observations (they share the frame's projection error)
@@ -43,6 +44,18 @@ struct LocalisationParams {
   float maxResetFraction = 0.5F;    // of the particles, per update
   float resetFitThreshold = 0.35F;  // below this mean per-observation fit, reset as well
   float resetSpread = 80.0F;        // mm, noise on poses drawn from observations
+  // Poses from pairs of landmarks seen within the last pairMemory updates (a beacon's bearing
+  // and distance with any other landmark's bearing fix the pose, up to one or two solutions):
+  // reset particles are drawn around them (pairShare of the reset), and when none of them is
+  // near the estimate (pairAgreeMm / pairAgreeRad), at least pairInject of the set is reset.
+  int pairMemory = 25;            // updates (about 1 s)
+  float pairShare = 0.75F;
+  float pairInject = 0.0F;        // off: 0.1 recovered as well but made rare jumps (README)
+  float pairAgreeMm = 400.0F;
+  float pairAgreeRad = 0.4F;
+  float pairSpreadMm = 50.0F;
+  float pairSpreadRad = 0.05F;
+  int pairEvery = 8;              // updates between checks while not resetting
   float keepClusterRatio = 0.5F;    // the estimate stays with the cluster at the previous
                                     // estimate while it holds this share of the best one's weight
 };
@@ -63,6 +76,9 @@ class SelfLocalisation {
   int particleCount() const { return static_cast<int>(particles_.size()); }
   std::uint64_t rejectedObservations() const { return rejected_; }
   std::uint64_t resetParticles() const { return resetCount_; }
+  // Poses from landmark pairs found at the last check (diagnostics and tests).
+  int pairPoseCount() const { return pairCount_; }
+  const Pose2& pairPose(int i) const { return pairPoses_[static_cast<std::size_t>(i)]; }
 
   struct Particle {
     Pose2 pose;
@@ -87,7 +103,16 @@ class SelfLocalisation {
     float bearingScale = 0.0F;   // 1 / (2 sigma^2)
     float distanceScale = 0.0F;  // 0: bearing only
   };
+  struct Recent {
+    Observation observation;
+    Vec2 point{};  // the landmark in the robot frame, when some distance is known
+    bool hasPoint = false;
+    int key = -1;  // type * 64 + id; -1: empty slot
+    int age = 0;   // updates since seen
+  };
   bool toObservation(const Landmark& landmark, Observation& out) const;
+  void remember(const Landmark& landmark, const Observation& observation);
+  void computePairPoses();
   Pose2 poseFromObservation(const Observation& observation);
   void computeEstimate(float fit, float badFraction, bool aroundBest = true);
   void buildLineMap();
@@ -107,6 +132,9 @@ class SelfLocalisation {
   float wSlow_ = 0.0F;
   float wFast_ = 0.0F;
   float smoothedFit_ = 0.0F;
+  std::array<Recent, 12> recent_{};
+  std::array<Pose2, 8> pairPoses_{};
+  int pairCount_ = 0;
   RobotPose estimate_;
   bool estimateValid_ = false;  // computed from weighted particles at least once
   std::uint64_t rejected_ = 0;
