@@ -5,11 +5,12 @@
 # 60 s and 2 kidnaps each (about 5 s wall each):
 # - ball error while seen within 2 m: median <= 100 mm on every seed (measured 37-64 mm; seed 4,
 #   not run here, 80 mm);
-# - self-localisation: the mean over the seeds of the median position error <= 200 mm and of
-#   the median heading error <= 5 deg (measured 53 mm and 1.4 deg after the leg odometry and
-#   camera pitch fixes; 233 mm and 4.0 deg before);
-# - at least 5 of the 6 kidnaps are recovered (error under 200 mm for 1 s) before the run ends
-#   (measured 6 of 6).
+# - self-localisation: the mean over the seeds of the median position error <= 100 mm and of
+#   the median heading error <= 5 deg (measured 30 mm and 1.1 deg with the landmark-pair resets
+#   and the retuned line points; 53 mm and 1.4 deg before them; 233 mm and 4.0 deg before the
+#   leg odometry and camera pitch fixes);
+# - at least 5 of the 6 kidnaps are recovered (error under 200 mm for 1 s) within 5 s
+#   (measured 6 of 6, the slowest 4.8 s; before the pair resets 5 of 6 before the run ended).
 set -euo pipefail
 trot="$1"
 work="$(mktemp -d)"
@@ -29,11 +30,11 @@ for s in 1 2 3; do
   le 100 "$counted" || fail "seed $s: ball_counted_cycles = $counted, expected >= 100"
   posSum="$(awk -v a="$posSum" -v b="$(fig pos_err_median_mm)" 'BEGIN { print a + b }')"
   headSum="$(awk -v a="$headSum" -v b="$(fig heading_err_median_deg)" 'BEGIN { print a + b }')"
-  recovered=$((recovered + $(awk '$1 ~ /^kidnap[0-9]+_recovery_s$/ && $2 >= 0 { n++ } END { print n + 0 }' "$out/figures.txt")))
+  recovered=$((recovered + $(awk '$1 ~ /^kidnap[0-9]+_recovery_s$/ && $2 >= 0 && $2 <= 5 { n++ } END { print n + 0 }' "$out/figures.txt")))
   echo "seed $s: ball median $ball mm ($counted cycles), pos median $(fig pos_err_median_mm) mm, heading median $(fig heading_err_median_deg) deg"
 done
 pos="$(awk -v a="$posSum" 'BEGIN { print a / 3 }')"; head="$(awk -v a="$headSum" 'BEGIN { print a / 3 }')"
-le "$pos" 200 || fail "mean median position error $pos mm, expected <= 200"
+le "$pos" 100 || fail "mean median position error $pos mm, expected <= 100"
 le "$head" 5 || fail "mean median heading error $head deg, expected <= 5"
-[[ "$recovered" -ge 5 ]] || fail "$recovered of 6 kidnaps recovered, expected >= 5"
-echo "ok: mean median position error $pos mm, heading $head deg, $recovered of 6 kidnaps recovered"
+[[ "$recovered" -ge 5 ]] || fail "$recovered of 6 kidnaps recovered within 5 s, expected >= 5"
+echo "ok: mean median position error $pos mm, heading $head deg, $recovered of 6 kidnaps recovered within 5 s"
