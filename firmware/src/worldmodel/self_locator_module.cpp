@@ -49,6 +49,7 @@ class SelfLocator final : public Module {
     p.linePointSigmaPerMm = static_cast<float>(env.config.getDouble("worldmodel.line_point_sigma_per_mm"));
     p.pairMemory = static_cast<int>(env.config.getInt("worldmodel.pair_memory"));
     p.pairInject = static_cast<float>(env.config.getDouble("worldmodel.pair_inject"));
+    p.linePointsWorth = static_cast<float>(env.config.getDouble("worldmodel.line_points_worth"));
     p.resetFitThreshold = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_threshold"));
     return p;
   }

@@ -18,6 +18,8 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "line point noise growth per mm of range");
   s.addDouble("worldmodel.reset_fit_threshold", 0.35, 0.0, 1.0,
               "sensor resetting also when the mean per-observation fit is below this (0: only augmented MCL)");
+  s.addDouble("worldmodel.line_points_worth", 3.0, 0.1, 10.0,
+              "one frame's line points together count as this many independent observations");
   s.addInt("worldmodel.pair_memory", 25, 0, 250,
            "updates a landmark is remembered for poses from landmark pairs (0: no pair resets)");
   s.addDouble("worldmodel.pair_inject", 0.0, 0.0, 1.0,
