@@ -9,17 +9,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace {
 
 void BM_Match(benchmark::State& state) {
   const auto minutes = state.range(0);
   const auto out = std::filesystem::temp_directory_path() / ("trot_bench_match_" + std::to_string(minutes));
-  const std::string command = std::string(TROT_BIN_DIR) + "/trot match --seed 1 --minutes " +
-                              std::to_string(minutes) + " --out " + out.string() + " > /dev/null 2>&1";
+  const std::string command = std::string(TROT_BIN_DIR) + "/trot match --seed 1 --minutes " + std::to_string(minutes) +
+                              " --out " + out.string() + " > /dev/null 2>&1";
   nlohmann::json timing;
   for (auto _ : state) {
     if (std::system(command.c_str()) != 0) {

@@ -18,3 +18,15 @@ done
 grep -q "final score: red" "$work/a.stdout"
 grep -q '"threads": 2' "$work/b/timing.json"
 diff <(grep -v realtime_factor "$work/a/summary.json") <(grep -v realtime_factor "$work/b/summary.json")
+# Self-localisation during play is in the summary, for both teams, and is sane: the robots know
+# where they are (a frame or sign mistake would put them metres off).
+python3 - "$work/a/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+for team in ("red", "blue"):
+    loc = s["localization"][team]
+    assert loc["samples"] > 0, (team, loc)
+    assert loc["mean_mm"] < 400 and loc["heading_mean_deg"] < 15, (team, loc)
+assert all("localization" in r for r in s["robots"])
+print("localization during play:", s["localization"])
+PY

@@ -14,12 +14,14 @@
 
 #include "command_registry.hpp"
 #include "match_failures.hpp"
+#include "match_localization.hpp"
 #include "match_network.hpp"
 #include "match_report.hpp"
 #include "match_stepper.hpp"
 #include "trot/hal/bridge_server.hpp"
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/runtime.hpp"
+#include "trot/representations/world.hpp"
 #include "trot/sim/referee.hpp"
 #include "trot/sim/sim_backend.hpp"
 
@@ -56,6 +58,13 @@ struct Player {
   std::string removedReason;                   // set when an external robot left the match
   double removedAt = -1.0;
 };
+
+// Self-localisation during play, pooled per team over its in-process robots.
+nlohmann::json localizationByTeam(const tools::LocalizationTally& tally, sim::World& world) {
+  std::vector<int> red, blue;
+  for (int i = 0; i < world.robotCount(); ++i) (world.robot(i).team == sim::Uniform::Red ? red : blue).push_back(i);
+  return {{"red", tally.pooledJson(red)}, {"blue", tally.pooledJson(blue)}};
+}
 
 // Waits for the external firmware processes. Each says its team number (red 1, blue 2) and
 // player; the world index is red 1..N, then blue 1..N.
@@ -210,6 +219,7 @@ int runMatch(const MatchOptions& o) {
   for (auto& p : players)
     if (p.runtime) inProcess.push_back({p.backend.get(), p.runtime.get()});
   tools::RobotStepper stepper(std::move(inProcess), o.threads);
+  tools::LocalizationTally localization(world.robotCount(), o.minutes * 600.0 + 600.0);
   const auto stepsPerFrame = static_cast<std::uint64_t>(std::max<std::int64_t>(1, config.getInt("cognition.period_ms") / config.getInt("motion.period_ms")));
   const auto wallStart = std::chrono::steady_clock::now();
   const double expected = o.minutes * 60.0 + 2 * (refOptions.initialSeconds + refOptions.readySeconds + refOptions.setSeconds);
@@ -260,6 +270,15 @@ int runMatch(const MatchOptions& o) {
     simTime += dt;
     ++step;
     if (referee.state() == protocol::gc::State::Playing) track.addHeat(field, world.ballX(), world.ballY());
+    if (step % 20 == 0 && referee.state() == protocol::gc::State::Playing) {
+      for (int i = 0; i < world.robotCount(); ++i) {
+        const Player& p = players[static_cast<std::size_t>(i)];
+        const sim::SimRobot& r = world.robot(i);
+        if (!p.runtime || r.removed) continue;
+        const RobotPose& pose = p.runtime->cognition().blackboard().get<RobotPose>();
+        localization.add(i, simTime, r.x, r.y, r.theta, pose.pose.x, pose.pose.y, pose.pose.theta);
+      }
+    }
     if (step % 20 == 0) {
       tools::TrackSample s;
       s.t = simTime;
@@ -314,6 +333,7 @@ int runMatch(const MatchOptions& o) {
       robot["watchdog_trips"] = runtime.watchdogTrips();
       robot["gamecontroller"] = stats.value("gamecontroller", nlohmann::json::object());
       robot["health"] = stats.value("health", nlohmann::json::object());
+      robot["localization"] = localization.robotJson(i);
     }
     if (!player.removedReason.empty()) {
       const nlohmann::json gone = {{"team", robot["team"]}, {"player", r.player}, {"time_s", std::round(player.removedAt * 1000.0) / 1000.0},
@@ -339,6 +359,7 @@ int runMatch(const MatchOptions& o) {
       {"failures", o.failures},
       {"gamecontroller_returns", referee.returnsAccepted()},
       {"robots", robots},
+      {"localization", localizationByTeam(localization, world)},
       // Wall-clock: the one field that differs between runs of the same seed.
       {"realtime_factor", std::round(simTime / wall * 100.0) / 100.0}};
   std::ofstream(std::filesystem::path(o.out) / "summary.json") << summary.dump(2) << "\n";

@@ -161,9 +161,10 @@ Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t
     const auto code = static_cast<std::size_t>(c);
     for (int q = 0; q < 256; ++q) {
       const double light = static_cast<double>(q) / kLightSteps, chroma = std::min(light, 1.0);
-      shade_[code][static_cast<std::size_t>(q)] = Shade{static_cast<std::int16_t>(std::floor(yuv[0] * light)),
-                                                        static_cast<std::int16_t>(std::floor((yuv[1] - 128.0) * chroma)),
-                                                        static_cast<std::int16_t>(std::floor((yuv[2] - 128.0) * chroma)), 0};
+      shade_[code][static_cast<std::size_t>(q)] =
+          Shade{static_cast<std::int16_t>(std::floor(yuv[0] * light)),
+                static_cast<std::int16_t>(std::floor((yuv[1] - 128.0) * chroma)),
+                static_cast<std::int16_t>(std::floor((yuv[2] - 128.0) * chroma)), 0};
     }
   };
   set(SymbolicColor::None, 150, 150, 155);  // the hall beyond the carpet

@@ -1,5 +1,7 @@
 // The Lua heap: size classes, the cap, block reuse, and a random workload checked against a
 // shadow copy of every block's bytes.
+#include "trot/behaviors/capped_allocator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -7,7 +9,6 @@
 #include <map>
 #include <vector>
 
-#include "trot/behaviors/capped_allocator.hpp"
 #include "trot/util/rng.hpp"
 
 namespace trot::behaviors {

@@ -60,11 +60,11 @@ struct Scene {
 enum class ObjectKind : std::uint8_t { Ball, Goal, Beacon, Robot };
 struct VisibleObject {
   ObjectKind kind = ObjectKind::Ball;
-  int index = 0;                          // goal 0/1, beacon index, robot index
-  std::array<double, 3> position{};       // mm, field frame: ball centre, goal centre, beacon/robot base
-  double u = 0.0;                          // pixel where `position` projects (may lie outside the image)
+  int index = 0;                     // goal 0/1, beacon index, robot index
+  std::array<double, 3> position{};  // mm, field frame: ball centre, goal centre, beacon/robot base
+  double u = 0.0;                    // pixel where `position` projects (may lie outside the image)
   double v = 0.0;
-  int pixels = 0;                          // labelled pixels of this object in the image
+  int pixels = 0;  // labelled pixels of this object in the image
 };
 struct VisibleObjects {
   std::array<VisibleObject, 32> objects{};
@@ -72,10 +72,10 @@ struct VisibleObjects {
 };
 
 struct RenderOptions {
-  double noiseY = 4.0;      // amplitude of the per-pixel luma noise (uniform, +-)
+  double noiseY = 4.0;  // amplitude of the per-pixel luma noise (uniform, +-)
   double noiseUV = 2.0;
   double lightingVariation = 0.15;  // fraction of brightness that varies across the field
-  bool blur = true;         // 3-tap horizontal blur, as from a cheap lens
+  bool blur = true;                 // 3-tap horizontal blur, as from a cheap lens
 };
 
 class Renderer {
@@ -94,8 +94,8 @@ class Renderer {
     double cosYaw = 1.0;
     double sinYaw = 0.0;
     SymbolicColor colour = SymbolicColor::White;
-    int object = -1;  // index into the frame's visible-object candidates
-    int beacon = -1;  // for beacon cylinders: which beacon, for its bands
+    int object = -1;                     // index into the frame's visible-object candidates
+    int beacon = -1;                     // for beacon cylinders: which beacon, for its bands
     int u0 = 0, u1 = 0, v0 = 0, v1 = 0;  // screen rectangle that may contain it
     // Per frame: the camera in the solid's frame (box: turned by -yaw; others: relative to the
     // centre) and the constant term of the quadric (sphere, cylinder).
@@ -106,8 +106,8 @@ class Renderer {
   void buildSolids(const Scene& scene, const CameraView& camera, VisibleObjects& visible);
   // One image row: the ground (or the hall or the sky) under every pixel, then each solid whose
   // screen rectangle covers the row, nearest hit wins (a depth test per pixel).
-  void traceRow(const std::array<double, 3>& origin, const std::array<double, 3>& base, const std::array<double, 3>& step,
-                int v, int w);
+  void traceRow(const std::array<double, 3>& origin, const std::array<double, 3>& base,
+                const std::array<double, 3>& step, int v, int w);
   // The hall lighting at a field point, clamped to the carpet's edge (objects take the lighting
   // of the carpet below them).
   float lightAt(double x, double y) const;
