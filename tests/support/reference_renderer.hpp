@@ -83,7 +83,6 @@ class ReferenceRenderer {
   void buildSolids(const Scene& scene, const CameraView& camera, VisibleObjects& visible);
   void castRay(const std::array<double, 3>& origin, const std::array<double, 3>& dir, const int* candidates,
                int candidateCount, Hit& hit) const;
-  SymbolicColor groundColour(double x, double y) const;
   // The carpet precomputed at kGroundCellMm: its colour and the hall lighting, so a ground pixel
   // costs one lookup instead of line tests and trigonometry.
   static constexpr double kGroundCellMm = 10.0;
@@ -133,29 +132,12 @@ inline void ReferenceRenderer::buildGround() {
     for (int i = 0; i < groundW_; ++i) {
       const double x = -extX + (i + 0.5) * kGroundCellMm, y = -extY + (j + 0.5) * kGroundCellMm;
       const auto at = static_cast<std::size_t>(j) * static_cast<std::size_t>(groundW_) + static_cast<std::size_t>(i);
-      groundLabel_[at] = static_cast<std::uint8_t>(groundColour(x, y));
+      groundLabel_[at] = static_cast<std::uint8_t>(carpetColour(field_, lines_, x, y));
       // Hall lighting: brightest over the centre, dimmer towards the corners and the goals.
       groundLight_[at] = static_cast<float>(
           1.0 - var * (0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(x / extX, -1.0, 1.0)) *
                                  std::cos(0.5 * std::numbers::pi * std::clamp(y / extY, -1.0, 1.0))));
     }
-}
-
-inline SymbolicColor ReferenceRenderer::groundColour(double x, double y) const {
-  if (std::abs(x) > field_.halfLength() + field_.fringeEnd || std::abs(y) > field_.halfWidth() + field_.fringeSide)
-    return SymbolicColor::None;
-  const double halfLine = field_.lineWidth / 2.0;
-  const double r = std::hypot(x, y);
-  if (std::abs(r - field_.centerCircleDiameter / 2.0) <= halfLine) return SymbolicColor::White;
-  for (const auto& line : lines_) {
-    const double ax = line.from.x, ay = line.from.y, bx = line.to.x, by = line.to.y;
-    const double dx = bx - ax, dy = by - ay;
-    const double len2 = dx * dx + dy * dy;
-    const double s = len2 > 0.0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0) : 0.0;
-    const double ex = ax + s * dx - x, ey = ay + s * dy - y;
-    if (ex * ex + ey * ey <= halfLine * halfLine) return SymbolicColor::White;
-  }
-  return SymbolicColor::Green;
 }
 
 inline void ReferenceRenderer::buildSolids(const Scene& scene, const CameraView& camera, VisibleObjects& visible) {

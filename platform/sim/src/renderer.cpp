@@ -30,8 +30,8 @@ Byte blendByte(bool take, Byte value, Byte old) {
   return static_cast<Byte>((old & ~mask) | (value & mask));
 }
 
-// The carpet's colour at a field point: a line (or the centre circle) is white, the rest green,
-// and beyond the carpet nothing.
+}  // namespace
+
 SymbolicColor carpetColour(const FieldModel& field, const std::vector<LineSegment>& lines, double x, double y) {
   if (std::abs(x) > field.halfLength() + field.fringeEnd || std::abs(y) > field.halfWidth() + field.fringeSide)
     return SymbolicColor::None;
@@ -48,7 +48,6 @@ SymbolicColor carpetColour(const FieldModel& field, const std::vector<LineSegmen
   }
   return SymbolicColor::Green;
 }
-}  // namespace
 
 CameraView cameraLookingAt(double x, double y, double z, double yaw, double pitch) {
   CameraView c;
@@ -153,7 +152,6 @@ std::uint8_t Renderer::quantiseLight(float light) {
 Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t seed)
     : ground_(sharedGround(field, options.lightingVariation)),
       field_(field),
-      lines_(field.lines()),
       options_(options),
       rng_(Rng::stream(seed, 0x52454E44)) {
   auto set = [&](SymbolicColor c, double r, double g, double b) {

@@ -39,6 +39,10 @@ CameraView cameraLookingAt(double x, double y, double z, double yaw, double pitc
 // False when the point is behind the camera.
 bool project(const CameraView& camera, const std::array<double, 3>& point, double& u, double& v);
 
+// The carpet's colour at a field point: a line (or the centre circle) is white, the rest of the
+// carpet green, beyond it nothing. `lines` is field.lines().
+SymbolicColor carpetColour(const FieldModel& field, const std::vector<LineSegment>& lines, double x, double y);
+
 constexpr std::size_t kMaxSceneRobots = 16;
 enum class Uniform : std::uint8_t { Red, Blue };
 
@@ -138,7 +142,6 @@ class Renderer {
   void shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w);
 
   FieldModel field_;
-  std::vector<LineSegment> lines_;
   RenderOptions options_;
   Rng rng_;
   std::array<Solid, 64> solids_{};
