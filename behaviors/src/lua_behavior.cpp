@@ -138,24 +138,22 @@ class LuaBehavior final : public Module {
                         {"last_error", lastError_},
                         {"last_error_file", lastErrorFile_},
                         {"last_error_line", lastErrorLine_},
-                        {"tick_us_p50", tickTime_.percentileUs(0.50)},
-                        {"tick_us_p99", tickTime_.percentileUs(0.99)},
-                        {"tick_us_max", tickTime_.maxUs()},
-                        {"tick_cpu_us_p50", tickCpu_.percentileUs(0.50)},
-                        {"tick_cpu_us_p99", tickCpu_.percentileUs(0.99)},
-                        {"tick_cpu_us_max", tickCpu_.maxUs()},
                         {"ticks", tickTime_.count()},
-                        {"gc_us_p50", gcTime_.percentileUs(0.50)},
-                        {"gc_us_p99", gcTime_.percentileUs(0.99)},
-                        {"gc_us_max", gcTime_.maxUs()},
-                        {"gc_cpu_us_p50", gcCpu_.percentileUs(0.50)},
-                        {"gc_cpu_us_p99", gcCpu_.percentileUs(0.99)},
-                        {"gc_cpu_us_max", gcCpu_.maxUs()},
                         {"reload_us_last", lastReloadUs_},
                         {"reload_us_max", maxReloadUs_},
                         {"heap_kib_peak", static_cast<double>(active().heap().peak()) / 1024.0},
                         {"folder", settings_.folder},
                         {"running", active().running()}};
+    // <prefix>_p50, _p99, _max, in µs.
+    auto latency = [&j](const std::string& prefix, const LatencyHistogram& h) {
+      j[prefix + "_p50"] = h.percentileUs(0.50);
+      j[prefix + "_p99"] = h.percentileUs(0.99);
+      j[prefix + "_max"] = h.maxUs();
+    };
+    latency("tick_us", tickTime_);
+    latency("tick_cpu_us", tickCpu_);
+    latency("gc_us", gcTime_);
+    latency("gc_cpu_us", gcCpu_);
     return j.dump();
   }
 
