@@ -177,7 +177,9 @@ class LuaBehavior final : public Module {
       motion.walk = requests_.motionSet ? requests_.walk : Pose2{};
       motion.motion = requests_.motion;
       if (requests_.headSet) motion.head = requests_.head;  // the head keeps its last request
-      context.write<TeamMessageFields>() = requests_.team;
+      auto& message = context.write<TeamMessageFields>();
+      message = requests_.team;
+      message.kickTarget = teamFrameOf(world_).point(requests_.team.kickTarget);  // back to the field frame
       auto& leds = context.write<LedRequest>();
       for (std::size_t i = 0; i < kLedCount; ++i)
         if (requests_.ledSet.test(i)) leds.leds[i] = requests_.leds.leds[i];

@@ -63,7 +63,7 @@ int apiWalk(lua_State* L) {
   return 0;
 }
 
-// Turns the field-frame target into a robot-frame velocity: face the target while far, take
+// Turns the team-frame target into a robot-frame velocity: face the target while far, take
 // the target heading when near, and slow the translation while the heading error is large.
 int apiWalkTo(lua_State* L) {
   Requests& r = req(L);
@@ -71,7 +71,7 @@ int apiWalkTo(lua_State* L) {
   const double ty = luaL_checknumber(L, 2);
   const double ttheta = luaL_optnumber(L, 3, 0.0);
   const WorldInput* w = engineOf(L)->currentWorld();
-  const Pose2 pose = (w != nullptr && w->pose != nullptr) ? w->pose->pose : Pose2{};
+  const Pose2 pose = (w != nullptr && w->pose != nullptr) ? teamFrameOf(*w).pose(w->pose->pose) : Pose2{};
   const double dx = tx - static_cast<double>(pose.x);
   const double dy = ty - static_cast<double>(pose.y);
   const double c = std::cos(static_cast<double>(pose.theta));
@@ -328,7 +328,7 @@ constexpr ApiEntry kApi[] = {
     {"walk", apiWalk, "trot.walk(vx, vy=0, vtheta=0)",
      "Walk with this velocity in the robot frame: mm/s forward, mm/s left, rad/s turn. Clamped to 300, 200, 1.5."},
     {"walkTo", apiWalkTo, "dist = trot.walkTo(x, y, theta=0)",
-     "Walk to a field-frame pose (mm, rad): face the target while farther than 400 mm, then take its heading. Returns the distance left (mm)."},
+     "Walk to a team-frame pose (mm, rad; own goal at -x): face the target while farther than 400 mm, then take its heading. Returns the distance left (mm)."},
     {"stand", apiStand, "trot.stand()", "Stand still (also what happens when a tick asks for no motion)."},
     {"motion", apiMotion, "trot.motion(name)",
      "Play a keyframe motion by name (1..31 characters), e.g. a shot chosen by shots.select()."},
@@ -336,7 +336,7 @@ constexpr ApiEntry kApi[] = {
     {"lookAt", apiLookAt, "trot.lookAt(x, y)", "Point the head at a ground point in the robot frame (mm)."},
     {"headScan", apiHeadScan, "trot.headScan(pattern=0)", "Run head scan pattern 0..255 (0: wide side-to-side ball search)."},
     {"team", apiTeam, "trot.team{role=, modifiedBallDistance=, chasing=, strategy=, formationPosition=, intention=, kickX=, kickY=}",
-     "Set team message fields (TeamMessageFields); they persist until changed. Unknown fields are an error."},
+     "Set team message fields (TeamMessageFields); they persist until changed. kickX, kickY: team frame. Unknown fields are an error."},
     {"led", apiLed, "trot.led(index, r, g, b)", "Set LED 1..8 to a colour with components 0..1."},
     {"log", apiLog, "trot.log(...)", "Log a line (info) through the robot's log, like print's arguments."},
     {"warn", apiWarn, "trot.warn(...)", "Log a warning line."},

@@ -160,24 +160,25 @@ constexpr WorldField kFields[] = {
     {"time", "number", "cycle time in s (FrameInfo.time)"},
     {"cycle", "integer", "cognition cycle counter"},
     {"role", "string", "own role as the script last set it with trot.team{role=}: goalie, attacker, supporter, defender, none"},
-    {"self.x, self.y, self.theta", "number", "own pose in the field frame (mm, rad)"},
+    {"self.x, self.y, self.theta", "number", "own pose in the team frame (mm, rad): x towards the goal the team attacks, own goal at -x"},
     {"self.confidence", "number", "pose confidence 0..1"},
     {"self.player, self.team", "integer", "player and team number"},
     {"ball.seen", "boolean", "seen in this frame"},
     {"ball.x, ball.y", "number", "own ball estimate in the robot frame (mm)"},
-    {"ball.fieldX, ball.fieldY", "number", "own ball estimate in the field frame (mm)"},
+    {"ball.fieldX, ball.fieldY", "number", "own ball estimate in the team frame (mm)"},
     {"ball.vx, ball.vy", "number", "ball velocity, robot frame, mm per frame (BallModel.velocity)"},
     {"ball.distance, ball.bearing", "number", "mm and rad from the robot"},
     {"ball.age", "number", "s since last seen"},
     {"ball.confidence", "number", "0..1; 0 when nothing provides a ball model"},
     {"teamBall.valid", "boolean", "the team's fused ball is usable"},
-    {"teamBall.x, teamBall.y, teamBall.vx, teamBall.vy", "number", "field frame, mm and mm per frame"},
+    {"teamBall.x, teamBall.y, teamBall.vx, teamBall.vy", "number", "team frame, mm and mm per frame"},
     {"teamBall.age, teamBall.confidence, teamBall.contributors", "number", "s, 0..1, robots"},
-    {"teammates[i]", "table", "#world.teammates entries: player, x, y, theta, confidence, ballX, ballY, ballConfidence, ballAge (s), age (s since received), role (string), ballDistance (mm), fallen"},
+    {"teammates[i]", "table", "#world.teammates entries: player, x, y, theta (team frame), confidence, ballX, ballY (team frame), ballConfidence, ballAge (s), age (s since received), role (string), ballDistance (mm), fallen"},
     {"opponents[i]", "table", "#world.opponents robots of the other colour seen this frame: x, y (robot frame, mm), distance, bearing, confidence"},
     {"game.state", "string", "initial, ready, set, playing, finished, standby"},
     {"game.firstHalf, game.ourKickOff, game.penalized, game.fromGameController", "boolean", "from GameState"},
     {"game.secsRemaining, game.secondaryTime, game.ourScore, game.theirScore, game.setPlay", "integer", "from GameState"},
+    {"game.ourColour", "integer", "GameController colour code: 0 blue (defends the sky-blue goal, team frame = field frame), 1 red (defends the yellow goal, team frame = field frame turned by pi)"},
     {"motion.kind, motion.name", "string", "what motion runs: stand, walk, keyframe, safe; keyframe name"},
     {"motion.finished", "boolean", "the keyframe motion has finished"},
 };
@@ -215,6 +216,8 @@ void createWorld(lua_State* L, int refs[], int capacity) {
 
 void fillWorld(lua_State* L, const int refs[], const WorldInput& w) {
   const hal::TimeNs now = w.frame != nullptr ? w.frame->time : 0;
+  // Everything on the field reaches the script in the team frame; robot-frame values as they are.
+  const TeamFrame team = teamFrameOf(w);
   lua_rawgeti(L, LUA_REGISTRYINDEX, refs[kRaw]);
   num(L, "time", seconds(now));
   integer(L, "cycle", w.frame != nullptr ? static_cast<lua_Integer>(w.frame->cycle) : 0);
@@ -223,9 +226,10 @@ void fillWorld(lua_State* L, const int refs[], const WorldInput& w) {
 
   lua_rawgeti(L, LUA_REGISTRYINDEX, refs[kSelf]);
   const RobotPose pose = w.pose != nullptr ? *w.pose : RobotPose{};
-  num(L, "x", f(pose.pose.x));
-  num(L, "y", f(pose.pose.y));
-  num(L, "theta", f(pose.pose.theta));
+  const Pose2 self = team.pose(pose.pose);
+  num(L, "x", f(self.x));
+  num(L, "y", f(self.y));
+  num(L, "theta", f(self.theta));
   num(L, "confidence", f(pose.confidence));
   integer(L, "player", w.identity != nullptr ? w.identity->player : 1);
   integer(L, "team", w.identity != nullptr ? w.identity->team : 1);
@@ -236,8 +240,9 @@ void fillWorld(lua_State* L, const int refs[], const WorldInput& w) {
   flag(L, "seen", ball.seenThisFrame);
   num(L, "x", f(ball.position.x));
   num(L, "y", f(ball.position.y));
-  num(L, "fieldX", f(ball.fieldPosition.x));
-  num(L, "fieldY", f(ball.fieldPosition.y));
+  const Vec2 ballOnField = team.point(ball.fieldPosition);
+  num(L, "fieldX", f(ballOnField.x));
+  num(L, "fieldY", f(ballOnField.y));
   num(L, "vx", f(ball.velocity.x));
   num(L, "vy", f(ball.velocity.y));
   num(L, "distance", std::hypot(f(ball.position.x), f(ball.position.y)));
@@ -249,10 +254,12 @@ void fillWorld(lua_State* L, const int refs[], const WorldInput& w) {
   lua_rawgeti(L, LUA_REGISTRYINDEX, refs[kTeamBall]);
   const TeamBall tb = w.teamBall != nullptr ? *w.teamBall : TeamBall{};
   flag(L, "valid", tb.valid);
-  num(L, "x", f(tb.position.x));
-  num(L, "y", f(tb.position.y));
-  num(L, "vx", f(tb.velocity.x));
-  num(L, "vy", f(tb.velocity.y));
+  const Vec2 teamBallPosition = team.point(tb.position);
+  const Vec2 teamBallVelocity = team.vector(tb.velocity);
+  num(L, "x", f(teamBallPosition.x));
+  num(L, "y", f(teamBallPosition.y));
+  num(L, "vx", f(teamBallVelocity.x));
+  num(L, "vy", f(teamBallVelocity.y));
   num(L, "age", w.teamBall != nullptr ? seconds(tb.age) : 1e9);
   num(L, "confidence", f(tb.confidence));
   integer(L, "contributors", tb.contributors);
@@ -270,6 +277,7 @@ void fillWorld(lua_State* L, const int refs[], const WorldInput& w) {
   integer(L, "secondaryTime", g.secondaryTime);
   integer(L, "ourScore", g.ourScore);
   integer(L, "theirScore", g.theirScore);
+  integer(L, "ourColour", g.ourColour);
   lua_pop(L, 1);
 
   lua_rawgeti(L, LUA_REGISTRYINDEX, refs[kMotion]);
@@ -285,12 +293,14 @@ void fillWorld(lua_State* L, const int refs[], const WorldInput& w) {
       if (mates == kMateCapacity) break;
       lua_rawgeti(L, LUA_REGISTRYINDEX, refs[kMateEntries + mates]);
       integer(L, "player", t.player);
-      num(L, "x", f(t.pose.x));
-      num(L, "y", f(t.pose.y));
-      num(L, "theta", f(t.pose.theta));
+      const Pose2 matePose = team.pose(t.pose);
+      const Vec2 mateBall = team.point(t.ball);
+      num(L, "x", f(matePose.x));
+      num(L, "y", f(matePose.y));
+      num(L, "theta", f(matePose.theta));
       num(L, "confidence", f(t.poseConfidence));
-      num(L, "ballX", f(t.ball.x));
-      num(L, "ballY", f(t.ball.y));
+      num(L, "ballX", f(mateBall.x));
+      num(L, "ballY", f(mateBall.y));
       num(L, "ballConfidence", f(t.ballConfidence));
       num(L, "ballAge", seconds(t.ballAge));
       num(L, "age", seconds(now - t.received));

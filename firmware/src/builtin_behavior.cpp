@@ -42,7 +42,8 @@ class BuiltinBehavior final : public Module {
 
 // The trivial chaser (the opponent the Lua team is measured against): every field robot goes
 // straight for the ball it sees, and when the ball lies in one of the shootable areas it plays
-// the area shot whose direction is nearest the opponent goal. No roles, no team messages, no
+// the area shot whose direction is nearest the opponent goal (its team's, from the GameController
+// colour). No roles, no team messages, no
 // positioning; player 1 is no goalie either. It only searches by turning on the spot.
 class ChaserBehavior final : public Module {
  public:
@@ -90,7 +91,8 @@ class ChaserBehavior final : public Module {
     request.head.mode = HeadMode::LookAtRobotPoint;
     request.head.target = ball.position;
     const float bx = ball.position.x, by = ball.position.y;
-    const float goalX = 2700.0F - pose.x, goalY = -pose.y;
+    const Vec2 goal = teamFrameOf(game).point({2700.0F, 0.0F});  // the goal it attacks, on the field
+    const float goalX = goal.x - pose.x, goalY = goal.y - pose.y;
     const float c = std::cos(pose.theta), s = std::sin(pose.theta);
     const float goalDirection = std::atan2(-s * goalX + c * goalY, c * goalX + s * goalY);
     if (ball.seenThisFrame && motion::shotArea(ball.position).has_value()) {

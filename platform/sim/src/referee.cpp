@@ -7,10 +7,9 @@ namespace trot::sim {
 namespace gc = protocol::gc;
 namespace {
 constexpr double kBroadcastPeriodS = 0.5;  // the GameController sends twice a second
-constexpr std::uint8_t kColourBlue = 0;
-constexpr std::uint8_t kColourRed = 1;
-// Red defends the sky-blue goal at -x and attacks the yellow goal at +x; blue the reverse.
-double ownGoalSign(Uniform team) { return team == Uniform::Red ? -1.0 : 1.0; }
+constexpr std::uint8_t colourOf(Uniform team) { return team == Uniform::Red ? gc::kColourRed : gc::kColourBlue; }
+// The league's rule (trot/protocol/gamecontroller.hpp): blue defends -x, red defends +x.
+double ownGoalSign(Uniform team) { return gc::ownGoalSign(colourOf(team)); }
 }  // namespace
 
 Referee::Referee(World& world, RefereeOptions options) : world_(world), options_(options) {
@@ -19,9 +18,9 @@ Referee::Referee(World& world, RefereeOptions options) : world_(world), options_
   data_.gamePhase = 0;
   data_.firstHalf = 1;
   data_.teams[0].teamNumber = options_.redTeam;
-  data_.teams[0].fieldPlayerColour = data_.teams[0].goalkeeperColour = kColourRed;
+  data_.teams[0].fieldPlayerColour = data_.teams[0].goalkeeperColour = gc::kColourRed;
   data_.teams[1].teamNumber = options_.blueTeam;
-  data_.teams[1].fieldPlayerColour = data_.teams[1].goalkeeperColour = kColourBlue;
+  data_.teams[1].fieldPlayerColour = data_.teams[1].goalkeeperColour = gc::kColourBlue;
   for (auto& team : data_.teams) {
     team.messageBudget = 1200;
     for (std::size_t p = data_.playersPerTeam; p < gc::kMaxPlayers; ++p) team.players[p].penalty = static_cast<std::uint8_t>(gc::Penalty::Substitute);
@@ -46,7 +45,7 @@ void Referee::kickoffPose(const FieldModel& field, Uniform team, int player, boo
   x = own * slot[0] * field.halfLength();
   y = slot[1] * field.halfWidth();
   if (kicking && player == 4) x = own * (field.centerCircleDiameter / 2.0 + 150.0), y = 0.0;
-  theta = team == Uniform::Red ? 0.0 : 3.14159265358979;
+  theta = own < 0.0 ? 0.0 : 3.14159265358979;  // facing the goal it attacks
 }
 
 void Referee::setState(gc::State state) {
@@ -119,7 +118,8 @@ void Referee::checkBall() {
   const double r = f.ballDiameter / 2.0;
   if (std::abs(bx) > f.halfLength() + r && std::abs(by) < f.goals[0].width / 2.0) {
     // Goal: the ball wholly over the goal line between the posts.
-    const Uniform scorer = bx > 0 ? Uniform::Red : Uniform::Blue;
+    const double end = bx > 0.0 ? 1.0 : -1.0;
+    const Uniform scorer = ownGoalSign(Uniform::Red) == end ? Uniform::Blue : Uniform::Red;  // the end's defender concedes
     GoalRecord goal{scorer, matchTime_, 0, false};
     if (world_.lastTouch() >= 0) {
       const SimRobot& toucher = world_.robot(world_.lastTouch());

@@ -50,21 +50,27 @@ struct Robot {
 
 struct Result {
   int goals = 0;
+  int ownGoals = 0;
   double crowdedFraction = 0.0;  // ticks with more than two robots within 500 mm of the ball
   int errors = 0;
 };
 
-Result play(bool teamComm, int ticks, std::uint64_t seed, const LoadSpec& spec) {
+// Blue defends the -x goal; red (colour 1) the +x goal, so everything is mirrored through the
+// centre spot and the scripts must attack -x.
+Result play(bool teamComm, int ticks, std::uint64_t seed, const LoadSpec& spec, std::uint8_t colour = 0) {
   Rng rng(seed);
   std::vector<std::unique_ptr<Robot>> robots;
   const double start[4][2] = {{-2450, 0}, {-1200, 400}, {-600, -600}, {-400, 800}};
+  const double attacks = colour == 1 ? -1.0 : 1.0;  // the end of the goal the team attacks
   for (int p = 1; p <= 4; ++p) {
     robots.push_back(std::make_unique<Robot>(p, &rng));
     Robot& r = *robots.back();
-    r.pose.pose = {static_cast<float>(start[p - 1][0]), static_cast<float>(start[p - 1][1]), 0.0F};
+    r.game.ourColour = colour;
+    r.pose.pose = {static_cast<float>(attacks * start[p - 1][0]), static_cast<float>(attacks * start[p - 1][1]),
+                   attacks > 0.0 ? 0.0F : static_cast<float>(M_PI)};
     EXPECT_TRUE(r.engine.load(spec)) << r.engine.error().text();
   }
-  double bx = 300.0, by = -200.0, bvx = 0.0, bvy = 0.0;
+  double bx = attacks * 300.0, by = attacks * -200.0, bvx = 0.0, bvy = 0.0;
   Result result;
   int crowded = 0;
   for (int t = 1; t <= ticks; ++t) {
@@ -154,8 +160,8 @@ Result play(bool teamComm, int ticks, std::uint64_t seed, const LoadSpec& spec) 
     by += bvy * kDt;
     bvx *= 0.97;
     bvy *= 0.97;
-    if (bx > kHalfLength && std::fabs(by) < 400.0) {
-      ++result.goals;
+    if (std::fabs(bx) > kHalfLength && std::fabs(by) < 400.0) {
+      ++(bx * attacks > 0.0 ? result.goals : result.ownGoals);
       bx = 0.0, by = rng.uniform(-600.0, 600.0), bvx = 0.0, bvy = 0.0;
     }
     if (std::fabs(bx) > kHalfLength) bx = std::copysign(kHalfLength, bx), bvx = -bvx * 0.5;
@@ -185,6 +191,15 @@ TEST(ToyTeam, ScoresAndDoesNotCrowdWithTeamMessages) {
   EXPECT_EQ(r.errors, 0);
   EXPECT_GE(r.goals, 1);
   EXPECT_LE(r.crowdedFraction, 0.10);
+}
+
+// The scripts see the field in their team's frame: as red, the same team attacks the -x goal.
+TEST(ToyTeam, RedTeamAttacksTheOtherEnd) {
+  const Result r = play(true, 4500, 11, teamSpec(), 1);
+  std::cout << "[toy team, red] goals " << r.goals << ", own goals " << r.ownGoals << "\n";
+  EXPECT_EQ(r.errors, 0);
+  EXPECT_GE(r.goals, 1);
+  EXPECT_EQ(r.ownGoals, 0);
 }
 
 TEST(ToyTeam, ScoresAndDoesNotCollapseWithoutTeamMessages) {

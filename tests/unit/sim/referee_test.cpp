@@ -1,4 +1,5 @@
 // Referee rules: the game's states, goals, ball out, penalties, and real GameController bytes.
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "trot/sim/referee.hpp"
@@ -54,8 +55,10 @@ TEST(Referee, KickOffPlacesTeamsInTheirHalves) {
   g.untilPlaying();
   for (int i = 0; i < g.world.robotCount(); ++i) {
     const auto& r = g.world.robot(i);
-    if (r.team == Uniform::Red) EXPECT_LT(r.x, 0.0);
-    else EXPECT_GT(r.x, 0.0);
+    // Blue defends the sky-blue goal at -x, red the yellow goal at +x; each faces the goal it attacks.
+    if (r.team == Uniform::Red) EXPECT_GT(r.x, 0.0);
+    else EXPECT_LT(r.x, 0.0);
+    EXPECT_NEAR(std::cos(r.theta), r.team == Uniform::Red ? -1.0 : 1.0, 1e-9);
   }
   EXPECT_NEAR(g.world.ballX(), 0.0, 1e-6);
 }
@@ -63,7 +66,7 @@ TEST(Referee, KickOffPlacesTeamsInTheirHalves) {
 TEST(Referee, GoalScoresAndRestartsWithKickOffForTheOtherTeam) {
   Game g;
   g.untilPlaying();
-  g.world.placeBall(2800.0, 0.0);  // into the yellow goal: red scores
+  g.world.placeBall(-2800.0, 0.0);  // into the sky-blue goal, blue's: red scores
   g.run(kDt);
   EXPECT_EQ(g.referee->score(Uniform::Red), 1);
   EXPECT_EQ(g.referee->score(Uniform::Blue), 0);
@@ -91,8 +94,8 @@ TEST(Referee, BallOutIsPlacedBackOnTheField) {
 TEST(Referee, IllegalDefenderAndLeavingTheFieldArePenalisedForPenaltyTime) {
   Game g(100.0);
   g.untilPlaying();
-  // Red player 2 (not the goalie) stands in red's own goal box (at -x).
-  g.world.placeRobot(1, -2500.0, 0.0, 0.0);
+  // Red player 2 (not the goalie) stands in red's own goal box (at +x).
+  g.world.placeRobot(1, 2500.0, 0.0, 0.0);
   g.run(1.2);
   ASSERT_EQ(g.referee->penalties().size(), 1U);
   EXPECT_EQ(g.referee->penalties()[0].penalty, gc::Penalty::IllegalPosition);
@@ -103,12 +106,12 @@ TEST(Referee, IllegalDefenderAndLeavingTheFieldArePenalisedForPenaltyTime) {
   EXPECT_EQ(data.teams[0].players[1].penalty, static_cast<int>(gc::Penalty::IllegalPosition));
   EXPECT_GT(data.teams[0].players[1].secsTillUnpenalised, 25);
   // The goalie may stand there.
-  g.world.placeRobot(0, -2500.0, 100.0, 0.0);
+  g.world.placeRobot(0, 2500.0, 100.0, 0.0);
   g.world.placeRobot(5, 1000.0, 2000.0, 0.0);  // blue 2 walks off the field
   g.run(1.2);
   ASSERT_EQ(g.referee->penalties().size(), 2U);
   EXPECT_EQ(g.referee->penalties()[1].penalty, gc::Penalty::LeavingTheField);
   g.run(29.0);
   EXPECT_FALSE(g.world.robot(1).removed);
-  EXPECT_LT(g.world.robot(1).x, 0.0);
+  EXPECT_GT(g.world.robot(1).x, 0.0);  // back in its own half
 }

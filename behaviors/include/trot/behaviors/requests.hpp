@@ -24,12 +24,12 @@ struct Requests {
   MotionKind kind = MotionKind::Stand;
   Pose2 walk;  // mm/s, mm/s, rad/s in the robot frame
   bool walkTo = false;  // the walk came from a walk-to-pose request
-  Pose2 walkTarget;     // field frame, for walkTo
+  Pose2 walkTarget;     // team frame, as the script asked, for walkTo
   MotionName motion{};
   HeadRequest head;
   bool motionSet = false;  // a walk, stand or motion was asked for this tick
   bool headSet = false;
-  TeamMessageFields team;
+  TeamMessageFields team;  // kickTarget in the team frame, as the script set it
   bool teamSet = false;
   LedRequest leds;
   std::bitset<kLedCount> ledSet;

@@ -23,4 +23,10 @@ struct WorldInput {
   PlayerRole role = PlayerRole::None;  // what the script set last tick
 };
 
+// The frame the script sees the field in (x towards the goal its team attacks); without a game
+// state, the field frame.
+inline TeamFrame teamFrameOf(const WorldInput& world) {
+  return world.game != nullptr ? trot::teamFrameOf(*world.game) : TeamFrame{};
+}
+
 }  // namespace trot::behaviors

@@ -2,10 +2,13 @@
 // What the GameController (or, without one, the robot's buttons) says about the game.
 #include <array>
 #include <cstdint>
+#include <numbers>
 
 #include "trot/framework/fields.hpp"
 #include "trot/framework/representation.hpp"
 #include "trot/hal/types.hpp"
+#include "trot/protocol/gamecontroller.hpp"
+#include "trot/representations/geometry.hpp"
 
 namespace trot {
 
@@ -32,6 +35,24 @@ struct GameState {
   TROT_FIELDS(state, firstHalf, ourKickOff, setPlay, secsRemaining, secondaryTime, ourScore, theirScore, ourColour,
               penalized, penalty, secsTillUnpenalised, fromGameController, lastPacket, packetsAccepted, packetsDropped)
 };
+
+// The team frame: the field frame turned so that x points at the goal the team attacks and its own
+// goal lies at -x, the frame strategies are written in. For a team defending +x it is the field
+// frame turned by pi; that turn is its own inverse, so the same calls map field -> team and back.
+struct TeamFrame {
+  float sign = 1.0F;  // +1: the field frame itself; -1: turned by pi
+  Vec2 point(Vec2 p) const { return {sign * p.x, sign * p.y}; }
+  Vec2 vector(Vec2 v) const { return point(v); }
+  Pose2 pose(Pose2 p) const {
+    if (sign > 0.0F) return p;
+    const float turned = p.theta > 0.0F ? p.theta - std::numbers::pi_v<float> : p.theta + std::numbers::pi_v<float>;
+    return {-p.x, -p.y, turned};
+  }
+};
+// From the colour the GameController gives the team (protocol::gc::ownGoalSign has the rule).
+inline TeamFrame teamFrameOf(const GameState& game) {
+  return {protocol::gc::ownGoalSign(game.ourColour) < 0.0 ? 1.0F : -1.0F};
+}
 
 struct RobotIdentity {
   TROT_REPRESENTATION(RobotIdentity);
