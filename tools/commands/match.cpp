@@ -21,6 +21,9 @@
 #include "trot/hal/bridge_server.hpp"
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/runtime.hpp"
+#include "trot/representations/game.hpp"
+#include "trot/representations/motion.hpp"
+#include "trot/representations/percepts.hpp"
 #include "trot/representations/world.hpp"
 #include "trot/sim/referee.hpp"
 #include "trot/sim/sim_backend.hpp"
@@ -220,6 +223,7 @@ int runMatch(const MatchOptions& o) {
     if (p.runtime) inProcess.push_back({p.backend.get(), p.runtime.get()});
   tools::RobotStepper stepper(std::move(inProcess), o.threads);
   tools::LocalizationTally localization(world.robotCount(), o.minutes * 600.0 + 600.0);
+  tools::LocalizationSeries localizationSeries((std::filesystem::path(o.out) / "localization.csv").string());
   const auto stepsPerFrame = static_cast<std::uint64_t>(std::max<std::int64_t>(1, config.getInt("cognition.period_ms") / config.getInt("motion.period_ms")));
   const auto wallStart = std::chrono::steady_clock::now();
   const double expected = o.minutes * 60.0 + 2 * (refOptions.initialSeconds + refOptions.readySeconds + refOptions.setSeconds);
@@ -270,13 +274,27 @@ int runMatch(const MatchOptions& o) {
     simTime += dt;
     ++step;
     if (referee.state() == protocol::gc::State::Playing) track.addHeat(field, world.ballX(), world.ballY());
-    if (step % 20 == 0 && referee.state() == protocol::gc::State::Playing) {
+    if (step % 20 == 0) {
       for (int i = 0; i < world.robotCount(); ++i) {
         const Player& p = players[static_cast<std::size_t>(i)];
         const sim::SimRobot& r = world.robot(i);
-        if (!p.runtime || r.removed) continue;
-        const RobotPose& pose = p.runtime->cognition().blackboard().get<RobotPose>();
-        localization.add(i, simTime, r.x, r.y, r.theta, pose.pose.x, pose.pose.y, pose.pose.theta);
+        if (!p.runtime) continue;
+        const auto& board = p.runtime->cognition().blackboard();
+        const RobotPose& pose = board.get<RobotPose>();
+        const bool playing = referee.state() == protocol::gc::State::Playing;
+        const bool counted = playing && !r.removed &&
+                             localization.add(i, simTime, r.x, r.y, r.theta, pose.pose.x, pose.pose.y, pose.pose.theta);
+        const GameState& game = board.get<GameState>();
+        const Pose2& odometry = board.get<MotionInfo>().odometry;
+        const auto& landmarks = board.get<LandmarkPercepts>();
+        const auto& linePoints = board.get<LinePointPercepts>();
+        tools::LocalizationRow row{simTime, static_cast<int>(referee.state()), r.x, r.y, r.theta, pose.pose.x, pose.pose.y,
+                                   pose.pose.theta, pose.confidence, r.removed, game.penalized, r.fallen,
+                                   static_cast<int>(game.state), static_cast<int>(landmarks.landmarks.size()),
+                                   static_cast<int>(linePoints.points.size()), 0, 0, odometry.x, odometry.y, odometry.theta,
+                                   r.robotContactSteps, counted};
+        tools::countBadPercepts(field, r.x, r.y, r.theta, landmarks, linePoints, row.badLandmarks, row.badLinePoints);
+        localizationSeries.add(i, row);
       }
     }
     if (step % 20 == 0) {
@@ -415,7 +433,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--seed", o->seed, "seed of the whole match");
   cmd->add_option("--minutes", o->minutes, "playing time (two halves)")->check(CLI::Range(0.05, 60.0));
   cmd->add_flag("--realtime", o->realtime, "pace the match to the wall clock");
-  cmd->add_option("--out", o->out, "output folder (summary.json, field.png, heatmap.png, track.csv, red1.log)");
+  cmd->add_option("--out", o->out, "output folder (summary.json, field.png, heatmap.png, track.csv, localization.csv, red1.log)");
   cmd->add_option("--players", o->players, "players per team")->check(CLI::Range(1, 4));
   cmd->add_option("--team-loss", o->teamLoss, "fraction of team messages dropped")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--gc-silence-after", o->gcSilenceAfter, "failure injection: stop GameController packets after this many simulated seconds");

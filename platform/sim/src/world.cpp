@@ -301,6 +301,12 @@ void World::step(double dt) {
         lastTouch_ = i;
       }
     }
+    for (b2ContactEdge* edge = r.body->GetContactList(); edge != nullptr; edge = edge->next) {
+      if (edge->other != ball_ && edge->other->GetType() == b2_dynamicBody && edge->contact->IsTouching()) {
+        ++r.robotContactSteps;
+        break;
+      }
+    }
   }
   time_ += dt;
 }

@@ -59,6 +59,7 @@ struct SimRobot {
   double distanceMm = 0.0;
   int kicks = 0;
   int touches = 0;
+  std::uint64_t robotContactSteps = 0;  // physics steps touching another robot (pushes the legs cannot feel)
   b2Body* body = nullptr;
 };
 
