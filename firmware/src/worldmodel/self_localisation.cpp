@@ -74,6 +74,7 @@ void SelfLocalisation::resetUniform() {
   }
   wSlow_ = wFast_ = 0.0F;
   smoothedFit_ = 0.0F;
+  resetFit_ = -1.0F;
   computeEstimate(0.0F, 0.0F);
   estimateValid_ = false;  // the mean of a uniform set is no cluster to stay with
 }
@@ -86,6 +87,25 @@ void SelfLocalisation::resetTo(const Pose2& pose, float spreadMm, float spreadRa
   }
   smoothedFit_ = 0.5F;
   computeEstimate(0.5F, 0.0F);
+}
+
+void SelfLocalisation::resetToPlacements(const Pose2* poses, int count, float spreadMm, float spreadRad) {
+  if (poses == nullptr || count <= 0) return;
+  const std::size_t n = particles_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pose2& q = poses[i * static_cast<std::size_t>(count) / n];
+    particles_[i].pose = {q.x + spreadMm * detail::quickNormal(rng_), q.y + spreadMm * detail::quickNormal(rng_),
+                          wrapAngle(q.theta + spreadRad * detail::quickNormal(rng_))};
+    particles_[i].weight = 1.0F / static_cast<float>(n);
+  }
+  // What was remembered and averaged belongs to the place the robot was taken from.
+  for (auto& r : recent_) r.key = -1;
+  wSlow_ = wFast_ = 0.0F;
+  resetFit_ = -1.0F;
+  smoothedFit_ = 0.5F;
+  estimate_.pose = poses[0];
+  estimateValid_ = false;  // the first weighted update picks the hypothesis
+  computeEstimate(0.5F, 0.0F, false);
 }
 
 void SelfLocalisation::predict(const Pose2& d) {
@@ -149,6 +169,7 @@ bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const 
       out.target = l.type == LandmarkType::GoalCenter
                        ? goal.center()
                        : (l.type == LandmarkType::GoalPostLeft ? goal.leftPost() : goal.rightPost());
+      out.halfWidth = l.type == LandmarkType::GoalCenter ? goal.width / 2.0F : 0.0F;
       break;
     }
     default:
@@ -321,7 +342,8 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   for (std::size_t k = 0; k < observations_.size(); ++k) {
     const Observation& o = observations_[k];
     prepared[k] = {std::cos(o.bearing), std::sin(o.bearing), 0.5F / (o.bearingSigma * o.bearingSigma),
-                   o.distance > 0.0F ? 0.5F / (o.distanceSigma * o.distanceSigma) : 0.0F};
+                   o.distance > 0.0F ? 0.5F / (o.distanceSigma * o.distanceSigma) : 0.0F,
+                   o.bearingSigma * o.bearingSigma, params_.goalWidthSigma * o.halfWidth};
   }
   const float floor = params_.outlierFloor;
   const float keep = 1.0F - floor;
@@ -341,7 +363,13 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
       const float ry = -s * dx + c * dy;
       const float error =
           detail::fastAtan2(q.cosBearing * ry - q.sinBearing * rx, q.cosBearing * rx + q.sinBearing * ry);
-      float l = floor + keep * detail::fastNegExp(error * error * q.bearingScale);
+      float bearingScale = q.bearingScale;
+      if (q.widthSigma > 0.0F) {
+        // The goal's angular half-width seen from the particle, near enough: half width / distance.
+        const float spread = q.widthSigma / std::max(std::sqrt(dx * dx + dy * dy), 2.0F * o.halfWidth);
+        bearingScale = 0.5F / (q.bearingVariance + spread * spread);
+      }
+      float l = floor + keep * detail::fastNegExp(error * error * bearingScale);
       if (q.distanceScale > 0.0F) {
         const float e = o.distance - std::sqrt(dx * dx + dy * dy);
         l *= floor + keep * detail::fastNegExp(e * e * q.distanceScale);
@@ -358,6 +386,7 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
       }
       w *= static_cast<double>(lineExponent < 1.0F ? detail::fastExp2(detail::fastLog2(lw) * lineExponent) : lw);
     }
+    if (halfSign_ != 0.0F && particle.pose.x * halfSign_ < -halfMargin_) w *= static_cast<double>(floor);
     particle.weight = static_cast<float>(w);
     sum += w;
     perObservation +=
@@ -382,8 +411,13 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
                                       : 0.0F;
   // The ratio alone misses a collapse that was there from the start (uniform prior, or a long
   // time lost): a poor absolute fit resets too.
-  if (params_.resetFitThreshold > 0.0F && fit < params_.resetFitThreshold)
-    resetFraction = std::max(resetFraction, params_.maxResetFraction * (1.0F - fit / params_.resetFitThreshold));
+  // Averaged over a few updates: one frame with a false line point or a goal seen in part halves
+  // the fit of a right estimate, and a reset then only scatters particles to where that frame's
+  // few observations fit too.
+  resetFit_ = resetFit_ < 0.0F ? fit : resetFit_ + std::clamp(params_.resetFitSmoothing, 0.0F, 1.0F) * (fit - resetFit_);
+  if (params_.resetFitThreshold > 0.0F && resetFit_ < params_.resetFitThreshold)
+    resetFraction =
+        std::max(resetFraction, params_.maxResetFraction * (1.0F - resetFit_ / params_.resetFitThreshold));
   smoothedFit_ += 0.2F * (fit - smoothedFit_);
   computeEstimate(smoothedFit_, badFraction);
 

@@ -18,6 +18,20 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "line point noise growth per mm of range");
   s.addDouble("worldmodel.reset_fit_threshold", 0.35, 0.0, 1.0,
               "sensor resetting also when the mean per-observation fit is below this (0: only augmented MCL)");
+  s.addDouble("worldmodel.reset_fit_smoothing", 0.3, 0.0, 1.0,
+              "weight of each update in the averaged fit that the reset threshold looks at (1: the frame's own fit)");
+  s.addDouble("worldmodel.goal_width_sigma", 0.5, 0.0, 2.0,
+              "a goal centre's bearing sigma grows by this share of the goal's angular half-width (0: off)");
+  s.addBool("worldmodel.penalty_return_reset", true,
+            "when the GameController ends the robot's penalty, put the particles at the return poses (both touchlines "
+            "of the own half)");
+  s.addBool("worldmodel.own_half_prior", true,
+            "in INITIAL and SET (robots at their kick-off positions) particles outside the own half (GameController "
+            "colour) weigh as an outlier");
+  s.addDouble("worldmodel.penalty_return_x_mm", 500.0, 0.0, 5000.0,
+              "return pose: distance from the halfway line into the own half, mm");
+  s.addDouble("worldmodel.penalty_return_inset_mm", 100.0, -500.0, 2000.0,
+              "return pose: distance inside the touchline, mm (the robot faces across the field)");
   s.addDouble("worldmodel.line_points_worth", 3.0, 0.1, 10.0,
               "one frame's line points together count as this many independent observations");
   s.addInt("worldmodel.pair_memory", 25, 0, 250,

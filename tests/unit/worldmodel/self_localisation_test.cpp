@@ -285,5 +285,142 @@ TEST(SelfLocalisation, NaNInfiniteHugeAndContradictoryInputsNeverBreakIt) {
   EXPECT_LT(confused.estimate().confidence, good.estimate().confidence);
 }
 
+// Points on the field lines within 1.5 m and +-70 deg of the robot, in its frame (exact).
+LinePointPercepts linePointsSeen(const Pose2& truth) {
+  LinePointPercepts out;
+  const float c = std::cos(truth.theta);
+  const float s = std::sin(truth.theta);
+  for (const auto& line : field().lines()) {
+    const float length = std::hypot(line.to.x - line.from.x, line.to.y - line.from.y);
+    for (float t = 0.0F; t <= length && out.points.size() < out.points.capacity(); t += 150.0F) {
+      const float fx = line.from.x + (line.to.x - line.from.x) * t / length - truth.x;
+      const float fy = line.from.y + (line.to.y - line.from.y) * t / length - truth.y;
+      const Vec2 p{c * fx + s * fy, -s * fx + c * fy};
+      if (std::hypot(p.x, p.y) < 1500.0F && std::fabs(std::atan2(p.y, p.x)) < 1.2F) out.points.push_back(p);
+    }
+  }
+  return out;
+}
+
+// A penalty's return (or any placement the game announces) puts the particles at the given
+// poses, evenly; the landmarks then pick the one the robot is at.
+TEST(SelfLocalisation, PlacementResetSplitsTheSetAndTheLandmarksPickThePose) {
+  SelfLocalisation loc(field(), {}, 21);
+  const std::array<Pose2, 2> placements{{{500.0F, 1700.0F, -kPi / 2.0F}, {500.0F, -1700.0F, kPi / 2.0F}}};
+  loc.resetToPlacements(placements.data(), 2, 100.0F, 0.15F);
+  int near[2] = {0, 0};
+  for (const auto& p : loc.particles())
+    for (int k = 0; k < 2; ++k)
+      if (std::hypot(p.pose.x - placements[static_cast<std::size_t>(k)].x,
+                     p.pose.y - placements[static_cast<std::size_t>(k)].y) < 400.0F)
+        ++near[k];
+  EXPECT_EQ(near[0] + near[1], loc.particleCount());
+  EXPECT_NEAR(near[0], loc.particleCount() / 2, 1);
+  const Pose2 truth = placements[1];
+  Rng rng(5);
+  for (int i = 0; i < 5; ++i) {
+    loc.predict({0, 0, 0});
+    loc.update(perceive(truth, rng), {});
+  }
+  EXPECT_LT(positionError(loc.estimate(), truth), 150.0);
+  EXPECT_LT(std::fabs(wrapAngle(loc.estimate().pose.theta - truth.theta)), 0.15F);
+}
+
+// The field's lines are symmetric under a half turn: line points alone fit (x, y, t) and
+// (-x, -y, t + pi) alike. Told that the robot stands in the +x half (INITIAL, SET), the filter
+// keeps the pose there.
+TEST(SelfLocalisation, OwnHalfConstraintChoosesBetweenMirrorPoses) {
+  const Pose2 truth{900.0F, 600.0F, 2.6F};
+  const std::array<Pose2, 2> both{{truth, {-truth.x, -truth.y, wrapAngle(truth.theta + kPi)}}};
+  int inOwnHalf = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SelfLocalisation loc(field(), {}, seed);
+    loc.resetToPlacements(both.data(), 2, 60.0F, 0.05F);
+    loc.setHalfConstraint(1.0F, 200.0F);
+    for (int i = 0; i < 10; ++i) {
+      loc.predict({0, 0, 0});
+      loc.update({}, linePointsSeen(truth));
+    }
+    if (positionError(loc.estimate(), truth) < 150.0) ++inOwnHalf;
+  }
+  EXPECT_EQ(inOwnHalf, 6);
+  // Without the constraint the two are equally good, and the mirror pose wins sometimes (here
+  // the first hypothesis is the mirror one, which the estimate starts at).
+  int mirrored = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SelfLocalisation loc(field(), {}, seed);
+    const std::array<Pose2, 2> swapped{{both[1], both[0]}};
+    loc.resetToPlacements(swapped.data(), 2, 60.0F, 0.05F);
+    for (int i = 0; i < 10; ++i) {
+      loc.predict({0, 0, 0});
+      loc.update({}, linePointsSeen(truth));
+    }
+    if (positionError(loc.estimate(), truth) > 1000.0) ++mirrored;
+  }
+  EXPECT_GT(mirrored, 0);
+}
+
+// One frame with a single landmark and a false line point (a white robot body) halves the fit
+// of a right estimate; averaged over updates it no longer resets particles away from it.
+TEST(SelfLocalisation, OneFrameWithAFalseLinePointDoesNotReset) {
+  const Pose2 truth{-1300.0F, 300.0F, 0.4F};
+  auto run = [&](float smoothing) {
+    LocalisationParams params;
+    params.resetFitSmoothing = smoothing;
+    SelfLocalisation loc(field(), params, 13);
+    loc.resetTo(truth, 50.0F, 0.05F);
+    Rng rng(17);
+    for (int i = 0; i < 15; ++i) {
+      loc.predict({0, 0, 0});
+      loc.update(perceive(truth, rng), linePointsSeen(truth));
+    }
+    const std::uint64_t before = loc.resetParticles();
+    const LandmarkPercepts all = perceive(truth, rng);
+    LandmarkPercepts one;
+    one.landmarks.push_back(all.landmarks[0]);
+    LinePointPercepts wrong;
+    wrong.points.push_back({400.0F, 0.0F});
+    const Vec2 f{truth.x + 400.0F * std::cos(truth.theta), truth.y + 400.0F * std::sin(truth.theta)};
+    EXPECT_GT(loc.lineDistance(f), 250.0F);  // nowhere near a line
+    loc.predict({0, 0, 0});
+    loc.update(one, wrong);
+    return std::pair{loc.resetParticles() - before, positionError(loc.estimate(), truth)};
+  };
+  const auto [averaged, averagedError] = run(0.3F);
+  const auto [frame, frameError] = run(1.0F);
+  EXPECT_EQ(averaged, 0U);
+  EXPECT_GT(frame, 0U);  // the frame's own fit, as before: a reset
+  EXPECT_LT(averagedError, 100.0);
+}
+
+// Near a goal seen in part (or half hidden by a robot) its centre's bearing is off by up to the
+// goal's angular half-width. With the width term that is a plausible error, not an outlier that
+// collapses the fit and resets a right estimate.
+TEST(SelfLocalisation, GoalCentreSeenInPartNearTheGoalDoesNotReset) {
+  const GoalModel& goal = field().goals[1];
+  const Pose2 truth{goal.x - 1000.0F, 200.0F, 0.0F};
+  auto run = [&](float goalWidthSigma) {
+    LocalisationParams params;
+    params.goalWidthSigma = goalWidthSigma;
+    SelfLocalisation loc(field(), params, 3);
+    loc.resetTo(truth, 50.0F, 0.05F);
+    const Vec2 post = goal.rightPost();
+    for (int i = 0; i < 15; ++i) {
+      LandmarkPercepts seen;
+      seen.landmarks.push_back(
+          {LandmarkType::GoalCenter, 1, expectedBearing(truth, goal.center()) + 0.3F, 0.0F, 0.05F, 0.0F, 0.9F});
+      seen.landmarks.push_back({LandmarkType::GoalPostRight, 1, expectedBearing(truth, post), 0.0F, 0.05F, 0.0F, 0.9F});
+      loc.predict({0, 0, 0});
+      loc.update(seen, {});
+    }
+    return std::pair{loc.resetParticles(), positionError(loc.estimate(), truth)};
+  };
+  const auto [withWidth, withWidthError] = run(0.5F);
+  const auto [without, withoutError] = run(0.0F);
+  EXPECT_EQ(withWidth, 0U);
+  EXPECT_GT(without, 0U);
+  EXPECT_LT(withWidthError, 150.0);
+}
+
 }  // namespace
 }  // namespace trot::worldmodel

@@ -7,6 +7,8 @@
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/worldmodel/team_message.hpp"
 #include "trot/firmware/worldmodel/world_modules.hpp"
+#include "trot/framework/field_model.hpp"
+#include "trot/protocol/gamecontroller.hpp"
 #include "trot/representations/behavior.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
@@ -229,6 +231,29 @@ TEST(SelfLocator, WritesAFinitePoseFromPercepts) {
   const auto& pose = h.blackboard.get<RobotPose>();
   EXPECT_TRUE(std::isfinite(pose.pose.x) && std::isfinite(pose.pose.theta));
   EXPECT_GE(pose.confidence, 0.0F);
+}
+
+// The GameController ends the penalty: the referee has put the robot back at the halfway line
+// of its own half (red defends +x), on a touchline, facing across the field. The pose is there
+// at once, before any landmark is seen.
+TEST(SelfLocator, PenaltyReturnPutsThePoseAtTheOwnHalfsReturnPoses) {
+  Env e;
+  Harness h(makeSelfLocator(e.env()));
+  const FieldModel field = loadField(defaultFieldPath());
+  auto& game = h.blackboard.get<GameState>();
+  game.fromGameController = true;
+  game.ourColour = protocol::gc::kColourRed;
+  game.state = GamePhaseState::Playing;
+  game.penalized = true;
+  for (int f = 0; f < 5; ++f) h.run(f * kFrame);
+  game.penalized = false;
+  h.run(5 * kFrame);
+  const auto& pose = h.blackboard.get<RobotPose>().pose;
+  const float own = static_cast<float>(protocol::gc::ownGoalSign(protocol::gc::kColourRed));
+  EXPECT_NEAR(pose.x, own * 500.0F, 150.0F);
+  EXPECT_NEAR(std::fabs(pose.y), field.halfWidth() - 100.0F, 150.0F);
+  EXPECT_NEAR(pose.theta, pose.y > 0.0F ? -1.5708F : 1.5708F, 0.2F);
+  EXPECT_NE(h.module->statsJson().find("\"penalty_return_resets\": 1"), std::string::npos);
 }
 
 }  // namespace

@@ -33,6 +33,9 @@ struct LocalisationParams {
   int maxLinePoints = 10;               // line points used per frame (spread over the set)
   float linePointsWorth = 3.0F;         // one frame's line points count as this many independent
                                         // observations (they share the frame's projection error)
+  float goalWidthSigma = 0.5F;          // a goal centre's bearing sigma grows by this share of the goal's
+                                        // angular half-width at the particle (a goal seen in part, or partly
+                                        // hidden by a robot, puts its centre off by up to that; 0: off)
   float outlierFloor = 0.05F;           // uniform part of each likelihood
   float maxDistanceMm = 9000.0F;        // larger measured distances are impossible on this field
   // Sensor resetting (augmented MCL).
@@ -42,7 +45,9 @@ struct LocalisationParams {
                                     // share of the long-term one (frame-to-frame changes of
                                     // what is seen make the plain ratio flicker)
   float maxResetFraction = 0.5F;    // of the particles, per update
-  float resetFitThreshold = 0.35F;  // below this mean per-observation fit, reset as well
+  float resetFitThreshold = 0.35F;  // below this mean per-observation fit, reset as well ...
+  float resetFitSmoothing = 0.3F;   // ... the fit averaged with this weight per update (1: the frame's
+                                    // own fit, which one false line point halves)
   float resetSpread = 80.0F;        // mm, noise on poses drawn from observations
   // Poses from pairs of landmarks seen within the last pairMemory updates (a beacon's bearing
   // and distance with any other landmark's bearing fix the pose, up to one or two solutions):
@@ -66,9 +71,19 @@ class SelfLocalisation {
   // Particles uniform over the field, any heading.
   void resetUniform();
   void resetTo(const Pose2& pose, float spreadMm, float spreadRad);
+  // The robot was put down by hand at one of these poses (a penalty's return, a placement):
+  // the particles are split evenly between them, and the resetting averages start afresh.
+  void resetToPlacements(const Pose2* poses, int count, float spreadMm, float spreadRad);
   // Moves the particles by an odometry delta (robot frame). Non-finite or impossible deltas
   // (more than 1 m or 2 rad in one update) are ignored and counted.
   void predict(const Pose2& odometryDelta);
+  // The game says the robot stands in one half (x * sign >= -marginMm): in INITIAL and SET every
+  // robot is at a kick-off position of its own half. Particles elsewhere weigh as an outlier
+  // observation in the updates until the constraint is cleared (sign 0).
+  void setHalfConstraint(float sign, float marginMm) {
+    halfSign_ = sign;
+    halfMargin_ = marginMm;
+  }
   // Weighs by this frame's observations, resets from them when the likelihood collapses,
   // resamples and updates the estimate.
   void update(const LandmarkPercepts& landmarks, const LinePointPercepts& linePoints);
@@ -96,12 +111,15 @@ class SelfLocalisation {
     float bearingSigma = 0.0F;
     float distance = 0.0F;  // 0: bearing only
     float distanceSigma = 0.0F;
+    float halfWidth = 0.0F;  // a goal centre: half the goal's width (its bearing noise grows with it)
   };
   struct Prepared {
     float cosBearing = 1.0F;
     float sinBearing = 0.0F;
     float bearingScale = 0.0F;   // 1 / (2 sigma^2)
     float distanceScale = 0.0F;  // 0: bearing only
+    float bearingVariance = 0.0F;
+    float widthSigma = 0.0F;     // goalWidthSigma x half width (mm); 0: no width term
   };
   struct Recent {
     Observation observation;
@@ -132,6 +150,9 @@ class SelfLocalisation {
   float wSlow_ = 0.0F;
   float wFast_ = 0.0F;
   float smoothedFit_ = 0.0F;
+  float resetFit_ = -1.0F;
+  float halfSign_ = 0.0F;
+  float halfMargin_ = 0.0F;  // the fit averaged for the absolute reset (< 0: no update yet)
   std::array<Recent, 12> recent_{};
   std::array<Pose2, 8> pairPoses_{};
   int pairCount_ = 0;
