@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
-"""Issue 7's match figures: a series of seeded `trot match` runs, Lua team (red) against a
-chosen opponent (blue, default the built-in chaser), and what they show:
+"""Issue 7's match figures: a series of seeded `trot match` runs, the Lua team against a chosen
+opponent (default the built-in chaser), and what they show. By default the Lua team plays red
+in the odd-numbered matches of the series and blue in the others (--lua-colour), since the two
+colours defend different ends:
 
   * the result of every match and the series (wins, draws, losses, goals);
   * crowding: the share of track samples (every 100 ms from the first kick-off on) in which at
@@ -49,9 +51,16 @@ def crowding(track_path, team_robots, all_robots):
     return samples, own_ok, all_ok
 
 
-def run_match(args, seed, out):
+def lua_colour(args, index):
+    if args.lua_colour != "alternate":
+        return args.lua_colour
+    return "red" if index % 2 == 0 else "blue"
+
+
+def run_match(args, seed, out, colour):
+    strategies = {"red": "lua", "blue": args.opponent} if colour == "red" else {"red": args.opponent, "blue": "lua"}
     cmd = [args.trot, "match", "--seed", str(seed), "--minutes", str(args.minutes), "--out", out,
-           "--players", str(args.players), "--red-strategy", "lua", "--blue-strategy", args.opponent,
+           "--players", str(args.players), "--red-strategy", strategies["red"], "--blue-strategy", strategies["blue"],
            "--team-loss", str(args.team_loss),
            "--set", f"behavior.lua.tick_wall_us={args.tick_wall_us}",
            "--set", "behavior.lua.log_stats_at_exit=true"]
@@ -74,18 +83,21 @@ def run_match(args, seed, out):
     return summary, lua
 
 
-def row(seed, out, summary, lua, red, everyone, totals, lua_all):
-    r, b = summary["score"]["red"], summary["score"]["blue"]
-    og = sum(1 for g in summary["goals"] if g["team"] == "red" and g["own_goal"])
+def row(seed, colour, out, summary, lua, n, totals, lua_all):
+    them = "blue" if colour == "red" else "red"
+    r, b = summary["score"][colour], summary["score"][them]
+    og = sum(1 for g in summary["goals"] if g["team"] == colour and g["own_goal"])
     kicks = {"red": 0, "blue": 0}
     for robot in summary["robots"]:
         kicks[robot["team"]] += robot["kicks"]
-    s, o, a = crowding(os.path.join(out, "track.csv"), red, everyone)
+    # Track columns: red robots first (0..n-1), then blue; team numbers red 1, blue 2.
+    lua_robots = list(range(n)) if colour == "red" else list(range(n, 2 * n))
+    s, o, a = crowding(os.path.join(out, "track.csv"), lua_robots, list(range(2 * n)))
     for key, value in (("gf", r), ("ga", b), ("own", og), ("wins", r > b), ("draws", r == b), ("losses", r < b),
                        ("samples", s), ("own_ok", o), ("all_ok", a)):
         totals[key] += int(value)
-    lua_all += [j for j in lua if j["team"] == 1]
-    print(f"| {seed} | {r} | {b} | {og} | {kicks['red']} | {kicks['blue']} | {100.0 * o / max(1, s):.1f} % | "
+    lua_all += [j for j in lua if j["team"] == (1 if colour == "red" else 2)]
+    print(f"| {seed} | {colour} | {r} | {b} | {og} | {kicks[colour]} | {kicks[them]} | {100.0 * o / max(1, s):.1f} % | "
           f"{100.0 * a / max(1, s):.1f} % | {summary.get('realtime_factor', 0):.2f}x |", flush=True)
 
 
@@ -97,6 +109,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1, help="first seed; match i uses seed + i")
     ap.add_argument("--players", type=int, default=4)
     ap.add_argument("--opponent", default="chaser", choices=["chaser", "lua"])
+    ap.add_argument("--lua-colour", default="alternate", choices=["alternate", "red", "blue"])
     ap.add_argument("--team-loss", type=float, default=0.0)
     ap.add_argument("--tick-wall-us", type=int, default=200000)
     ap.add_argument("--out", default="match_figures_out")
@@ -106,25 +119,25 @@ def main():
     args = ap.parse_args()
 
     n = args.players
-    red, everyone = list(range(n)), list(range(2 * n))
     totals = dict.fromkeys(("wins", "draws", "losses", "gf", "ga", "own", "samples", "own_ok", "all_ok"), 0)
     lua_all = []
-    print(f"Lua (red) vs {args.opponent} (blue): {args.matches} matches of {args.minutes} min, "
+    print(f"Lua ({args.lua_colour}) vs {args.opponent}: {args.matches} matches of {args.minutes} min, "
           f"team-message loss {args.team_loss:g}, seeds {args.seed}..{args.seed + args.matches - 1}")
-    print("| seed | red (Lua) | blue | own goals for red | red kicks | blue kicks | <= 2 Lua robots within 50 cm | <= 2 robots within 50 cm | realtime |")
-    print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    print("| seed | Lua colour | Lua | opponent | own goals for Lua | Lua kicks | opponent kicks | <= 2 Lua robots within 50 cm | <= 2 robots within 50 cm | realtime |")
+    print("| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     seeds = [args.seed + i for i in range(args.matches)]
+    colours = {seed: lua_colour(args, i) for i, seed in enumerate(seeds)}
     outs = {seed: os.path.join(args.out, f"seed{seed}") for seed in seeds}
     for out in outs.values():
         os.makedirs(out, exist_ok=True)
     # Matches are independent and each is deterministic in its seed, so they may run side by
     # side (--jobs); rows are printed in seed order as each one's turn comes.
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        futures = {seed: pool.submit(run_match, args, seed, outs[seed]) for seed in seeds}
+        futures = {seed: pool.submit(run_match, args, seed, outs[seed], colours[seed]) for seed in seeds}
         for seed in seeds:
             out = outs[seed]
             summary, lua = futures[seed].result()
-            row(seed, out, summary, lua, red, everyone, totals, lua_all)
+            row(seed, colours[seed], out, summary, lua, n, totals, lua_all)
     wins, draws, losses, gf, ga, own, samples, own_ok, all_ok = (
         totals[k] for k in ("wins", "draws", "losses", "gf", "ga", "own", "samples", "own_ok", "all_ok"))
     print(f"series: Lua {wins} wins, {draws} draws, {losses} losses; goals {gf} : {ga} "

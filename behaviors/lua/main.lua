@@ -84,6 +84,9 @@ function team(w)
     home = formations.positions[homeName]
   end
   memory.role, memory.chasing = role, chaser
+  -- The goalie only leaves its goal to clear; while it stays home it must not be the one the
+  -- field players leave the ball to.
+  if role == "goalie" and not memory.goalieClearing then bvr = roles.notChasingMm end
   trot.team{ role = role, chasing = chaser, modifiedBallDistance = bvr,
              strategy = formations.strategyIndex(strategyName) - 1,
              formationPosition = formations.positionIds[homeName] or 0 }

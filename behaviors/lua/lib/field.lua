@@ -1,5 +1,6 @@
 -- Field geometry (Four-Legged League 2005-2006, data/fields/fll2006.yaml) and frame helpers.
--- Field frame: origin at the centre spot, x towards the opponent goal, mm and rad.
+-- Scripts see the team frame: origin at the centre spot, x towards the goal the team attacks
+-- (whichever colour it is), own goal at -x, mm and rad.
 local F = {
   length = 5400, width = 3600,
   halfLength = 2700, halfWidth = 1800,
@@ -35,11 +36,27 @@ function F.inOwnPenaltyArea(x, y, margin)
   return x < -F.halfLength + F.penaltyDepth + margin and math.abs(y) < F.penaltyWidth / 2 + margin
 end
 
+-- A field player's target moved out of its own penalty area (illegal defender), in front of it.
+function F.outOfOwnPenaltyArea(x, y)
+  if F.inOwnPenaltyArea(x, y, 50) then return -F.halfLength + F.penaltyDepth + 80, y end
+  return x, y
+end
+
+-- On the carpet: a ball estimate far outside the field is a tracking artefact, not a ball.
+F.plausibleMarginMm = 400
+function F.plausible(x, y)
+  return math.abs(x) <= F.halfLength + F.plausibleMarginMm and math.abs(y) <= F.halfWidth + F.plausibleMarginMm
+end
+
 -- Where the ball is believed to be, in the field frame: own estimate when fresh, else the
 -- team's, else nil. The second result says whose.
 function F.ball(w)
-  if w.ball.confidence > 0 and w.ball.age < 2.0 then return w.ball.fieldX, w.ball.fieldY, "own" end
-  if w.teamBall.valid and w.teamBall.age < 3.0 then return w.teamBall.x, w.teamBall.y, "team" end
+  if w.ball.confidence > 0 and w.ball.age < 2.0 and F.plausible(w.ball.fieldX, w.ball.fieldY) then
+    return w.ball.fieldX, w.ball.fieldY, "own"
+  end
+  if w.teamBall.valid and w.teamBall.age < 3.0 and F.plausible(w.teamBall.x, w.teamBall.y) then
+    return w.teamBall.x, w.teamBall.y, "team"
+  end
   return nil
 end
 

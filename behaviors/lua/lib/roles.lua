@@ -7,9 +7,13 @@ local field = require("lib.field")
 local R = {}
 
 R.commTimeoutS = 2.0
-R.chaseHysteresisMm = 250   -- the current chaser keeps chasing unless clearly beaten
+-- The current chaser keeps chasing unless clearly beaten. In a match the chaser's distance
+-- swings by several hundred mm while it curves round the ball and its pose wobbles; 250 mm
+-- swapped the chaser every half second, and neither robot reached the ball.
+R.chaseHysteresisMm = 600
 R.unseenPenaltyMm = 600     -- a robot that does not see the ball itself is a worse chaser
-R.turnPenaltyMmPerRad = 300 -- turning to the ball costs like walking this far
+R.turnPenaltyMmPerRad = 150 -- turning to the ball costs like walking this far
+R.notChasingMm = 1.0e6      -- what a robot that will not chase (a goalie at home) reports
 R.fallenPenaltyMm = 5000
 
 -- NUbots' bvrMessage: distance to the ball, adjusted for what it takes to get there.

@@ -14,7 +14,7 @@ K.catchTimeoutS = 2.5       -- regulation time for continuous catching (the rule
 -- that attracts to it and repels from the ball (so the robot walks around, not into, it).
 K.approachBehindMm = 320     -- the approach point, behind the ball on the line from the goal
 K.finalBehindMm = 190        -- the last step puts the ball at x ~ 190: a near or far area
-K.grabDistanceMm = 600       -- a supporter goes for its own fresh ball this close
+K.grabDistanceMm = 1200      -- a supporter goes for its own fresh ball this close
 
 function K.approachTarget(bx, by, tx, ty)
   local ang = math.atan(ty - by, tx - bx)
@@ -48,17 +48,30 @@ function K.walkAtBall(bx, by)
   trot.lookAt(bx, by)
 end
 
+-- Walking straight at the ball pushes it on towards the opponent goal while the goal lies
+-- within this angle of the ball's bearing; beyond it the robot first goes round behind the ball.
+K.directWithinRad = 1.6
+
+local function goalBearingOf(w)
+  return field.wrap(math.atan(field.oppGoal.y - w.self.y, field.oppGoal.x - w.self.x) - w.self.theta)
+end
+
 K.approach = Behavior("approach")
 function K.approach.init() K.approach.setState("walk") end
 function K.approach.walk()
   local w = world
-  if K.ownBallFresh(w) and (w.self.confidence < 0.5 or w.ball.distance < 700) then
-    K.walkAtBall(w.ball.x, w.ball.y)
-    return
+  if K.ownBallFresh(w) then
+    -- The straight walk needs no pose for itself, only to tell the side the goal is on.
+    local behindBall = math.abs(field.wrap(goalBearingOf(w) - w.ball.bearing)) < K.directWithinRad
+    if w.self.confidence < 0.5 or w.ball.distance < 700 or behindBall then
+      K.walkAtBall(w.ball.x, w.ball.y)
+      return
+    end
   end
   local bx, by = field.ball(w)
   if bx == nil then return end
   local ax, ay, ang = K.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
+  ax, ay = field.outOfOwnPenaltyArea(ax, ay)
   local d = field.dist(w.self.x, w.self.y, ax, ay)
   if d > 250 then
     local hx, hy = potential.descend(K.approachField(bx, by, ax, ay), w.self.x, w.self.y, 150, 2)
@@ -92,10 +105,7 @@ local function makeShot(name, pick)
   return b
 end
 
-local function goalBearing()
-  local w = world
-  return field.wrap(math.atan(field.oppGoal.y - w.self.y, field.oppGoal.x - w.self.x) - w.self.theta)
-end
+local function goalBearing() return goalBearingOf(world) end
 
 K.shoot = makeShot("shoot", function()
   return shots.select(world.ball.x, world.ball.y, goalBearing()) or shots.select(170, 0, goalBearing())

@@ -26,6 +26,10 @@ function A.AtFG(w, active)
   if not own and w.self.confidence < A.localizeBelow then return positioning.localize end
   if not own and not ballKnown(w) then return searchProcess(w) end
   if not active then return positioning.support end
+  -- A ball in the own penalty area is the goalie's: a field player in there is an illegal
+  -- defender. Wait in front of the area for the clearance.
+  local bx, by = field.ball(w)
+  if bx ~= nil and field.inOwnPenaltyArea(bx, by, 0) then return positioning.support end
   -- The catch-and-turn of 6.1.3 (ball.shootAfterCatch) needs the ball to stay under the chin
   -- while the robot turns, which the simulator does not model after the catch's contact phase:
   -- the attacker shoots straight from the approach.

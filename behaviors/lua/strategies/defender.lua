@@ -36,7 +36,7 @@ function D.clearApproach.walk()
   if bx == nil then return end
   local ax, ay, ang = ball.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
   ax = math.min(ax, D.maxX)
-  if field.inOwnPenaltyArea(ax, ay, 50) then ax = -field.halfLength + field.penaltyDepth + 80 end
+  ax, ay = field.outOfOwnPenaltyArea(ax, ay)
   if field.dist(w.self.x, w.self.y, ax, ay) < 250 then
     -- The last step, as the attacker's approach: the ball comes into a shootable area.
     local close = ball.approachBehindMm - ball.finalBehindMm
