@@ -98,7 +98,8 @@ function team(w)
   if role == "attacker" then return attacker.AtFG(w, chaser) end
   -- supporter: goes for the ball when it is the chaser (and becomes attacker), or when its own
   -- fresh ball is within reach of a few steps (a loose ball next to it), else its home
-  if chaser or (ball.ownBallFresh(w) and w.ball.distance < ball.grabDistanceMm) then return attacker.AtFG(w, true) end
+  local grab = comm and ball.grabDistanceMm or ball.grabDistanceNoCommMm
+  if chaser or (ball.ownBallFresh(w) and w.ball.distance < grab) then return attacker.AtFG(w, true) end
   if field.ball(w) == nil then return search.search end
   memory.home, memory.maxX = { x = home.x, y = home.y }, nil
   return positioning.position

@@ -15,6 +15,7 @@ K.catchTimeoutS = 2.5       -- regulation time for continuous catching (the rule
 K.approachBehindMm = 320     -- the approach point, behind the ball on the line from the goal
 K.finalBehindMm = 190        -- the last step puts the ball at x ~ 190: a near or far area
 K.grabDistanceMm = 1200      -- a supporter goes for its own fresh ball this close
+K.grabDistanceNoCommMm = 600 -- the same without team messages, when nobody knows who chases
 
 function K.approachTarget(bx, by, tx, ty)
   local ang = math.atan(ty - by, tx - bx)
