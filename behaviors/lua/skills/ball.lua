@@ -72,7 +72,7 @@ function K.approach.walk()
   local bx, by = field.ball(w)
   if bx == nil then return end
   local ax, ay, ang = K.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
-  ax, ay = field.outOfOwnPenaltyArea(ax, ay)
+  if w.self.player ~= 1 then ax, ay = field.outOfOwnPenaltyArea(ax, ay) end  -- the goalie may enter
   local d = field.dist(w.self.x, w.self.y, ax, ay)
   if d > 250 then
     local hx, hy = potential.descend(K.approachField(bx, by, ax, ay), w.self.x, w.self.y, 150, 2)

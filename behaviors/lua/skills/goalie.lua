@@ -1,5 +1,5 @@
 -- Goalie behaviours of Jolly Pochie 6.3: positioningSearch, guard_position, guard_down,
--- guard_up, guard_combo, approachCatch, approachguard_combo.
+-- guard_up, guard_combo, approachguard_combo (the clear's approach is the attacker's, skills/ball.lua).
 local field = require("lib.field")
 local potential = require("lib.potential")
 
@@ -84,18 +84,6 @@ function K.guardUp.rise()
 end
 
 K.guardCombo = ComboBehavior("guard_combo", K.guardDown, K.guardUp)
-
--- Approach the ball to catch it (the clear process uses shootAfterCatch after this).
-K.approachCatch = Behavior("approachCatch")
-function K.approachCatch.init() K.approachCatch.setState("walk") end
-function K.approachCatch.walk()
-  local w = world
-  local bx, by = field.ball(w)
-  if bx == nil then return end
-  local ang = math.atan(by - field.ownGoal.y, bx - field.ownGoal.x)  -- face away from own goal
-  trot.walkTo(bx - 150 * math.cos(ang), by - 150 * math.sin(ang), ang)
-  trot.lookAt(w.ball.x, w.ball.y)
-end
 
 K.approachGuardCombo = ComboBehavior("approachguard_combo", K.guardDown, K.guardUp)
 

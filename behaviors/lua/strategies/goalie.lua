@@ -30,11 +30,16 @@ function G.strategy(w)
     if memory.goalieClearing then return goalie.approachGuardCombo end
     return goalie.guardCombo
   end
-  -- clear: the ball is near the goalie or the goal
-  if w.ball.seen and bx ~= nil and reachable(w, bx, by) then
+  -- clear: the ball is near the goalie or the goal. A ball right in front of the chest drops out
+  -- of the camera's view for a moment, so a fresh one counts as seen. The clear is a plain shot
+  -- (direction nearest the opponent goal): the catch-turn-shoot of 6.3 needs the ball to stay
+  -- under the chin while turning, which the simulator does not model, and a ball the goalie had
+  -- walked up to was left lying in the box for an opponent to push in.
+  local fresh = w.ball.confidence > 0 and w.ball.age < 0.5
+  if fresh and bx ~= nil and reachable(w, bx, by) then
     memory.goalieClearing = true
-    if ball.canCatch(w) or ball.canShoot(w) then return ball.shootAfterCatch end
-    return goalie.approachCatch
+    if ball.canShoot(w) then return ball.shoot end
+    return ball.approach
   end
   memory.goalieClearing = false
   -- position / search
