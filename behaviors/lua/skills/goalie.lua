@@ -38,10 +38,32 @@ function K.guardSpot(w)
   return K.homeX, y
 end
 
+-- Where a ball rolling at the goalie crosses its own y axis (robot frame, mm), or nil when it is
+-- not coming. Velocities are mm per cognition frame (BallModel).
+K.interceptMinSpeed = 4      -- mm per frame (100 mm/s at 25 Hz): slower balls are cleared instead
+K.interceptMaxFrames = 50
+K.interceptWithinMm = 600    -- crossings wider than this miss the goal anyway
+function K.crossing(w)
+  if not w.ball.seen or w.ball.vx > -K.interceptMinSpeed then return nil end
+  local t = w.ball.x / -w.ball.vx
+  if t <= 0 or t > K.interceptMaxFrames then return nil end
+  local y = w.ball.y + w.ball.vy * t
+  if math.abs(y) > K.interceptWithinMm then return nil end
+  return y
+end
+
 K.guardPosition = Behavior("guard_position")
 function K.guardPosition.init() K.guardPosition.setState("walk") end
 function K.guardPosition.walk()
   local w = world
+  -- A ball on its way: step sideways into its path (the robot faces the ball while guarding);
+  -- a goalie that walked to its spot on the goal line watched shots roll past 20 cm beside it.
+  local cross = K.crossing(w)
+  if cross ~= nil then
+    trot.walk(0, math.max(-200, math.min(200, 4.0 * cross)), 0)
+    trot.lookAt(w.ball.x, w.ball.y)
+    return
+  end
   local gx, gy = K.guardSpot(w)
   local bx, by = field.ball(w)
   trot.walkTo(gx, gy, bx and math.atan(by - w.self.y, bx - w.self.x) or 0)
