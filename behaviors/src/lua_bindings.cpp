@@ -344,6 +344,26 @@ constexpr ApiEntry kApi[] = {
     {"time", apiTime, "t = trot.time()", "The cycle's time in seconds (FrameInfo.time; never the wall clock)."},
 };
 
+// setmetatable without finalizers. A __gc runs when the collector gets to it: in the step
+// between ticks or in lua_close on a reload, outside every tick and its instruction budget, so a
+// looping finalizer would hang the cognition loop. (Lua marks an object for finalization only if
+// its metatable has __gc when it is set, so adding the field later does nothing.)
+int luaSetmetatable(lua_State* L) {
+  if (lua_type(L, 2) == LUA_TTABLE) {
+    lua_pushliteral(L, "__gc");
+    const bool finalizer = lua_rawget(L, 2) != LUA_TNIL;
+    lua_pop(L, 1);
+    if (finalizer) {
+      return luaL_error(L, "setmetatable: __gc finalizers are not allowed in behaviours (they would run outside the "
+                           "tick's instruction budget)");
+    }
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));  // the base library's setmetatable
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 1);
+  return 1;
+}
+
 }  // namespace
 
 std::span<const ApiEntry> apiEntries() { return kApi; }
@@ -362,6 +382,9 @@ void installSandbox(lua_State* L) {
     lua_pushnil(L);
     lua_setfield(L, -2, banned);
   }
+  lua_getfield(L, -1, "setmetatable");
+  lua_pushcclosure(L, luaSetmetatable, 1);
+  lua_setfield(L, -2, "setmetatable");
   lua_pushcfunction(L, luaPrint);
   lua_setfield(L, -2, "print");
   lua_pushcfunction(L, luaRequire);

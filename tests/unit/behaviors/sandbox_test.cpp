@@ -47,6 +47,32 @@ print('clean')
   EXPECT_EQ(r.requests.output[0].view(), "clean");
 }
 
+// A finalizer would run in the collector's step or in lua_close, outside the tick budget: a
+// looping one used to hang the loop. setmetatable refuses it, and plain metatables still work.
+TEST(Sandbox, FinalizersAreRefused) {
+  ScriptRun r;
+  ASSERT_TRUE(r.load(each(R"(
+local plain = setmetatable({}, {__index = function() return 7 end})
+print(plain.anything)
+setmetatable({}, {__gc = function() while true do end end})
+)"))) << r.engine->error().text();
+  ASSERT_TRUE(r.tick()) << r.engine->error().text();  // init
+  EXPECT_FALSE(r.tick());
+  EXPECT_THAT(r.engine->error().message, HasSubstr("__gc finalizers are not allowed"));
+  EXPECT_EQ(r.requests.output[0].view(), "7");
+  // Adding __gc after the metatable is set marks nothing: the collector and close return.
+  ScriptRun late;
+  ASSERT_TRUE(late.load(each(R"(
+local mt = {}
+setmetatable({}, mt)
+mt.__gc = function() while true do end end
+)"))) << late.engine->error().text();
+  EXPECT_TRUE(late.tick()) << late.engine->error().text();
+  EXPECT_TRUE(late.tick()) << late.engine->error().text();
+  late.engine->collectGarbage();
+  late.engine->close();
+}
+
 TEST(Sandbox, RequireStaysInsideTheFolder) {
   ScriptRun r;
   r.dir.write("skills/helper.lua", "return { answer = 42 }\n");
