@@ -28,9 +28,9 @@ constexpr std::uint8_t kColourRed = 1;
 
 // Which end of the field a team defends, from its colour: -1 for the goal at -x (sky-blue), +1
 // for the goal at +x (yellow). The Four-Legged League ties the goal to the uniform: the blue
-// team defends the blue goal, the red team the yellow one (NUbots 2006, Fig. 2); the robots
-// change colour with the goals at half time, so the rule holds in both halves. Colours the
-// league does not use are treated as blue. The referee and the firmware both use this one rule.
+// team defends the blue goal, the red team the yellow one (NUbots 2006, Fig. 2). A side swap
+// at half time therefore comes with a colour swap in the GameController data. Colours the league
+// does not use are treated as blue. The referee and the firmware both use this one rule.
 constexpr double ownGoalSign(std::uint8_t colour) { return colour == kColourRed ? 1.0 : -1.0; }
 
 enum class State : std::uint8_t { Initial = 0, Ready = 1, Set = 2, Playing = 3, Finished = 4, Standby = 5 };
