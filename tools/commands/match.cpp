@@ -179,7 +179,7 @@ int runMatch(const MatchOptions& o) {
   for (sim::Uniform team : {sim::Uniform::Red, sim::Uniform::Blue}) {
     for (int p = 1; p <= o.players; ++p) {
       double x = 0, y = 0, theta = 0;
-      sim::Referee::kickoffPose(field, team, p, team == sim::Uniform::Red, x, y, theta);
+      sim::Referee::kickoffPose(referee.kickoffPlan(), team, p, team == sim::Uniform::Red, x, y, theta);
       const int index = world.addRobot(team, p, x, y, theta);
       hal::BackendOptions b;
       b.lockstep = true;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace trot::sim {
 namespace gc = protocol::gc;
@@ -12,7 +13,10 @@ constexpr std::uint8_t colourOf(Uniform team) { return team == Uniform::Red ? gc
 double ownGoalSign(Uniform team) { return gc::ownGoalSign(colourOf(team)); }
 }  // namespace
 
-Referee::Referee(World& world, RefereeOptions options) : world_(world), options_(options) {
+Referee::Referee(World& world, RefereeOptions options)
+    : world_(world),
+      options_(std::move(options)),
+      plan_(loadKickoffPlan(options_.kickoffPath.empty() ? defaultKickoffPath() : options_.kickoffPath, world.field())) {
   data_.playersPerTeam = 4;
   data_.competitionType = 0;
   data_.gamePhase = 0;
@@ -36,16 +40,21 @@ gc::RobotInfo& Referee::info(const SimRobot& robot) {
   return data_.teams[robot.team == Uniform::Red ? 0 : 1].players[static_cast<std::size_t>(std::clamp(robot.player, 1, 20) - 1)];
 }
 
+void Referee::kickoffPose(const KickoffPlan& plan, Uniform team, int player, bool kicking, double& x, double& y,
+                          double& theta) {
+  // The slot is in the team frame (own goal at -x); a team defending +x stands turned by pi.
+  const double own = ownGoalSign(team);
+  const Pose2 slot = plan.slot(player, kicking);
+  x = -own * static_cast<double>(slot.x);
+  y = -own * static_cast<double>(slot.y);
+  theta = static_cast<double>(slot.theta) + (own < 0.0 ? 0.0 : 3.14159265358979);
+  if (theta > 3.14159265358979) theta -= 2.0 * 3.14159265358979;
+}
+
 void Referee::kickoffPose(const FieldModel& field, Uniform team, int player, bool kicking, double& x, double& y,
                           double& theta) {
-  const double own = ownGoalSign(team);
-  // Goalie in its goal, a defender, and two forwards (one at the centre circle when kicking).
-  static constexpr std::array<std::array<double, 2>, 4> kSlots = {{{0.93, 0.0}, {0.6, 0.25}, {0.3, -0.3}, {0.15, 0.1}}};
-  const auto& slot = kSlots[static_cast<std::size_t>(std::clamp(player, 1, 4) - 1)];
-  x = own * slot[0] * field.halfLength();
-  y = slot[1] * field.halfWidth();
-  if (kicking && player == 4) x = own * (field.centerCircleDiameter / 2.0 + 150.0), y = 0.0;
-  theta = own < 0.0 ? 0.0 : 3.14159265358979;  // facing the goal it attacks
+  static const KickoffPlan plan = loadKickoffPlan(defaultKickoffPath(), field);
+  kickoffPose(plan, team, player, kicking, x, y, theta);
 }
 
 void Referee::setState(gc::State state) {
@@ -59,7 +68,7 @@ void Referee::placeForKickoff() {
     SimRobot& r = world_.robot(i);
     if (r.removed && penaltyLeft_[static_cast<std::size_t>(i)] <= 0.0) continue;  // gone for good
     double x = 0, y = 0, theta = 0;
-    kickoffPose(world_.field(), r.team, r.player, r.team == kickingTeam_, x, y, theta);
+    kickoffPose(plan_, r.team, r.player, r.team == kickingTeam_, x, y, theta);
     world_.placeRobot(i, x, y, theta);
   }
   world_.placeBall(0.0, 0.0);

@@ -1,6 +1,8 @@
 // Referee rules: the game's states, goals, ball out, penalties, and real GameController bytes.
 #include <cmath>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <string>
 
 #include "trot/sim/referee.hpp"
 
@@ -61,6 +63,48 @@ TEST(Referee, KickOffPlacesTeamsInTheirHalves) {
     EXPECT_NEAR(std::cos(r.theta), r.team == Uniform::Red ? -1.0 : 1.0, 1e-9);
   }
   EXPECT_NEAR(g.world.ballX(), 0.0, 1e-6);
+}
+
+TEST(Referee, PlacesRobotsAtTheKickoffFileSlotsInTheTeamFrame) {
+  // A plan of its own: the referee reads the file it is given, and turns each slot to the team's side.
+  const std::string path = ::testing::TempDir() + "/referee_kickoff.yaml";
+  {
+    std::ofstream out(path);
+    out << "format: trot-kickoff\nversion: 1\nslots:\n"
+           "  - {player: 1, x: -2400, y: 100, theta: 0}\n  - {player: 2, x: -1500, y: 700, theta: 0.5}\n"
+           "  - {player: 3, x: -900, y: -600, theta: 0}\n  - {player: 4, x: -600, y: 300, theta: 0}\n"
+           "kicking:\n  - {player: 4, x: -250, y: -20, theta: 0}\n";
+  }
+  World world{loadField(defaultFieldPath()), WorldOptions{}, 1};
+  for (Uniform t : {Uniform::Red, Uniform::Blue})
+    for (int p = 1; p <= 4; ++p) world.addRobot(t, p, 0, 0, 0);
+  RefereeOptions o;
+  o.kickoffPath = path;
+  Referee referee(world, o);
+  for (int i = 0; i < world.robotCount(); ++i) {
+    const auto& r = world.robot(i);
+    const Pose2 slot = referee.kickoffPlan().slot(r.player, r.team == Uniform::Red);  // red kicks off first
+    const double own = gc::ownGoalSign(r.team == Uniform::Red ? gc::kColourRed : gc::kColourBlue);
+    EXPECT_NEAR(r.x, -own * slot.x, 1e-3) << i;
+    EXPECT_NEAR(r.y, -own * slot.y, 1e-3) << i;
+    EXPECT_NEAR(std::cos(r.theta - slot.theta), -own, 1e-6) << i;  // red turned by pi
+  }
+  const auto& redFour = world.robot(3);
+  ASSERT_EQ(redFour.player, 4);
+  EXPECT_NEAR(redFour.x, 250.0, 1e-3);  // the kicking slot
+  EXPECT_NEAR(redFour.y, 20.0, 1e-3);
+  EXPECT_NEAR(world.robot(7).x, -600.0, 1e-3);  // blue's player 4: the ordinary slot
+  // A plan that breaks the rules is refused with the file and line.
+  {
+    std::ofstream out(path);
+    out << "format: trot-kickoff\nversion: 1\nslots:\n  - {player: 1, x: 2400, y: 0, theta: 0}\n";
+  }
+  try {
+    Referee bad(world, o);
+    ADD_FAILURE() << "a slot in the other half was accepted";
+  } catch (const KickoffError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":4: key 'slots[0].x'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Referee, GoalScoresAndRestartsWithKickOffForTheOtherTeam) {

@@ -5,8 +5,10 @@
 // twice a second and reading version-4 return data.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "trot/framework/kickoff_plan.hpp"
 #include "trot/protocol/gamecontroller.hpp"
 #include "trot/sim/world.hpp"
 
@@ -21,6 +23,7 @@ struct RefereeOptions {
   double illegalDefenderSeconds = 1.0;  // grace in the own goal box before the penalty
   std::uint8_t redTeam = 1;
   std::uint8_t blueTeam = 2;
+  std::string kickoffPath;  // kick-off placements (data/kickoff/*.yaml); empty: defaultKickoffPath()
 };
 
 struct GoalRecord {
@@ -61,9 +64,15 @@ class Referee {
   std::uint64_t returnsAccepted() const { return returnsAccepted_; }
   std::uint64_t returnsDropped() const { return returnsDropped_; }
   std::uint8_t teamNumber(Uniform team) const { return team == Uniform::Red ? options_.redTeam : options_.blueTeam; }
-  // Kick-off positions: where robot `player` of `team` stands for a kick-off.
+  // Kick-off positions: where robot `player` of `team` stands for a kick-off (field frame), from
+  // the plan's team-frame slot turned to the team's side (protocol::gc::ownGoalSign).
+  static void kickoffPose(const KickoffPlan& plan, Uniform team, int player, bool kicking, double& x, double& y,
+                          double& theta);
+  // The same from the default plan (defaultKickoffPath(), read once and checked against `field`
+  // at the first call).
   static void kickoffPose(const FieldModel& field, Uniform team, int player, bool kicking, double& x, double& y,
                           double& theta);
+  const KickoffPlan& kickoffPlan() const { return plan_; }
 
  private:
   void setState(protocol::gc::State state);
@@ -76,6 +85,7 @@ class Referee {
 
   World& world_;
   RefereeOptions options_;
+  KickoffPlan plan_;
   protocol::gc::Data data_{};
   std::array<std::uint8_t, protocol::gc::kDataSize> bytes_{};
   double stateTime_ = 0.0;
