@@ -108,6 +108,29 @@ void SelfLocalisation::resetToPlacements(const Pose2* poses, int count, float sp
   computeEstimate(0.5F, 0.0F, false);
 }
 
+void SelfLocalisation::seedAround(const Pose2& pose, float share, float spreadMm, float spreadRad) {
+  if (!finitePose(pose)) return;
+  const std::size_t n = particles_.size();
+  const auto seeded = std::min(n, static_cast<std::size_t>(std::clamp(share, 0.0F, 1.0F) * static_cast<float>(n) + 0.5F));
+  const std::size_t kept = n - seeded;
+  // An even stride through the set keeps a fair sample of it (after resampling its order is the
+  // order of the sources, not random).
+  for (std::size_t i = 0; i < kept; ++i) scratch_[i] = {particles_[i * n / kept].pose, 1.0F};
+  for (std::size_t i = kept; i < n; ++i)
+    scratch_[i] = {{pose.x + spreadMm * detail::quickNormal(rng_), pose.y + spreadMm * detail::quickNormal(rng_),
+                    wrapAngle(pose.theta + spreadRad * detail::quickNormal(rng_))},
+                   1.0F};
+  particles_.swap(scratch_);
+  for (auto& p : particles_) p.weight = 1.0F / static_cast<float>(n);
+  for (auto& r : recent_) r.key = -1;
+  wSlow_ = wFast_ = 0.0F;
+  resetFit_ = -1.0F;
+  smoothedFit_ = 0.5F;
+  estimate_.pose = pose;
+  estimateValid_ = false;  // the first weighted update picks the cluster
+  computeEstimate(0.5F, 0.0F, false);
+}
+
 void SelfLocalisation::predict(const Pose2& d) {
   if (!finitePose(d) || std::fabs(d.x) > 1000.0F || std::fabs(d.y) > 1000.0F || std::fabs(d.theta) > 2.0F) {
     ++rejected_;
@@ -115,8 +138,12 @@ void SelfLocalisation::predict(const Pose2& d) {
   }
   const float travelled = std::hypot(d.x, d.y);
   const float turned = std::fabs(d.theta);
-  const float sigmaT = params_.transNoiseBase + params_.transNoisePerMm * travelled + params_.transNoisePerRad * turned;
-  const float sigmaR = params_.rotNoiseBase + params_.rotNoisePerRad * turned + params_.rotNoisePerMm * travelled;
+  const float transBase = contact_ ? std::max(params_.transNoiseBase, params_.contactTransNoiseBase) : params_.transNoiseBase;
+  const float transGain = contact_ ? std::max(params_.transNoisePerMm, params_.contactTransNoisePerMm) : params_.transNoisePerMm;
+  const float rotBase = contact_ ? std::max(params_.rotNoiseBase, params_.contactRotNoiseBase) : params_.rotNoiseBase;
+  const float rotGain = contact_ ? std::max(params_.rotNoisePerRad, params_.contactRotNoisePerRad) : params_.rotNoisePerRad;
+  const float sigmaT = transBase + transGain * travelled + params_.transNoisePerRad * turned;
+  const float sigmaR = rotBase + rotGain * turned + params_.rotNoisePerMm * travelled;
   const float limitX = field_.halfLength() + field_.fringeEnd;
   const float limitY = field_.halfWidth() + field_.fringeSide;
   for (auto& p : particles_) {
@@ -186,10 +213,17 @@ Pose2 SelfLocalisation::poseFromObservation(const Observation& o) {
   Pose2 pose;
   if (o.distance > 0.0F) {
     // On the circle around the landmark: pick where on it, then face so the bearing fits.
-    const float phi = rng_.uniformf(-kPi, kPi);
-    const float d = o.distance + rng_.normalf(0.0F, o.distanceSigma);
-    pose.x = o.target.x - d * std::cos(phi) + rng_.normalf(0.0F, params_.resetSpread);
-    pose.y = o.target.y - d * std::sin(phi) + rng_.normalf(0.0F, params_.resetSpread);
+    // A point off the carpet is drawn again (a few times): clamped to the edge, such points would
+    // pile up there as a dense, wrong cluster.
+    const float limitX = field_.halfLength() + field_.fringeEnd;
+    const float limitY = field_.halfWidth() + field_.fringeSide;
+    for (int attempt = 0; attempt < 6; ++attempt) {
+      const float phi = rng_.uniformf(-kPi, kPi);
+      const float d = o.distance + rng_.normalf(0.0F, o.distanceSigma);
+      pose.x = o.target.x - d * std::cos(phi) + rng_.normalf(0.0F, params_.resetSpread);
+      pose.y = o.target.y - d * std::sin(phi) + rng_.normalf(0.0F, params_.resetSpread);
+      if (std::fabs(pose.x) <= limitX && std::fabs(pose.y) <= limitY) break;
+    }
   } else {
     pose.x = rng_.uniformf(-field_.halfLength(), field_.halfLength());
     pose.y = rng_.uniformf(-field_.halfWidth(), field_.halfWidth());
@@ -198,6 +232,29 @@ Pose2 SelfLocalisation::poseFromObservation(const Observation& o) {
       wrapAngle(std::atan2(o.target.y - pose.y, o.target.x - pose.x) - o.bearing + rng_.normalf(0.0F, o.bearingSigma));
   pose.x = std::clamp(pose.x, -field_.halfLength() - field_.fringeEnd, field_.halfLength() + field_.fringeEnd);
   pose.y = std::clamp(pose.y, -field_.halfWidth() - field_.fringeSide, field_.halfWidth() + field_.fringeSide);
+  return pose;
+}
+
+// As poseFromObservation, but near `near`: with a distance, the point of the circle around the
+// landmark in the direction of `near` (moved along the circle by up to localResetMm); bearing only,
+// a point within localResetMm of `near`. The heading then fits the bearing.
+Pose2 SelfLocalisation::poseFromObservationNear(const Observation& o, const Pose2& near) {
+  Pose2 pose;
+  const float spread = params_.localResetMm;
+  if (o.distance > 0.0F) {
+    const float d = std::max(1.0F, o.distance + o.distanceSigma * detail::quickNormal(rng_));
+    const float phi = detail::fastAtan2(near.y - o.target.y, near.x - o.target.x) +
+                      spread / std::max(d, spread) * detail::quickNormal(rng_);
+    pose.x = o.target.x + d * std::cos(phi);
+    pose.y = o.target.y + d * std::sin(phi);
+  } else {
+    pose.x = near.x + spread * detail::quickNormal(rng_);
+    pose.y = near.y + spread * detail::quickNormal(rng_);
+  }
+  pose.x = std::clamp(pose.x, -field_.halfLength() - field_.fringeEnd, field_.halfLength() + field_.fringeEnd);
+  pose.y = std::clamp(pose.y, -field_.halfWidth() - field_.fringeSide, field_.halfWidth() + field_.fringeSide);
+  pose.theta = wrapAngle(detail::fastAtan2(o.target.y - pose.y, o.target.x - pose.x) - o.bearing +
+                         o.bearingSigma * detail::quickNormal(rng_));
   return pose;
 }
 
@@ -461,8 +518,12 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
                       q.y + params_.pairSpreadMm * detail::quickNormal(rng_),
                       wrapAngle(q.theta + params_.pairSpreadRad * detail::quickNormal(rng_))},
                      1.0F};
-    } else if (!observations_.empty())
-      scratch_[i] = {poseFromObservation(observations_[rng_.below(observations_.size())]), 1.0F};
+    } else if (!observations_.empty()) {
+      const Observation& o = observations_[rng_.below(observations_.size())];
+      const bool local = estimateValid_ && params_.localResetShare > 0.0F &&
+                         rng_.uniform() < static_cast<double>(params_.localResetShare);
+      scratch_[i] = {local ? poseFromObservationNear(o, estimate_.pose) : poseFromObservation(o), 1.0F};
+    }
     else
       scratch_[i] = {{rng_.uniformf(-field_.halfLength(), field_.halfLength()),
                       rng_.uniformf(-field_.halfWidth(), field_.halfWidth()), rng_.uniformf(-kPi, kPi)},

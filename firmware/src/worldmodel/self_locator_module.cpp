@@ -1,6 +1,9 @@
 // SelfLocator: LandmarkPercepts + LinePointPercepts + odometry (+ GameState) -> RobotPose.
 #include <array>
+#include <cmath>
 #include <numbers>
+
+#include "trot/framework/kickoff_plan.hpp"
 
 #include "trot/firmware/worldmodel/observation_model.hpp"
 #include "trot/firmware/worldmodel/self_localisation.hpp"
@@ -9,6 +12,7 @@
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/motion.hpp"
+#include "trot/representations/percepts.hpp"
 
 namespace trot::worldmodel {
 namespace {
@@ -21,7 +25,15 @@ class SelfLocator final : public Module {
         penaltyReturnReset_(env.config.getBool("worldmodel.penalty_return_reset")),
         ownHalfPrior_(env.config.getBool("worldmodel.own_half_prior")),
         penaltyReturnX_(static_cast<float>(env.config.getDouble("worldmodel.penalty_return_x_mm"))),
-        penaltyReturnInset_(static_cast<float>(env.config.getDouble("worldmodel.penalty_return_inset_mm"))) {}
+        penaltyReturnInset_(static_cast<float>(env.config.getDouble("worldmodel.penalty_return_inset_mm"))),
+        kickoffReset_(env.config.getBool("worldmodel.kickoff_reset")),
+        kickoffShare_(static_cast<float>(env.config.getDouble("worldmodel.kickoff_share"))),
+        kickoffSpread_(static_cast<float>(env.config.getDouble("worldmodel.kickoff_spread_mm"))),
+        kickoffFar_(static_cast<float>(env.config.getDouble("worldmodel.kickoff_far_mm"))),
+        contactMm_(static_cast<float>(env.config.getDouble("worldmodel.contact_distance_mm"))),
+        contactHold_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.contact_hold_s") * 1e9)) {
+    if (kickoffReset_) plan_ = loadKickoffPlan(defaultKickoffPath(), field_);
+  }
   std::string_view name() const override { return "SelfLocator"; }
   void declare(Declarations& d) const override {
     d.reads<LandmarkPercepts>()
@@ -29,6 +41,8 @@ class SelfLocator final : public Module {
         .reads<MotionInfo>()
         .reads<FrameInfo>()
         .reads<GameState>()
+        .reads<RobotIdentity>()
+        .reads<PlayerPercepts>()
         .writes<RobotPose>();
   }
   void run(const ModuleContext& context) override {
@@ -44,6 +58,15 @@ class SelfLocator final : public Module {
                                   ? static_cast<float>(protocol::gc::ownGoalSign(game.ourColour))
                                   : 0.0F,
                               200.0F);
+    if (kickoffReset_) seedAtKickoffSlot(game, context.read<RobotIdentity>(), context.read<FrameInfo>().time);
+    // A robot seen this near is probably touching this one (vision sees the ones in front; the
+    // contact lasts a while after it drops out of view).
+    const hal::TimeNs now = context.read<FrameInfo>().time;
+    for (const PlayerPercept& p : context.read<PlayerPercepts>().players)
+      if (contactMm_ > 0.0F && std::isfinite(p.distanceMm) && p.distanceMm < contactMm_) lastContact_ = now, seenContact_ = true;
+    const bool contact = seenContact_ && now - lastContact_ <= contactHold_;
+    contactUpdates_ += contact ? 1 : 0;
+    filter_.setContact(contact);
     const Pose2& odometry = context.read<MotionInfo>().odometry;
     if (started_) {
       Pose2 delta = relativeMotion(lastOdometry_, odometry);
@@ -61,6 +84,8 @@ class SelfLocator final : public Module {
   std::string statsJson() const override {
     return "{\"rejected_observations\": " + std::to_string(filter_.rejectedObservations()) +
            ", \"penalty_return_resets\": " + std::to_string(penaltyReturns_) +
+           ", \"kickoff_seeds\": " + std::to_string(kickoffSeeds_) +
+           ", \"contact_updates\": " + std::to_string(contactUpdates_) +
            ", \"reset_particles\": " + std::to_string(filter_.resetParticles()) +
            ", \"mean_fit\": " + std::to_string(filter_.meanFit()) + "}";
   }
@@ -80,6 +105,8 @@ class SelfLocator final : public Module {
     p.resetFitThreshold = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_threshold"));
     p.resetFitSmoothing = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_smoothing"));
     p.goalWidthSigma = static_cast<float>(env.config.getDouble("worldmodel.goal_width_sigma"));
+    p.localResetShare = static_cast<float>(env.config.getDouble("worldmodel.local_reset_share"));
+    p.localResetMm = static_cast<float>(env.config.getDouble("worldmodel.local_reset_mm"));
     return p;
   }
   // The return poses: both touchlines of the own half (the GameController's colour gives the
@@ -98,6 +125,28 @@ class SelfLocator final : public Module {
     ++penaltyReturns_;
   }
 
+  // In SET every robot stands at its kick-off slot (it walked there in READY, or the referee put
+  // it there): on the way into SET the particles are seeded around the slot of this player
+  // (data/kickoff/*.yaml, team frame turned to the own half), and again while in SET when the
+  // estimate is more than kickoff_far_mm from it (at most once a second). A share of the old set
+  // stays, so the landmarks can still keep a robot that stands elsewhere where it is.
+  void seedAtKickoffSlot(const GameState& game, const RobotIdentity& identity, hal::TimeNs now) {
+    const bool inSet = game.state == GamePhaseState::Set && game.fromGameController && !game.penalized;
+    const bool entering = inSet && !wasInSet_;
+    wasInSet_ = inSet;
+    if (!inSet) return;
+    const Pose2 slot = teamFrameOf(game).pose(plan_.slot(identity.player, game.ourKickOff));
+    if (!entering) {
+      const Pose2& at = filter_.estimate().pose;
+      if (!(kickoffFar_ > 0.0F) || now - lastSeed_ < 1000 * hal::kNsPerMs ||
+          std::hypot(at.x - slot.x, at.y - slot.y) <= kickoffFar_)
+        return;
+    }
+    filter_.seedAround(slot, kickoffShare_, kickoffSpread_, 0.1F);
+    lastSeed_ = now;
+    ++kickoffSeeds_;
+  }
+
   FieldModel field_;  // before filter_, which refers to it
   SelfLocalisation filter_;
   float odometryScale_;
@@ -109,6 +158,19 @@ class SelfLocator final : public Module {
   bool started_ = false;
   bool wasPenalized_ = false;
   std::uint64_t penaltyReturns_ = 0;
+  bool kickoffReset_;
+  float kickoffShare_;
+  float kickoffSpread_;
+  float kickoffFar_;
+  KickoffPlan plan_;
+  bool wasInSet_ = false;
+  hal::TimeNs lastSeed_ = 0;
+  std::uint64_t kickoffSeeds_ = 0;
+  float contactMm_;
+  hal::TimeNs contactHold_;
+  hal::TimeNs lastContact_ = 0;
+  bool seenContact_ = false;
+  std::uint64_t contactUpdates_ = 0;
 };
 }  // namespace
 

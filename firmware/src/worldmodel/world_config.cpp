@@ -28,6 +28,22 @@ void declareWorldModelConfig(ConfigSchema& s) {
   s.addBool("worldmodel.own_half_prior", true,
             "in INITIAL and SET (robots at their kick-off positions) particles outside the own half (GameController "
             "colour) weigh as an outlier");
+  s.addDouble("worldmodel.contact_distance_mm", 400.0, 0.0, 2000.0,
+              "a robot seen nearer than this means probable contact: the odometry noise grows (0: off)");
+  s.addDouble("worldmodel.contact_hold_s", 1.0, 0.0, 10.0, "contact is assumed for this long after such a sighting");
+  s.addDouble("worldmodel.local_reset_share", 0.5, 0.0, 1.0,
+              "share of the particles reset from single observations that are drawn near the estimate (a push puts "
+              "the odometry off locally; 0: all anywhere the observation allows)");
+  s.addDouble("worldmodel.local_reset_mm", 500.0, 10.0, 5000.0, "how near the estimate those are drawn, mm");
+  s.addBool("worldmodel.kickoff_reset", true,
+            "in SET, seed the particles around the player's kick-off slot (data/kickoff/fll2006.yaml, the file the "
+            "simulator's referee places the robots by)");
+  s.addDouble("worldmodel.kickoff_share", 0.8, 0.0, 1.0,
+              "share of the particles seeded at the kick-off slot (the rest: the current set)");
+  s.addDouble("worldmodel.kickoff_spread_mm", 100.0, 0.0, 2000.0, "spread of the particles seeded at the kick-off slot");
+  s.addDouble("worldmodel.kickoff_far_mm", 500.0, 0.0, 10000.0,
+              "in SET, seed again (at most once a second) when the estimate is farther than this from the slot (0: only "
+              "on entering SET)");
   s.addDouble("worldmodel.penalty_return_x_mm", 500.0, 0.0, 5000.0,
               "return pose: distance from the halfway line into the own half, mm");
   s.addDouble("worldmodel.penalty_return_inset_mm", 100.0, -500.0, 2000.0,

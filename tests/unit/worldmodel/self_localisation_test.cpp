@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 #include <limits>
 #include <numbers>
 
@@ -324,6 +326,134 @@ TEST(SelfLocalisation, PlacementResetSplitsTheSetAndTheLandmarksPickThePose) {
   }
   EXPECT_LT(positionError(loc.estimate(), truth), 150.0);
   EXPECT_LT(std::fabs(wrapAngle(loc.estimate().pose.theta - truth.theta)), 0.15F);
+}
+
+// A kick-off placement: most of the set goes to the slot at once, a share of the old set stays,
+// and the landmarks then decide between them: at the slot when the robot is there, back at the old
+// place when it was not moved after all.
+TEST(SelfLocalisation, SeedAroundMovesMostOfTheSetAndTheLandmarksDecide) {
+  const Pose2 before{1200.0F, -800.0F, 2.0F};
+  const Pose2 slot{-1620.0F, 450.0F, 0.0F};
+  for (bool moved : {true, false}) {
+    SelfLocalisation loc(field(), {}, 31);
+    Rng rng(7);
+    loc.resetTo(before, 50.0F, 0.05F);
+    for (int i = 0; i < 5; ++i) {
+      loc.predict({0, 0, 0});
+      loc.update(perceive(before, rng), {});
+    }
+    ASSERT_LT(positionError(loc.estimate(), before), 150.0);
+    loc.seedAround(slot, 0.8F, 100.0F, 0.1F);
+    int atSlot = 0, atBefore = 0;
+    for (const auto& p : loc.particles()) {
+      if (std::hypot(p.pose.x - slot.x, p.pose.y - slot.y) < 400.0F) ++atSlot;
+      if (std::hypot(p.pose.x - before.x, p.pose.y - before.y) < 400.0F) ++atBefore;
+    }
+    EXPECT_NEAR(atSlot, 0.8 * loc.particleCount(), 3);
+    EXPECT_NEAR(atBefore, 0.2 * loc.particleCount(), 3);
+    EXPECT_LT(positionError(loc.estimate(), slot), 50.0);  // at once, before any landmark
+    const Pose2 truth = moved ? slot : before;
+    for (int i = 0; i < 8; ++i) {
+      loc.predict({0, 0, 0});
+      loc.update(perceive(truth, rng), {});
+    }
+    EXPECT_LT(positionError(loc.estimate(), truth), 150.0) << (moved ? "moved" : "not moved");
+    EXPECT_LT(std::fabs(wrapAngle(loc.estimate().pose.theta - truth.theta)), 0.15F);
+  }
+}
+
+// Poses drawn from a beacon seen far away lie on a circle that leaves the carpet; they are drawn
+// again instead of being clamped to the edge, where they piled up as a dense, wrong cluster.
+TEST(SelfLocalisation, ResetPosesFromAFarBeaconStayOnTheCarpetNotAtItsEdge) {
+  SelfLocalisation loc(field(), {}, 41);
+  const float limitX = field().halfLength() + field().fringeEnd;
+  const float limitY = field().halfWidth() + field().fringeSide;
+  LandmarkPercepts seen;
+  // Beacon 0 at (1350, 1950), 3.5 m away: most of that circle is off the carpet.
+  seen.landmarks.push_back({LandmarkType::Beacon, 0, 0.3F, 3500.0F, 0.05F, 300.0F, 0.9F});
+  int atEdge = 0, resetSeen = 0;
+  for (int i = 0; i < 10; ++i) {
+    loc.predict({0, 0, 0});
+    loc.update(seen, {});
+    for (const auto& p : loc.particles())
+      if (std::fabs(std::fabs(p.pose.x) - limitX) < 1.0F || std::fabs(std::fabs(p.pose.y) - limitY) < 1.0F) ++atEdge;
+  }
+  resetSeen = static_cast<int>(loc.resetParticles());
+  EXPECT_GT(resetSeen, 100);  // the uniform start fits badly: it did reset from the beacon
+  EXPECT_LT(atEdge, 100);     // clamped to the edge instead: 303 here
+}
+
+// A blocked turn: the legs turn the robot by 1.2 rad in the odometry while it stands still, and
+// it sees only one goal (bearings, no distance) and line points. Reset poses for a bearing alone
+// are drawn anywhere on the field, and line points then often fit one of them far away; drawn
+// near the estimate (localResetShare), with the heading the bearing gives, they bring the pose
+// back where it was.
+TEST(SelfLocalisation, LocalResetsRepairABlockedTurnInPlace) {
+  const Pose2 truth{-600.0F, 400.0F, 0.4F};
+  auto goalOnly = [&](Rng& rng) {
+    LandmarkPercepts all = perceive(truth, rng);
+    LandmarkPercepts out;
+    for (const auto& l : all.landmarks)
+      if (l.type != LandmarkType::Beacon) out.landmarks.push_back(l);
+    return out;
+  };
+  int stayedNear[2] = {0, 0};
+  double worstSum[2] = {0.0, 0.0};
+  for (int local = 0; local < 2; ++local) {
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      LocalisationParams params;
+      params.localResetShare = local == 1 ? 0.5F : 0.0F;
+      SelfLocalisation loc(field(), params, seed);
+      Rng rng(seed + 10);
+      loc.resetTo(truth, 50.0F, 0.05F);
+      for (int i = 0; i < 10; ++i) {
+        loc.predict({0, 0, 0});
+        loc.update(perceive(truth, rng), linePointsSeen(truth));
+      }
+      double worst = 0.0;
+      for (int i = 0; i < 12; ++i) {
+        loc.predict({0.0F, 0.0F, 0.1F});  // the robot does not turn
+        loc.update(goalOnly(rng), linePointsSeen(truth));
+        worst = std::max(worst, positionError(loc.estimate(), truth));
+      }
+      for (int i = 0; i < 25; ++i) {
+        loc.predict({0, 0, 0});
+        loc.update(goalOnly(rng), linePointsSeen(truth));
+        worst = std::max(worst, positionError(loc.estimate(), truth));
+      }
+      stayedNear[local] += worst < 1000.0 ? 1 : 0;
+      worstSum[local] += worst;
+    }
+  }
+  // Measured: near the estimate 7 of 8 runs stay within 1 m throughout (worst errors 5.7 m in
+  // all), anywhere 3 of 8 (14 m in all).
+  EXPECT_GE(stayedNear[1], 6);
+  EXPECT_GE(stayedNear[1], stayedNear[0] + 2);
+  EXPECT_LT(worstSum[1], 0.6 * worstSum[0]);
+}
+
+// In contact the motion noise grows: the same odometry spreads the set more, even standing still.
+TEST(SelfLocalisation, ContactWidensTheMotionNoise) {
+  auto spreadAfter = [](bool contact, const Pose2& step) {
+    SelfLocalisation loc(field(), {}, 3);
+    loc.resetTo({0.0F, 0.0F, 0.0F}, 1.0F, 0.001F);
+    loc.setContact(contact);
+    for (int i = 0; i < 10; ++i) loc.predict(step);
+    double mx = 0, my = 0, mt = 0;
+    for (const auto& p : loc.particles()) mx += p.pose.x, my += p.pose.y, mt += p.pose.theta;
+    const double n = loc.particleCount();
+    mx /= n, my /= n, mt /= n;
+    double pos = 0, rot = 0;
+    for (const auto& p : loc.particles())
+      pos += (p.pose.x - mx) * (p.pose.x - mx) + (p.pose.y - my) * (p.pose.y - my), rot += (p.pose.theta - mt) * (p.pose.theta - mt);
+    return std::pair<double, double>{std::sqrt(pos / n), std::sqrt(rot / n)};
+  };
+  for (const Pose2 step : {Pose2{0.0F, 0.0F, 0.0F}, Pose2{10.0F, 0.0F, 0.05F}}) {
+    const auto free = spreadAfter(false, step);
+    const auto touching = spreadAfter(true, step);
+    EXPECT_GT(touching.first, 2.0 * free.first);
+    EXPECT_GT(touching.second, 2.0 * free.second);
+  }
 }
 
 // The field's lines are symmetric under a half turn: line points alone fit (x, y, t) and

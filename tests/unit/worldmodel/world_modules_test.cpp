@@ -5,9 +5,11 @@
 #include <memory>
 
 #include "trot/firmware/config_schema.hpp"
+#include "trot/firmware/worldmodel/observation_model.hpp"
 #include "trot/firmware/worldmodel/team_message.hpp"
 #include "trot/firmware/worldmodel/world_modules.hpp"
 #include "trot/framework/field_model.hpp"
+#include "trot/framework/kickoff_plan.hpp"
 #include "trot/protocol/gamecontroller.hpp"
 #include "trot/representations/behavior.hpp"
 #include "trot/representations/frame.hpp"
@@ -254,6 +256,69 @@ TEST(SelfLocator, PenaltyReturnPutsThePoseAtTheOwnHalfsReturnPoses) {
   EXPECT_NEAR(std::fabs(pose.y), field.halfWidth() - 100.0F, 150.0F);
   EXPECT_NEAR(pose.theta, pose.y > 0.0F ? -1.5708F : 1.5708F, 0.2F);
   EXPECT_NE(h.module->statsJson().find("\"penalty_return_resets\": 1"), std::string::npos);
+}
+
+// A robot seen very near marks contact for contact_hold_s; one farther away does not.
+TEST(SelfLocator, ARobotSeenVeryNearMeansContactForAWhile) {
+  auto contactUpdates = [](float distanceMm, const std::string& off) {
+    Env e;
+    if (!off.empty()) e.config.applyOverride(off);
+    Harness h(makeSelfLocator(e.env()));
+    auto& players = h.blackboard.get<PlayerPercepts>();
+    players.players.push_back({true, 0.1F, distanceMm, 0.9F});
+    h.run(0);
+    players.players.clear();
+    for (int f = 1; f < 50; ++f) h.run(f * kFrame);  // 2 s, the sighting 1 s held
+    const std::string stats = h.module->statsJson();
+    const auto at = stats.find("\"contact_updates\": ");
+    return at == std::string::npos ? -1 : std::stoi(stats.substr(at + 19));
+  };
+  EXPECT_EQ(contactUpdates(300.0F, ""), 26);  // frames 0..25: 0 to 1.0 s
+  EXPECT_EQ(contactUpdates(900.0F, ""), 0);
+  EXPECT_EQ(contactUpdates(300.0F, "worldmodel.contact_distance_mm=0"), 0);
+}
+
+// In SET the robot stands at its kick-off slot (data/kickoff/fll2006.yaml, team frame): on the way
+// into SET the pose goes there, for the own half (red defends +x: the slot turned by pi) and for
+// whether the team has the kick-off. Switched off, nothing happens.
+TEST(SelfLocator, EnteringSetPutsThePoseAtThePlayersKickoffSlot) {
+  const FieldModel field = loadField(defaultFieldPath());
+  const KickoffPlan plan = loadKickoffPlan(defaultKickoffPath(), field);
+  struct Case {
+    std::uint8_t colour;
+    int player;
+    bool kicking;
+  };
+  for (const Case c : {Case{protocol::gc::kColourRed, 3, false}, Case{protocol::gc::kColourBlue, 4, true},
+                       Case{protocol::gc::kColourBlue, 4, false}}) {
+    for (bool on : {true, false}) {
+      Env e;
+      e.config.applyOverride(std::string("worldmodel.kickoff_reset=") + (on ? "true" : "false"));
+      Harness h(makeSelfLocator(e.env()));
+      h.blackboard.get<RobotIdentity>().player = static_cast<std::uint8_t>(c.player);
+      auto& game = h.blackboard.get<GameState>();
+      game.fromGameController = true;
+      game.ourColour = c.colour;
+      game.ourKickOff = c.kicking;
+      game.state = GamePhaseState::Ready;
+      for (int f = 0; f < 5; ++f) h.run(f * kFrame);
+      game.state = GamePhaseState::Set;
+      h.run(5 * kFrame);
+      const Pose2 slot = teamFrameOf(game).pose(plan.slot(c.player, c.kicking));
+      const float own = static_cast<float>(protocol::gc::ownGoalSign(c.colour));
+      EXPECT_GT(slot.x * own, 0.0F);  // in the own half (ownGoalSign: the side of the own goal)
+      const auto& pose = h.blackboard.get<RobotPose>().pose;
+      const float error = std::hypot(pose.x - slot.x, pose.y - slot.y);
+      if (on) {
+        EXPECT_LT(error, 100.0F) << c.player;
+        EXPECT_LT(std::fabs(wrapAngle(pose.theta - slot.theta)), 0.1F);
+        EXPECT_NE(h.module->statsJson().find("\"kickoff_seeds\": 1"), std::string::npos);
+      } else {
+        EXPECT_GT(error, 100.0F) << c.player;  // the uniform start, far from any one slot
+        EXPECT_NE(h.module->statsJson().find("\"kickoff_seeds\": 0"), std::string::npos);
+      }
+    }
+  }
 }
 
 }  // namespace

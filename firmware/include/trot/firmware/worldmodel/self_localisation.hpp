@@ -49,6 +49,19 @@ struct LocalisationParams {
   float resetFitSmoothing = 0.3F;   // ... the fit averaged with this weight per update (1: the frame's
                                     // own fit, which one false line point halves)
   float resetSpread = 80.0F;        // mm, noise on poses drawn from observations
+  // Of the reset particles drawn from single observations, this share is drawn near the
+  // estimate (within localResetMm) instead of anywhere the observation allows: a push or a
+  // blocked walk puts the odometry off by a turn and some centimetres, not across the field, and
+  // an observation-fitted heading near the old place repairs it; the rest stay global (kidnaps).
+  // In contact with another robot (setContact), the leg odometry is no measure of the motion: a
+  // blocked robot's legs walk on, a pushed one moves without walking. The motion noise then grows
+  // to these (per mm / per rad of odometry, and a floor per update).
+  float contactTransNoisePerMm = 1.0F;
+  float contactRotNoisePerRad = 0.6F;
+  float contactTransNoiseBase = 6.0F;   // mm per update
+  float contactRotNoiseBase = 0.02F;    // rad per update
+  float localResetShare = 0.0F;     // 0: off
+  float localResetMm = 500.0F;
   // Poses from pairs of landmarks seen within the last pairMemory updates (a beacon's bearing
   // and distance with any other landmark's bearing fix the pose, up to one or two solutions):
   // reset particles are drawn around them (pairShare of the reset), and when none of them is
@@ -74,6 +87,11 @@ class SelfLocalisation {
   // The robot was put down by hand at one of these poses (a penalty's return, a placement):
   // the particles are split evenly between them, and the resetting averages start afresh.
   void resetToPlacements(const Pose2* poses, int count, float spreadMm, float spreadRad);
+  // The robot was probably put down at `pose` (a kick-off placement): `share` of the particles are
+  // drawn around it, the rest are an even pick of the current set, so landmarks can still prefer
+  // the old belief. The remembered landmarks and the resetting averages start afresh, and the
+  // estimate moves to `pose` until the next weighted update.
+  void seedAround(const Pose2& pose, float share, float spreadMm, float spreadRad);
   // Moves the particles by an odometry delta (robot frame). Non-finite or impossible deltas
   // (more than 1 m or 2 rad in one update) are ignored and counted.
   void predict(const Pose2& odometryDelta);
@@ -84,6 +102,9 @@ class SelfLocalisation {
     halfSign_ = sign;
     halfMargin_ = marginMm;
   }
+  // The robot is probably touching another one (a robot seen very near): predict() uses the
+  // contact noise until cleared.
+  void setContact(bool contact) { contact_ = contact; }
   // Weighs by this frame's observations, resets from them when the likelihood collapses,
   // resamples and updates the estimate.
   void update(const LandmarkPercepts& landmarks, const LinePointPercepts& linePoints);
@@ -132,11 +153,13 @@ class SelfLocalisation {
   void remember(const Landmark& landmark, const Observation& observation);
   void computePairPoses();
   Pose2 poseFromObservation(const Observation& observation);
+  Pose2 poseFromObservationNear(const Observation& observation, const Pose2& near);
   void computeEstimate(float fit, float badFraction, bool aroundBest = true);
   void buildLineMap();
 
   const FieldModel& field_;
   LocalisationParams params_;
+  bool contact_ = false;
   Rng rng_;
   std::vector<Particle> particles_;
   std::vector<Particle> scratch_;
