@@ -60,7 +60,7 @@ struct LocalisationParams {
   float contactRotNoisePerRad = 0.6F;
   float contactTransNoiseBase = 6.0F;   // mm per update
   float contactRotNoiseBase = 0.02F;    // rad per update
-  float localResetShare = 0.0F;     // 0: off
+  float localResetShare = 0.5F;     // 0: off
   float localResetMm = 500.0F;
   // Poses from pairs of landmarks seen within the last pairMemory updates (a beacon's bearing
   // and distance with any other landmark's bearing fix the pose, up to one or two solutions):
