@@ -28,8 +28,9 @@ void declareWorldModelConfig(ConfigSchema& s) {
   s.addBool("worldmodel.own_half_prior", true,
             "in INITIAL and SET (robots at their kick-off positions) particles outside the own half (GameController "
             "colour) weigh as an outlier");
-  s.addDouble("worldmodel.contact_distance_mm", 400.0, 0.0, 2000.0,
-              "a robot seen nearer than this means probable contact: the odometry noise grows (0: off)");
+  s.addDouble("worldmodel.contact_distance_mm", 0.0, 0.0, 2000.0,
+              "a robot seen nearer than this means probable contact: the odometry noise grows (0: off, the default: "
+              "400 made 3 ten-minute matches worse on average, README)");
   s.addDouble("worldmodel.contact_hold_s", 1.0, 0.0, 10.0, "contact is assumed for this long after such a sighting");
   s.addDouble("worldmodel.local_reset_share", 0.5, 0.0, 1.0,
               "share of the particles reset from single observations that are drawn near the estimate (a push puts "

@@ -258,7 +258,8 @@ TEST(SelfLocator, PenaltyReturnPutsThePoseAtTheOwnHalfsReturnPoses) {
   EXPECT_NE(h.module->statsJson().find("\"penalty_return_resets\": 1"), std::string::npos);
 }
 
-// A robot seen very near marks contact for contact_hold_s; one farther away does not.
+// A robot seen very near marks contact for contact_hold_s; one farther away does not (the key is
+// off by default).
 TEST(SelfLocator, ARobotSeenVeryNearMeansContactForAWhile) {
   auto contactUpdates = [](float distanceMm, const std::string& off) {
     Env e;
@@ -273,9 +274,9 @@ TEST(SelfLocator, ARobotSeenVeryNearMeansContactForAWhile) {
     const auto at = stats.find("\"contact_updates\": ");
     return at == std::string::npos ? -1 : std::stoi(stats.substr(at + 19));
   };
-  EXPECT_EQ(contactUpdates(300.0F, ""), 26);  // frames 0..25: 0 to 1.0 s
-  EXPECT_EQ(contactUpdates(900.0F, ""), 0);
-  EXPECT_EQ(contactUpdates(300.0F, "worldmodel.contact_distance_mm=0"), 0);
+  EXPECT_EQ(contactUpdates(300.0F, "worldmodel.contact_distance_mm=400"), 26);  // frames 0..25: 0 to 1.0 s
+  EXPECT_EQ(contactUpdates(900.0F, "worldmodel.contact_distance_mm=400"), 0);
+  EXPECT_EQ(contactUpdates(300.0F, ""), 0);  // off by default
 }
 
 // In SET the robot stands at its kick-off slot (data/kickoff/fll2006.yaml, team frame): on the way
