@@ -7,6 +7,8 @@ colours defend different ends:
   * the result of every match and the series (wins, draws, losses, goals);
   * crowding: the share of track samples (every 100 ms from the first kick-off on) in which at
     most two Lua robots are within 50 cm of the ball (all robots, too);
+  * the Lua team's self-localisation in each match (summary.json `localization`: mean, median
+    and heading error against the simulator's truth), and pooled over the series;
   * the Lua behaviour tick time per robot (p50, p99, max, from the firmware's `lua` stats,
     which every robot logs when it stops: behavior.lua.log_stats_at_exit), wall and thread CPU,
     errors and budget aborts.
@@ -97,6 +99,9 @@ def row(seed, colour, out, summary, lua, n, totals, lua_all):
                        ("samples", s), ("own_ok", o), ("all_ok", a)):
         totals[key] += int(value)
     lua_all += [j for j in lua if j["team"] == (1 if colour == "red" else 2)]
+    loc = summary.get("localization", {}).get(colour)
+    if loc:
+        totals["loc"].append(loc)
     print(f"| {seed} | {colour} | {r} | {b} | {og} | {kicks[colour]} | {kicks[them]} | {100.0 * o / max(1, s):.1f} % | "
           f"{100.0 * a / max(1, s):.1f} % | {summary.get('realtime_factor', 0):.2f}x |", flush=True)
 
@@ -120,6 +125,7 @@ def main():
 
     n = args.players
     totals = dict.fromkeys(("wins", "draws", "losses", "gf", "ga", "own", "samples", "own_ok", "all_ok"), 0)
+    totals["loc"] = []
     lua_all = []
     print(f"Lua ({args.lua_colour}) vs {args.opponent}: {args.matches} matches of {args.minutes} min, "
           f"team-message loss {args.team_loss:g}, seeds {args.seed}..{args.seed + args.matches - 1}")
@@ -144,6 +150,15 @@ def main():
           f"({own} of the Lua goals were own goals of the opponent)")
     print(f"at most two Lua robots within 50 cm of the ball: {100.0 * own_ok / max(1, samples):.1f} % of "
           f"{samples} samples (all robots: {100.0 * all_ok / max(1, samples):.1f} %)")
+    if totals["loc"]:
+        locs = totals["loc"]
+        n_loc = sum(l["samples"] for l in locs)
+        pooled = sum(l["mean_mm"] * l["samples"] for l in locs) / max(1, n_loc)
+        heading = sum(l["heading_mean_deg"] * l["samples"] for l in locs) / max(1, n_loc)
+        per_match = ", ".join(f"{l['mean_mm']:.0f}" for l in locs)
+        print(f"Lua team self-localisation: mean error per match {per_match} mm; "
+              f"pooled mean {pooled:.0f} mm, median of the match medians {statistics.median(l['median_mm'] for l in locs):.0f} mm, "
+              f"heading {heading:.1f} deg ({n_loc} samples)")
     if lua_all:
         p50 = [j["tick_us_p50"] for j in lua_all]
         p99 = [j["tick_us_p99"] for j in lua_all]
