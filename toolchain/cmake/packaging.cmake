@@ -3,7 +3,7 @@
 #
 # Layout (prefix /usr on the robot presets; the firmware finds its data there, see dataPath()):
 #   bin/trot-firmware                      the firmware
-#   share/trot/data/{fields,robots,motions,colortables}
+#   share/trot/data/{fields,kickoff,robots,motions,colortables}
 #   share/trot/behaviors/                  the Lua behaviours (behaviors/lua)
 #   lib/systemd/system/trot.service        restarts on failure, logs to the journal
 #   /etc/trot/robot.yaml, /etc/default/trot  config (dpkg conffiles)
