@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "yaml_reader.hpp"
 
 #ifndef TROT_SOURCE_DATA_DIR
 #define TROT_SOURCE_DATA_DIR ""
@@ -18,38 +18,13 @@
 namespace trot {
 namespace {
 
-class Reader {
+// The field file's reader: the shared checks, numbers as float, and symbolic colours.
+class Reader : public detail::YamlReader<FieldError> {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& why) const {
-    const int line = node.IsDefined() ? node.Mark().line + 1 : 0;
-    throw FieldError(source_ + ":" + std::to_string(line > 0 ? line : 1) + ": key '" + key + "': " + why);
-  }
-
-  YAML::Node child(const YAML::Node& parent, const std::string& name, const std::string& path) const {
-    const YAML::Node node = parent[name];
-    if (!node.IsDefined()) fail(parent, path, "missing");
-    return node;
-  }
+  using YamlReader::YamlReader;
 
   float number(const YAML::Node& parent, const std::string& name, const std::string& path, double min, double max) const {
-    const YAML::Node node = child(parent, name, path);
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, path, "not a number; allowed: number in [" + fmt(min) + ", " + fmt(max) + "]");
-    }
-    if (!std::isfinite(value) || value < min || value > max)
-      fail(node, path, "value " + fmt(value) + " out of range; allowed: [" + fmt(min) + ", " + fmt(max) + "]");
-    return static_cast<float>(value);
-  }
-
-  std::string text(const YAML::Node& parent, const std::string& name, const std::string& path) const {
-    const YAML::Node node = child(parent, name, path);
-    if (!node.IsScalar()) fail(node, path, "expected a string");
-    return node.Scalar();
+    return static_cast<float>(YamlReader::number(parent, name, path, min, max));
   }
 
   SymbolicColor colour(const YAML::Node& parent, const std::string& name, const std::string& path,
@@ -62,28 +37,6 @@ class Reader {
     }
     fail(parent[name], path, "colour '" + value + "' not allowed; allowed: " + names);
   }
-
-  void allowKeys(const YAML::Node& map, const std::string& path, std::initializer_list<const char*> keys) const {
-    if (!map.IsMap()) fail(map, path, "expected a map");
-    for (const auto& item : map) {
-      const std::string key = item.first.as<std::string>();
-      bool known = false;
-      for (const char* k : keys) known = known || key == k;
-      if (!known) {
-        std::string list;
-        for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-        fail(item.first, path.empty() ? key : path + "." + key, "unknown key; allowed: " + list);
-      }
-    }
-  }
-
- private:
-  static std::string fmt(double v) {
-    std::ostringstream out;
-    out << v;
-    return out.str();
-  }
-  std::string source_;
 };
 
 }  // namespace
@@ -131,12 +84,7 @@ int FieldModel::beaconIndex(SymbolicColor top, SymbolicColor bottom) const {
 const GoalModel& FieldModel::goal(SymbolicColor colour) const { return goals[0].colour == colour ? goals[0] : goals[1]; }
 
 FieldModel parseField(const std::string& yamlText, const std::string& sourceName) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yamlText);
-  } catch (const YAML::Exception& e) {
-    throw FieldError(sourceName + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = detail::parseYaml<FieldError>(yamlText, sourceName);
   const Reader r(sourceName);
   if (!root.IsMap()) throw FieldError(sourceName + ":1: a field file is a map with format, version, field, goals, beacons");
   r.allowKeys(root, "", {"format", "version", "name", "field", "goal_box", "goals", "beacon_geometry", "beacons", "ball"});
@@ -207,11 +155,7 @@ FieldModel parseField(const std::string& yamlText, const std::string& sourceName
 }
 
 FieldModel loadField(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw FieldError(path + ": cannot open field file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseField(text.str(), path);
+  return parseField(detail::readTextFile<FieldError>(path, "field file"), path);
 }
 
 std::string dataPath(const std::string& relative) {

@@ -4,65 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
+
+#include "yaml_reader.hpp"
 
 namespace trot {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
-class PlanReader {
- public:
-  explicit PlanReader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& why) const {
-    const int line = node.IsDefined() ? node.Mark().line + 1 : 0;
-    throw KickoffError(source_ + ":" + std::to_string(line > 0 ? line : 1) + ": key '" + key + "': " + why);
-  }
-
-  YAML::Node child(const YAML::Node& parent, const std::string& name, const std::string& path) const {
-    const YAML::Node node = parent[name];
-    if (!node.IsDefined()) fail(parent, path, "missing");
-    return node;
-  }
-
-  double number(const YAML::Node& parent, const std::string& name, const std::string& path, double min,
-                double max) const {
-    const YAML::Node node = child(parent, name, path);
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, path, "not a number; allowed: number in [" + fmt(min) + ", " + fmt(max) + "]");
-    }
-    if (!std::isfinite(value) || value < min || value > max)
-      fail(node, path, "value " + fmt(value) + " out of range; allowed: [" + fmt(min) + ", " + fmt(max) + "]");
-    return value;
-  }
-
-  void allowKeys(const YAML::Node& map, const std::string& path, std::initializer_list<const char*> keys) const {
-    if (!map.IsMap()) fail(map, path.empty() ? "(top)" : path, "expected a map");
-    for (const auto& item : map) {
-      const std::string key = item.first.as<std::string>();
-      bool known = false;
-      for (const char* k : keys) known = known || key == k;
-      if (!known) {
-        std::string list;
-        for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-        fail(item.first, path.empty() ? key : path + "." + key, "unknown key; allowed: " + list);
-      }
-    }
-  }
-
- private:
-  std::string source_;
-};
+using PlanReader = detail::YamlReader<KickoffError>;
+using detail::formatNumber;
 
 // Reads a list of slots; `seen` marks the players given. `receiving`: must stay outside the
 // centre circle.
@@ -78,14 +28,14 @@ void readSlots(const PlanReader& r, const YAML::Node& list, const std::string& n
     const double player = r.number(s, "player", p + ".player", 1, KickoffPlan::kPlayers);
     if (player != std::floor(player)) r.fail(s["player"], p + ".player", "not a whole number; allowed: 1 to 4");
     const auto index = static_cast<std::size_t>(player) - 1;
-    if (seen[index]) r.fail(s["player"], p + ".player", "player " + fmt(player) + " given twice");
+    if (seen[index]) r.fail(s["player"], p + ".player", "player " + formatNumber(player) + " given twice");
     seen[index] = true;
     Pose2 pose;
     pose.x = static_cast<float>(r.number(s, "x", p + ".x", -field.halfLength(), 0.0));
     pose.y = static_cast<float>(r.number(s, "y", p + ".y", -field.halfWidth(), field.halfWidth()));
     pose.theta = static_cast<float>(r.number(s, "theta", p + ".theta", -std::numbers::pi, std::numbers::pi));
     if (receiving && std::hypot(pose.x, pose.y) < field.centerCircleDiameter / 2.0F)
-      r.fail(s, p, "inside the centre circle (radius " + fmt(field.centerCircleDiameter / 2.0F) +
+      r.fail(s, p, "inside the centre circle (radius " + formatNumber(field.centerCircleDiameter / 2.0F) +
                        " mm); only a kicking slot may be there");
     out[index] = pose;
   }
@@ -99,12 +49,7 @@ Pose2 KickoffPlan::slot(int player, bool kickingTeam) const {
 }
 
 KickoffPlan parseKickoffPlan(const std::string& yamlText, const std::string& sourceName, const FieldModel& field) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yamlText);
-  } catch (const YAML::Exception& e) {
-    throw KickoffError(sourceName + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = detail::parseYaml<KickoffError>(yamlText, sourceName);
   const PlanReader r(sourceName);
   if (!root.IsMap()) throw KickoffError(sourceName + ":1: a kick-off file is a map with format, version, slots");
   r.allowKeys(root, "", {"format", "version", "name", "slots", "kicking"});
@@ -124,11 +69,7 @@ KickoffPlan parseKickoffPlan(const std::string& yamlText, const std::string& sou
 }
 
 KickoffPlan loadKickoffPlan(const std::string& path, const FieldModel& field) {
-  std::ifstream in(path);
-  if (!in) throw KickoffError(path + ": cannot open kick-off file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseKickoffPlan(text.str(), path, field);
+  return parseKickoffPlan(detail::readTextFile<KickoffError>(path, "kick-off file"), path, field);
 }
 
 std::string defaultKickoffPath() { return dataPath("kickoff/fll2006.yaml"); }
