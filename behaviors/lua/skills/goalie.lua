@@ -38,19 +38,21 @@ function K.guardSpot(w)
   return K.homeX, y
 end
 
--- Where a ball rolling at the goalie crosses its own y axis (robot frame, mm), or nil when it is
--- not coming. Velocities are mm per cognition frame (BallModel).
+-- Where a seen ball rolling at the goalie crosses its own y axis (robot frame, mm): faster than
+-- `minSpeed` towards it (mm per cognition frame, BallModel), within `maxFrames`, and closer than
+-- `withinMm` to the robot; else nil.
+function K.crossing(w, minSpeed, maxFrames, withinMm)
+  if not w.ball.seen or w.ball.vx >= -minSpeed then return nil end
+  local t = w.ball.x / -w.ball.vx
+  if t <= 0 or t >= maxFrames then return nil end
+  local y = w.ball.y + w.ball.vy * t
+  if math.abs(y) >= withinMm then return nil end
+  return y
+end
+
 K.interceptMinSpeed = 4      -- mm per frame (100 mm/s at 25 Hz): slower balls are cleared instead
 K.interceptMaxFrames = 50
 K.interceptWithinMm = 600    -- crossings wider than this miss the goal anyway
-function K.crossing(w)
-  if not w.ball.seen or w.ball.vx > -K.interceptMinSpeed then return nil end
-  local t = w.ball.x / -w.ball.vx
-  if t <= 0 or t > K.interceptMaxFrames then return nil end
-  local y = w.ball.y + w.ball.vy * t
-  if math.abs(y) > K.interceptWithinMm then return nil end
-  return y
-end
 
 K.guardPosition = Behavior("guard_position")
 function K.guardPosition.init() K.guardPosition.setState("walk") end
@@ -58,7 +60,7 @@ function K.guardPosition.walk()
   local w = world
   -- A ball on its way: step sideways into its path (the robot faces the ball while guarding);
   -- a goalie that walked to its spot on the goal line watched shots roll past 20 cm beside it.
-  local cross = K.crossing(w)
+  local cross = K.crossing(w, K.interceptMinSpeed, K.interceptMaxFrames, K.interceptWithinMm)
   if cross ~= nil then
     trot.walk(0, math.max(-200, math.min(200, 4.0 * cross)), 0)
     trot.lookAt(w.ball.x, w.ball.y)
@@ -110,10 +112,12 @@ K.guardCombo = ComboBehavior("guard_combo", K.guardDown, K.guardUp)
 K.approachGuardCombo = ComboBehavior("approachguard_combo", K.guardDown, K.guardUp)
 
 -- Is the ball coming at the goal fast enough to dive? (distance and speed, 6.3.3)
+K.diveMinSpeed = 8      -- mm per frame towards the robot
+K.diveMaxFrames = 25
+K.diveWithinMm = 450
+K.diveBallWithinMm = 1500
 function K.shotComing(w)
-  if not w.ball.seen or w.ball.vx >= -8 then return false end  -- mm per frame towards the robot
-  local t = w.ball.x / -w.ball.vx
-  return t > 0 and t < 25 and w.ball.distance < 1500 and math.abs(w.ball.y + w.ball.vy * t) < 450
+  return w.ball.distance < K.diveBallWithinMm and K.crossing(w, K.diveMinSpeed, K.diveMaxFrames, K.diveWithinMm) ~= nil
 end
 
 return K
