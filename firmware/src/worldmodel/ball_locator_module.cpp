@@ -1,7 +1,9 @@
 // BallLocator: BallPercept + odometry -> BallModel, through a ball tracker in the robot frame.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
+#include "ball_common.hpp"
 #include "trot/firmware/worldmodel/ball_tracker.hpp"
 #include "trot/firmware/worldmodel/observation_model.hpp"
 #include "trot/firmware/worldmodel/world_modules.hpp"
@@ -19,7 +21,10 @@ class BallLocator final : public Module {
       : tracker_(makeBallTracker(*parseBallMethod(env.config.getString("worldmodel.ball_method")), params(env),
                                  Rng::stream(env.seed, kBallLocatorStream).next())),
         periodNs_(std::max<hal::TimeNs>(1, env.config.getInt("cognition.period_ms") * hal::kNsPerMs)),
-        lostNs_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.ball_lost_s") * 1e9)) {}
+        lostNs_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.ball_lost_s") * 1e9)),
+        rollDecayPerFrame_(static_cast<float>(std::exp(-env.config.getDouble("worldmodel.ball_roll_friction_per_s") *
+                                                       static_cast<double>(periodNs_) * 1e-9))),
+        rollFriction_(env.config.getDouble("worldmodel.ball_roll_friction_per_s") > 0.0) {}
   std::string_view name() const override { return "BallLocator"; }
   void declare(Declarations& d) const override {
     d.reads<BallPercept>().reads<MotionInfo>().reads<RobotPose>().reads<FrameInfo>().writes<BallModel>();
@@ -30,7 +35,11 @@ class BallLocator final : public Module {
     const Pose2& odometry = context.read<MotionInfo>().odometry;
     if (started_) {
       const Pose2 delta = relativeMotion(lastOdometry_, odometry);
-      if (std::isfinite(delta.x) && std::isfinite(delta.y) && std::isfinite(delta.theta)) tracker_->transform(delta);
+      if (std::isfinite(delta.x) && std::isfinite(delta.y) && std::isfinite(delta.theta)) {
+        tracker_->transform(delta);
+        rollPosition_ = detail::toNewFrame(rollPosition_, delta);
+        rollVelocity_ = detail::rotateToNewFrame(rollVelocity_, delta);
+      }
     }
     lastOdometry_ = odometry;
     started_ = true;
@@ -46,13 +55,23 @@ class BallLocator final : public Module {
       everSeen_ = true;
     }
     ball.age = everSeen_ ? frame.time - ball.lastSeen : 0;
-    if (estimate.valid) {
-      ball.position = estimate.position;
-      ball.velocity = estimate.velocity;
-    } else if (seen) {
-      ball.position = percept.position;
-      ball.velocity = {};
+    if (seen || !rollFriction_ || !rolling_) {
+      if (estimate.valid) {
+        ball.position = estimate.position;
+        ball.velocity = estimate.velocity;
+      } else if (seen) {
+        ball.position = percept.position;
+        ball.velocity = {};
+      }
+      rolling_ = seen && estimate.valid && detail::finite(estimate.position) && detail::finite(estimate.velocity);
+      rollPosition_ = ball.position;
+      rollVelocity_ = ball.velocity;
+    } else {
+      roll(frameNumber - lastFrameNumber_);
+      ball.position = rollPosition_;
+      ball.velocity = rollVelocity_;
     }
+    lastFrameNumber_ = frameNumber;
     const RobotPose& pose = context.read<RobotPose>();
     ball.fieldPosition = toField(pose.pose, ball.position);
     const float fade = everSeen_ ? std::clamp(1.0F - static_cast<float>(ball.age) / static_cast<float>(std::max<hal::TimeNs>(1, lostNs_)), 0.0F, 1.0F) : 0.0F;
@@ -68,9 +87,24 @@ class BallLocator final : public Module {
     p.region = {-6500.0F, 6500.0F, -6500.0F, 6500.0F};
     return p;
   }
+  // The trackers predict an unseen ball at constant velocity (the report's model), so a ball lost
+  // while rolling ran on for metres past where the carpet stops it. Unseen, the ball slows by the
+  // carpet's rolling friction instead, from the last estimate made while it was seen.
+  void roll(std::int64_t frames) {
+    for (std::int64_t f = 0; f < std::clamp<std::int64_t>(frames, 0, 250); ++f) {
+      rollVelocity_ = {rollVelocity_.x * rollDecayPerFrame_, rollVelocity_.y * rollDecayPerFrame_};
+      rollPosition_ = {rollPosition_.x + rollVelocity_.x, rollPosition_.y + rollVelocity_.y};
+    }
+  }
   std::unique_ptr<BallTracker> tracker_;
   hal::TimeNs periodNs_;
   hal::TimeNs lostNs_;
+  float rollDecayPerFrame_;
+  bool rollFriction_;
+  bool rolling_ = false;
+  Vec2 rollPosition_;
+  Vec2 rollVelocity_;
+  std::int64_t lastFrameNumber_ = 0;
   Pose2 lastOdometry_;
   bool started_ = false;
   bool everSeen_ = false;

@@ -59,6 +59,9 @@ void declareWorldModelConfig(ConfigSchema& s) {
   s.addString("worldmodel.ball_method", "two-sets", {"two-sets", "two-sets-literal", "pos", "pos-vel", "kalman"},
               "ball tracker (Jolly Pochie 3.3 variants, or the Kalman filter)");
   s.addInt("worldmodel.ball_samples", 300, 10, 5000, "samples per set of the Monte-Carlo ball tracker");
+  s.addDouble("worldmodel.ball_roll_friction_per_s", 0.5, 0.0, 20.0,
+              "an unseen ball slows as exp(-this * t) from its last seen velocity (the carpet's rolling friction; 0: "
+              "the tracker's constant-velocity prediction)");
   s.addDouble("worldmodel.ball_lost_s", 3.0, 0.1, 60.0, "ball confidence falls to 0 over this long unseen");
   s.addDouble("worldmodel.teammate_timeout_s", 2.0, 0.1, 60.0, "a teammate silent for longer is dropped");
   s.addInt("worldmodel.team_send_period_ms", 200, 40, 10000, "how often the team message is sent");

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/worldmodel/observation_model.hpp"
@@ -222,6 +223,37 @@ TEST(BallLocator, TracksAndPredictsThroughUnseenFrames) {
   percept.seen = false;
   h.run(30 * kFrame);
   EXPECT_LT(h.blackboard.get<BallModel>().position.y, -500.0F);
+}
+
+// A ball rolling at 750 mm/s is seen for 20 frames, then lost for 5 s. The carpet stops it where
+// exp(-0.5 t) says (the default friction), not 3.75 m further on as at constant velocity.
+Vec2 ballAfterFiveSecondsUnseen(const std::string& frictionPerS, Vec2* velocity) {
+  Env e;
+  e.config.applyOverride("worldmodel.ball_roll_friction_per_s=" + frictionPerS);
+  Harness h(makeBallLocator(e.env()));
+  auto& percept = h.blackboard.get<BallPercept>();
+  percept.confidence = 1.0F;
+  for (int f = 0; f < 20 + 125; ++f) {
+    percept.seen = f < 20;
+    percept.position = {2000.0F - 30.0F * static_cast<float>(f), 100.0F};
+    h.run(f * kFrame);
+  }
+  *velocity = h.blackboard.get<BallModel>().velocity;
+  return h.blackboard.get<BallModel>().position;
+}
+
+TEST(BallLocator, AnUnseenBallSlowsByTheCarpetsFriction) {
+  Vec2 velocity;
+  // 1430 mm at the last sighting, then sum over k = 1..125 of 30 * exp(-0.02 k) = 1363 mm.
+  const Vec2 stopped = ballAfterFiveSecondsUnseen("0.5", &velocity);
+  EXPECT_NEAR(stopped.x, 1430.0F - 1363.0F, 150.0F);
+  EXPECT_NEAR(stopped.y, 100.0F, 100.0F);
+  EXPECT_NEAR(velocity.x, -30.0F * std::exp(-2.5F), 1.5F);
+  // Friction 0 keeps the tracker's constant-velocity prediction (1430 - 125 * 30 = -2320, less what
+  // the samples' diffusion loses over 125 frames).
+  const Vec2 coasting = ballAfterFiveSecondsUnseen("0", &velocity);
+  EXPECT_LT(coasting.x, stopped.x - 1500.0F);
+  EXPECT_NEAR(velocity.x, -30.0F, 10.0F);
 }
 
 TEST(SelfLocator, WritesAFinitePoseFromPercepts) {
