@@ -27,15 +27,16 @@ inline const std::array<float, kNegExpCells + 2>& negExpTable() {
   }();
   return table;
 }
-inline float fastNegExp(float x) {
+// With the table passed in: inner loops fetch it once instead of checking its initialisation per call.
+inline float fastNegExp(float x, const std::array<float, kNegExpCells + 2>& t) {
   if (!(x < kNegExpMax)) return 0.0F;  // also NaN
   if (x <= 0.0F) return x == 0.0F ? 1.0F : std::exp(-x);
   const float f = x * (static_cast<float>(kNegExpCells) / kNegExpMax);
   const int i = static_cast<int>(f);
   const float a = f - static_cast<float>(i);
-  const auto& t = negExpTable();
   return t[static_cast<std::size_t>(i)] + a * (t[static_cast<std::size_t>(i) + 1] - t[static_cast<std::size_t>(i)]);
 }
+inline float fastNegExp(float x) { return fastNegExp(x, negExpTable()); }
 
 // atan2 by octant reduction and a degree-9 odd polynomial for atan on [0, 1] (Abramowitz and
 // Stegun 4.4.49 form): absolute error below 2e-5 rad. atan2(0, 0) = 0.
@@ -71,7 +72,9 @@ inline float fastLog2(float x) {
 inline float fastExp2(float y) {
   if (!(y > -126.0F)) return 0.0F;
   if (y >= 128.0F) return std::numeric_limits<float>::infinity();
-  const float whole = std::floor(y);
+  // floor(y) by truncation (exact in this range; std::floor is a library sequence without SSE4.1).
+  float whole = static_cast<float>(static_cast<int>(y));
+  if (whole > y) whole -= 1.0F;
   const float x = (y - whole) * 0.69314718F;
   const float e =
       1.0F +

@@ -29,7 +29,11 @@ SelfLocalisation::SelfLocalisation(const FieldModel& field, const LocalisationPa
       params_(params),
       rng_(seed),
       particles_(static_cast<std::size_t>(std::max(1, params.particles))),
-      scratch_(particles_.size()) {
+      scratch_(particles_.size()),
+      trig_(particles_.size()),
+      scratchTrig_(particles_.size()),
+      weights_(particles_.size()),
+      lineWeights_(particles_.size()) {
   observations_.reserve(LandmarkPercepts{}.landmarks.capacity());
   buildLineMap();
   resetUniform();
@@ -54,7 +58,10 @@ void SelfLocalisation::buildLineMap() {
   }
 }
 
-float SelfLocalisation::lineDistance(Vec2 p) const {
+float SelfLocalisation::lineDistance(Vec2 p) const { return mapDistance(p); }
+
+// Inlined into the particle loop (as a call it cost about a tenth of the update).
+inline float SelfLocalisation::mapDistance(Vec2 p) const {
   const float fx = (p.x - mapMinX_) / mapCell_;
   const float fy = (p.y - mapMinY_) / mapCell_;
   const float cx = std::clamp(fx, 0.0F, static_cast<float>(mapWidth_ - 1));
@@ -67,6 +74,7 @@ float SelfLocalisation::lineDistance(Vec2 p) const {
 }
 
 void SelfLocalisation::resetUniform() {
+  trigValid_ = false;
   for (auto& p : particles_) {
     p.pose = {rng_.uniformf(-field_.halfLength(), field_.halfLength()),
               rng_.uniformf(-field_.halfWidth(), field_.halfWidth()), rng_.uniformf(-kPi, kPi)};
@@ -80,6 +88,7 @@ void SelfLocalisation::resetUniform() {
 }
 
 void SelfLocalisation::resetTo(const Pose2& pose, float spreadMm, float spreadRad) {
+  trigValid_ = false;
   for (auto& p : particles_) {
     p.pose = {rng_.normalf(pose.x, spreadMm), rng_.normalf(pose.y, spreadMm),
               wrapAngle(rng_.normalf(pose.theta, spreadRad))};
@@ -91,6 +100,7 @@ void SelfLocalisation::resetTo(const Pose2& pose, float spreadMm, float spreadRa
 
 void SelfLocalisation::resetToPlacements(const Pose2* poses, int count, float spreadMm, float spreadRad) {
   if (poses == nullptr || count <= 0) return;
+  trigValid_ = false;
   const std::size_t n = particles_.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Pose2& q = poses[i * static_cast<std::size_t>(count) / n];
@@ -110,6 +120,7 @@ void SelfLocalisation::resetToPlacements(const Pose2* poses, int count, float sp
 
 void SelfLocalisation::seedAround(const Pose2& pose, float share, float spreadMm, float spreadRad) {
   if (!finitePose(pose)) return;
+  trigValid_ = false;
   const std::size_t n = particles_.size();
   const auto seeded = std::min(n, static_cast<std::size_t>(std::clamp(share, 0.0F, 1.0F) * static_cast<float>(n) + 0.5F));
   const std::size_t kept = n - seeded;
@@ -146,14 +157,20 @@ void SelfLocalisation::predict(const Pose2& d) {
   const float sigmaR = rotBase + rotGain * turned + params_.rotNoisePerMm * travelled;
   const float limitX = field_.halfLength() + field_.fringeEnd;
   const float limitY = field_.halfWidth() + field_.fringeSide;
-  for (auto& p : particles_) {
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    Particle& p = particles_[i];
     const Pose2 noisy{d.x + sigmaT * detail::quickNormal(rng_), d.y + sigmaT * detail::quickNormal(rng_),
                       d.theta + sigmaR * detail::quickNormal(rng_)};
-    p.pose = applyMotion(p.pose, noisy);
+    // applyMotion, with the heading's cosine and sine from the last weighting when it had them.
+    const float c = trigValid_ ? trig_[i][0] : std::cos(p.pose.theta);
+    const float s = trigValid_ ? trig_[i][1] : std::sin(p.pose.theta);
+    p.pose = {p.pose.x + c * noisy.x - s * noisy.y, p.pose.y + s * noisy.x + c * noisy.y,
+              wrapAngle(p.pose.theta + noisy.theta)};
     // A robot cannot leave the carpet; keeping particles on it keeps the line map meaningful.
     p.pose.x = std::clamp(p.pose.x, -limitX, limitX);
     p.pose.y = std::clamp(p.pose.y, -limitY, limitY);
   }
+  trigValid_ = false;
   // Remembered landmarks move in the robot frame by the inverse of the motion.
   const float cd = std::cos(d.theta);
   const float sd = std::sin(d.theta);
@@ -404,17 +421,25 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   }
   const float floor = params_.outlierFloor;
   const float keep = 1.0F - floor;
-  double sum = 0.0;
-  double perObservation = 0.0;
-  for (auto& particle : particles_) {
-    const float c = std::cos(particle.pose.theta);
-    const float s = std::sin(particle.pose.theta);
-    double w = 1.0;
-    for (std::size_t k = 0; k < observations_.size(); ++k) {
-      const Observation& o = observations_[k];
-      const Prepared& q = prepared[k];
-      const float dx = o.target.x - particle.pose.x;
-      const float dy = o.target.y - particle.pose.y;
+  const auto& expTable = detail::negExpTable();
+  const std::size_t size = particles_.size();
+  // Observation by observation over all particles (each particle's factors multiplied in the
+  // same order as particle by particle): the particles are independent, so the processor
+  // overlaps their divisions and table lookups, which one particle's chain of factors cannot.
+  for (std::size_t pi = 0; pi < size; ++pi) {
+    const float theta = particles_[pi].pose.theta;
+    trig_[pi] = {std::cos(theta), std::sin(theta)};  // also for the next predict (resampling carries it)
+    weights_[pi] = 1.0;
+  }
+  for (std::size_t k = 0; k < observations_.size(); ++k) {
+    const Observation& o = observations_[k];
+    const Prepared& q = prepared[k];
+    for (std::size_t pi = 0; pi < size; ++pi) {
+      const Pose2& pose = particles_[pi].pose;
+      const float c = trig_[pi][0];
+      const float s = trig_[pi][1];
+      const float dx = o.target.x - pose.x;
+      const float dy = o.target.y - pose.y;
       // The target in the particle's frame, then its angle from the measured direction.
       const float rx = c * dx + s * dy;
       const float ry = -s * dx + c * dy;
@@ -426,23 +451,39 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
         const float spread = q.widthSigma / std::max(std::sqrt(dx * dx + dy * dy), 2.0F * o.halfWidth);
         bearingScale = 0.5F / (q.bearingVariance + spread * spread);
       }
-      float l = floor + keep * detail::fastNegExp(error * error * bearingScale);
+      float l = floor + keep * detail::fastNegExp(error * error * bearingScale, expTable);
       if (q.distanceScale > 0.0F) {
         const float e = o.distance - std::sqrt(dx * dx + dy * dy);
-        l *= floor + keep * detail::fastNegExp(e * e * q.distanceScale);
+        l *= floor + keep * detail::fastNegExp(e * e * q.distanceScale, expTable);
       }
-      w *= static_cast<double>(l);
+      weights_[pi] *= static_cast<double>(l);
     }
-    if (usedLines > 0) {
-      float lw = 1.0F;  // at most 10 factors >= floor: no underflow in float
-      for (int i = 0; i < usedLines; ++i) {
-        const Vec2 p = lines[static_cast<std::size_t>(i)];
-        const Vec2 f{particle.pose.x + c * p.x - s * p.y, particle.pose.y + s * p.x + c * p.y};
-        const float e = lineDistance(f);
-        lw *= floor + keep * detail::fastNegExp(e * e * lineScales[static_cast<std::size_t>(i)]);
+  }
+  if (usedLines > 0) {
+    for (std::size_t pi = 0; pi < size; ++pi) lineWeights_[pi] = 1.0F;  // at most 10 factors >= floor: no underflow
+    for (int i = 0; i < usedLines; ++i) {
+      const Vec2 p = lines[static_cast<std::size_t>(i)];
+      const float scale = lineScales[static_cast<std::size_t>(i)];
+      for (std::size_t pi = 0; pi < size; ++pi) {
+        const Pose2& pose = particles_[pi].pose;
+        const float c = trig_[pi][0];
+        const float s = trig_[pi][1];
+        const Vec2 f{pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y};
+        const float e = mapDistance(f);
+        lineWeights_[pi] *= floor + keep * detail::fastNegExp(e * e * scale, expTable);
       }
-      w *= static_cast<double>(lineExponent < 1.0F ? detail::fastExp2(detail::fastLog2(lw) * lineExponent) : lw);
     }
+    for (std::size_t pi = 0; pi < size; ++pi) {
+      const float lw = lineWeights_[pi];
+      weights_[pi] *=
+          static_cast<double>(lineExponent < 1.0F ? detail::fastExp2(detail::fastLog2(lw) * lineExponent) : lw);
+    }
+  }
+  double sum = 0.0;
+  double perObservation = 0.0;
+  for (std::size_t pi = 0; pi < size; ++pi) {
+    Particle& particle = particles_[pi];
+    double w = weights_[pi];
     if (halfSign_ != 0.0F && particle.pose.x * halfSign_ < -halfMargin_) w *= static_cast<double>(floor);
     particle.weight = static_cast<float>(w);
     sum += w;
@@ -496,7 +537,6 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   }
 
   // Low-variance resampling into the scratch set, with the reset share drawn from observations.
-  const std::size_t size = particles_.size();
   // Line points alone never reset: the field is full of lines, and poses drawn uniformly that
   // happen to fit one frame's points would only scatter the set.
   const auto resets = observations_.empty() ? std::size_t{0}
@@ -509,6 +549,7 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   for (std::size_t i = 0; i < kept; ++i) {
     while (target > cumulative && source + 1 < size) cumulative += particles_[++source].weight;
     scratch_[i] = {particles_[source].pose, 1.0F};
+    scratchTrig_[i] = trig_[source];
     target += step;
   }
   for (std::size_t i = kept; i < size; ++i) {
@@ -529,8 +570,12 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
                       rng_.uniformf(-field_.halfWidth(), field_.halfWidth()), rng_.uniformf(-kPi, kPi)},
                      1.0F};
   }
+  for (std::size_t i = kept; i < size; ++i)
+    scratchTrig_[i] = {std::cos(scratch_[i].pose.theta), std::sin(scratch_[i].pose.theta)};
   resetCount_ += resets;
   particles_.swap(scratch_);
+  trig_.swap(scratchTrig_);
+  trigValid_ = true;
   for (auto& particle : particles_) particle.weight = 1.0F / static_cast<float>(size);
 }
 
@@ -544,34 +589,39 @@ void SelfLocalisation::computeEstimate(float fit, float badFraction, bool around
   // estimate stays with the cluster at the previous estimate while that holds a good share of
   // the best particle's cluster's weight: a lucky particle drawn from an ambiguous observation
   // (anywhere on the circle around one beacon) must not make the estimate jump.
-  auto inCluster = [](const Pose2& p, const Pose2& c) {
-    const float dx = p.x - c.x;
-    const float dy = p.y - c.y;
-    return dx * dx + dy * dy <= 600.0F * 600.0F && std::fabs(wrapAngle(p.theta - c.theta)) <= 0.7F;
+  // The weighted sums of the cluster (600 mm, 0.7 rad) around a centre. Inside it headings are
+  // within 0.7 rad of the centre's, so the mean of the offsets is the mean heading (no sine and
+  // cosine per particle).
+  struct Sums {
+    double w = 0, x = 0, y = 0, t = 0;
+    void add(const Particle& p, const Pose2& c) {
+      const float dx = p.pose.x - c.x;
+      const float dy = p.pose.y - c.y;
+      const float dt = wrapAngle(p.pose.theta - c.theta);
+      if (dx * dx + dy * dy > 600.0F * 600.0F || std::fabs(dt) > 0.7F) return;
+      const double pw = p.weight;
+      w += pw;
+      x += pw * static_cast<double>(p.pose.x);
+      y += pw * static_cast<double>(p.pose.y);
+      t += pw * static_cast<double>(dt);
+    }
   };
   Pose2 centre = aroundBest ? particles_[best].pose : estimate_.pose;
+  Sums sums;
   if (aroundBest && estimateValid_ && params_.keepClusterRatio > 0.0F) {
-    double atBest = 0.0, atPrevious = 0.0;
+    // Both clusters in one pass; their weights decide which one the estimate is.
+    Sums atBest, atPrevious;
     for (const auto& p : particles_) {
-      if (inCluster(p.pose, centre)) atBest += p.weight;
-      if (inCluster(p.pose, estimate_.pose)) atPrevious += p.weight;
+      atBest.add(p, centre);
+      atPrevious.add(p, estimate_.pose);
     }
-    if (atPrevious >= static_cast<double>(params_.keepClusterRatio) * atBest) centre = estimate_.pose;
+    const bool stay = atPrevious.w >= static_cast<double>(params_.keepClusterRatio) * atBest.w;
+    if (stay) centre = estimate_.pose;
+    sums = stay ? atPrevious : atBest;
+  } else {
+    for (const auto& p : particles_) sums.add(p, centre);
   }
-  // Inside the cluster headings are within 0.7 rad of the centre's, so the mean of the offsets
-  // is the mean heading (no sine and cosine per particle).
-  double w = 0, x = 0, y = 0, t = 0;
-  for (const auto& p : particles_) {
-    const float dx = p.pose.x - centre.x;
-    const float dy = p.pose.y - centre.y;
-    const float dt = wrapAngle(p.pose.theta - centre.theta);
-    if (dx * dx + dy * dy > 600.0F * 600.0F || std::fabs(dt) > 0.7F) continue;  // as inCluster
-    const double pw = p.weight;
-    w += pw;
-    x += pw * static_cast<double>(p.pose.x);
-    y += pw * static_cast<double>(p.pose.y);
-    t += pw * static_cast<double>(dt);
-  }
+  const double w = sums.w, x = sums.x, y = sums.y, t = sums.t;
   if (!(w > 0.0)) return;
   const Pose2 mean{static_cast<float>(x / w), static_cast<float>(y / w),
                    wrapAngle(centre.theta + static_cast<float>(t / w))};

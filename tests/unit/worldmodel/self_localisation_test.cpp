@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <utility>
+#include <vector>
 #include <limits>
 #include <numbers>
 
@@ -454,6 +455,60 @@ TEST(SelfLocalisation, ContactWidensTheMotionNoise) {
     EXPECT_GT(touching.first, 2.0 * free.first);
     EXPECT_GT(touching.second, 2.0 * free.second);
   }
+}
+
+// predict() takes each particle's cosine and sine of the heading from the last weighting
+// instead of computing them again. Without motion noise it must move every particle exactly as
+// applyMotion does: after an update (resampled, some particles reset), and after the resets that
+// change the poses without weighting them (a stale cosine would move them wrongly).
+TEST(SelfLocalisation, PredictMovesEveryParticleAsApplyMotionDoes) {
+  LocalisationParams params;
+  params.transNoiseBase = params.transNoisePerMm = params.transNoisePerRad = 0.0F;
+  params.rotNoiseBase = params.rotNoisePerRad = params.rotNoisePerMm = 0.0F;
+  SelfLocalisation loc(field(), params, 21);
+  Rng rng(22);
+  const Pose2 truth{-400.0F, 300.0F, 0.7F};
+  const Pose2 step{12.0F, -3.0F, 0.04F};
+  auto checkStep = [&](const char* after) {
+    std::vector<Pose2> before;
+    for (const auto& p : loc.particles()) before.push_back(p.pose);
+    loc.predict(step);
+    int moved = 0;
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      Pose2 expected = applyMotion(before[i], step);
+      const float limitX = field().halfLength() + field().fringeEnd;
+      const float limitY = field().halfWidth() + field().fringeSide;
+      expected.x = std::clamp(expected.x, -limitX, limitX);
+      expected.y = std::clamp(expected.y, -limitY, limitY);
+      const Pose2 got = loc.particles()[i].pose;
+      moved += got.x == expected.x && got.y == expected.y && got.theta == expected.theta ? 1 : 0;
+    }
+    EXPECT_EQ(moved, loc.particleCount()) << "after " << after;
+  };
+  loc.resetUniform();
+  checkStep("resetUniform");
+  for (int i = 0; i < 5; ++i) {
+    loc.update(perceive(truth, rng), linePointsSeen(truth));
+    checkStep("update");
+  }
+  // A kidnap: the fit collapses, part of the set is drawn anew from the observations.
+  const std::uint64_t resetsBefore = loc.resetParticles();
+  const Pose2 elsewhere{1500.0F, -900.0F, -2.0F};
+  for (int i = 0; i < 3; ++i) {
+    loc.update(perceive(elsewhere, rng), linePointsSeen(elsewhere));
+    checkStep("update with resets");
+  }
+  EXPECT_GT(loc.resetParticles(), resetsBefore);
+  loc.update(perceive(truth, rng), {});
+  loc.resetTo(truth, 100.0F, 0.3F);
+  checkStep("resetTo");
+  loc.update(perceive(truth, rng), {});
+  loc.seedAround(elsewhere, 0.8F, 100.0F, 0.3F);
+  checkStep("seedAround");
+  loc.update(perceive(truth, rng), {});
+  const Pose2 returns[] = {{500.0F, 1700.0F, -1.5F}, {500.0F, -1700.0F, 1.5F}};
+  loc.resetToPlacements(returns, 2, 100.0F, 0.3F);
+  checkStep("resetToPlacements");
 }
 
 // The field's lines are symmetric under a half turn: line points alone fit (x, y, t) and

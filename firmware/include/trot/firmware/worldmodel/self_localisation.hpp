@@ -156,6 +156,7 @@ class SelfLocalisation {
   Pose2 poseFromObservationNear(const Observation& observation, const Pose2& near);
   void computeEstimate(float fit, float badFraction, bool aroundBest = true);
   void buildLineMap();
+  float mapDistance(Vec2 fieldPoint) const;  // lineDistance, inlined where it is hot
 
   const FieldModel& field_;
   LocalisationParams params_;
@@ -163,6 +164,13 @@ class SelfLocalisation {
   Rng rng_;
   std::vector<Particle> particles_;
   std::vector<Particle> scratch_;
+  // Cosine and sine of each particle's heading from the last weighting (resampled with it), so
+  // predict() need not compute them again; valid only until the poses change.
+  std::vector<std::array<float, 2>> trig_;
+  std::vector<std::array<float, 2>> scratchTrig_;
+  bool trigValid_ = false;
+  std::vector<double> weights_;     // per particle, while weighing
+  std::vector<float> lineWeights_;  // per particle: the product of the line points' factors
   std::vector<Observation> observations_;
   std::vector<float> lineMap_;
   int mapWidth_ = 0;
