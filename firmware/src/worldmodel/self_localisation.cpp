@@ -83,6 +83,8 @@ void SelfLocalisation::resetUniform() {
   wSlow_ = wFast_ = 0.0F;
   smoothedFit_ = 0.0F;
   resetFit_ = -1.0F;
+  lostUpdates_ = 1 << 20;
+  goodUpdates_ = 0;
   computeEstimate(0.0F, 0.0F);
   estimateValid_ = false;  // the mean of a uniform set is no cluster to stay with
 }
@@ -113,6 +115,8 @@ void SelfLocalisation::resetToPlacements(const Pose2* poses, int count, float sp
   wSlow_ = wFast_ = 0.0F;
   resetFit_ = -1.0F;
   smoothedFit_ = 0.5F;
+  lostUpdates_ = 1 << 20;  // which of the poses is right is the landmarks' to say, anywhere
+  goodUpdates_ = 0;
   estimate_.pose = poses[0];
   estimateValid_ = false;  // the first weighted update picks the hypothesis
   computeEstimate(0.5F, 0.0F, false);
@@ -351,6 +355,20 @@ void SelfLocalisation::computePairPoses() {
   }
 }
 
+void SelfLocalisation::keepPairPosesNear(const Pose2& pose, float radiusMm) {
+  int kept = 0;
+  for (int i = 0; i < pairCount_; ++i) {
+    const Pose2& q = pairPoses_[static_cast<std::size_t>(i)];
+    if (std::hypot(q.x - pose.x, q.y - pose.y) <= radiusMm) pairPoses_[static_cast<std::size_t>(kept++)] = q;
+  }
+  pairCount_ = kept;
+}
+
+void SelfLocalisation::noteTrust() {
+  goodUpdates_ = estimate_.confidence >= params_.trustedConfidence ? std::min(goodUpdates_ + 1, 1 << 20) : 0;
+  lostUpdates_ = goodUpdates_ > params_.trustUpdates ? 0 : std::min(lostUpdates_ + 1, 1 << 20);
+}
+
 void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePointPercepts& linePoints) {
   observations_.clear();
   for (auto& r : recent_)
@@ -403,6 +421,7 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     // Nothing to weigh by: the belief only spreads with the motion; confidence fades slowly.
     smoothedFit_ *= badFraction > 0.0F ? 0.9F : 0.99F;
     computeEstimate(smoothedFit_, badFraction, false);
+    noteTrust();
     return;
   }
 
@@ -518,6 +537,10 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
         std::max(resetFraction, params_.maxResetFraction * (1.0F - resetFit_ / params_.resetFitThreshold));
   smoothedFit_ += 0.2F * (fit - smoothedFit_);
   computeEstimate(smoothedFit_, badFraction);
+  noteTrust();
+  // A recently trusted estimate is off by a push at most: its resets stay near it (see
+  // LocalisationParams::globalResetDelay).
+  const bool localOnly = params_.globalResetDelay > 0 && estimateValid_ && lostUpdates_ < params_.globalResetDelay;
 
   // Landmark pairs: when resetting, and every pairEvery updates to catch a wrong cluster that
   // fits this frame's few observations well.
@@ -525,6 +548,7 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
       (resetFraction > 0.0F ||
        (params_.pairInject > 0.0F && updates_ % static_cast<std::uint64_t>(std::max(1, params_.pairEvery)) == 0))) {
     computePairPoses();
+    if (localOnly && params_.delayPairResets) keepPairPosesNear(estimate_.pose, 2.0F * params_.localResetMm);
     bool agrees = pairCount_ == 0;
     for (int i = 0; i < pairCount_ && !agrees; ++i) {
       const Pose2& q = pairPoses_[static_cast<std::size_t>(i)];
@@ -561,8 +585,8 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
                      1.0F};
     } else if (!observations_.empty()) {
       const Observation& o = observations_[rng_.below(observations_.size())];
-      const bool local = estimateValid_ && params_.localResetShare > 0.0F &&
-                         rng_.uniform() < static_cast<double>(params_.localResetShare);
+      const bool local = localOnly || (estimateValid_ && params_.localResetShare > 0.0F &&
+                                       rng_.uniform() < static_cast<double>(params_.localResetShare));
       scratch_[i] = {local ? poseFromObservationNear(o, estimate_.pose) : poseFromObservation(o), 1.0F};
     }
     else

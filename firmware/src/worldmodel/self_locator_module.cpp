@@ -107,6 +107,10 @@ class SelfLocator final : public Module {
     p.goalWidthSigma = static_cast<float>(env.config.getDouble("worldmodel.goal_width_sigma"));
     p.localResetShare = static_cast<float>(env.config.getDouble("worldmodel.local_reset_share"));
     p.localResetMm = static_cast<float>(env.config.getDouble("worldmodel.local_reset_mm"));
+    p.globalResetDelay = static_cast<int>(env.config.getInt("worldmodel.global_reset_delay"));
+    p.delayPairResets = env.config.getBool("worldmodel.global_reset_delay_pairs");
+    p.trustUpdates = static_cast<int>(env.config.getInt("worldmodel.trust_updates"));
+    p.trustedConfidence = static_cast<float>(env.config.getDouble("worldmodel.trusted_confidence"));
     return p;
   }
   // The return poses: both touchlines of the own half (the GameController's colour gives the

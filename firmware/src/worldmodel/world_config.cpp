@@ -36,6 +36,16 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "share of the particles reset from single observations that are drawn near the estimate (a push puts "
               "the odometry off locally; 0: all anywhere the observation allows)");
   s.addDouble("worldmodel.local_reset_mm", 500.0, 10.0, 5000.0, "how near the estimate those are drawn, mm");
+  s.addInt("worldmodel.global_reset_delay", 50, 0, 1000,
+           "updates without a trusted estimate (worldmodel.trusted_confidence, worldmodel.trust_updates) before "
+           "resets may draw poses far from it (until then all resets are local; 0: global resets at once)");
+  s.addBool("worldmodel.global_reset_delay_pairs", true,
+            "the delay holds back landmark-pair poses far from the estimate too (false: only single-observation "
+            "poses wait)");
+  s.addInt("worldmodel.trust_updates", 25, 0, 1000,
+           "the estimate counts as trusted only after this many updates in a row at worldmodel.trusted_confidence");
+  s.addDouble("worldmodel.trusted_confidence", 0.6, 0.0, 1.0,
+              "confidence at which the estimate counts as trusted (for worldmodel.global_reset_delay)");
   s.addBool("worldmodel.kickoff_reset", true,
             "in SET, seed the particles around the player's kick-off slot (data/kickoff/fll2006.yaml, the file the "
             "simulator's referee places the robots by)");

@@ -457,6 +457,68 @@ TEST(SelfLocalisation, ContactWidensTheMotionNoise) {
   }
 }
 
+// A blocked turn (the legs turn, the robot does not) seen with one goal only collapses the fit of
+// an estimate that was right, and resets draw new particles. Drawn anywhere the goal's bearing
+// allows, some land metres away; while the estimate was trusted within globalResetDelay updates,
+// all of them stay near it. A kidnap is still found once the delay has passed.
+TEST(SelfLocalisation, ResetsOfATrustedEstimateStayNearIt) {
+  const Pose2 truth{-900.0F, -500.0F, 0.3F};
+  auto run = [&](int delay, std::uint64_t seed) {
+    LocalisationParams params;
+    params.globalResetDelay = delay;
+    SelfLocalisation loc(field(), params, seed);
+    Rng rng(seed + 30);
+    loc.resetTo(truth, 50.0F, 0.05F);
+    for (int i = 0; i < 40; ++i) {
+      loc.predict({0, 0, 0});
+      loc.update(perceive(truth, rng), linePointsSeen(truth));
+    }
+    EXPECT_GE(loc.estimate().confidence, params.trustedConfidence);
+    const std::uint64_t resetsBefore = loc.resetParticles();
+    int far = 0;
+    for (int i = 0; i < 12; ++i) {
+      LandmarkPercepts goalOnly;
+      for (const auto& l : perceive(truth, rng).landmarks)
+        if (l.type != LandmarkType::Beacon) goalOnly.landmarks.push_back(l);
+      loc.predict({0.0F, 0.0F, 0.1F});  // blocked: the legs turn, the robot does not
+      loc.update(goalOnly, linePointsSeen(truth));
+      for (const auto& p : loc.particles())
+        far += std::hypot(p.pose.x - truth.x, p.pose.y - truth.y) > 2500.0F ? 1 : 0;
+    }
+    EXPECT_GT(loc.resetParticles(), resetsBefore);
+    return far;
+  };
+  int farAnywhere = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    EXPECT_EQ(run(25, seed), 0) << "seed " << seed;
+    farAnywhere += run(0, seed);
+  }
+  EXPECT_GT(farAnywhere, 60);  // measured: 155 particle samples over the 4 seeds
+
+  LocalisationParams params;
+  params.globalResetDelay = 25;
+  SelfLocalisation loc(field(), params, 9);
+  Rng rng(19);
+  Pose2 at{1200.0F, -600.0F, 2.0F};
+  const Pose2 turn{0.0F, 0.0F, 0.5F};
+  for (int i = 0; i < 40; ++i) {
+    at = applyMotion(at, turn);
+    loc.predict(turn);
+    loc.update(perceive(at, rng), {});
+  }
+  ASSERT_LT(positionError(loc.estimate(), at), 150.0);
+  ASSERT_GE(loc.estimate().confidence, params.trustedConfidence);  // trusted: the delay applies
+  at = {-1500.0F, 900.0F, -1.0F};  // teleported, odometry knows nothing
+  int recovered = -1;
+  for (int i = 0; i < 40 + params.globalResetDelay && recovered < 0; ++i) {
+    at = applyMotion(at, turn);
+    loc.predict(turn);
+    loc.update(perceive(at, rng), {});
+    if (positionError(loc.estimate(), at) < 200.0) recovered = i;
+  }
+  EXPECT_GE(recovered, 0);
+}
+
 // predict() takes each particle's cosine and sine of the heading from the last weighting
 // instead of computing them again. Without motion noise it must move every particle exactly as
 // applyMotion does: after an update (resampled, some particles reset), and after the resets that

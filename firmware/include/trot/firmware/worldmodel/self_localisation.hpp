@@ -62,6 +62,18 @@ struct LocalisationParams {
   float contactRotNoiseBase = 0.02F;    // rad per update
   float localResetShare = 0.5F;     // 0: off
   float localResetMm = 500.0F;
+  // Global resets (anywhere an observation allows, and landmark-pair poses far from the estimate)
+  // only once the estimate has not been trusted for globalResetDelay updates; until then every
+  // reset is local. In matches most resets of a right estimate follow a push, a false goal post or
+  // a white robot body seen as a line, and global poses that fit one frame's symmetric line points
+  // took the estimate metres away for seconds (README). 0: off (global resets at once, as before).
+  // Trusted: confidence at least trustedConfidence for more than trustUpdates updates in a row (a
+  // wrong cluster after a kidnap reaches the confidence now and then, but not for long).
+  int globalResetDelay = 50;
+  float trustedConfidence = 0.6F;
+  int trustUpdates = 25;
+  bool delayPairResets = true;  // false: landmark-pair poses far from the estimate are drawn at once
+                                // (a kidnap's evidence; only single-observation draws wait)
   // Poses from pairs of landmarks seen within the last pairMemory updates (a beacon's bearing
   // and distance with any other landmark's bearing fix the pose, up to one or two solutions):
   // reset particles are drawn around them (pairShare of the reset), and when none of them is
@@ -152,6 +164,10 @@ class SelfLocalisation {
   bool toObservation(const Landmark& landmark, Observation& out) const;
   void remember(const Landmark& landmark, const Observation& observation);
   void computePairPoses();
+  // Drops the pair poses farther than radiusMm from `pose` (order kept).
+  void keepPairPosesNear(const Pose2& pose, float radiusMm);
+  // Counts the updates since the estimate was last trusted (lostUpdates_).
+  void noteTrust();
   Pose2 poseFromObservation(const Observation& observation);
   Pose2 poseFromObservationNear(const Observation& observation, const Pose2& near);
   void computeEstimate(float fit, float badFraction, bool aroundBest = true);
@@ -193,6 +209,8 @@ class SelfLocalisation {
   std::uint64_t resetCount_ = 0;
   std::uint64_t updates_ = 0;
   double fitSum_ = 0.0;
+  int lostUpdates_ = 1 << 20;  // updates since the estimate was last trusted
+  int goodUpdates_ = 0;        // updates in a row at or above trustedConfidence
 
  public:
   // Mean per-observation fit over the updates with observations (diagnostics).
