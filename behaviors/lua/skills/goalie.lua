@@ -112,8 +112,10 @@ K.guardCombo = ComboBehavior("guard_combo", K.guardDown, K.guardUp)
 K.approachGuardCombo = ComboBehavior("approachguard_combo", K.guardDown, K.guardUp)
 
 -- Is the ball coming at the goal fast enough to dive? (distance and speed, 6.3.3)
+-- The dive holds the ball from 0.3 s to 1.0 s after it starts (guard_down's contact phase,
+-- data/motions): a ball due within 20 frames (0.8 s) is blocked even if it comes a little late.
 K.diveMinSpeed = 8      -- mm per frame towards the robot
-K.diveMaxFrames = 25
+K.diveMaxFrames = 20
 K.diveWithinMm = 450
 K.diveBallWithinMm = 1500
 function K.shotComing(w)

@@ -10,6 +10,7 @@ local goalie = require("skills.goalie")
 local G = {}
 
 G.positionedWithinMm = 250
+G.diveAfterFrames = 2  -- consecutive frames that must see the shot coming
 
 local function reachable(w, bx, by)
   if field.inOwnPenaltyArea(bx, by, 100) then return true end
@@ -25,8 +26,15 @@ function G.strategy(w)
   search.note(w)
   local positioned = field.dist(w.self.x, w.self.y, goalie.homeX, 0) < G.positionedWithinMm * 2
   local bx, by = field.ball(w)
-  -- guard: only in front of the goal while watching the ball
+  -- guard: only in front of the goal while watching the ball, and only once two frames in a row
+  -- agree: right after a kick the tracker's speed runs high, and a dive on the first frame's
+  -- prediction was over before the ball arrived.
   if w.ball.seen and goalie.shotComing(w) then
+    memory.shotFrames = (memory.shotFrames or 0) + 1
+  else
+    memory.shotFrames = 0
+  end
+  if memory.shotFrames >= G.diveAfterFrames then
     if memory.goalieClearing then return goalie.approachGuardCombo end
     return goalie.guardCombo
   end
@@ -35,7 +43,7 @@ function G.strategy(w)
   -- (direction nearest the opponent goal): the catch-turn-shoot of 6.3 needs the ball to stay
   -- under the chin while turning, which the simulator does not model, and a ball the goalie had
   -- walked up to was left lying in the box for an opponent to push in.
-  local fresh = w.ball.confidence > 0 and w.ball.age < 0.5
+  local fresh = w.ball.age < 0.5 and field.ownBallUsable(w)
   if fresh and bx ~= nil and reachable(w, bx, by) then
     memory.goalieClearing = true
     if ball.canShoot(w) then return ball.shoot end
