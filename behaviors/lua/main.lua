@@ -30,7 +30,7 @@ end
 local function staticChase(w, role, bx, by)
   if bx == nil then return false end
   local d = field.dist(w.self.x, w.self.y, bx, by)
-  if w.ball.confidence > 0 and w.ball.age < 1.0 and w.ball.distance < 500 then return true end  -- at its feet
+  if ball.ownBallFresh(w) and w.ball.distance < 500 then return true end  -- at its feet
   if role == "attacker" then return bx > -1200 or d < 600 end
   if role == "defender" then return bx < 0 and d < 1200 end
   if role == "supporter" then
@@ -94,7 +94,7 @@ function team(w)
   trot.led(1, c[1], c[2], c[3])
 
   if role == "goalie" then return goalie.strategy(w) end
-  if role == "defender" then return defender.strategy(w, home) end
+  if role == "defender" then return defender.strategy(w, home, chaser) end
   if role == "attacker" then return attacker.AtFG(w, chaser) end
   -- supporter: goes for the ball when it is the chaser (and becomes attacker), or when its own
   -- fresh ball is within reach of a few steps (a loose ball next to it), else its home

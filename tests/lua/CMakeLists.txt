@@ -21,6 +21,8 @@ trot_lua_test(attacker_approach_shoot team_test.lua attackerTeam 150 attacker_sh
 trot_lua_test(defender_half_line team_test.lua defenderTeam 200 defender_half_line.yaml)
 trot_lua_test(goalie_guard_combo team_test.lua goalieTeam 60 goalie_guard.yaml)
 trot_lua_test(role_allocation team_test.lua attackerTeam 4 role_allocation.yaml)
+trot_lua_test(ball_outvoted team_test.lua attackerTeam 2 ball_outvoted.yaml)
+trot_lua_test(defender_chaser team_test.lua defenderTeam 4 defender_chaser.yaml)
 trot_lua_test(no_comm_fallback team_test.lua supporterTeam 100 no_comm_fallback.yaml)
 trot_lua_test(strategy_switching team_test.lua attackerTeam 3 strategy_switching.yaml)
 trot_lua_test(penalty_atmax team_test.lua penaltyTeam 120 penalty_atmax.yaml)

@@ -48,10 +48,36 @@ function F.plausible(x, y)
   return math.abs(x) <= F.halfLength + F.plausibleMarginMm and math.abs(y) <= F.halfWidth + F.plausibleMarginMm
 end
 
+-- Two teammates who see the ball now and agree on it outvote the robot's own estimate when it
+-- lies far from both. Up close, an opponent's red uniform is now and then taken for the ball;
+-- the robot then chased a phantom in front of it for seconds, and as the nearest to "its" ball
+-- it kept the chaser role while the real ball lay in front of its own goal.
+F.outvoteFreshS = 0.5      -- a teammate's ball this fresh counts
+F.outvoteAgreeMm = 600     -- two teammates' balls this close agree
+F.outvoteApartMm = 1200    -- and outvote an own estimate this far from both
+function F.ownBallOutvoted(w)
+  local fresh = {}
+  for _, m in ipairs(w.teammates) do
+    if m.age < F.outvoteFreshS + 0.5 and m.ballAge < F.outvoteFreshS and m.ballConfidence > 0
+        and F.dist(m.ballX, m.ballY, w.ball.fieldX, w.ball.fieldY) > F.outvoteApartMm then
+      for _, other in ipairs(fresh) do
+        if F.dist(m.ballX, m.ballY, other.ballX, other.ballY) < F.outvoteAgreeMm then return true end
+      end
+      fresh[#fresh + 1] = m
+    end
+  end
+  return false
+end
+
+-- The own ball estimate is usable: known, on the carpet and not outvoted by two teammates.
+function F.ownBallUsable(w)
+  return w.ball.confidence > 0 and F.plausible(w.ball.fieldX, w.ball.fieldY) and not F.ownBallOutvoted(w)
+end
+
 -- Where the ball is believed to be, in the field frame: own estimate when fresh, else the
 -- team's, else nil. The second result says whose.
 function F.ball(w)
-  if w.ball.confidence > 0 and w.ball.age < 2.0 and F.plausible(w.ball.fieldX, w.ball.fieldY) then
+  if w.ball.age < 2.0 and F.ownBallUsable(w) then
     return w.ball.fieldX, w.ball.fieldY, "own"
   end
   if w.teamBall.valid and w.teamBall.age < 3.0 and F.plausible(w.teamBall.x, w.teamBall.y) then

@@ -33,7 +33,7 @@ end
 -- The robot's own ball estimate is fresh and plausible: trust it in the robot frame, which does
 -- not depend on the self pose (often poor in a match).
 function K.ownBallFresh(w)
-  return w.ball.confidence > 0 and w.ball.age < 1.0 and w.ball.distance < 5000
+  return w.ball.age < 1.0 and w.ball.distance < 5000 and field.ownBallUsable(w)
 end
 
 local function clamp(v, lo, hi) return math.max(lo, math.min(hi, v)) end

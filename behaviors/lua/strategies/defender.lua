@@ -12,14 +12,17 @@ D.maxX = -150            -- the half line, with a margin
 D.engageBelowX = -400    -- the ball "comes into the defender's face" past this
 D.engageWithinMm = 900
 
-function D.strategy(w, home)
+-- `chaser`: the team's chasing allocation picked this robot. Then it goes for any ball in the
+-- own half, not only one that comes within reach: a ball 1 m from the defender and nobody
+-- else's lay in front of the own goal until an opponent took it.
+function D.strategy(w, home, chaser)
   search.note(w)
   memory.home = home
   memory.maxX = D.maxX
   local bx, by = field.ball(w)
   if bx == nil then return search.search end
   if bx > 0 then return positioning.position end  -- ball in the opponent half: stay at home
-  local near = field.dist(w.self.x, w.self.y, bx, by) < D.engageWithinMm
+  local near = chaser or field.dist(w.self.x, w.self.y, bx, by) < D.engageWithinMm
   if bx < D.engageBelowX and near and not field.inOwnPenaltyArea(bx, by, 100) then
     if ball.canShoot(w) then return ball.shoot end  -- clear
     return D.clearApproach
