@@ -24,9 +24,9 @@ slots:
     x: -810
     y: -540
     theta: 0
-  - player: 4           # forward, left
+  - player: 4           # forward, on the line from the centre spot to the own goal
     x: -405
-    y: 180
+    y: 0
     theta: 0
 
 # The team that has the kick-off: these replace the slots above.

@@ -50,7 +50,9 @@ TEST(RendererReference, SameLabelsAndObjectsAsThePerPixelRenderer) {
   struct Pose {
     double x, y, z, yaw, pitch;
   };
-  const Pose poses[] = {{-300, 0, 250, 0.0, 0.2},      {0, 0, 250, 0.0, 0.6},         {1500, 0, 250, 0.0, 0.1},
+  // Cameras stand where a robot's head can be: not inside another robot's body (blue's player 4
+  // waits at (-405, 0) for the kick-off).
+  const Pose poses[] = {{-300, -250, 250, 0.0, 0.2},      {0, 0, 250, 0.0, 0.6},         {1500, 0, 250, 0.0, 0.1},
                         {-2000, 1200, 200, -0.6, 0.3}, {2200, -1500, 260, 2.5, 0.15}, {0, 0, 250, 1.57, -0.2},
                         {-600, 50, 120, 0.05, 0.5},    {2600, 0, 250, 3.14, 0.05}};
   // And a scene with robots beside and just behind the camera (their boxes cross the near plane).
