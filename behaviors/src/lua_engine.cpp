@@ -193,7 +193,7 @@ bool LuaEngine::load(const LoadSpec& spec, LuaEngine* carry) {
     error_.message = "cannot create a Lua state within the memory cap";
     return false;
   }
-  engineOf(L_) = this;
+  detail::setEngineOf(L_, this);
   lua_pushcfunction(L_, setupState);
   if (!protectedCall(0, 0, limits_.loadInstructions, limits_.loadWallUs)) {
     close();

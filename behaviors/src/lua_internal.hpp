@@ -1,6 +1,7 @@
 #pragma once
 // Pieces of the Lua host shared between its source files; not a public interface.
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <string_view>
 
@@ -11,8 +12,15 @@
 namespace trot::behaviors::detail {
 
 // Lua keeps LUA_EXTRASPACE bytes before each state for the host; the engine keeps itself there.
-inline LuaEngine*& engineOf(lua_State* L) {
-  return *reinterpret_cast<LuaEngine**>(reinterpret_cast<char*>(L) - LUA_EXTRASPACE);
+// Copied in and out byte-wise: a pointer cast of that char address is a -Wcast-align warning on
+// 32-bit ARM, though Lua aligns the space for any type.
+inline LuaEngine* engineOf(lua_State* L) {
+  LuaEngine* engine = nullptr;
+  std::memcpy(&engine, reinterpret_cast<char*>(L) - LUA_EXTRASPACE, sizeof engine);
+  return engine;
+}
+inline void setEngineOf(lua_State* L, LuaEngine* engine) {
+  std::memcpy(reinterpret_cast<char*>(L) - LUA_EXTRASPACE, &engine, sizeof engine);
 }
 
 struct ApiEntry {

@@ -52,12 +52,16 @@ int main(int argc, char** argv) {
     std::ifstream in(p, std::ios::binary);
     corpus.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   };
+  // The directory's order is the file system's; sorted by name, a run is the same on every machine.
+  // (Sorting the contents instead tripped GCC 12's -Wstringop-overread false positive.)
+  std::vector<std::filesystem::path> paths;
   if (!corpusDir.empty() && std::filesystem::is_directory(corpusDir))
     for (const auto& entry : std::filesystem::directory_iterator(corpusDir))
-      if (entry.is_regular_file()) load(entry.path());
+      if (entry.is_regular_file()) paths.push_back(entry.path());
+  std::sort(paths.begin(), paths.end());
+  for (const auto& p : paths) load(p);
   for (const auto& f : files) load(f);
   if (corpus.empty()) corpus.emplace_back();
-  std::sort(corpus.begin(), corpus.end());
 
   std::signal(SIGSEGV, [](int) { saveCurrent(); std::_Exit(139); });
   std::signal(SIGABRT, [](int) { saveCurrent(); std::_Exit(134); });

@@ -124,9 +124,16 @@ void parseColorTable(const std::uint8_t* data, std::size_t size, const std::stri
     const std::uint8_t* name = r.bytes(length, field);
     const std::string_view expected = kSymbolicColorNames[c];
     if (std::string_view(reinterpret_cast<const char*>(name), length) != expected)
+      // Appended piece by piece: `literal + std::string` trips GCC 12's -Wrestrict false positive
+      // in the cross builds.
       r.fail(nameOffset, field,
-             "\"" + std::string(reinterpret_cast<const char*>(name), length) + "\" where bit " +
-                 std::to_string(c - 1) + " must be \"" + std::string(expected) + "\"");
+             std::string(1, '"')
+                 .append(reinterpret_cast<const char*>(name), length)
+                 .append("\" where bit ")
+                 .append(std::to_string(c - 1))
+                 .append(" must be \"")
+                 .append(expected)
+                 .append("\""));
   }
   const std::size_t runCountOffset = r.offset();
   const std::uint32_t runCount = r.u32("run_count");

@@ -74,7 +74,12 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
              std::vector<std::tuple<std::string, std::string, std::string>>& out) {
   if (node.IsMap()) {
     for (const auto& item : node) {
-      const std::string key = item.first.as<std::string>();
+      // A list or map as a key (`[1, 2]: x`, found by the fuzzer) has no name to look up.
+      if (!item.first.IsScalar())
+        throw ConfigError(source + ":" + std::to_string(item.first.Mark().line + 1) + ": a key must be a name" +
+                          (prefix.empty() ? std::string() : " (under '" + prefix + "')") +
+                          ", found a list or map");
+      const std::string key = item.first.Scalar();
       flatten(item.second, prefix.empty() ? key : prefix + "." + key, source, out);
     }
     return;

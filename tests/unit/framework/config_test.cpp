@@ -94,3 +94,13 @@ TEST(Config, DumpIsValidConfigThatRoundTrips) {
   EXPECT_DOUBLE_EQ(copy.getDouble("walk.speed"), 0.25);
   EXPECT_EQ(copy.getString("log.level"), "warn");
 }
+
+// The fuzzer's find: a list as a key threw yaml-cpp's conversion error out of applyYaml.
+TEST(Config, AListAsAKeyIsAFileLineErrorAndChangesNothing) {
+  const auto s = schema();
+  trot::Config config(s);
+  const std::string e = errorOf(config, "motion:\n  watchdog_ms: 300\n  [1, 2]: 3\n");
+  EXPECT_NE(e.find("robot.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("a key must be a name (under 'motion')"), std::string::npos) << e;
+  EXPECT_EQ(config.getInt("motion.watchdog_ms"), 200);
+}

@@ -78,8 +78,10 @@ std::string ParseResult::message() const {
   std::string m = std::string(errorName(error)) + " at offset " + std::to_string(offset) + ", field " + std::string(field) +
                   ": " + std::to_string(value);
   switch (error) {
-    case Error::WrongVersion: m += ", expected " + std::to_string(kVersion); break;
-    case Error::WrongKind: m += ", expected 1.." + std::to_string(kMaxKind); break;
+    // Appended piece by piece: `literal + std::to_string(...)` trips GCC 12's -Wrestrict false
+    // positive in the cross builds.
+    case Error::WrongVersion: m.append(", expected ").append(std::to_string(kVersion)); break;
+    case Error::WrongKind: m.append(", expected 1..").append(std::to_string(kMaxKind)); break;
     case Error::BadValue: m += " (not a finite number or out of range)"; break;
     default: break;
   }
