@@ -196,26 +196,38 @@ TEST(SelfLocalisation, ConvergesFromUniformPriorWithin20Updates) {
   }
 }
 
-TEST(SelfLocalisation, RecoversFromKidnapWithin40Updates) {
-  SelfLocalisation loc(field(), {}, 9);
+// The kidnap both kidnap tests play: the robot turns in place at (1200, -600) for `settle`
+// updates, then is teleported to (-1500, 900) without the odometry knowing, and turns on.
+struct Kidnap {
+  double errorBefore = 0.0;      // just before the teleport
+  float confidenceBefore = 0.0F;
+  int recovered = -1;            // the update after the teleport that is back within 200 mm; -1: none
+};
+Kidnap kidnapWhileTurning(SelfLocalisation& loc, int settle, int limit) {
   Rng rng(19);
   Pose2 truth{1200.0F, -600.0F, 2.0F};
   const Pose2 turn{0.0F, 0.0F, 0.5F};
-  for (int i = 0; i < 20; ++i) {
+  for (int i = 0; i < settle; ++i) {
     truth = applyMotion(truth, turn);
     loc.predict(turn);
     loc.update(perceive(truth, rng), {});
   }
-  ASSERT_LT(positionError(loc.estimate(), truth), 150.0);
-  truth = {-1500.0F, 900.0F, -1.0F};  // teleported, odometry knows nothing
-  int recovered = -1;
-  for (int i = 0; i < 40 && recovered < 0; ++i) {
+  Kidnap k{positionError(loc.estimate(), truth), loc.estimate().confidence, -1};
+  truth = {-1500.0F, 900.0F, -1.0F};
+  for (int i = 0; i < limit && k.recovered < 0; ++i) {
     truth = applyMotion(truth, turn);
     loc.predict(turn);
     loc.update(perceive(truth, rng), {});
-    if (positionError(loc.estimate(), truth) < 200.0) recovered = i;
+    if (positionError(loc.estimate(), truth) < 200.0) k.recovered = i;
   }
-  EXPECT_GE(recovered, 0);
+  return k;
+}
+
+TEST(SelfLocalisation, RecoversFromKidnapWithin40Updates) {
+  SelfLocalisation loc(field(), {}, 9);
+  const Kidnap k = kidnapWhileTurning(loc, 20, 40);
+  ASSERT_LT(k.errorBefore, 150.0);
+  EXPECT_GE(k.recovered, 0);
   EXPECT_GT(loc.resetParticles(), 0U);
 }
 
@@ -498,25 +510,11 @@ TEST(SelfLocalisation, ResetsOfATrustedEstimateStayNearIt) {
   LocalisationParams params;
   params.globalResetDelay = 25;
   SelfLocalisation loc(field(), params, 9);
-  Rng rng(19);
-  Pose2 at{1200.0F, -600.0F, 2.0F};
-  const Pose2 turn{0.0F, 0.0F, 0.5F};
-  for (int i = 0; i < 40; ++i) {
-    at = applyMotion(at, turn);
-    loc.predict(turn);
-    loc.update(perceive(at, rng), {});
-  }
-  ASSERT_LT(positionError(loc.estimate(), at), 150.0);
-  ASSERT_GE(loc.estimate().confidence, params.trustedConfidence);  // trusted: the delay applies
-  at = {-1500.0F, 900.0F, -1.0F};  // teleported, odometry knows nothing
-  int recovered = -1;
-  for (int i = 0; i < 40 + params.globalResetDelay && recovered < 0; ++i) {
-    at = applyMotion(at, turn);
-    loc.predict(turn);
-    loc.update(perceive(at, rng), {});
-    if (positionError(loc.estimate(), at) < 200.0) recovered = i;
-  }
-  EXPECT_GE(recovered, 0);
+  // A kidnap still recovers, with the delay added to the kidnap test's 40 updates.
+  const Kidnap k = kidnapWhileTurning(loc, 40, 40 + params.globalResetDelay);
+  ASSERT_LT(k.errorBefore, 150.0);
+  ASSERT_GE(k.confidenceBefore, params.trustedConfidence);  // trusted: the delay applies
+  EXPECT_GE(k.recovered, 0);
 }
 
 // predict() takes each particle's cosine and sine of the heading from the last weighting
