@@ -1,5 +1,5 @@
 # Player 3 "sees" a ball 1.1 m ahead while two teammates see it together 1 m behind it, in front
-# of the own goal (a red uniform taken for the ball). Their ball outvotes its own: it does not
+# of the own goal (a false sighting up close). Their ball outvotes its own: it does not
 # claim the chase. Once they see the ball where it does, it is the nearest and chases.
 period_ms: 40
 world:

@@ -49,9 +49,9 @@ function F.plausible(x, y)
 end
 
 -- Two teammates who see the ball now and agree on it outvote the robot's own estimate when it
--- lies far from both. Up close, an opponent's red uniform is now and then taken for the ball;
--- the robot then chased a phantom in front of it for seconds, and as the nearest to "its" ball
--- it kept the chaser role while the real ball lay in front of its own goal.
+-- lies far from both. Up close, a robot now and then sees a ball that is not there (the cause is
+-- not traced yet); in seed 4 one chased such a ball in front of it for seconds, and as the
+-- nearest to "its" ball it kept the chaser role while the real ball lay in front of its own goal.
 F.outvoteFreshS = 0.5      -- a teammate's ball this fresh counts
 F.outvoteAgreeMm = 600     -- two teammates' balls this close agree
 F.outvoteApartMm = 1200    -- and outvote an own estimate this far from both

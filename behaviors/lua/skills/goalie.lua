@@ -76,14 +76,10 @@ end
 K.guardDown = NonstopBehavior("guard_down")
 function K.guardDown.init()
   local w = world
-  -- The motion library has guard_down_left and guard_down_right: a ball coming straight at
-  -- the robot takes the side it leans to.
-  local side = w.ball.y >= 0 and "left" or "right"
-  if w.ball.vx < 0 then
-    local t = w.ball.x / -w.ball.vx  -- frames until it reaches the robot's y axis
-    local y = w.ball.y + w.ball.vy * t
-    side = y >= 0 and "left" or "right"
-  end
+  -- The motion library has guard_down_left and guard_down_right: the side where the ball will
+  -- cross the robot's y axis (the side the ball is on, if it is not coming).
+  local y = K.crossing(w, 0, math.huge, math.huge) or w.ball.y
+  local side = y >= 0 and "left" or "right"
   memory.guardSide = side
   K.guardDown.setState("dive")
 end
