@@ -21,3 +21,10 @@ if(TROT_HOST_TOOLS)
   target_compile_definitions(trot-firmware PRIVATE TROT_WITH_SIM=1)
 endif()
 install(TARGETS trot-firmware RUNTIME DESTINATION bin)
+
+# The particle weighting loops are written for the vectoriser: -fopenmp-simd honours their
+# `omp simd` (no OpenMP runtime), and without errno and trapping-math their sqrt and selects need
+# no branches. No value changes with them except the fit's sum, which the vector loop adds in a
+# different order.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/worldmodel/particle_weighting.cpp
+  PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math")

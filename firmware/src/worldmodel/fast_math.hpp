@@ -39,48 +39,56 @@ inline float fastNegExp(float x, const std::array<float, kNegExpCells + 2>& t) {
 inline float fastNegExp(float x) { return fastNegExp(x, negExpTable()); }
 
 // atan2 by octant reduction and a degree-9 odd polynomial for atan on [0, 1] (Abramowitz and
-// Stegun 4.4.49 form): absolute error below 2e-5 rad. atan2(0, 0) = 0.
+// Stegun 4.4.49 form): absolute error below 2e-5 rad. atan2(0, 0) = 0, and so is a NaN input.
+// Selects only, no branches: the particle weighting runs it four particles at a time.
 inline float fastAtan2(float y, float x) {
   const float ax = std::fabs(x);
   const float ay = std::fabs(y);
   const float big = ax > ay ? ax : ay;
-  if (!(big > 0.0F)) return 0.0F;
   const float small = ax > ay ? ay : ax;
-  const float z = small / big;
+  const bool defined = big > 0.0F && small >= 0.0F;  // false for (0, 0) and NaN
+  const float z = (defined ? small : 0.0F) / (defined ? big : 1.0F);
   const float z2 = z * z;
   float r = z * (0.9998660F + z2 * (-0.3302995F + z2 * (0.1801410F + z2 * (-0.0851330F + z2 * 0.0208351F))));
-  if (ay > ax) r = std::numbers::pi_v<float> / 2.0F - r;
-  if (x < 0.0F) r = std::numbers::pi_v<float> - r;
-  return y < 0.0F ? -r : r;
+  r = ay > ax ? std::numbers::pi_v<float> / 2.0F - r : r;
+  r = x < 0.0F ? std::numbers::pi_v<float> - r : r;
+  r = y < 0.0F ? -r : r;
+  return defined ? r : 0.0F;
 }
 
 // log2 for positive floats: exponent bits plus log2 of the mantissa m in [1, 2) as
 // (2 / ln 2) atanh((m - 1) / (m + 1)), four terms of the series: absolute error below 3e-5.
-// Zero, denormals and negatives give -127.
+// Zero, denormals, negatives and NaN give -127. Selects only, like fastAtan2.
 inline float fastLog2(float x) {
-  if (!(x >= 1.17549435e-38F)) return -127.0F;
-  const auto bits = std::bit_cast<std::uint32_t>(x);
+  const bool normal = x >= 1.17549435e-38F;  // false for NaN too
+  const auto bits = std::bit_cast<std::uint32_t>(normal ? x : 1.0F);
   const auto exponent = static_cast<float>(static_cast<int>(bits >> 23) - 127);
   const float m = std::bit_cast<float>((bits & 0x007FFFFFU) | 0x3F800000U);
   const float t = (m - 1.0F) / (m + 1.0F);
   const float t2 = t * t;
-  return exponent + 2.8853900F * t * (1.0F + t2 * (1.0F / 3.0F + t2 * (0.2F + t2 * (1.0F / 7.0F))));
+  const float log2 = exponent + 2.8853900F * t * (1.0F + t2 * (1.0F / 3.0F + t2 * (0.2F + t2 * (1.0F / 7.0F))));
+  return normal ? log2 : -127.0F;
 }
 
 // 2^y: integer part into the exponent bits, 2^f = e^(f ln 2) for f in [0, 1) by its Taylor
-// series to the 6th power: relative error below 2e-5. Below -126 it is 0, above 127 infinity.
+// series to the 6th power: relative error below 2e-5. Below -126 (and NaN) it is 0, from 128
+// on infinity. Selects only, like fastAtan2.
 inline float fastExp2(float y) {
-  if (!(y > -126.0F)) return 0.0F;
-  if (y >= 128.0F) return std::numeric_limits<float>::infinity();
-  // floor(y) by truncation (exact in this range; std::floor is a library sequence without SSE4.1).
-  float whole = static_cast<float>(static_cast<int>(y));
-  if (whole > y) whole -= 1.0F;
-  const float x = (y - whole) * 0.69314718F;
+  const float clamped = y > -126.0F ? (y < 128.0F ? y : 127.0F) : -126.0F;  // NaN: -126
+  // floor by truncation (exact in this range; std::floor is a library sequence without SSE4.1).
+  float whole = static_cast<float>(static_cast<int>(clamped));
+  whole = whole > clamped ? whole - 1.0F : whole;
+  const float x = (clamped - whole) * 0.69314718F;
   const float e =
       1.0F +
       x * (1.0F + x * (0.5F + x * (1.0F / 6.0F + x * (1.0F / 24.0F + x * (1.0F / 120.0F + x * (1.0F / 720.0F))))));
-  return e * std::bit_cast<float>(static_cast<std::uint32_t>(static_cast<int>(whole) + 127) << 23);
+  const float value = e * std::bit_cast<float>(static_cast<std::uint32_t>(static_cast<int>(whole) + 127) << 23);
+  return y > -126.0F ? (y < 128.0F ? value : std::numeric_limits<float>::infinity()) : 0.0F;
 }
+
+// exp(-x) through fastExp2, without a table: where four particles are weighed at a time, one
+// table lookup per particle would cost more than the polynomial.
+inline float fastNegExpPoly(float x) { return fastExp2(-1.44269504F * x); }
 
 // A zero-mean, unit-variance draw from one 64-bit word: the sum of four 16-bit uniforms
 // (Irwin-Hall), scaled. Bell-shaped with tails cut at 3.46 sigma: for motion and diffusion noise

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "fast_math.hpp"
+#include "particle_weighting.hpp"
 #include "trot/firmware/worldmodel/observation_model.hpp"
 
 namespace trot::worldmodel {
@@ -32,6 +33,10 @@ SelfLocalisation::SelfLocalisation(const FieldModel& field, const LocalisationPa
       scratch_(particles_.size()),
       trig_(particles_.size()),
       scratchTrig_(particles_.size()),
+      laneX_(particles_.size()),
+      laneY_(particles_.size()),
+      laneCos_(particles_.size()),
+      laneSin_(particles_.size()),
       weights_(particles_.size()),
       lineWeights_(particles_.size()) {
   observations_.reserve(LandmarkPercepts{}.landmarks.capacity());
@@ -429,86 +434,53 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
       usedLines > 0 ? std::min(1.0F, params_.linePointsWorth / static_cast<float>(usedLines)) : 1.0F;
   const float exponent =
       1.0F / (static_cast<float>(observations_.size()) + lineExponent * static_cast<float>(usedLines));
-  // Per observation, once: the measured direction as a unit vector and the Gaussian exponent
-  // scales, so a particle costs one sine/cosine, a fast atan2 per landmark and table exps.
-  std::array<Prepared, LandmarkPercepts{}.landmarks.capacity()> prepared{};
-  for (std::size_t k = 0; k < observations_.size(); ++k) {
-    const Observation& o = observations_[k];
-    prepared[k] = {std::cos(o.bearing), std::sin(o.bearing), 0.5F / (o.bearingSigma * o.bearingSigma),
-                   o.distance > 0.0F ? 0.5F / (o.distanceSigma * o.distanceSigma) : 0.0F,
-                   o.bearingSigma * o.bearingSigma, params_.goalWidthSigma * o.halfWidth};
-  }
-  const float floor = params_.outlierFloor;
-  const float keep = 1.0F - floor;
-  const auto& expTable = detail::negExpTable();
+  const weighting::Mixture mixture{params_.outlierFloor, 1.0F - params_.outlierFloor};
   const std::size_t size = particles_.size();
-  // Observation by observation over all particles (each particle's factors multiplied in the
-  // same order as particle by particle): the particles are independent, so the processor
-  // overlaps their divisions and table lookups, which one particle's chain of factors cannot.
+  // The particles as separate arrays, for the weighting loops (four or more particles per
+  // instruction). Each particle's weight is the product of its observations' factors.
   for (std::size_t pi = 0; pi < size; ++pi) {
-    const float theta = particles_[pi].pose.theta;
-    trig_[pi] = {std::cos(theta), std::sin(theta)};  // also for the next predict (resampling carries it)
+    const Pose2& pose = particles_[pi].pose;
+    trig_[pi] = {std::cos(pose.theta), std::sin(pose.theta)};  // also for the next predict (resampling carries it)
+    laneX_[pi] = pose.x;
+    laneY_[pi] = pose.y;
+    laneCos_[pi] = trig_[pi][0];
+    laneSin_[pi] = trig_[pi][1];
     weights_[pi] = 1.0;
   }
-  for (std::size_t k = 0; k < observations_.size(); ++k) {
-    const Observation& o = observations_[k];
-    const Prepared& q = prepared[k];
-    for (std::size_t pi = 0; pi < size; ++pi) {
-      const Pose2& pose = particles_[pi].pose;
-      const float c = trig_[pi][0];
-      const float s = trig_[pi][1];
-      const float dx = o.target.x - pose.x;
-      const float dy = o.target.y - pose.y;
-      // The target in the particle's frame, then its angle from the measured direction.
-      const float rx = c * dx + s * dy;
-      const float ry = -s * dx + c * dy;
-      const float error =
-          detail::fastAtan2(q.cosBearing * ry - q.sinBearing * rx, q.cosBearing * rx + q.sinBearing * ry);
-      float bearingScale = q.bearingScale;
-      if (q.widthSigma > 0.0F) {
-        // The goal's angular half-width seen from the particle, near enough: half width / distance.
-        const float spread = q.widthSigma / std::max(std::sqrt(dx * dx + dy * dy), 2.0F * o.halfWidth);
-        bearingScale = 0.5F / (q.bearingVariance + spread * spread);
-      }
-      float l = floor + keep * detail::fastNegExp(error * error * bearingScale, expTable);
-      if (q.distanceScale > 0.0F) {
-        const float e = o.distance - std::sqrt(dx * dx + dy * dy);
-        l *= floor + keep * detail::fastNegExp(e * e * q.distanceScale, expTable);
-      }
-      weights_[pi] *= static_cast<double>(l);
-    }
+  const weighting::ParticleLanes lanes{laneX_.data(), laneY_.data(), laneCos_.data(), laneSin_.data(), size};
+  for (const Observation& o : observations_) {
+    weighting::LandmarkTerm term;
+    term.targetX = o.target.x;
+    term.targetY = o.target.y;
+    term.cosBearing = std::cos(o.bearing);
+    term.sinBearing = std::sin(o.bearing);
+    term.bearingVariance = o.bearingSigma * o.bearingSigma;
+    term.widthSigma = params_.goalWidthSigma * o.halfWidth;
+    term.minDistance = std::max(1.0F, 2.0F * o.halfWidth);
+    term.distance = o.distance;
+    term.distanceScale = o.distance > 0.0F ? 0.5F / (o.distanceSigma * o.distanceSigma) : 0.0F;
+    weighting::weighLandmark(lanes, term, mixture, weights_.data());
   }
   if (usedLines > 0) {
-    for (std::size_t pi = 0; pi < size; ++pi) lineWeights_[pi] = 1.0F;  // at most 10 factors >= floor: no underflow
+    // At most 10 factors >= the floor each: no underflow in float.
+    std::fill(lineWeights_.begin(), lineWeights_.end(), 1.0F);
+    const weighting::LineMapView map{lineMap_.data(), mapWidth_, mapHeight_, mapMinX_, mapMinY_, mapCell_};
     for (int i = 0; i < usedLines; ++i) {
       const Vec2 p = lines[static_cast<std::size_t>(i)];
-      const float scale = lineScales[static_cast<std::size_t>(i)];
-      for (std::size_t pi = 0; pi < size; ++pi) {
-        const Pose2& pose = particles_[pi].pose;
-        const float c = trig_[pi][0];
-        const float s = trig_[pi][1];
-        const Vec2 f{pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y};
-        const float e = mapDistance(f);
-        lineWeights_[pi] *= floor + keep * detail::fastNegExp(e * e * scale, expTable);
-      }
+      weighting::weighLinePoint(lanes, p.x, p.y, lineScales[static_cast<std::size_t>(i)], mixture, map,
+                                lineWeights_.data());
     }
-    for (std::size_t pi = 0; pi < size; ++pi) {
-      const float lw = lineWeights_[pi];
-      weights_[pi] *=
-          static_cast<double>(lineExponent < 1.0F ? detail::fastExp2(detail::fastLog2(lw) * lineExponent) : lw);
-    }
+    weighting::applyLineWeights(lineWeights_.data(), lineExponent, size, weights_.data());
   }
+  if (halfSign_ != 0.0F)
+    for (std::size_t pi = 0; pi < size; ++pi)
+      if (particles_[pi].pose.x * halfSign_ < -halfMargin_) weights_[pi] *= static_cast<double>(mixture.floor);
   double sum = 0.0;
-  double perObservation = 0.0;
   for (std::size_t pi = 0; pi < size; ++pi) {
-    Particle& particle = particles_[pi];
-    double w = weights_[pi];
-    if (halfSign_ != 0.0F && particle.pose.x * halfSign_ < -halfMargin_) w *= static_cast<double>(floor);
-    particle.weight = static_cast<float>(w);
-    sum += w;
-    perObservation +=
-        w > 0.0 ? static_cast<double>(detail::fastExp2(detail::fastLog2(static_cast<float>(w)) * exponent)) : 0.0;
+    particles_[pi].weight = static_cast<float>(weights_[pi]);
+    sum += weights_[pi];
   }
+  const double perObservation = weighting::sumOfPowers(weights_.data(), exponent, size);
   const auto n = static_cast<double>(particles_.size());
   const auto fit = static_cast<float>(perObservation / n);
   ++updates_;

@@ -146,14 +146,6 @@ class SelfLocalisation {
     float distanceSigma = 0.0F;
     float halfWidth = 0.0F;  // a goal centre: half the goal's width (its bearing noise grows with it)
   };
-  struct Prepared {
-    float cosBearing = 1.0F;
-    float sinBearing = 0.0F;
-    float bearingScale = 0.0F;   // 1 / (2 sigma^2)
-    float distanceScale = 0.0F;  // 0: bearing only
-    float bearingVariance = 0.0F;
-    float widthSigma = 0.0F;     // goalWidthSigma x half width (mm); 0: no width term
-  };
   struct Recent {
     Observation observation;
     Vec2 point{};  // the landmark in the robot frame, when some distance is known
@@ -185,6 +177,8 @@ class SelfLocalisation {
   std::vector<std::array<float, 2>> trig_;
   std::vector<std::array<float, 2>> scratchTrig_;
   bool trigValid_ = false;
+  // The particles' x, y and heading cosine and sine as separate arrays, while weighing.
+  std::vector<float> laneX_, laneY_, laneCos_, laneSin_;
   std::vector<double> weights_;     // per particle, while weighing
   std::vector<float> lineWeights_;  // per particle: the product of the line points' factors
   std::vector<Observation> observations_;

@@ -1,0 +1,66 @@
+#pragma once
+// The particle filter's weighting loops over particles stored as separate arrays (x, y, heading
+// cosine and sine), written without branches so that the compiler runs four or more particles
+// per instruction (this file's .cpp is built with -fopenmp-simd, -fno-math-errno and
+// -fno-trapping-math; see firmware/CMakeLists.txt). Each function multiplies one observation's
+// likelihood into every particle's weight; SelfLocalisation::update decides which observations
+// count and how much.
+#include <cstddef>
+
+namespace trot::worldmodel::weighting {
+
+struct ParticleLanes {
+  const float* x = nullptr;
+  const float* y = nullptr;
+  const float* cosTheta = nullptr;
+  const float* sinTheta = nullptr;
+  std::size_t count = 0;
+};
+
+// Every likelihood is floor + keep x exp(-z^2 / 2): one wrong observation lowers a weight but
+// never zeroes it.
+struct Mixture {
+  float floor = 0.05F;
+  float keep = 0.95F;
+};
+
+// A landmark at a known field position, seen at a bearing (and, when distanceScale > 0, a
+// distance). The bearing's variance grows with the landmark's angular half-width seen from the
+// particle: variance + (widthSigma / max(distance, minDistance))^2 (widthSigma 0: no width term).
+struct LandmarkTerm {
+  float targetX = 0.0F;
+  float targetY = 0.0F;
+  float cosBearing = 1.0F;
+  float sinBearing = 0.0F;
+  float bearingVariance = 1.0F;
+  float widthSigma = 0.0F;
+  float minDistance = 1.0F;
+  float distance = 0.0F;
+  float distanceScale = 0.0F;  // 1 / (2 sigma^2); 0: bearing only
+};
+void weighLandmark(const ParticleLanes& particles, const LandmarkTerm& term, Mixture mixture, double* weights);
+
+// The distance map of the field lines: cells of `cell` mm from (minX, minY), width x height,
+// row-major. Points beyond it are as far from a line as the nearest cell plus their distance
+// from the map's edge.
+struct LineMapView {
+  const float* cells = nullptr;
+  int width = 0;
+  int height = 0;
+  float minX = 0.0F;
+  float minY = 0.0F;
+  float cell = 1.0F;
+};
+// A line point seen at (pointX, pointY) in the robot frame; scale = 1 / (2 sigma^2).
+void weighLinePoint(const ParticleLanes& particles, float pointX, float pointY, float scale, Mixture mixture,
+                    const LineMapView& map, float* lineWeights);
+
+// weights[i] *= lineWeights[i]^exponent (exponent <= 1: a frame's line points share its
+// projection error, so together they count as fewer independent observations).
+void applyLineWeights(const float* lineWeights, float exponent, std::size_t count, double* weights);
+
+// The sum over particles of weight^exponent: with exponent 1 / (number of observations), the mean
+// per-observation fit of the set (0 for weights that are not positive).
+double sumOfPowers(const double* weights, float exponent, std::size_t count);
+
+}  // namespace trot::worldmodel::weighting
