@@ -364,6 +364,45 @@ void SelfLocalisation::keepPairPosesNear(const Pose2& pose, float radiusMm) {
   pairCount_ = kept;
 }
 
+// A pose from which the team's ball is seen as this frame's ball: anywhere on the circle of the seen
+// distance around it, facing so the bearing fits; then the whole pose shifted by the team ball's own
+// uncertainty (which moves the robot with the ball, not its heading).
+Pose2 SelfLocalisation::poseFromBall() {
+  const Observation& o = ballReference_;
+  const float phi = rng_.uniformf(-kPi, kPi);
+  const float d = std::max(1.0F, o.distance + ballSeenDistanceSigma_ * detail::quickNormal(rng_));
+  Pose2 pose{o.target.x - d * std::cos(phi) + ballFieldSigma_ * detail::quickNormal(rng_),
+             o.target.y - d * std::sin(phi) + ballFieldSigma_ * detail::quickNormal(rng_),
+             wrapAngle(phi - o.bearing + params_.bearingSigma * detail::quickNormal(rng_))};
+  pose.x = std::clamp(pose.x, -field_.halfLength() - field_.fringeEnd, field_.halfLength() + field_.fringeEnd);
+  pose.y = std::clamp(pose.y, -field_.halfWidth() - field_.fringeSide, field_.halfWidth() + field_.fringeSide);
+  return pose;
+}
+
+void SelfLocalisation::setBallReference(Vec2 fieldBall, float fieldSigmaMm, float bearing, float distanceMm,
+                                        float distanceSigmaMm) {
+  ballReferenceSet_ = false;
+  if (!std::isfinite(fieldBall.x) || !std::isfinite(fieldBall.y) || !std::isfinite(bearing) || std::fabs(bearing) > kPi ||
+      !std::isfinite(distanceMm) || !(distanceMm > 0.0F) || distanceMm > params_.maxDistanceMm ||
+      !std::isfinite(fieldSigmaMm) || !(fieldSigmaMm > 0.0F))
+    return;
+  const float given = std::isfinite(distanceSigmaMm) ? std::max(0.0F, distanceSigmaMm) : 0.0F;
+  const float seen = std::max({given, params_.distanceSigmaFraction * distanceMm, 20.0F});
+  Observation& o = ballReference_;
+  o = Observation{};
+  o.target = fieldBall;
+  o.bearing = bearing;
+  // Where the team puts the ball is off by up to fieldSigmaMm: seen from distanceMm that is an
+  // angle of about fieldSigmaMm / distanceMm, and it adds to the distance's own noise.
+  const float angle = std::atan(fieldSigmaMm / distanceMm);
+  o.bearingSigma = std::sqrt(params_.bearingSigma * params_.bearingSigma + angle * angle);
+  o.distance = distanceMm;
+  o.distanceSigma = std::sqrt(seen * seen + fieldSigmaMm * fieldSigmaMm);
+  ballSeenDistanceSigma_ = seen;
+  ballFieldSigma_ = fieldSigmaMm;
+  ballReferenceSet_ = true;
+}
+
 void SelfLocalisation::noteTrust() {
   goodUpdates_ = estimate_.confidence >= params_.trustedConfidence ? std::min(goodUpdates_ + 1, 1 << 20) : 0;
   lostUpdates_ = goodUpdates_ > params_.trustUpdates ? 0 : std::min(lostUpdates_ + 1, 1 << 20);
@@ -385,6 +424,12 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
       ++bad;
     }
   }
+  // The landmarks are the reset's sources; the ball set against the team's ball (setBallReference)
+  // is weighed with them but never drawn from.
+  const std::size_t landmarkCount = observations_.size();
+  if (ballReferenceSet_ && observations_.size() < LandmarkPercepts{}.landmarks.capacity())
+    observations_.push_back(ballReference_);
+  ballReferenceSet_ = false;
   // Line points: a spread of at most maxLinePoints valid ones.
   const std::size_t lineCount = linePoints.points.size();
   // Points beyond linePointMaxRange are not bad, only too uncertain to use: skip them first,
@@ -544,7 +589,7 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
 
   // Landmark pairs: when resetting, and every pairEvery updates to catch a wrong cluster that
   // fits this frame's few observations well.
-  if (!observations_.empty() && params_.pairMemory > 0 &&
+  if (landmarkCount > 0 && params_.pairMemory > 0 &&
       (resetFraction > 0.0F ||
        (params_.pairInject > 0.0F && updates_ % static_cast<std::uint64_t>(std::max(1, params_.pairEvery)) == 0))) {
     computePairPoses();
@@ -563,8 +608,12 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   // Low-variance resampling into the scratch set, with the reset share drawn from observations.
   // Line points alone never reset: the field is full of lines, and poses drawn uniformly that
   // happen to fit one frame's points would only scatter the set.
-  const auto resets = observations_.empty() ? std::size_t{0}
-                                            : static_cast<std::size_t>(resetFraction * static_cast<float>(size) + 0.5F);
+  // The team's ball (setBallReference) is a source too when ballResetShare > 0: its poses lie within
+  // the seen distance of a ball the team places, so they do not scatter the set.
+  const bool ballSource = observations_.size() > landmarkCount && params_.ballResetShare > 0.0F;
+  const auto resets = landmarkCount == 0 && !ballSource
+                          ? std::size_t{0}
+                          : static_cast<std::size_t>(resetFraction * static_cast<float>(size) + 0.5F);
   const std::size_t kept = size - resets;
   const double step = 1.0 / static_cast<double>(std::max<std::size_t>(1, kept));
   double target = rng_.uniform() * step;
@@ -583,8 +632,11 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
                       q.y + params_.pairSpreadMm * detail::quickNormal(rng_),
                       wrapAngle(q.theta + params_.pairSpreadRad * detail::quickNormal(rng_))},
                      1.0F};
-    } else if (!observations_.empty()) {
-      const Observation& o = observations_[rng_.below(observations_.size())];
+    } else if (ballSource &&
+               (landmarkCount == 0 || rng_.uniform() < static_cast<double>(params_.ballResetShare))) {
+      scratch_[i] = {poseFromBall(), 1.0F};
+    } else if (landmarkCount > 0) {
+      const Observation& o = observations_[rng_.below(landmarkCount)];
       const bool local = localOnly || (estimateValid_ && params_.localResetShare > 0.0F &&
                                        rng_.uniform() < static_cast<double>(params_.localResetShare));
       scratch_[i] = {local ? poseFromObservationNear(o, estimate_.pose) : poseFromObservation(o), 1.0F};

@@ -1,4 +1,5 @@
 // SelfLocator: LandmarkPercepts + LinePointPercepts + odometry (+ GameState) -> RobotPose.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -13,6 +14,7 @@
 #include "trot/representations/game.hpp"
 #include "trot/representations/motion.hpp"
 #include "trot/representations/percepts.hpp"
+#include "trot/representations/world.hpp"
 
 namespace trot::worldmodel {
 namespace {
@@ -31,7 +33,12 @@ class SelfLocator final : public Module {
         kickoffSpread_(static_cast<float>(env.config.getDouble("worldmodel.kickoff_spread_mm"))),
         kickoffFar_(static_cast<float>(env.config.getDouble("worldmodel.kickoff_far_mm"))),
         contactMm_(static_cast<float>(env.config.getDouble("worldmodel.contact_distance_mm"))),
-        contactHold_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.contact_hold_s") * 1e9)) {
+        contactHold_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.contact_hold_s") * 1e9)),
+        teamBall_(env.config.getBool("worldmodel.team_ball_observation")),
+        teamBallConfidence_(static_cast<float>(env.config.getDouble("worldmodel.team_ball_min_pose_confidence"))),
+        teamBallMaxAge_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.team_ball_max_age_s") * 1e9)),
+        teamBallSigma_(static_cast<float>(env.config.getDouble("worldmodel.team_ball_sigma_mm"))),
+        teamBallSigmaPerS_(static_cast<float>(env.config.getDouble("worldmodel.team_ball_sigma_per_s"))) {
     if (kickoffReset_) plan_ = loadKickoffPlan(defaultKickoffPath(), field_);
   }
   std::string_view name() const override { return "SelfLocator"; }
@@ -43,6 +50,8 @@ class SelfLocator final : public Module {
         .reads<GameState>()
         .reads<RobotIdentity>()
         .reads<PlayerPercepts>()
+        .reads<BallPercept>()
+        .reads<TeammateStates>()
         .writes<RobotPose>();
   }
   void run(const ModuleContext& context) override {
@@ -77,6 +86,7 @@ class SelfLocator final : public Module {
     }
     lastOdometry_ = odometry;
     started_ = true;
+    if (teamBall_) setBallReference(context.read<BallPercept>(), context.read<TeammateStates>(), now);
     filter_.update(context.read<LandmarkPercepts>(), context.read<LinePointPercepts>());
     context.write<RobotPose>() = filter_.estimate();
   }
@@ -86,6 +96,7 @@ class SelfLocator final : public Module {
            ", \"penalty_return_resets\": " + std::to_string(penaltyReturns_) +
            ", \"kickoff_seeds\": " + std::to_string(kickoffSeeds_) +
            ", \"contact_updates\": " + std::to_string(contactUpdates_) +
+           ", \"team_ball_updates\": " + std::to_string(teamBallUpdates_) +
            ", \"reset_particles\": " + std::to_string(filter_.resetParticles()) +
            ", \"mean_fit\": " + std::to_string(filter_.meanFit()) + "}";
   }
@@ -111,6 +122,7 @@ class SelfLocator final : public Module {
     p.delayPairResets = env.config.getBool("worldmodel.global_reset_delay_pairs");
     p.trustUpdates = static_cast<int>(env.config.getInt("worldmodel.trust_updates"));
     p.trustedConfidence = static_cast<float>(env.config.getDouble("worldmodel.trusted_confidence"));
+    p.ballResetShare = static_cast<float>(env.config.getDouble("worldmodel.team_ball_reset_share"));
     return p;
   }
   // The return poses: both touchlines of the own half (the GameController's colour gives the
@@ -151,6 +163,37 @@ class SelfLocator final : public Module {
     ++kickoffSeeds_;
   }
 
+  // The ball seen in this frame, where the teammates that saw it lately and trust their own pose
+  // put it on the field: one more observation for the filter (a mirrored or far-off pose puts the
+  // ball metres from where the team sees it). Each mate's ball may be off by team_ball_sigma_mm,
+  // plus team_ball_sigma_per_s for every second since that mate saw it (the ball rolls), plus a
+  // tenth of the mate's distance to it (vision's distance error); the mates' balls are averaged by
+  // pose and ball confidence, and their spread adds to the uncertainty.
+  void setBallReference(const BallPercept& ball, const TeammateStates& team, hal::TimeNs now) {
+    if (!ball.seen || !(ball.distanceMm > 0.0F)) return;
+    double w = 0.0, x = 0.0, y = 0.0, xx = 0.0, yy = 0.0, sigma = 0.0;
+    for (const Teammate& mate : team.mates) {
+      if (mate.fallen || !(mate.poseConfidence >= teamBallConfidence_) || !(mate.ballConfidence > 0.0F)) continue;
+      const hal::TimeNs age = std::max<hal::TimeNs>(0, mate.ballAge) + std::max<hal::TimeNs>(0, now - mate.received);
+      if (age > teamBallMaxAge_ || !std::isfinite(mate.ball.x) || !std::isfinite(mate.ball.y)) continue;
+      const float range = std::hypot(mate.ball.x - mate.pose.x, mate.ball.y - mate.pose.y);
+      const double weight = static_cast<double>(mate.poseConfidence * mate.ballConfidence);
+      w += weight;
+      x += weight * static_cast<double>(mate.ball.x);
+      y += weight * static_cast<double>(mate.ball.y);
+      xx += weight * static_cast<double>(mate.ball.x) * static_cast<double>(mate.ball.x);
+      yy += weight * static_cast<double>(mate.ball.y) * static_cast<double>(mate.ball.y);
+      sigma += weight * static_cast<double>(teamBallSigma_ + teamBallSigmaPerS_ * static_cast<float>(age) * 1e-9F +
+                                            0.1F * (std::isfinite(range) ? range : 0.0F));
+    }
+    if (!(w > 0.0)) return;
+    const Vec2 mean{static_cast<float>(x / w), static_cast<float>(y / w)};
+    const double spread2 = std::max(0.0, xx / w - (x / w) * (x / w)) + std::max(0.0, yy / w - (y / w) * (y / w));
+    filter_.setBallReference(mean, static_cast<float>(sigma / w + std::sqrt(spread2)), ball.bearing, ball.distanceMm,
+                             ball.distanceSigmaMm);
+    ++teamBallUpdates_;
+  }
+
   FieldModel field_;  // before filter_, which refers to it
   SelfLocalisation filter_;
   float odometryScale_;
@@ -175,6 +218,12 @@ class SelfLocator final : public Module {
   hal::TimeNs lastContact_ = 0;
   bool seenContact_ = false;
   std::uint64_t contactUpdates_ = 0;
+  bool teamBall_;
+  float teamBallConfidence_;
+  hal::TimeNs teamBallMaxAge_;
+  float teamBallSigma_;
+  float teamBallSigmaPerS_;
+  std::uint64_t teamBallUpdates_ = 0;
 };
 }  // namespace
 

@@ -46,6 +46,20 @@ void declareWorldModelConfig(ConfigSchema& s) {
            "the estimate counts as trusted only after this many updates in a row at worldmodel.trusted_confidence");
   s.addDouble("worldmodel.trusted_confidence", 0.6, 0.0, 1.0,
               "confidence at which the estimate counts as trusted (for worldmodel.global_reset_delay)");
+  s.addBool("worldmodel.team_ball_observation", true,
+            "weigh the ball seen in a frame against where teammates that trust their pose put it (one more "
+            "observation; false: off)");
+  s.addDouble("worldmodel.team_ball_min_pose_confidence", 0.5, 0.0, 1.0,
+              "a teammate's ball counts for worldmodel.team_ball_observation only at this pose confidence or more");
+  s.addDouble("worldmodel.team_ball_max_age_s", 0.5, 0.0, 10.0,
+              "... and only when that teammate saw the ball at most this long ago (its message's age included)");
+  s.addDouble("worldmodel.team_ball_sigma_mm", 150.0, 1.0, 5000.0,
+              "how far off a teammate's ball may be (sigma, mm), plus a tenth of its distance to the ball");
+  s.addDouble("worldmodel.team_ball_sigma_per_s", 1000.0, 0.0, 10000.0,
+              "... plus this much per second since that teammate saw it (the ball rolls)");
+  s.addDouble("worldmodel.team_ball_reset_share", 0.0, 0.0, 1.0,
+              "share of the single-observation reset particles drawn around the team's ball when it is used (on the "
+              "circle of the seen distance; 0, the default: the ball is weighed only; 0.25 made one match worse, README)");
   s.addBool("worldmodel.kickoff_reset", true,
             "in SET, seed the particles around the player's kick-off slot (data/kickoff/fll2006.yaml, the file the "
             "simulator's referee places the robots by)");

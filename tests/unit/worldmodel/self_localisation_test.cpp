@@ -605,6 +605,94 @@ TEST(SelfLocalisation, OwnHalfConstraintChoosesBetweenMirrorPoses) {
   EXPECT_GT(mirrored, 0);
 }
 
+// The ball seen in front, where the teammates put it on the field, picks the true one of two
+// mirror poses that the symmetric lines cannot tell apart (the set starts with the mirror pose
+// first, which the estimate starts at; without the ball it wins sometimes, see above). The team's
+// ball is 100 mm off here, within its 150 mm sigma.
+TEST(SelfLocalisation, TheTeamsBallChoosesBetweenMirrorPoses) {
+  const Pose2 truth{900.0F, 600.0F, 2.6F};
+  const std::array<Pose2, 2> swapped{{{-truth.x, -truth.y, wrapAngle(truth.theta + kPi)}, truth}};
+  const Vec2 seen{700.0F, 200.0F};  // robot frame
+  const Pose2 at = applyMotion(truth, {seen.x, seen.y, 0.0F});
+  const Vec2 ball{at.x, at.y};
+  int right = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SelfLocalisation loc(field(), {}, seed);
+    loc.resetToPlacements(swapped.data(), 2, 60.0F, 0.05F);
+    for (int i = 0; i < 10; ++i) {
+      loc.predict({0, 0, 0});
+      loc.setBallReference({ball.x + 100.0F, ball.y}, 150.0F, std::atan2(seen.y, seen.x), std::hypot(seen.x, seen.y), 0.0F);
+      loc.update({}, linePointsSeen(truth));
+    }
+    if (positionError(loc.estimate(), truth) < 150.0) ++right;
+    EXPECT_EQ(loc.resetParticles(), 0U) << "the ball is never a reset's source";
+  }
+  EXPECT_EQ(right, 6);
+}
+
+// With LocalisationParams::ballResetShare, a collapse with no landmark in view (line points and the
+// ball only) draws reset poses around the team's ball: a set 2.5 m off comes back. Without it
+// line points and the ball never reset, and the set stays where it was.
+TEST(SelfLocalisation, BallResetsBringALostSetBackWithoutLandmarks) {
+  const Pose2 truth{900.0F, 600.0F, 2.6F};
+  const Vec2 seen{500.0F, -150.0F};
+  const Pose2 at = applyMotion(truth, {seen.x, seen.y, 0.0F});
+  auto run = [&](float share, std::uint64_t seed) {
+    LocalisationParams params;
+    params.ballResetShare = share;
+    SelfLocalisation loc(field(), params, seed);
+    loc.resetTo({-1300.0F, -600.0F, 0.5F}, 60.0F, 0.05F);
+    for (int i = 0; i < 40; ++i) {
+      loc.predict({0, 0, 0});
+      loc.setBallReference({at.x, at.y}, 100.0F, std::atan2(seen.y, seen.x), std::hypot(seen.x, seen.y), 0.0F);
+      loc.update({}, linePointsSeen(truth));
+    }
+    return std::make_pair(positionError(loc.estimate(), truth), loc.resetParticles());
+  };
+  int back = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const auto [error, resets] = run(0.5F, seed);
+    EXPECT_GT(resets, 0U);
+    if (error < 200.0) ++back;
+    const auto [stayed, none] = run(0.0F, seed);
+    EXPECT_EQ(none, 0U);
+    EXPECT_GT(stayed, 1000.0);
+  }
+  EXPECT_GE(back, 5);
+}
+
+// Invalid balls are ignored, and a reference is used by one update only: the next update without
+// one weighs exactly as if there had never been one.
+TEST(SelfLocalisation, BallReferenceIsIgnoredWhenInvalidAndLastsOneUpdate) {
+  const Pose2 truth{-1200.0F, 400.0F, 0.3F};
+  auto run = [&](int variant) {
+    SelfLocalisation loc(field(), {}, 9);
+    loc.resetTo(truth, 100.0F, 0.1F);
+    Rng rng(4);
+    for (int i = 0; i < 6; ++i) {
+      loc.predict({10.0F, 0.0F, 0.0F});
+      const float nan = std::numeric_limits<float>::quiet_NaN();
+      if (variant == 1) loc.setBallReference({nan, 0.0F}, 150.0F, 0.1F, 500.0F, 0.0F);
+      if (variant == 2) loc.setBallReference({0.0F, 0.0F}, 150.0F, 0.1F, -5.0F, 0.0F);
+      if (variant == 3) loc.setBallReference({0.0F, 0.0F}, 0.0F, 0.1F, 500.0F, 0.0F);
+      if (variant == 4 && i == 2) loc.setBallReference({0.0F, 0.0F}, 150.0F, 0.1F, 500.0F, 0.0F);
+      loc.update(perceive(truth, rng), linePointsSeen(truth));
+    }
+    return loc.estimate();
+  };
+  const RobotPose plain = run(0);
+  for (int variant = 1; variant <= 3; ++variant) {
+    const RobotPose e = run(variant);
+    EXPECT_EQ(e.pose.x, plain.pose.x) << variant;
+    EXPECT_EQ(e.pose.y, plain.pose.y) << variant;
+    EXPECT_EQ(e.confidence, plain.confidence) << variant;
+  }
+  // A (false) ball 1.4 m from where it is seen changes that update's weights, not later ones.
+  const RobotPose once = run(4);
+  EXPECT_TRUE(std::isfinite(once.pose.x) && std::isfinite(once.confidence));
+  EXPECT_LT(positionError(once, truth), 150.0);
+}
+
 // One frame with a single landmark and a false line point (a white robot body) halves the fit
 // of a right estimate; averaged over updates it no longer resets particles away from it.
 TEST(SelfLocalisation, OneFrameWithAFalseLinePointDoesNotReset) {

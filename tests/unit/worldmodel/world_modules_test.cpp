@@ -311,6 +311,43 @@ TEST(SelfLocator, ARobotSeenVeryNearMeansContactForAWhile) {
   EXPECT_EQ(contactUpdates(300.0F, ""), 0);  // off by default
 }
 
+// The ball seen in a frame is set against the teammates' ball only when a mate that trusts its pose
+// saw the ball lately (worldmodel.team_ball_*); switched off, never.
+TEST(SelfLocator, TheTeamsBallIsUsedOnlyFromConfidentFreshTeammates) {
+  auto teamBallUpdates = [](float poseConfidence, hal::TimeNs ballAge, bool seen, const std::string& set) {
+    Env e;
+    if (!set.empty()) e.config.applyOverride(set);
+    Harness h(makeSelfLocator(e.env()));
+    auto& ball = h.blackboard.get<BallPercept>();
+    ball.seen = seen;
+    ball.bearing = 0.2F;
+    ball.distanceMm = 800.0F;
+    ball.position = {800.0F * std::cos(0.2F), 800.0F * std::sin(0.2F)};
+    Teammate mate;
+    mate.player = 1;
+    mate.pose = {-500.0F, 0.0F, 0.0F};
+    mate.poseConfidence = poseConfidence;
+    mate.ball = {300.0F, 100.0F};
+    mate.ballConfidence = 0.9F;
+    mate.ballAge = ballAge;
+    for (int f = 0; f < 10; ++f) {
+      mate.received = f * kFrame;
+      auto& team = h.blackboard.get<TeammateStates>();
+      team.mates.resize(0);
+      team.mates.push_back(mate);
+      h.run(f * kFrame);
+    }
+    const std::string stats = h.module->statsJson();
+    const auto at = stats.find("\"team_ball_updates\": ");
+    return at == std::string::npos ? -1 : std::stoi(stats.substr(at + 21));
+  };
+  EXPECT_EQ(teamBallUpdates(0.8F, 100 * hal::kNsPerMs, true, ""), 10);
+  EXPECT_EQ(teamBallUpdates(0.3F, 100 * hal::kNsPerMs, true, ""), 0);    // the mate does not trust its pose
+  EXPECT_EQ(teamBallUpdates(0.8F, 900 * hal::kNsPerMs, true, ""), 0);    // it saw the ball too long ago
+  EXPECT_EQ(teamBallUpdates(0.8F, 100 * hal::kNsPerMs, false, ""), 0);   // this robot does not see it
+  EXPECT_EQ(teamBallUpdates(0.8F, 100 * hal::kNsPerMs, true, "worldmodel.team_ball_observation=false"), 0);
+}
+
 // In SET the robot stands at its kick-off slot (data/kickoff/fll2006.yaml, team frame): on the way
 // into SET the pose goes there, for the own half (red defends +x: the slot turned by pi) and for
 // whether the team has the kick-off. Switched off, nothing happens.

@@ -86,6 +86,10 @@ struct LocalisationParams {
   float pairSpreadMm = 50.0F;
   float pairSpreadRad = 0.05F;
   int pairEvery = 8;              // updates between checks while not resetting
+  // Of the reset particles not drawn from landmark pairs, this share is drawn around the team's
+  // ball when one is set (setBallReference): on the circle of the seen distance around it (and all
+  // of them when no landmark is seen). 0: the ball is weighed but never drawn from.
+  float ballResetShare = 0.0F;
   float keepClusterRatio = 0.5F;    // the estimate stays with the cluster at the previous
                                     // estimate while it holds this share of the best one's weight
 };
@@ -117,6 +121,13 @@ class SelfLocalisation {
   // The robot is probably touching another one (a robot seen very near): predict() uses the
   // contact noise until cleared.
   void setContact(bool contact) { contact_ = contact; }
+  // The ball, seen this frame at `bearing` and `distanceMm` (robot frame; distanceSigmaMm its noise,
+  // 0: the default share of the distance), is where the teammates put it on the field, `fieldBall`,
+  // give or take fieldSigmaMm. The next update weighs it as one more observation, like a beacon
+  // (bearing and distance) whose place is that uncertain, and draws LocalisationParams::
+  // ballResetShare of its single-observation resets around it. Invalid input is ignored. Cleared
+  // by update().
+  void setBallReference(Vec2 fieldBall, float fieldSigmaMm, float bearing, float distanceMm, float distanceSigmaMm);
   // Weighs by this frame's observations, resets from them when the likelihood collapses,
   // resamples and updates the estimate.
   void update(const LandmarkPercepts& landmarks, const LinePointPercepts& linePoints);
@@ -170,6 +181,7 @@ class SelfLocalisation {
   void noteTrust();
   Pose2 poseFromObservation(const Observation& observation);
   Pose2 poseFromObservationNear(const Observation& observation, const Pose2& near);
+  Pose2 poseFromBall();
   void computeEstimate(float fit, float badFraction, bool aroundBest = true);
   void buildLineMap();
   float mapDistance(Vec2 fieldPoint) const;  // lineDistance, inlined where it is hot
@@ -188,6 +200,10 @@ class SelfLocalisation {
   std::vector<double> weights_;     // per particle, while weighing
   std::vector<float> lineWeights_;  // per particle: the product of the line points' factors
   std::vector<Observation> observations_;
+  Observation ballReference_;  // setBallReference's, for the next update
+  bool ballReferenceSet_ = false;
+  float ballSeenDistanceSigma_ = 0.0F;  // its parts: the seen distance's noise ...
+  float ballFieldSigma_ = 0.0F;         // ... and the team ball's
   std::vector<float> lineMap_;
   int mapWidth_ = 0;
   int mapHeight_ = 0;
