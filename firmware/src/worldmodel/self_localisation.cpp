@@ -425,7 +425,7 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     }
   }
   // The landmarks are the reset's sources; the ball set against the team's ball (setBallReference)
-  // is weighed with them but never drawn from.
+  // is weighed with them, and drawn from only with ballResetShare > 0 (below).
   const std::size_t landmarkCount = observations_.size();
   if (ballReferenceSet_ && observations_.size() < LandmarkPercepts{}.landmarks.capacity())
     observations_.push_back(ballReference_);
