@@ -53,7 +53,7 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "a teammate's ball counts for worldmodel.team_ball_observation only at this pose confidence or more");
   s.addDouble("worldmodel.team_ball_max_age_s", 0.5, 0.0, 10.0,
               "... and only when that teammate saw the ball at most this long ago (its message's age included)");
-  s.addDouble("worldmodel.team_ball_sigma_mm", 150.0, 1.0, 5000.0,
+  s.addDouble("worldmodel.team_ball_sigma_mm", 300.0, 1.0, 5000.0,
               "how far off a teammate's ball may be (sigma, mm), plus a tenth of its distance to the ball");
   s.addDouble("worldmodel.team_ball_sigma_per_s", 1000.0, 0.0, 10000.0,
               "... plus this much per second since that teammate saw it (the ball rolls)");

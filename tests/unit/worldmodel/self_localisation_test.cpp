@@ -608,7 +608,7 @@ TEST(SelfLocalisation, OwnHalfConstraintChoosesBetweenMirrorPoses) {
 // The ball seen in front, where the teammates put it on the field, picks the true one of two
 // mirror poses that the symmetric lines cannot tell apart (the set starts with the mirror pose
 // first, which the estimate starts at; without the ball it wins sometimes, see above). The team's
-// ball is 100 mm off here, within its 150 mm sigma.
+// ball is 100 mm off here, within the 150 mm sigma given.
 TEST(SelfLocalisation, TheTeamsBallChoosesBetweenMirrorPoses) {
   const Pose2 truth{900.0F, 600.0F, 2.6F};
   const std::array<Pose2, 2> swapped{{{-truth.x, -truth.y, wrapAngle(truth.theta + kPi)}, truth}};
