@@ -57,32 +57,16 @@ void weighLandmark(const ParticleLanes& particles, const LandmarkTerm& term, Mix
 }
 
 void weighLinePoint(const ParticleLanes& particles, float pointX, float pointY, float scale, Mixture mixture,
-                    const LineMapView& map, float* lineWeights) {
+                    LineMapView map, float* lineWeights) {
+  // `map` is a copy: the loop's stores to lineWeights cannot alias it, so it vectorises.
   const float* const xs = particles.x;
   const float* const ys = particles.y;
   const float* const cs = particles.cosTheta;
   const float* const ss = particles.sinTheta;
-  const float* const cells = map.cells;
-  const int width = map.width;
-  const float cell = map.cell;
-  const float minX = map.minX;
-  const float minY = map.minY;
-  const float inverseCell = 1.0F / map.cell;
-  const auto lastColumn = static_cast<float>(map.width - 1);
-  const auto lastRow = static_cast<float>(map.height - 1);
 #pragma omp simd
   for (std::size_t i = 0; i < particles.count; ++i) {
-    // The point in the field frame, then in map cells.
-    const float fx = (xs[i] + cs[i] * pointX - ss[i] * pointY - minX) * inverseCell;
-    const float fy = (ys[i] + ss[i] * pointX + cs[i] * pointY - minY) * inverseCell;
-    const float cx = fx > 0.0F ? (fx < lastColumn ? fx : lastColumn) : 0.0F;
-    const float cy = fy > 0.0F ? (fy < lastRow ? fy : lastRow) : 0.0F;
-    // cx and cy are >= 0, so truncating x + 0.5 rounds to the nearest cell (lround would not vectorise).
-    const int column = static_cast<int>(cx + 0.5F);  // NOLINT(bugprone-incorrect-roundings)
-    const int row = static_cast<int>(cy + 0.5F);     // NOLINT(bugprone-incorrect-roundings)
-    const float ox = fx - cx;
-    const float oy = fy - cy;
-    const float distance = cells[row * width + column] + std::sqrt(ox * ox + oy * oy) * cell;
+    const float distance =
+        lineMapDistance(map, xs[i] + cs[i] * pointX - ss[i] * pointY, ys[i] + ss[i] * pointX + cs[i] * pointY);
     lineWeights[i] *= mixture.floor + mixture.keep * detail::fastNegExpPoly(distance * distance * scale);
   }
 }

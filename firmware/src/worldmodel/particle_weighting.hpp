@@ -5,6 +5,7 @@
 // -fno-trapping-math; see firmware/CMakeLists.txt). Each function multiplies one observation's
 // likelihood into every particle's weight; SelfLocalisation::update decides which observations
 // count and how much.
+#include <cmath>
 #include <cstddef>
 
 namespace trot::worldmodel::weighting {
@@ -51,9 +52,27 @@ struct LineMapView {
   float minY = 0.0F;
   float cell = 1.0F;
 };
+// Distance (mm) from the field point (x, y) to the nearest line: the nearest cell's value plus the
+// point's distance from the map's edge when it lies beyond it. Selects only, so it inlines into the
+// vectorised line-point loop; SelfLocalisation::lineDistance is this too.
+inline float lineMapDistance(const LineMapView& map, float x, float y) {
+  const float fx = (x - map.minX) * (1.0F / map.cell);
+  const float fy = (y - map.minY) * (1.0F / map.cell);
+  const auto lastColumn = static_cast<float>(map.width - 1);
+  const auto lastRow = static_cast<float>(map.height - 1);
+  const float cx = fx > 0.0F ? (fx < lastColumn ? fx : lastColumn) : 0.0F;
+  const float cy = fy > 0.0F ? (fy < lastRow ? fy : lastRow) : 0.0F;
+  // cx and cy are >= 0, so truncating x + 0.5 rounds to the nearest cell (lround would not vectorise).
+  const int column = static_cast<int>(cx + 0.5F);  // NOLINT(bugprone-incorrect-roundings)
+  const int row = static_cast<int>(cy + 0.5F);     // NOLINT(bugprone-incorrect-roundings)
+  const float ox = fx - cx;
+  const float oy = fy - cy;
+  return map.cells[row * map.width + column] + std::sqrt(ox * ox + oy * oy) * map.cell;
+}
+
 // A line point seen at (pointX, pointY) in the robot frame; scale = 1 / (2 sigma^2).
 void weighLinePoint(const ParticleLanes& particles, float pointX, float pointY, float scale, Mixture mixture,
-                    const LineMapView& map, float* lineWeights);
+                    LineMapView map, float* lineWeights);
 
 // weights[i] *= lineWeights[i]^exponent (exponent <= 1: a frame's line points share its
 // projection error, so together they count as fewer independent observations).

@@ -31,12 +31,12 @@ SelfLocalisation::SelfLocalisation(const FieldModel& field, const LocalisationPa
       rng_(seed),
       particles_(static_cast<std::size_t>(std::max(1, params.particles))),
       scratch_(particles_.size()),
-      trig_(particles_.size()),
-      scratchTrig_(particles_.size()),
+      cos_(particles_.size()),
+      sin_(particles_.size()),
+      scratchCos_(particles_.size()),
+      scratchSin_(particles_.size()),
       laneX_(particles_.size()),
       laneY_(particles_.size()),
-      laneCos_(particles_.size()),
-      laneSin_(particles_.size()),
       weights_(particles_.size()),
       lineWeights_(particles_.size()) {
   observations_.reserve(LandmarkPercepts{}.landmarks.capacity());
@@ -63,19 +63,8 @@ void SelfLocalisation::buildLineMap() {
   }
 }
 
-float SelfLocalisation::lineDistance(Vec2 p) const { return mapDistance(p); }
-
-// Inlined into the particle loop (as a call it cost about a tenth of the update).
-inline float SelfLocalisation::mapDistance(Vec2 p) const {
-  const float fx = (p.x - mapMinX_) / mapCell_;
-  const float fy = (p.y - mapMinY_) / mapCell_;
-  const float cx = std::clamp(fx, 0.0F, static_cast<float>(mapWidth_ - 1));
-  const float cy = std::clamp(fy, 0.0F, static_cast<float>(mapHeight_ - 1));
-  const int i = static_cast<int>(cx + 0.5F);
-  const int j = static_cast<int>(cy + 0.5F);
-  const float outside = fx == cx && fy == cy ? 0.0F : std::hypot(fx - cx, fy - cy) * mapCell_;
-  return lineMap_[static_cast<std::size_t>(j) * static_cast<std::size_t>(mapWidth_) + static_cast<std::size_t>(i)] +
-         outside;
+float SelfLocalisation::lineDistance(Vec2 p) const {
+  return weighting::lineMapDistance({lineMap_.data(), mapWidth_, mapHeight_, mapMinX_, mapMinY_, mapCell_}, p.x, p.y);
 }
 
 void SelfLocalisation::resetUniform() {
@@ -171,8 +160,8 @@ void SelfLocalisation::predict(const Pose2& d) {
     const Pose2 noisy{d.x + sigmaT * detail::quickNormal(rng_), d.y + sigmaT * detail::quickNormal(rng_),
                       d.theta + sigmaR * detail::quickNormal(rng_)};
     // applyMotion, with the heading's cosine and sine from the last weighting when it had them.
-    const float c = trigValid_ ? trig_[i][0] : std::cos(p.pose.theta);
-    const float s = trigValid_ ? trig_[i][1] : std::sin(p.pose.theta);
+    const float c = trigValid_ ? cos_[i] : std::cos(p.pose.theta);
+    const float s = trigValid_ ? sin_[i] : std::sin(p.pose.theta);
     p.pose = {p.pose.x + c * noisy.x - s * noisy.y, p.pose.y + s * noisy.x + c * noisy.y,
               wrapAngle(p.pose.theta + noisy.theta)};
     // A robot cannot leave the carpet; keeping particles on it keeps the line map meaningful.
@@ -485,14 +474,13 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   // instruction). Each particle's weight is the product of its observations' factors.
   for (std::size_t pi = 0; pi < size; ++pi) {
     const Pose2& pose = particles_[pi].pose;
-    trig_[pi] = {std::cos(pose.theta), std::sin(pose.theta)};  // also for the next predict (resampling carries it)
+    cos_[pi] = std::cos(pose.theta);  // also for the next predict (resampling carries them)
+    sin_[pi] = std::sin(pose.theta);
     laneX_[pi] = pose.x;
     laneY_[pi] = pose.y;
-    laneCos_[pi] = trig_[pi][0];
-    laneSin_[pi] = trig_[pi][1];
     weights_[pi] = 1.0;
   }
-  const weighting::ParticleLanes lanes{laneX_.data(), laneY_.data(), laneCos_.data(), laneSin_.data(), size};
+  const weighting::ParticleLanes lanes{laneX_.data(), laneY_.data(), cos_.data(), sin_.data(), size};
   for (const Observation& o : observations_) {
     weighting::LandmarkTerm term;
     term.targetX = o.target.x;
@@ -594,7 +582,8 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
   for (std::size_t i = 0; i < kept; ++i) {
     while (target > cumulative && source + 1 < size) cumulative += particles_[++source].weight;
     scratch_[i] = {particles_[source].pose, 1.0F};
-    scratchTrig_[i] = trig_[source];
+    scratchCos_[i] = cos_[source];
+    scratchSin_[i] = sin_[source];
     target += step;
   }
   for (std::size_t i = kept; i < size; ++i) {
@@ -618,11 +607,14 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
                       rng_.uniformf(-field_.halfWidth(), field_.halfWidth()), rng_.uniformf(-kPi, kPi)},
                      1.0F};
   }
-  for (std::size_t i = kept; i < size; ++i)
-    scratchTrig_[i] = {std::cos(scratch_[i].pose.theta), std::sin(scratch_[i].pose.theta)};
+  for (std::size_t i = kept; i < size; ++i) {
+    scratchCos_[i] = std::cos(scratch_[i].pose.theta);
+    scratchSin_[i] = std::sin(scratch_[i].pose.theta);
+  }
   resetCount_ += resets;
   particles_.swap(scratch_);
-  trig_.swap(scratchTrig_);
+  cos_.swap(scratchCos_);
+  sin_.swap(scratchSin_);
   trigValid_ = true;
   for (auto& particle : particles_) particle.weight = 1.0F / static_cast<float>(size);
 }

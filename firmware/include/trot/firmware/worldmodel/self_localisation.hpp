@@ -176,7 +176,6 @@ class SelfLocalisation {
   Pose2 poseFromBall();
   void computeEstimate(float fit, float badFraction, bool aroundBest = true);
   void buildLineMap();
-  float mapDistance(Vec2 fieldPoint) const;  // lineDistance, inlined where it is hot
 
   const FieldModel& field_;
   LocalisationParams params_;
@@ -185,12 +184,13 @@ class SelfLocalisation {
   std::vector<Particle> particles_;
   std::vector<Particle> scratch_;
   // Cosine and sine of each particle's heading from the last weighting (resampled with it), so
-  // predict() need not compute them again; valid only until the poses change.
-  std::vector<std::array<float, 2>> trig_;
-  std::vector<std::array<float, 2>> scratchTrig_;
+  // predict() need not compute them again; valid only until the poses change. Separate arrays, as
+  // the weighting loops read them.
+  std::vector<float> cos_, sin_;
+  std::vector<float> scratchCos_, scratchSin_;
   bool trigValid_ = false;
-  // The particles' x, y and heading cosine and sine as separate arrays, while weighing.
-  std::vector<float> laneX_, laneY_, laneCos_, laneSin_;
+  // The particles' x and y as separate arrays, while weighing.
+  std::vector<float> laneX_, laneY_;
   std::vector<double> weights_;     // per particle, while weighing
   std::vector<float> lineWeights_;  // per particle: the product of the line points' factors
   std::vector<Observation> observations_;
