@@ -116,6 +116,8 @@ class SelfLocator final : public Module {
     p.resetFitThreshold = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_threshold"));
     p.resetFitSmoothing = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_smoothing"));
     p.goalWidthSigma = static_cast<float>(env.config.getDouble("worldmodel.goal_width_sigma"));
+    p.goalDistanceSigmaFraction = static_cast<float>(env.config.getDouble("worldmodel.goal_distance_sigma"));
+    p.goalDistanceInResets = env.config.getBool("worldmodel.goal_distance_resets");
     p.localResetShare = static_cast<float>(env.config.getDouble("worldmodel.local_reset_share"));
     p.localResetMm = static_cast<float>(env.config.getDouble("worldmodel.local_reset_mm"));
     p.globalResetDelay = static_cast<int>(env.config.getInt("worldmodel.global_reset_delay"));

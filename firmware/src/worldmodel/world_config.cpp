@@ -22,6 +22,11 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "weight of each update in the averaged fit that the reset threshold looks at (1: the frame's own fit)");
   s.addDouble("worldmodel.goal_width_sigma", 0.5, 0.0, 2.0,
               "a goal centre's bearing sigma grows by this share of the goal's angular half-width (0: off)");
+  s.addDouble("worldmodel.goal_distance_sigma", 0.25, 0.0, 2.0,
+              "weigh a goal's and a goal post's distance from vision too, with at least this share of it as its sigma "
+              "(0: goals are bearing only)");
+  s.addBool("worldmodel.goal_distance_resets", false,
+            "reset poses are drawn on the circle of a goal's distance too (false: only beacons' distances place them)");
   s.addBool("worldmodel.penalty_return_reset", true,
             "when the GameController ends the robot's penalty, put the particles at the return poses (both touchlines "
             "of the own half)");

@@ -755,5 +755,66 @@ TEST(SelfLocalisation, GoalCentreSeenInPartNearTheGoalDoesNotReset) {
   EXPECT_LT(withWidthError, 150.0);
 }
 
+
+// The match case that kept a robot 1.7 m off for 23 s (Lua vs Lua, seed 3): the blue goal's centre
+// and left post seen from 2.8-3 m, the centre's bearing 0.12 rad off (the goal seen in part). By
+// the bearings alone a pose 1.7 m away fits better than the truth; the distances (vision's, as
+// measured there) tell them apart. The set starts on both, the far one first (which the estimate
+// starts at).
+TEST(SelfLocalisation, GoalDistanceTellsApartPosesOnTheGoalsBearings) {
+  const GoalModel& goal = field().goals[0];
+  const Pose2 truth{-105.0F, -1417.0F, 1.44F};
+  const Pose2 far{1551.0F, -818.0F, 1.65F};
+  const std::array<Pose2, 2> both{{far, truth}};
+  auto run = [&](float sigmaFraction, std::uint64_t seed) {
+    LocalisationParams params;
+    params.goalDistanceSigmaFraction = sigmaFraction;
+    SelfLocalisation loc(field(), params, seed);
+    loc.resetToPlacements(both.data(), 2, 60.0F, 0.03F);
+    for (int i = 0; i < 10; ++i) {
+      LandmarkPercepts seen;
+      seen.landmarks.push_back({LandmarkType::GoalCenter, 0, expectedBearing(truth, goal.center()) + 0.12F, 2800.0F,
+                                0.05F, 420.0F, 0.8F});
+      seen.landmarks.push_back({LandmarkType::GoalPostLeft, 0, expectedBearing(truth, goal.leftPost()) + 0.04F,
+                                2900.0F, 0.01F, 150.0F, 0.5F});
+      loc.predict({0, 0, 0});
+      loc.update(seen, {});
+    }
+    return positionError(loc.estimate(), truth);
+  };
+  int right = 0;
+  int farWithBearingsOnly = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    right += run(0.25F, seed) < 150.0 ? 1 : 0;
+    farWithBearingsOnly += run(0.0F, seed) > 1000.0 ? 1 : 0;
+  }
+  EXPECT_EQ(right, 6);
+  EXPECT_EQ(farWithBearingsOnly, 6);
+}
+
+// goalDistanceSigmaFraction 0 is the bearing-only model: a goal's distance, whatever it is, does
+// not change a thing (the same seed gives the same particles); above 0 it is weighed.
+TEST(SelfLocalisation, GoalDistanceIsIgnoredOnlyWhenSwitchedOff) {
+  const GoalModel& goal = field().goals[1];
+  const Pose2 truth{1200.0F, 300.0F, 0.1F};
+  auto particlesAfter = [&](float sigmaFraction, float distance) {
+    LocalisationParams params;
+    params.goalDistanceSigmaFraction = sigmaFraction;
+    SelfLocalisation loc(field(), params, 9);
+    for (int i = 0; i < 5; ++i) {
+      LandmarkPercepts seen;
+      seen.landmarks.push_back(
+          {LandmarkType::GoalCenter, 1, expectedBearing(truth, goal.center()), distance, 0.05F, 0.0F, 0.8F});
+      loc.predict({10.0F, 0.0F, 0.0F});
+      loc.update(seen, {});
+    }
+    std::vector<float> xs;
+    for (const auto& p : loc.particles()) xs.push_back(p.pose.x);
+    return xs;
+  };
+  EXPECT_EQ(particlesAfter(0.0F, 0.0F), particlesAfter(0.0F, 1500.0F));
+  EXPECT_NE(particlesAfter(0.25F, 0.0F), particlesAfter(0.25F, 1500.0F));
+}
+
 }  // namespace
 }  // namespace trot::worldmodel

@@ -36,6 +36,13 @@ struct LocalisationParams {
   float goalWidthSigma = 0.5F;          // a goal centre's bearing sigma grows by this share of the goal's
                                         // angular half-width at the particle (a goal seen in part, or partly
                                         // hidden by a robot, puts its centre off by up to that; 0: off)
+  // A goal's (or goal post's) distance from vision, weighed with at least this share of it as its
+  // sigma (0: goals are bearing only). Vision measures it from the goal's foot in the image, about
+  // 15 % off at 3 m (more when the foot is hidden); with bearings alone, two sightings of one goal
+  // fit poses metres apart along a circle, which kept estimates 1.5 m off for seconds (README).
+  float goalDistanceSigmaFraction = 0.25F;
+  bool goalDistanceInResets = false;    // reset poses are drawn on the circle of a goal's distance
+                                        // too (else only beacons' distances are reset sources)
   float outlierFloor = 0.05F;           // uniform part of each likelihood
   float maxDistanceMm = 9000.0F;        // larger measured distances are impossible on this field
   // Sensor resetting (augmented MCL).
@@ -155,6 +162,7 @@ class SelfLocalisation {
     float bearingSigma = 0.0F;
     float distance = 0.0F;  // 0: bearing only
     float distanceSigma = 0.0F;
+    bool resetDistance = false;  // the distance places reset poses (beacons; goals if goalDistanceInResets)
     float halfWidth = 0.0F;  // a goal centre: half the goal's width (its bearing noise grows with it)
   };
   struct Recent {
