@@ -24,19 +24,17 @@ function(trot_library)
   trot_apply_warnings(${ARG_NAME})
 endfunction()
 
-# trot_test_suite(<area> [DEPS ...]): tests/unit/<area>/*.cpp -> trot_tests_<area>
+# trot_test_suite(<area> [DEPS ...]): tests/unit/<area>/*.cpp -> trot_tests_<area>, its tests
+# labelled "unit" and <area> (ctest -L worldmodel)
 function(trot_test_suite area)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/*.cpp)
   if(NOT sources)
     return()
   endif()
-  add_executable(trot_tests_${area} ${sources})
-  target_link_libraries(trot_tests_${area} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_include_directories(trot_tests_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_compile_definitions(trot_tests_${area} PRIVATE
-    TROT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TROT_BINARY_DIR="${CMAKE_BINARY_DIR}"
-    TROT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
-  trot_apply_warnings(trot_tests_${area})
-  gtest_discover_tests(trot_tests_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${area}")
+  set(trot_suite_area ${area})
+  set(trot_suite_sources ${sources})
+  set(trot_suite_deps ${ARG_DEPS})
+  set(trot_suite_tests_dir ${CMAKE_CURRENT_SOURCE_DIR})
+  add_subdirectory(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/test_suite ${CMAKE_CURRENT_BINARY_DIR}/unit_${area})
 endfunction()
