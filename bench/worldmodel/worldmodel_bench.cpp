@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <utility>
 
 #include "trot/firmware/worldmodel/ball_tracker.hpp"
 #include "trot/firmware/worldmodel/observation_model.hpp"
@@ -25,16 +26,25 @@ void observationsFrom(const Pose2& truth, LandmarkPercepts& landmarks, LinePoint
     const Vec2 t = field().beacons[i].position;
     landmarks.landmarks.push_back({LandmarkType::Beacon, i, expectedBearing(truth, t), expectedDistance(truth, t), 0.05F, 150.0F, 1.0F});
   }
+  // The goal's distances as vision gives them (centre 15 %, posts 5 %), weighed by default.
   const GoalModel& goal = field().goals[1];
-  landmarks.landmarks.push_back({LandmarkType::GoalCenter, 1, expectedBearing(truth, goal.center()), 0.0F, 0.05F, 0.0F, 1.0F});
-  landmarks.landmarks.push_back({LandmarkType::GoalPostLeft, 1, expectedBearing(truth, goal.leftPost()), 0.0F, 0.05F, 0.0F, 1.0F});
-  landmarks.landmarks.push_back({LandmarkType::GoalPostRight, 1, expectedBearing(truth, goal.rightPost()), 0.0F, 0.05F, 0.0F, 1.0F});
+  const std::pair<LandmarkType, Vec2> goalParts[] = {{LandmarkType::GoalCenter, goal.center()},
+                                                     {LandmarkType::GoalPostLeft, goal.leftPost()},
+                                                     {LandmarkType::GoalPostRight, goal.rightPost()}};
+  for (const auto& [type, at] : goalParts) {
+    const float d = expectedDistance(truth, at);
+    landmarks.landmarks.push_back({type, 1, expectedBearing(truth, at), d, 0.05F,
+                                   (type == LandmarkType::GoalCenter ? 0.15F : 0.05F) * d, 1.0F});
+  }
   for (int k = 0; k < 5; ++k) lines.points.push_back({300.0F + 100.0F * static_cast<float>(k), -truth.y + 1800.0F});
 }
 
+// Args: particles, and whether goals' distances are weighed (1, the default; 0: bearing only, the
+// model before, as the baseline in the same run).
 void BM_SelfLocalisationUpdate(benchmark::State& state) {
   LocalisationParams params;
   params.particles = static_cast<int>(state.range(0));
+  if (state.range(1) == 0) params.goalDistanceSigmaFraction = 0.0F;
   SelfLocalisation loc(field(), params, 1);
   LandmarkPercepts landmarks;
   LinePointPercepts lines;
@@ -45,7 +55,7 @@ void BM_SelfLocalisationUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(loc.estimate());
   }
 }
-BENCHMARK(BM_SelfLocalisationUpdate)->Arg(200)->Arg(500);
+BENCHMARK(BM_SelfLocalisationUpdate)->Args({200, 1})->Args({200, 0})->Args({500, 1})->Args({500, 0});
 
 void BM_BallTrackerUpdate(benchmark::State& state) {
   const auto method = static_cast<BallMethod>(state.range(0));

@@ -176,7 +176,7 @@ class SelfLocator final : public Module {
     double w = 0.0, x = 0.0, y = 0.0, xx = 0.0, yy = 0.0, sigma = 0.0;
     for (const Teammate& mate : team.mates) {
       if (mate.fallen || !(mate.poseConfidence >= teamBallConfidence_) || !(mate.ballConfidence > 0.0F)) continue;
-      const hal::TimeNs age = std::max<hal::TimeNs>(0, mate.ballAge) + std::max<hal::TimeNs>(0, now - mate.received);
+      const hal::TimeNs age = mate.ballAgeAt(now);
       if (age > teamBallMaxAge_ || !std::isfinite(mate.ball.x) || !std::isfinite(mate.ball.y)) continue;
       const float range = std::hypot(mate.ball.x - mate.pose.x, mate.ball.y - mate.pose.y);
       const double weight = static_cast<double>(mate.poseConfidence * mate.ballConfidence);

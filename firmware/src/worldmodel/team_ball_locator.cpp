@@ -36,7 +36,7 @@ class TeamBallLocator final : public Module {
     // The own ball counts with the own pose's confidence, which places it on the field.
     add(own.fieldPosition, own.confidence * std::max(0.2F, pose.confidence), own.age);
     for (const Teammate& mate : context.read<TeammateStates>().mates) {
-      const hal::TimeNs age = mate.ballAge + std::max<hal::TimeNs>(0, now - mate.received);
+      const hal::TimeNs age = mate.ballAgeAt(now);
       const float fade = std::clamp(1.0F - static_cast<float>(age) / static_cast<float>(std::max<hal::TimeNs>(1, lostNs_)), 0.0F, 1.0F);
       add(mate.ball, mate.ballConfidence * mate.poseConfidence * fade, age);
     }

@@ -42,6 +42,10 @@ struct Teammate {
   std::uint8_t role = 0;
   float ballDistanceMm = 0.0F;
   bool fallen = false;
+  // How long ago at `now` the mate last saw its ball: its age when sent plus the time since.
+  hal::TimeNs ballAgeAt(hal::TimeNs now) const {
+    return (ballAge > 0 ? ballAge : 0) + (now > received ? now - received : 0);
+  }
   TROT_FIELDS(player, pose, poseConfidence, ball, ballConfidence, ballAge, received, role, ballDistanceMm, fallen)
 };
 
