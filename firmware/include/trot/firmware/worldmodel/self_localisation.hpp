@@ -1,8 +1,8 @@
 #pragma once
-// Monte-Carlo self-localisation: odometry motion model with noise growing with the motion,
-// beacon (bearing + distance), goal post and goal centre (bearing) and field-line point
-// observations, and sensor resetting (augmented MCL: short- and long-term likelihood averages)
-// so that a kidnapped robot recovers.
+// Monte-Carlo self-localisation: odometry motion model with noise growing with the motion;
+// beacon (bearing + distance), goal post and goal centre (bearing, plus distance where vision
+// gives one) and field-line point observations; and sensor resetting (augmented MCL: short- and
+// long-term likelihood averages) so that a kidnapped robot recovers.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -39,7 +39,7 @@ struct LocalisationParams {
   // A goal's (or goal post's) distance from vision, weighed with at least this share of it as its
   // sigma (0: goals are bearing only). Vision measures it from the goal's foot in the image, about
   // 15 % off at 3 m (more when the foot is hidden); with bearings alone, two sightings of one goal
-  // fit poses metres apart along a circle, which kept estimates 1.5 m off for seconds (README).
+  // fit poses metres apart along a circle, which kept estimates 1.7 m off for seconds (README).
   float goalDistanceSigmaFraction = 0.25F;
   bool goalDistanceInResets = false;    // reset poses are drawn on the circle of a goal's distance
                                         // too (else only beacons' distances are reset sources)
