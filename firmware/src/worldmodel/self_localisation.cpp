@@ -197,14 +197,14 @@ bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const 
       std::isfinite(l.bearingSigma) ? std::max(l.bearingSigma, params_.bearingSigma) : params_.bearingSigma;
   out.distance = 0.0F;
   out.distanceSigma = 0.0F;
-  out.resetDistance = false;
   float sigmaFraction = params_.distanceSigmaFraction;
+  bool placesResets = false;
   switch (l.type) {
     case LandmarkType::Beacon:
       if (l.id >= field_.beacons.size()) return false;
       out.target = field_.beacons[l.id].position;
       out.distance = l.distanceMm;
-      out.resetDistance = true;
+      placesResets = true;
       break;
     case LandmarkType::GoalCenter:
     case LandmarkType::GoalPostLeft:
@@ -218,7 +218,7 @@ bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const 
       if (params_.goalDistanceSigmaFraction > 0.0F && l.distanceMm > 0.0F) {
         out.distance = l.distanceMm;
         sigmaFraction = params_.goalDistanceSigmaFraction;
-        out.resetDistance = params_.goalDistanceInResets;
+        placesResets = params_.goalDistanceInResets;
       }
       break;
     }
@@ -229,12 +229,13 @@ bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const 
     const float given = std::isfinite(l.distanceSigmaMm) ? l.distanceSigmaMm : 0.0F;
     out.distanceSigma = std::max({given, sigmaFraction * out.distance, 20.0F});
   }
+  out.resetDistance = placesResets && out.distance > 0.0F;
   return true;
 }
 
 Pose2 SelfLocalisation::poseFromObservation(const Observation& o) {
   Pose2 pose;
-  if (o.distance > 0.0F && o.resetDistance) {
+  if (o.resetDistance) {
     // On the circle around the landmark: pick where on it, then face so the bearing fits.
     // A point off the carpet is drawn again (a few times): clamped to the edge, such points would
     // pile up there as a dense, wrong cluster.
@@ -264,7 +265,7 @@ Pose2 SelfLocalisation::poseFromObservation(const Observation& o) {
 Pose2 SelfLocalisation::poseFromObservationNear(const Observation& o, const Pose2& near) {
   Pose2 pose;
   const float spread = params_.localResetMm;
-  if (o.distance > 0.0F && o.resetDistance) {
+  if (o.resetDistance) {
     const float d = std::max(1.0F, o.distance + o.distanceSigma * detail::quickNormal(rng_));
     const float phi = detail::fastAtan2(near.y - o.target.y, near.x - o.target.x) +
                       spread / std::max(d, spread) * detail::quickNormal(rng_);
@@ -306,7 +307,7 @@ void SelfLocalisation::computePairPoses() {
   const float limitY = field_.halfWidth() + field_.fringeSide;
   int solves = 0;
   for (const auto& a : recent_) {
-    if (a.key < 0 || !(a.observation.distance > 0.0F) || !a.observation.resetDistance) continue;
+    if (a.key < 0 || !a.observation.resetDistance) continue;
     for (const auto& b : recent_) {
       if (b.key < 0 || &a == &b || solves >= 8) continue;
       const Vec2 ta = a.observation.target;

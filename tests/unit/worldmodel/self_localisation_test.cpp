@@ -755,7 +755,6 @@ TEST(SelfLocalisation, GoalCentreSeenInPartNearTheGoalDoesNotReset) {
   EXPECT_LT(withWidthError, 150.0);
 }
 
-
 // The match case that kept a robot 1.7 m off for 23 s (Lua vs Lua, seed 3): the blue goal's centre
 // and left post seen from 2.8-3 m, the centre's bearing 0.12 rad off (the goal seen in part). By
 // the bearings alone a pose 1.7 m away fits better than the truth; the distances (vision's, as

@@ -162,7 +162,7 @@ class SelfLocalisation {
     float bearingSigma = 0.0F;
     float distance = 0.0F;  // 0: bearing only
     float distanceSigma = 0.0F;
-    bool resetDistance = false;  // the distance places reset poses (beacons; goals if goalDistanceInResets)
+    bool resetDistance = false;  // a distance that places reset poses (beacons; goals if goalDistanceInResets)
     float halfWidth = 0.0F;  // a goal centre: half the goal's width (its bearing noise grows with it)
   };
   struct Recent {
