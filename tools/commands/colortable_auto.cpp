@@ -114,6 +114,11 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
 }
 
+std::vector<double> absolute(std::vector<double> v) {
+  for (double& x : v) x = std::abs(x);
+  return v;
+}
+
 // BGR display colour of a symbolic colour (first of a mask), for the diagnostic overlays.
 cv::Vec3b displayColor(trot::SymbolicColor c) {
   switch (c) {
@@ -230,6 +235,7 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
   int beaconEligible = 0, beaconFound = 0, falseBeacons = 0;
   int goalEligible = 0, goalFound = 0, falseGoals = 0;
   std::vector<double> distanceErrors;
+  std::vector<double> beaconDistanceErrors;  // signed, relative to the distance to the beacon's axis
   int postEligible = 0, postFound = 0, falsePosts = 0, postsReported = 0;
   std::vector<double> postBearingErrors, postDistanceErrors;
   std::uint64_t backgroundPixels = 0, backgroundColoured = 0;  // unlabelled (hall, sky) pixels given a colour
@@ -391,8 +397,14 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
     for (int b = 0; b < 8; ++b) {
       if (!beaconVisible[b]) continue;
       ++beaconEligible;
-      for (const auto& l : result.landmarks.landmarks)
-        if (l.type == trot::LandmarkType::Beacon && l.id == b) ++beaconFound;
+      for (const auto& l : result.landmarks.landmarks) {
+        if (l.type != trot::LandmarkType::Beacon || l.id != b) continue;
+        ++beaconFound;
+        const trot::Vec2 axis = field.beacons[static_cast<std::size_t>(b)].position;
+        double rx = 0, ry = 0;
+        toRobot(axis.x, axis.y, rx, ry);
+        beaconDistanceErrors.push_back((static_cast<double>(l.distanceMm) - std::hypot(rx, ry)) / std::hypot(rx, ry));
+      }
     }
     for (int g = 0; g < 2; ++g) {
       if (!goalVisible[g]) continue;
@@ -415,6 +427,8 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
       {"ball_distance_error_median", median(distanceErrors)},
       {"beacon_eligible", beaconEligible},
       {"beacon_recall", ratio(beaconFound, beaconEligible)},
+      {"beacon_distance_error_median", median(absolute(beaconDistanceErrors))},
+      {"beacon_distance_bias_median", median(beaconDistanceErrors)},
       {"false_beacons", falseBeacons},
       {"goal_eligible", goalEligible},
       {"goal_recall", ratio(goalFound, goalEligible)},

@@ -336,30 +336,48 @@ void Recognizer::findBeacons(const Frame& f, VisionResult& out) {
         for (const int x : columns)
           white = white || f.vertical(x, b.y1 + 1, b.y1 + std::max(3, pairHeight), SymbolicColor::White);
         if (b.touchesBottom || !white) continue;
-        // Distance from the two bands' height (or the width, when cut), then the rows the
+        // Distance from the two bands (or the width, when the top is cut), then the rows the
         // bands must sit on at that distance: an audience member above or below is refused.
         const float cx = static_cast<float>(std::min(t.x0, b.x0) + std::max(t.x1, b.x1)) / 2.0F;
         const float cy = static_cast<float>(t.y0 + b.y1) / 2.0F;
-        const float bandsMm = 2.0F * p.beaconBandHeightMm;
-        float theta = 0.0F;
-        float sizeMm = bandsMm;
+        // The bands' centres are one band height apart. Not the bands' bounding box: with the
+        // camera rolled (the head panned while the neck is tilted) the box is taller than the
+        // bands, which read up to 7 % near. And they are seen on the beacon's near side, a
+        // radius short of its axis (the field position). The width, when the top is cut,
+        // spans the silhouette, whose angle gives the distance to the axis itself.
+        const float radius = p.beaconRadiusMm;
+        Eigen::Vector3f seen;  // on the near side: where the bands must be imaged
+        Eigen::Vector3f axis;  // on the beacon's axis: what is reported
+        float relativeSigma = 0.0F;
         if (!t.touchesTop) {
-          theta = f.camera.angleBetween(cx, static_cast<float>(t.y0) - 0.5F, cx, static_cast<float>(b.y1) + 0.5F);
+          // Pixel (i, j) is centred at (i + 0.5, j + 0.5); the centroids are means of indices.
+          const float tx = t.cx + 0.5F, ty = t.cy + 0.5F, bx = b.cx + 0.5F, by = b.cy + 0.5F;
+          const float theta = f.camera.angleBetween(tx, ty, bx, by);
+          if (theta <= 1e-4F) continue;
+          seen = f.camera.position() +
+                 p.beaconBandHeightMm / 2.0F / std::tan(theta / 2.0F) * f.camera.ray((tx + bx) / 2.0F, (ty + by) / 2.0F);
+          const Eigen::Vector2f across = (seen - f.camera.position()).head<2>();
+          const float norm = across.norm();
+          axis = seen;
+          if (norm > 0.0F) axis.head<2>() += radius / norm * across;
+          // About a third of a pixel on the centres' distance apart (half the pair's height).
+          relativeSigma = 0.6F / std::max(static_cast<float>(pairHeight), 1.0F) + 0.02F;
         } else {
-          sizeMm = 100.0F;
-          theta = f.camera.angleBetween(static_cast<float>(b.x0) - 0.5F, static_cast<float>(b.y0),
-                                        static_cast<float>(b.x1) + 0.5F, static_cast<float>(b.y0));
+          const float theta = f.camera.angleBetween(static_cast<float>(b.x0), static_cast<float>(b.y0) + 0.5F,
+                                                    static_cast<float>(b.x1) + 1.0F, static_cast<float>(b.y0) + 0.5F);
+          if (theta <= 1e-4F || radius <= 0.0F) continue;
+          axis = f.camera.position() + radius / std::sin(theta / 2.0F) * f.camera.ray(cx + 0.5F, cy + 0.5F);
+          seen = axis;
+          relativeSigma = 1.5F / std::max(static_cast<float>(b.width()), 1.0F) + 0.03F;
         }
-        if (theta <= 1e-4F) continue;
-        const float toCentre = sizeMm / 2.0F / std::tan(theta / 2.0F);
-        const Eigen::Vector3f seen = f.camera.position() + toCentre * f.camera.ray(cx, cy);
         Eigen::Vector3f expected = seen;
         expected.z() = p.beaconWhiteHeightMm + p.beaconBandHeightMm;
         float ex = 0.0F;
         float ey = 0.0F;
         if (!t.touchesTop) {
           if (!f.camera.project(expected, ex, ey)) continue;
-          if (std::abs(ey - cy) > std::max(static_cast<float>(pairHeight), 4.0F) * p.beaconHeightTolerance) continue;
+          if (std::abs(ey - (cy + 0.5F)) > std::max(static_cast<float>(pairHeight), 4.0F) * p.beaconHeightTolerance)
+            continue;
         }
         if (found[bi].seen && found[bi].pairHeight >= pairHeight) continue;
         Found& fb = found[bi];
@@ -376,9 +394,9 @@ void Recognizer::findBeacons(const Frame& f, VisionResult& out) {
         o.y = t.y0;
         o.w = std::max(t.x1, b.x1) - o.x + 1;
         o.h = pairHeight;
-        o.bearing = std::atan2(seen.y(), seen.x());
-        o.distanceMm = std::hypot(seen.x(), seen.y());
-        o.distanceSigmaMm = o.distanceMm / std::max(static_cast<float>(pairHeight), 1.0F) * 1.5F + 0.03F * o.distanceMm;
+        o.bearing = std::atan2(axis.y(), axis.x());
+        o.distanceMm = std::hypot(axis.x(), axis.y());
+        o.distanceSigmaMm = relativeSigma * o.distanceMm;
         o.confidence = t.touchesTop ? 0.6F : 0.9F;
         o.centerPx = {cx, cy};
       }
@@ -674,6 +692,7 @@ void applyField(const FieldModel& field, RecognitionParameters& p) {
   p.goalHeightMm = field.goals[0].height;
   p.beaconBandHeightMm = field.beaconBandHeight;
   p.beaconWhiteHeightMm = field.beaconWhiteHeight;
+  p.beaconRadiusMm = field.beaconRadius;
   p.ballDiameterMm = field.ballDiameter;
 }
 }  // namespace trot::vision

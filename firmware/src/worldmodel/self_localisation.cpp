@@ -204,6 +204,7 @@ bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const 
       if (l.id >= field_.beacons.size()) return false;
       out.target = field_.beacons[l.id].position;
       out.distance = l.distanceMm;
+      sigmaFraction = params_.beaconDistanceSigmaFraction;
       placesResets = true;
       break;
     case LandmarkType::GoalCenter:

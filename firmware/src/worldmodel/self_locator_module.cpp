@@ -116,6 +116,7 @@ class SelfLocator final : public Module {
     p.resetFitThreshold = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_threshold"));
     p.resetFitSmoothing = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_smoothing"));
     p.goalWidthSigma = static_cast<float>(env.config.getDouble("worldmodel.goal_width_sigma"));
+    p.beaconDistanceSigmaFraction = static_cast<float>(env.config.getDouble("worldmodel.beacon_distance_sigma"));
     p.goalDistanceSigmaFraction = static_cast<float>(env.config.getDouble("worldmodel.goal_distance_sigma"));
     p.goalDistanceInResets = env.config.getBool("worldmodel.goal_distance_resets");
     p.localResetShare = static_cast<float>(env.config.getDouble("worldmodel.local_reset_share"));

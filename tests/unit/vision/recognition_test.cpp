@@ -66,6 +66,24 @@ struct Scene {
     image.rect(x0, r300, x1, r200 - 1, bottom);
     image.rect(x0, r200, x1, r0, white ? SymbolicColor::White : SymbolicColor::None);
   }
+  // A beacon as the camera sees it: every pixel whose ray meets the cylinder (radius 50 mm at
+  // (x, y)) is coloured by the height it meets it at, as in the simulator's renderer.
+  void drawBeaconCylinder(float x, float y, SymbolicColor top, SymbolicColor bottom) {
+    const Eigen::Vector3f c = camera.position();
+    for (int row = 0; row < image.height; ++row)
+      for (int col = 0; col < image.width; ++col) {
+        const Eigen::Vector3f d = camera.ray(static_cast<float>(col) + 0.5F, static_cast<float>(row) + 0.5F);
+        const float ox = c.x() - x, oy = c.y() - y;
+        const float a = d.x() * d.x() + d.y() * d.y();
+        const float b = ox * d.x() + oy * d.y();
+        const float disc = b * b - a * (ox * ox + oy * oy - 50.0F * 50.0F);
+        if (a <= 0.0F || disc < 0.0F) continue;
+        const float hit = (-b - std::sqrt(disc)) / a;
+        const float z = c.z() + hit * d.z();
+        if (hit <= 0.0F || z < 0.0F || z > 400.0F) continue;
+        image.set(col, row, z >= 300.0F ? top : (z >= 200.0F ? bottom : SymbolicColor::White));
+      }
+  }
   void run() {
     ASSERT_TRUE(segmenter.segment(image.data(), image.width, image.height, table));
     recognizer.recognize(segmenter, image.data(), table, camera, result);
@@ -279,6 +297,38 @@ TEST(Beacon, PinkOverYellowWithWhiteBelowIsBeaconZero) {
   EXPECT_NEAR(l.bearing, std::atan2(200.0F, 1500.0F), 0.03F);
   // The yellow band is not taken for the yellow goal.
   EXPECT_EQ(s.find(ObjectKind::Goal), nullptr);
+}
+
+// Two defects behind beacon distances 3-7 % short: the bands were measured on the beacon's near
+// side, a radius (50 mm) short of its axis; and with the camera rolled (the head panned while the
+// neck is tilted) the bands' bounding box is taller than their height. The band centres' distance
+// apart is the same under any roll.
+TEST(Beacon, DistanceIsToTheAxisUnderAnyRoll) {
+  for (const float rollDeg : {0.0F, 10.0F, -20.0F}) {
+    for (const float d : {700.0F, 1500.0F, 3000.0F}) {
+      for (const float bearingDeg : {0.0F, 12.0F}) {
+        Scene s;
+        const float roll = rollDeg * kPi / 180.0F;
+        CameraPose pose = cameraPoseFromAngles(250.0F, 0.0F, 0.0F);
+        // Rolled about the optical axis (x): image up leans towards the left.
+        const float cr = std::cos(roll), sr = std::sin(roll);
+        pose.rotation = {1, 0, 0, 0, cr, -sr, 0, sr, cr};
+        s.camera = CameraModel(CameraIntrinsics{}, pose);
+        s.image.fill(SymbolicColor::Green);
+        const float a = bearingDeg * kPi / 180.0F;
+        s.drawBeaconCylinder(d * std::cos(a), d * std::sin(a), SymbolicColor::Pink, SymbolicColor::Yellow);
+        s.run();
+        const std::string where =
+            "roll " + std::to_string(rollDeg) + " d " + std::to_string(d) + " bearing " + std::to_string(bearingDeg);
+        ASSERT_EQ(s.result.landmarks.landmarks.size(), 1U) << where;
+        const Landmark& l = s.result.landmarks.landmarks[0];
+        // A third of a pixel of the band centres' distance apart, and 1 % beyond.
+        const float bandPx = 100.0F / d * s.camera.fx();
+        EXPECT_NEAR(l.distanceMm, d, d * (0.01F + 0.35F / bandPx)) << where;
+        EXPECT_NEAR(l.bearing, a, 0.01F) << where;
+      }
+    }
+  }
 }
 
 TEST(Beacon, ColourOrderNamesTheBeacon) {

@@ -26,7 +26,11 @@ struct LocalisationParams {
   float rotNoisePerMm = 0.0004F;   // rad per mm travelled
   // Observation noise used when a percept gives none (or less).
   float bearingSigma = 0.08F;           // rad
-  float distanceSigmaFraction = 0.15F;  // of the distance
+  float distanceSigmaFraction = 0.15F;  // of the distance (the ball's, for setBallReference)
+  // A beacon's distance: at least this share of it as its sigma (vision's own, when larger). Vision
+  // measures it to 1-2 % (median) from the bands' centroids; the floor was 0.15 while it read 3-7 %
+  // short (its bounding box and the beacon's near side, vision README finding 4).
+  float beaconDistanceSigmaFraction = 0.05F;
   float linePointSigma = 30.0F;         // mm, distance to the nearest line, at range 0 ...
   float linePointSigmaPerMm = 0.06F;    // ... growing with the range (projection errors grow)
   float linePointMaxRange = 2000.0F;    // mm; farther line points are not used
