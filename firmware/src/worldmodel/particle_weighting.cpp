@@ -35,7 +35,7 @@ void weighLandmarkKind(const ParticleLanes& particles, const LandmarkTerm& term,
     }
     float fit = mixture.floor + mixture.keep * detail::fastNegExpPoly(error * error * bearingScale);
     if constexpr (kDistance) {
-      const float rangeError = term.distance - range;
+      const float rangeError = rangeResidual(term.distance, range, term.distanceSlack);
       fit *= mixture.floor + mixture.keep * detail::fastNegExpPoly(rangeError * rangeError * term.distanceScale);
     }
     weights[i] *= static_cast<double>(fit);

@@ -38,7 +38,17 @@ struct LandmarkTerm {
   float minDistance = 1.0F;
   float distance = 0.0F;
   float distanceScale = 0.0F;  // 1 / (2 sigma^2); 0: bearing only
+  float distanceSlack = 0.0F;  // a measured distance up to this much beyond the expected one fits
 };
+
+// Measured minus expected distance, where anything from the expected distance to `slack` beyond it
+// fits exactly: a goal's foot in the image is where its coloured inside meets the ground, anywhere
+// from the goal line (the posts) to the back wall (the goal's depth) behind it. Selects only.
+inline float rangeResidual(float measured, float expected, float slack) {
+  const float over = measured - expected;
+  const float inside = over > 0.0F ? (over < slack ? over : slack) : 0.0F;
+  return over - inside;
+}
 void weighLandmark(const ParticleLanes& particles, const LandmarkTerm& term, Mixture mixture, double* weights);
 
 // The distance map of the field lines: cells of `cell` mm from (minX, minY), width x height,

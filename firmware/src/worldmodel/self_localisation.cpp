@@ -216,6 +216,9 @@ bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const 
                        ? goal.center()
                        : (l.type == LandmarkType::GoalPostLeft ? goal.leftPost() : goal.rightPost());
       out.halfWidth = l.type == LandmarkType::GoalCenter ? goal.width / 2.0F : 0.0F;
+      // The centre's distance is to the goal's foot in the image, which near the goal is the back
+      // wall (a goalie 25 cm before its goal line measured 55 cm and was pulled 30 cm out).
+      out.distanceSlack = l.type == LandmarkType::GoalCenter ? std::max(0.0F, goal.depth) : 0.0F;
       if (params_.goalDistanceSigmaFraction > 0.0F && l.distanceMm > 0.0F) {
         out.distance = l.distanceMm;
         sigmaFraction = params_.goalDistanceSigmaFraction;
@@ -332,7 +335,8 @@ void SelfLocalisation::computePairPoses() {
           score += e * e;
           ++terms;
           if (o.distance > 0.0F) {
-            const float ed = (o.distance - std::sqrt(dx * dx + dy * dy)) / o.distanceSigma;
+            const float ed = weighting::rangeResidual(o.distance, std::sqrt(dx * dx + dy * dy), o.distanceSlack) /
+                             o.distanceSigma;
             score += ed * ed;
             ++terms;
           }
@@ -502,6 +506,7 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     term.minDistance = std::max(1.0F, 2.0F * o.halfWidth);
     term.distance = o.distance;
     term.distanceScale = o.distance > 0.0F ? 0.5F / (o.distanceSigma * o.distanceSigma) : 0.0F;
+    term.distanceSlack = o.distanceSlack;
     weighting::weighLandmark(lanes, term, mixture, weights_.data());
   }
   if (usedLines > 0) {

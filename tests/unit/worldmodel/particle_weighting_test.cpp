@@ -37,7 +37,8 @@ double mixed(double floor, double z2) { return floor + (1.0 - floor) * std::exp(
 double wrapped(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 // The likelihood written out: the bearing error against sigma^2 = variance + (width / range)^2,
-// and the distance error when there is one.
+// and the distance error when there is one (none while the measured distance is between the
+// expected one and the slack beyond it).
 double referenceLandmark(const Particles& p, std::size_t i, const LandmarkTerm& t, float bearing, float bearingSigma,
                          float distanceSigma, float floor) {
   const double dx = t.targetX - p.x[i];
@@ -46,8 +47,11 @@ double referenceLandmark(const Particles& p, std::size_t i, const LandmarkTerm& 
   const double error = wrapped(std::atan2(dy, dx) - p.theta[i] - bearing);
   const double spread = t.widthSigma / std::max(range, static_cast<double>(t.minDistance));
   double l = mixed(floor, error * error / (bearingSigma * bearingSigma + spread * spread));
-  if (t.distanceScale > 0.0F)
-    l *= mixed(floor, (t.distance - range) * (t.distance - range) / (distanceSigma * distanceSigma));
+  if (t.distanceScale > 0.0F) {
+    double over = t.distance - range;
+    if (over > 0.0) over = std::max(0.0, over - static_cast<double>(t.distanceSlack));
+    l *= mixed(floor, over * over / (distanceSigma * distanceSigma));
+  }
   return l;
 }
 
@@ -55,11 +59,13 @@ TEST(ParticleWeighting, LandmarkFactorsMatchTheWrittenOutLikelihood) {
   const Particles p(203, 7);
   const Mixture mixture{0.05F, 0.95F};
   struct Case {
-    float bearing, bearingSigma, distance, distanceSigma, halfWidth;
+    float bearing, bearingSigma, distance, distanceSigma, halfWidth, slack;
   };
-  // A beacon with distance, a goal centre (width term), a post (bearing only).
-  for (const Case& k : {Case{0.4F, 0.05F, 1800.0F, 150.0F, 0.0F}, Case{-1.2F, 0.08F, 0.0F, 0.0F, 400.0F},
-                        Case{2.9F, 0.05F, 0.0F, 0.0F, 0.0F}}) {
+  // A beacon with distance, a goal centre (width term), a post (bearing only), a goal centre with
+  // its distance and the goal's depth as slack.
+  for (const Case& k :
+       {Case{0.4F, 0.05F, 1800.0F, 150.0F, 0.0F, 0.0F}, Case{-1.2F, 0.08F, 0.0F, 0.0F, 400.0F, 0.0F},
+        Case{2.9F, 0.05F, 0.0F, 0.0F, 0.0F, 0.0F}, Case{-0.6F, 0.08F, 1400.0F, 350.0F, 400.0F, 300.0F}}) {
     LandmarkTerm t;
     t.targetX = 1350.0F;
     t.targetY = -1000.0F;
@@ -70,6 +76,7 @@ TEST(ParticleWeighting, LandmarkFactorsMatchTheWrittenOutLikelihood) {
     t.minDistance = std::max(1.0F, 2.0F * k.halfWidth);
     t.distance = k.distance;
     t.distanceScale = k.distance > 0.0F ? 0.5F / (k.distanceSigma * k.distanceSigma) : 0.0F;
+    t.distanceSlack = k.slack;
     // Particle 0 sees the target at the case's bearing and distance (1500 mm without one).
     Particles q = p;
     const float seen = k.distance > 0.0F ? k.distance : 1500.0F;

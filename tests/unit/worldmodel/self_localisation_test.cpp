@@ -815,5 +815,34 @@ TEST(SelfLocalisation, GoalDistanceIsIgnoredOnlyWhenSwitchedOff) {
   EXPECT_NE(particlesAfter(0.25F, 0.0F), particlesAfter(0.25F, 1500.0F));
 }
 
+// A goalie 25 cm before its own goal line, facing the goal (Lua vs chaser, seed 6, all messages
+// lost): the goal's foot in the image was its back wall, 30 cm behind the line, and the centre's
+// distance (55 cm, against 25 cm to the line) pulled the estimate out; a reset then turned it
+// round, and it stood in its goal for 137 s believing it faced the field. A measured distance
+// anywhere from the goal line to the goal's depth beyond fits: the truth and a pose 30 cm farther
+// out keep their share of the set. With a goal of no depth the truth's share goes.
+TEST(SelfLocalisation, GoalCentreDistanceAllowsForTheGoalsDepth) {
+  const Pose2 truth{-2455.0F, 0.0F, kPi};
+  const Pose2 out{-2155.0F, 0.0F, kPi};
+  const std::array<Pose2, 2> both{{truth, out}};
+  auto truthShare = [&](float depth) {
+    FieldModel flat = field();
+    flat.goals[0].depth = depth;
+    SelfLocalisation loc(flat, LocalisationParams{}, 5);
+    loc.resetToPlacements(both.data(), 2, 20.0F, 0.02F);
+    for (int i = 0; i < 5; ++i) {
+      LandmarkPercepts seen;
+      seen.landmarks.push_back({LandmarkType::GoalCenter, 0, 0.0F, 545.0F, 0.3F, 82.0F, 0.6F});
+      loc.predict({0, 0, 0});
+      loc.update(seen, {});
+    }
+    int near = 0;
+    for (const auto& p : loc.particles()) near += std::hypot(p.pose.x - truth.x, p.pose.y - truth.y) < 100.0F ? 1 : 0;
+    return static_cast<double>(near) / static_cast<double>(loc.particles().size());
+  };
+  EXPECT_GT(truthShare(300.0F), 0.3);
+  EXPECT_LT(truthShare(0.0F), 0.05);
+}
+
 }  // namespace
 }  // namespace trot::worldmodel

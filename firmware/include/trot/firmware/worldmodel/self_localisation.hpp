@@ -168,6 +168,7 @@ class SelfLocalisation {
     float distanceSigma = 0.0F;
     bool resetDistance = false;  // a distance that places reset poses (beacons; goals if goalDistanceInResets)
     float halfWidth = 0.0F;  // a goal centre: half the goal's width (its bearing noise grows with it)
+    float distanceSlack = 0.0F;  // a goal centre: its depth (the foot vision sees lies up to that far behind)
   };
   struct Recent {
     Observation observation;
