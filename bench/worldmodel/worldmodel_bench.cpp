@@ -49,11 +49,16 @@ void BM_SelfLocalisationUpdate(benchmark::State& state) {
   LandmarkPercepts landmarks;
   LinePointPercepts lines;
   observationsFrom({1000.0F, 500.0F, 0.2F}, landmarks, lines);
+  const auto resetsBefore = loc.resetParticles();
   for (auto _ : state) {
     loc.predict({10.0F, 0.0F, 0.01F});
     loc.update(landmarks, lines);
     benchmark::DoNotOptimize(loc.estimate());
   }
+  // Particles drawn anew per update: the reset path (pair poses, poses from observations) costs
+  // more than the weighting, so a change to the models can move the time through it.
+  state.counters["resets_per_update"] = benchmark::Counter(
+      static_cast<double>(loc.resetParticles() - resetsBefore), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_SelfLocalisationUpdate)->Args({200, 1})->Args({200, 0})->Args({500, 1})->Args({500, 0});
 
