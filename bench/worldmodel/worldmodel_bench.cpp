@@ -57,8 +57,8 @@ void BM_SelfLocalisationUpdate(benchmark::State& state) {
   }
   // Particles drawn anew per update: the reset path (pair poses, poses from observations) costs
   // more than the weighting, so a change to the models can move the time through it.
-  state.counters["resets_per_update"] = benchmark::Counter(
-      static_cast<double>(loc.resetParticles() - resetsBefore), benchmark::Counter::kAvgIterations);
+  state.counters["resets_per_update"] =
+      benchmark::Counter(static_cast<double>(loc.resetParticles() - resetsBefore), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_SelfLocalisationUpdate)->Args({200, 1})->Args({200, 0})->Args({500, 1})->Args({500, 0});
 

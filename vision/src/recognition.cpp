@@ -354,8 +354,8 @@ void Recognizer::findBeacons(const Frame& f, VisionResult& out) {
           const float tx = t.cx + 0.5F, ty = t.cy + 0.5F, bx = b.cx + 0.5F, by = b.cy + 0.5F;
           const float theta = f.camera.angleBetween(tx, ty, bx, by);
           if (theta <= 1e-4F) continue;
-          seen = f.camera.position() +
-                 p.beaconBandHeightMm / 2.0F / std::tan(theta / 2.0F) * f.camera.ray((tx + bx) / 2.0F, (ty + by) / 2.0F);
+          seen = f.camera.position() + p.beaconBandHeightMm / 2.0F / std::tan(theta / 2.0F) *
+                                           f.camera.ray((tx + bx) / 2.0F, (ty + by) / 2.0F);
           const Eigen::Vector2f across = (seen - f.camera.position()).head<2>();
           const float norm = across.norm();
           axis = seen;

@@ -335,8 +335,8 @@ void SelfLocalisation::computePairPoses() {
           score += e * e;
           ++terms;
           if (o.distance > 0.0F) {
-            const float ed = weighting::rangeResidual(o.distance, std::sqrt(dx * dx + dy * dy), o.distanceSlack) /
-                             o.distanceSigma;
+            const float ed =
+                weighting::rangeResidual(o.distance, std::sqrt(dx * dx + dy * dy), o.distanceSlack) / o.distanceSigma;
             score += ed * ed;
             ++terms;
           }

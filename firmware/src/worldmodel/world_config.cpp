@@ -22,8 +22,9 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "weight of each update in the averaged fit that the reset threshold looks at (1: the frame's own fit)");
   s.addDouble("worldmodel.goal_width_sigma", 0.5, 0.0, 2.0,
               "a goal centre's bearing sigma grows by this share of the goal's angular half-width (0: off)");
-  s.addDouble("worldmodel.beacon_distance_sigma", 0.05, 0.0, 2.0,
-              "least sigma of a beacon's distance from vision, as a share of it (vision's own sigma counts when larger)");
+  s.addDouble(
+      "worldmodel.beacon_distance_sigma", 0.05, 0.0, 2.0,
+      "least sigma of a beacon's distance from vision, as a share of it (vision's own sigma counts when larger)");
   s.addDouble("worldmodel.goal_distance_sigma", 0.25, 0.0, 2.0,
               "weigh a goal's and a goal post's distance from vision too, with at least this share of it as its sigma "
               "(0: goals are bearing only)");

@@ -45,7 +45,7 @@ struct RecognitionParameters {
   // Beacons (2.1.2), sizes from the field file.
   float beaconBandHeightMm = 100.0F;
   float beaconWhiteHeightMm = 200.0F;
-  float beaconRadiusMm = 50.0F;  // the distance is to the axis, the bands are seen on the near side
+  float beaconRadiusMm = 50.0F;        // the distance is to the axis, the bands are seen on the near side
   float beaconHeightTolerance = 1.0F;  // allowed offset from the expected row, in pair heights
   std::array<BeaconDefinition, 4> beacons = {
       BeaconDefinition{SymbolicColor::Pink, SymbolicColor::Yellow, {1350.0F, 1950.0F}},
