@@ -104,7 +104,7 @@ double segmentDistance(double px, double py, const LineSegment& l) {
 
 // How good vision's percepts are, judged from the true pose: what the localiser has to work with.
 struct PerceptStats {
-  std::vector<double> beaconBearing, beaconDistanceRel, beaconDistanceSigned, goalBearing, postBearing, lineDistance;
+  std::vector<double> beaconBearing, beaconDistanceRel, goalBearing, postBearing, lineDistance;
   std::array<std::vector<double>, 5> lineByRange;  // 0-0.5, 0.5-1, 1-1.5, 1.5-2, > 2 m
   int frames = 0, framesWithLandmark = 0;
   void add(const FieldModel& field, const std::vector<LineSegment>& lines, double x, double y, double theta,
@@ -127,10 +127,7 @@ struct PerceptStats {
       if (l.type == LandmarkType::Beacon) {
         beaconBearing.push_back(bearing);
         const double d = std::hypot(target.x - x, target.y - y);
-        if (l.distanceMm > 0.0F) {
-          beaconDistanceRel.push_back(std::fabs(l.distanceMm - d) / d);
-          beaconDistanceSigned.push_back((l.distanceMm - d) / d);
-        }
+        if (l.distanceMm > 0.0F) beaconDistanceRel.push_back((l.distanceMm - d) / d);  // signed
       } else if (l.type == LandmarkType::GoalCenter) {
         goalBearing.push_back(bearing);
       } else {
@@ -499,8 +496,10 @@ int run(const Options& o) {
   fig << "percept_beacons " << percepts.beaconBearing.size() << "\n";
   fig << "percept_beacon_bearing_err_median_deg " << percentile(percepts.beaconBearing, 0.5) << "\n";
   fig << "percept_beacon_bearing_err_p90_deg " << percentile(percepts.beaconBearing, 0.9) << "\n";
-  fig << "percept_beacon_distance_err_median_pct " << 100.0 * percentile(percepts.beaconDistanceRel, 0.5) << "\n";
-  fig << "percept_beacon_distance_bias_median_pct " << 100.0 * percentile(percepts.beaconDistanceSigned, 0.5) << "\n";
+  std::vector<double> beaconDistanceAbs = percepts.beaconDistanceRel;
+  for (double& e : beaconDistanceAbs) e = std::fabs(e);
+  fig << "percept_beacon_distance_err_median_pct " << 100.0 * percentile(beaconDistanceAbs, 0.5) << "\n";
+  fig << "percept_beacon_distance_bias_median_pct " << 100.0 * percentile(percepts.beaconDistanceRel, 0.5) << "\n";
   fig << "percept_goals " << percepts.goalBearing.size() << "\n";
   fig << "percept_goal_bearing_err_median_deg " << percentile(percepts.goalBearing, 0.5) << "\n";
   fig << "percept_goal_bearing_err_p90_deg " << percentile(percepts.goalBearing, 0.9) << "\n";
