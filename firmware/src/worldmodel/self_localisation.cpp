@@ -222,7 +222,7 @@ bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const 
       if (params_.goalDistanceSigmaFraction > 0.0F && l.distanceMm > 0.0F) {
         out.distance = l.distanceMm;
         sigmaFraction = params_.goalDistanceSigmaFraction;
-        placesResets = params_.goalDistanceInResets;
+        placesResets = l.type != LandmarkType::GoalCenter && l.distanceMm <= params_.postResetRangeMm;
       }
       break;
     }

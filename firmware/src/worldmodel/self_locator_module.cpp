@@ -118,7 +118,7 @@ class SelfLocator final : public Module {
     p.goalWidthSigma = static_cast<float>(env.config.getDouble("worldmodel.goal_width_sigma"));
     p.beaconDistanceSigmaFraction = static_cast<float>(env.config.getDouble("worldmodel.beacon_distance_sigma"));
     p.goalDistanceSigmaFraction = static_cast<float>(env.config.getDouble("worldmodel.goal_distance_sigma"));
-    p.goalDistanceInResets = env.config.getBool("worldmodel.goal_distance_resets");
+    p.postResetRangeMm = static_cast<float>(env.config.getDouble("worldmodel.post_reset_range_mm"));
     p.localResetShare = static_cast<float>(env.config.getDouble("worldmodel.local_reset_share"));
     p.localResetMm = static_cast<float>(env.config.getDouble("worldmodel.local_reset_mm"));
     p.globalResetDelay = static_cast<int>(env.config.getInt("worldmodel.global_reset_delay"));

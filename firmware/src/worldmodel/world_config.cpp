@@ -28,8 +28,9 @@ void declareWorldModelConfig(ConfigSchema& s) {
   s.addDouble("worldmodel.goal_distance_sigma", 0.25, 0.0, 2.0,
               "weigh a goal's and a goal post's distance from vision too, with at least this share of it as its sigma "
               "(0: goals are bearing only)");
-  s.addBool("worldmodel.goal_distance_resets", false,
-            "reset poses are drawn on the circle of a goal's distance too (false: only beacons' distances place them)");
+  s.addDouble("worldmodel.post_reset_range_mm", 2000.0, 0.0, 9000.0,
+              "a goal post's distance from vision places reset poses (as a beacon's does) when it is at most this far "
+              "(0: only beacons' distances place them; needs goal_distance_sigma > 0)");
   s.addBool("worldmodel.penalty_return_reset", true,
             "when the GameController ends the robot's penalty, put the particles at the return poses (both touchlines "
             "of the own half)");

@@ -844,5 +844,78 @@ TEST(SelfLocalisation, GoalCentreDistanceAllowsForTheGoalsDepth) {
   EXPECT_LT(truthShare(0.0F), 0.05);
 }
 
+// A kidnap beside the yellow goal, facing the corner (experiment localization, seed 170): vision
+// saw the goal's centre (0.14 rad off, seen in part) and both posts, 1.1 and 1.8 m away, and no
+// beacon. The estimate had been trusted, so for globalResetDelay updates resets stay near it;
+// bearings alone place them within localResetMm of the old pose, 2.4 m away, and the estimate
+// creeps over at most that far per update (in the experiment, with the goal in view only now and
+// then, it never got there and later settled on a mirror pose). A near post's distance puts reset
+// poses on its circle, where the other post's bearing picks the truth: after 4 updates the
+// estimate is within 700 mm (it then settles 100-250 mm off, where the centre's biased bearing
+// pulls it), while the bearing-only estimate is still more than a metre away.
+TEST(SelfLocalisation, NearGoalPostsPlaceResetPoses) {
+  const GoalModel& goal = field().goals[1];
+  const Pose2 truth{2009.0F, 1232.0F, 0.17F};
+  const Pose2 before{-365.0F, 737.0F, 0.42F};  // the trusted estimate before the kidnap
+  auto seenFrom = [](const Pose2& pose, LandmarkType type, std::size_t id, Vec2 at) {
+    const float distance = std::hypot(at.x - pose.x, at.y - pose.y);
+    return Landmark{type, static_cast<std::uint8_t>(id), expectedBearing(pose, at), distance, 0.01F, 50.0F, 0.8F};
+  };
+  auto errorAfterKidnap = [&](float rangeMm, std::uint64_t seed, int updates) {
+    LocalisationParams params;
+    params.postResetRangeMm = rangeMm;
+    SelfLocalisation loc(field(), params, seed);
+    loc.resetTo(before, 50.0F, 0.05F);
+    for (int i = 0; i < 60; ++i) {
+      LandmarkPercepts seen;
+      for (std::size_t b : {0U, 2U})
+        seen.landmarks.push_back(seenFrom(before, LandmarkType::Beacon, b, field().beacons[b].position));
+      loc.predict({0, 0, 0});
+      loc.update(seen, {});
+    }
+    EXPECT_GT(loc.estimate().confidence, params.trustedConfidence);
+    for (int i = 0; i < updates; ++i) {
+      LandmarkPercepts seen;
+      seen.landmarks.push_back(
+          {LandmarkType::GoalCenter, 1, expectedBearing(truth, goal.center()) + 0.14F, 1043.0F, 0.05F, 150.0F, 0.7F});
+      seen.landmarks.push_back(seenFrom(truth, LandmarkType::GoalPostLeft, 1, goal.leftPost()));
+      seen.landmarks.push_back(seenFrom(truth, LandmarkType::GoalPostRight, 1, goal.rightPost()));
+      loc.predict({0, 0, 0});
+      loc.update(seen, {});
+    }
+    return positionError(loc.estimate(), truth);
+  };
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    EXPECT_LT(errorAfterKidnap(2000.0F, seed, 4), 700.0) << "seed " << seed;
+    EXPECT_GT(errorAfterKidnap(0.0F, seed, 4), 1000.0) << "seed " << seed;
+  }
+}
+
+// Posts measured farther than postResetRangeMm place no reset poses: seen from 2.2-2.6 m, the
+// particles are bit for bit those of the bearing-only resets (range 0); from nearer they differ.
+TEST(SelfLocalisation, FarGoalPostsPlaceNoResetPoses) {
+  const GoalModel& goal = field().goals[0];
+  const Pose2 truth{-600.0F, -900.0F, kPi};
+  auto particlesAfter = [&](float rangeMm) {
+    LocalisationParams params;
+    params.postResetRangeMm = rangeMm;
+    SelfLocalisation loc(field(), params, 4);
+    for (int i = 0; i < 5; ++i) {
+      LandmarkPercepts seen;
+      for (const auto& [type, post] : {std::pair{LandmarkType::GoalPostLeft, goal.leftPost()},
+                                       std::pair{LandmarkType::GoalPostRight, goal.rightPost()}})
+        seen.landmarks.push_back({type, 0, expectedBearing(truth, post), std::hypot(post.x - truth.x, post.y - truth.y),
+                                  0.01F, 100.0F, 0.6F});
+      loc.predict({0, 0, 0});
+      loc.update(seen, {});
+    }
+    std::vector<float> xs;
+    for (const auto& p : loc.particles()) xs.push_back(p.pose.x);
+    return xs;
+  };
+  EXPECT_EQ(particlesAfter(2000.0F), particlesAfter(0.0F));
+  EXPECT_NE(particlesAfter(3000.0F), particlesAfter(0.0F));
+}
+
 }  // namespace
 }  // namespace trot::worldmodel

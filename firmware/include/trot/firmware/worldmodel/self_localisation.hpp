@@ -45,8 +45,12 @@ struct LocalisationParams {
   // 15 % off at 3 m (more when the foot is hidden); with bearings alone, two sightings of one goal
   // fit poses metres apart along a circle, which kept estimates 1.7 m off for seconds (README).
   float goalDistanceSigmaFraction = 0.25F;
-  bool goalDistanceInResets = false;    // reset poses are drawn on the circle of a goal's distance
-                                        // too (else only beacons' distances are reset sources)
+  // A goal post's distance places reset poses (on its circle, as a beacon's does) when vision
+  // measures it at most this far (0: only beacons' distances place them). Near posts are measured
+  // well (0.89-1.18 of the truth within 2.5 m, 5th-95th percentile); far ones and goal centres
+  // (seen in part, their foot anywhere on the goal) are not. Beside a goal the beacons are often
+  // out of view, and bearings alone left kidnapped robots there lost for seconds (README).
+  float postResetRangeMm = 2000.0F;
   float outlierFloor = 0.05F;           // uniform part of each likelihood
   float maxDistanceMm = 9000.0F;        // larger measured distances are impossible on this field
   // Sensor resetting (augmented MCL).
@@ -166,7 +170,7 @@ class SelfLocalisation {
     float bearingSigma = 0.0F;
     float distance = 0.0F;  // 0: bearing only
     float distanceSigma = 0.0F;
-    bool resetDistance = false;  // a distance that places reset poses (beacons; goals if goalDistanceInResets)
+    bool resetDistance = false;  // a distance that places reset poses (beacons; posts within postResetRangeMm)
     float halfWidth = 0.0F;  // a goal centre: half the goal's width (its bearing noise grows with it)
     float distanceSlack = 0.0F;  // a goal centre: its depth (the foot vision sees lies up to that far behind)
   };
