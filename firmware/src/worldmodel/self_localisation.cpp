@@ -188,7 +188,18 @@ void SelfLocalisation::predict(const Pose2& d) {
   estimate_.pose = applyMotion(estimate_.pose, d);
 }
 
-bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const {
+namespace {
+// Bit 2 * goal + (0 left, 1 right) for every goal post in the frame.
+std::uint32_t postsInFrame(const LandmarkPercepts& landmarks) {
+  std::uint32_t seen = 0;
+  for (const Landmark& l : landmarks.landmarks)
+    if ((l.type == LandmarkType::GoalPostLeft || l.type == LandmarkType::GoalPostRight) && l.id < 16)
+      seen |= 1U << (2U * l.id + (l.type == LandmarkType::GoalPostRight ? 1U : 0U));
+  return seen;
+}
+}  // namespace
+
+bool SelfLocalisation::toObservation(const Landmark& l, std::uint32_t postsSeen, Observation& out) const {
   if (!std::isfinite(l.bearing) || std::fabs(l.bearing) > kPi || !std::isfinite(l.distanceMm) || l.distanceMm < 0.0F ||
       l.distanceMm > params_.maxDistanceMm)
     return false;
@@ -222,7 +233,11 @@ bool SelfLocalisation::toObservation(const Landmark& l, Observation& out) const 
       if (params_.goalDistanceSigmaFraction > 0.0F && l.distanceMm > 0.0F) {
         out.distance = l.distanceMm;
         sigmaFraction = params_.goalDistanceSigmaFraction;
-        placesResets = l.type != LandmarkType::GoalCenter && l.distanceMm <= params_.postResetRangeMm;
+        // Only with the goal's other post in the same frame: a lone post's side (left or right)
+        // is vision's guess, and seen along the goal line with the centre it fits a pose beside
+        // either post (a match had a robot 1.2 m beside the right post put beside the left one).
+        const bool bothPosts = l.id < 16 && ((postsSeen >> (2U * l.id)) & 3U) == 3U;
+        placesResets = l.type != LandmarkType::GoalCenter && bothPosts && l.distanceMm <= params_.postResetRangeMm;
       }
       break;
     }
@@ -422,10 +437,11 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     if (r.key >= 0 && ++r.age > params_.pairMemory) r.key = -1;
   int bad = 0;
   int total = 0;
+  const std::uint32_t postsSeen = postsInFrame(landmarks);
   for (const Landmark& l : landmarks.landmarks) {
     ++total;
     Observation o;
-    if (toObservation(l, o)) {
+    if (toObservation(l, postsSeen, o)) {
       observations_.push_back(o);
       remember(l, o);
     } else {

@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <utility>
-#include <vector>
 #include <limits>
 #include <numbers>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "trot/firmware/worldmodel/observation_model.hpp"
 #include "trot/util/rng.hpp"
@@ -891,21 +892,28 @@ TEST(SelfLocalisation, NearGoalPostsPlaceResetPoses) {
   }
 }
 
-// Posts measured farther than postResetRangeMm place no reset poses: seen from 2.2-2.6 m, the
-// particles are bit for bit those of the bearing-only resets (range 0); from nearer they differ.
-TEST(SelfLocalisation, FarGoalPostsPlaceNoResetPoses) {
-  const GoalModel& goal = field().goals[0];
-  const Pose2 truth{-600.0F, -900.0F, kPi};
-  auto particlesAfter = [&](float rangeMm) {
+// Posts place reset poses only when near and in pairs. Far posts (2.2-2.5 m) and a lone near post
+// leave the particles bit for bit those of bearing-only resets (range 0); a near pair changes
+// them. The lone post is a match's frame (Lua vs chaser, seed 4, all messages lost): a robot
+// 1.2 m beside the yellow goal's right post, looking along the goal line, saw that post and the
+// goal's centre at nearly one bearing; on the post's circle the same bearings fit a pose beside
+// the left post, facing the other way, and a reset put the estimate there for 40 s.
+TEST(SelfLocalisation, PostsPlaceResetPosesOnlyNearAndInPairs) {
+  auto particlesAfter = [&](float rangeMm, const Pose2& truth, std::size_t goalIndex, bool left, bool right) {
+    const GoalModel& goal = field().goals[goalIndex];
+    const auto id = static_cast<std::uint8_t>(goalIndex);
     LocalisationParams params;
     params.postResetRangeMm = rangeMm;
     SelfLocalisation loc(field(), params, 4);
     for (int i = 0; i < 5; ++i) {
       LandmarkPercepts seen;
-      for (const auto& [type, post] : {std::pair{LandmarkType::GoalPostLeft, goal.leftPost()},
-                                       std::pair{LandmarkType::GoalPostRight, goal.rightPost()}})
-        seen.landmarks.push_back({type, 0, expectedBearing(truth, post), std::hypot(post.x - truth.x, post.y - truth.y),
-                                  0.01F, 100.0F, 0.6F});
+      seen.landmarks.push_back({LandmarkType::GoalCenter, id, expectedBearing(truth, goal.center()),
+                                std::hypot(goal.x - truth.x, truth.y), 0.05F, 150.0F, 0.7F});
+      for (const auto& [type, post, wanted] : {std::tuple{LandmarkType::GoalPostLeft, goal.leftPost(), left},
+                                               std::tuple{LandmarkType::GoalPostRight, goal.rightPost(), right}})
+        if (wanted)
+          seen.landmarks.push_back({type, id, expectedBearing(truth, post),
+                                    std::hypot(post.x - truth.x, post.y - truth.y), 0.01F, 100.0F, 0.6F});
       loc.predict({0, 0, 0});
       loc.update(seen, {});
     }
@@ -913,8 +921,13 @@ TEST(SelfLocalisation, FarGoalPostsPlaceNoResetPoses) {
     for (const auto& p : loc.particles()) xs.push_back(p.pose.x);
     return xs;
   };
-  EXPECT_EQ(particlesAfter(2000.0F), particlesAfter(0.0F));
-  EXPECT_NE(particlesAfter(3000.0F), particlesAfter(0.0F));
+  const Pose2 far{-600.0F, -900.0F, kPi};
+  EXPECT_EQ(particlesAfter(2000.0F, far, 0, true, true), particlesAfter(0.0F, far, 0, true, true));
+  EXPECT_NE(particlesAfter(3000.0F, far, 0, true, true), particlesAfter(0.0F, far, 0, true, true));
+  const Pose2 beside{2566.0F, -1592.0F, -0.19F};
+  EXPECT_EQ(particlesAfter(2000.0F, beside, 1, false, true), particlesAfter(0.0F, beside, 1, false, true));
+  const Pose2 near{1700.0F, -600.0F, 0.3F};
+  EXPECT_NE(particlesAfter(2000.0F, near, 1, true, true), particlesAfter(0.0F, near, 1, true, true));
 }
 
 }  // namespace

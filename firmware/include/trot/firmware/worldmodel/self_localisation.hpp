@@ -46,10 +46,11 @@ struct LocalisationParams {
   // fit poses metres apart along a circle, which kept estimates 1.7 m off for seconds (README).
   float goalDistanceSigmaFraction = 0.25F;
   // A goal post's distance places reset poses (on its circle, as a beacon's does) when vision
-  // measures it at most this far (0: only beacons' distances place them). Near posts are measured
-  // well (0.89-1.18 of the truth within 2.5 m, 5th-95th percentile); far ones and goal centres
-  // (seen in part, their foot anywhere on the goal) are not. Beside a goal the beacons are often
-  // out of view, and bearings alone left kidnapped robots there lost for seconds (README).
+  // measures it at most this far and sees the goal's other post in the same frame (0: only
+  // beacons' distances place them). Near posts are measured well (0.89-1.18 of the truth within
+  // 2.5 m, 5th-95th percentile); far ones and goal centres (seen in part, their foot anywhere on
+  // the goal) are not. Beside a goal the beacons are often out of view, and bearings alone left
+  // kidnapped robots there lost for seconds (README).
   float postResetRangeMm = 2000.0F;
   float outlierFloor = 0.05F;           // uniform part of each likelihood
   float maxDistanceMm = 9000.0F;        // larger measured distances are impossible on this field
@@ -181,7 +182,8 @@ class SelfLocalisation {
     int key = -1;  // type * 64 + id; -1: empty slot
     int age = 0;   // updates since seen
   };
-  bool toObservation(const Landmark& landmark, Observation& out) const;
+  // postsSeen: the goal posts in the same frame (a post places resets only with its goal's other).
+  bool toObservation(const Landmark& landmark, std::uint32_t postsSeen, Observation& out) const;
   void remember(const Landmark& landmark, const Observation& observation);
   void computePairPoses();
   // Drops the pair poses farther than radiusMm from `pose` (order kept).
