@@ -188,18 +188,28 @@ void SelfLocalisation::predict(const Pose2& d) {
   estimate_.pose = applyMotion(estimate_.pose, d);
 }
 
-namespace {
-// Bit 2 * goal + (0 left, 1 right) for every goal post in the frame.
-std::uint32_t postsInFrame(const LandmarkPercepts& landmarks) {
-  std::uint32_t seen = 0;
-  for (const Landmark& l : landmarks.landmarks)
-    if ((l.type == LandmarkType::GoalPostLeft || l.type == LandmarkType::GoalPostRight) && l.id < 16)
-      seen |= 1U << (2U * l.id + (l.type == LandmarkType::GoalPostRight ? 1U : 0U));
-  return seen;
+// Goals (bit = id) whose two posts are both in the frame, as far apart as the goal is wide (within
+// 30 %). Seen obliquely, vision takes the goal's back corner for a post and the near post for the
+// other one: the pair then measures a few hundred millimetres apart (a kidnapped robot beside the
+// blue goal saw 260 mm), and reset poses on those circles land beside the other post.
+std::uint32_t SelfLocalisation::goalsWithPostPair(const LandmarkPercepts& landmarks) const {
+  std::uint32_t goals = 0;
+  for (const Landmark& a : landmarks.landmarks) {
+    if (a.type != LandmarkType::GoalPostLeft || a.id >= field_.goals.size() || a.id >= 32) continue;
+    for (const Landmark& b : landmarks.landmarks) {
+      if (b.type != LandmarkType::GoalPostRight || b.id != a.id) continue;
+      if (!(a.distanceMm > 0.0F) || !(b.distanceMm > 0.0F) || !std::isfinite(a.bearing) || !std::isfinite(b.bearing))
+        continue;
+      const float dx = a.distanceMm * std::cos(a.bearing) - b.distanceMm * std::cos(b.bearing);
+      const float dy = a.distanceMm * std::sin(a.bearing) - b.distanceMm * std::sin(b.bearing);
+      const float width = field_.goals[a.id].width;
+      if (std::fabs(std::sqrt(dx * dx + dy * dy) - width) <= 0.3F * width) goals |= 1U << a.id;
+    }
+  }
+  return goals;
 }
-}  // namespace
 
-bool SelfLocalisation::toObservation(const Landmark& l, std::uint32_t postsSeen, Observation& out) const {
+bool SelfLocalisation::toObservation(const Landmark& l, std::uint32_t postPairs, Observation& out) const {
   if (!std::isfinite(l.bearing) || std::fabs(l.bearing) > kPi || !std::isfinite(l.distanceMm) || l.distanceMm < 0.0F ||
       l.distanceMm > params_.maxDistanceMm)
     return false;
@@ -233,11 +243,12 @@ bool SelfLocalisation::toObservation(const Landmark& l, std::uint32_t postsSeen,
       if (params_.goalDistanceSigmaFraction > 0.0F && l.distanceMm > 0.0F) {
         out.distance = l.distanceMm;
         sigmaFraction = params_.goalDistanceSigmaFraction;
-        // Only with the goal's other post in the same frame: a lone post's side (left or right)
-        // is vision's guess, and seen along the goal line with the centre it fits a pose beside
-        // either post (a match had a robot 1.2 m beside the right post put beside the left one).
-        const bool bothPosts = l.id < 16 && ((postsSeen >> (2U * l.id)) & 3U) == 3U;
-        placesResets = l.type != LandmarkType::GoalCenter && bothPosts && l.distanceMm <= params_.postResetRangeMm;
+        // Only with the goal's other post in the same frame, the goal's width apart: a lone
+        // post's side (left or right) is vision's guess, and seen along the goal line with the
+        // centre it fits a pose beside either post (a match had a robot 1.2 m beside the right
+        // post put beside the left one).
+        const bool pair = l.id < 32 && ((postPairs >> l.id) & 1U) != 0;
+        placesResets = l.type != LandmarkType::GoalCenter && pair && l.distanceMm <= params_.postResetRangeMm;
       }
       break;
     }
@@ -437,11 +448,11 @@ void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePoint
     if (r.key >= 0 && ++r.age > params_.pairMemory) r.key = -1;
   int bad = 0;
   int total = 0;
-  const std::uint32_t postsSeen = postsInFrame(landmarks);
+  const std::uint32_t postPairs = goalsWithPostPair(landmarks);
   for (const Landmark& l : landmarks.landmarks) {
     ++total;
     Observation o;
-    if (toObservation(l, postsSeen, o)) {
+    if (toObservation(l, postPairs, o)) {
       observations_.push_back(o);
       remember(l, o);
     } else {

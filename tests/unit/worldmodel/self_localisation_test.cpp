@@ -892,14 +892,19 @@ TEST(SelfLocalisation, NearGoalPostsPlaceResetPoses) {
   }
 }
 
-// Posts place reset poses only when near and in pairs. Far posts (2.2-2.5 m) and a lone near post
-// leave the particles bit for bit those of bearing-only resets (range 0); a near pair changes
-// them. The lone post is a match's frame (Lua vs chaser, seed 4, all messages lost): a robot
-// 1.2 m beside the yellow goal's right post, looking along the goal line, saw that post and the
-// goal's centre at nearly one bearing; on the post's circle the same bearings fit a pose beside
-// the left post, facing the other way, and a reset put the estimate there for 40 s.
+// Posts place reset poses only when near and in pairs, the goal's width apart. Far posts
+// (2.2-2.5 m), a lone near post, and a near "pair" 300 mm apart leave the particles bit for bit
+// those of bearing-only resets (range 0); a true near pair changes them.
+// - The lone post is a match's frame (Lua vs chaser, seed 4, all messages lost): a robot 1.2 m
+//   beside the yellow goal's right post, looking along the goal line, saw that post and the
+//   goal's centre at nearly one bearing; on the post's circle the same bearings fit a pose beside
+//   the left post, facing the other way, and a reset put the estimate there for 40 s.
+// - The short pair is a kidnap beside the blue goal (experiment seed 148): seen obliquely, vision
+//   gave the goal's back corner as the left post and the left post as the right one, and resets
+//   on those circles took the estimate beside the other post; the robot walked off the carpet.
 TEST(SelfLocalisation, PostsPlaceResetPosesOnlyNearAndInPairs) {
-  auto particlesAfter = [&](float rangeMm, const Pose2& truth, std::size_t goalIndex, bool left, bool right) {
+  auto particlesAfter = [&](float rangeMm, const Pose2& truth, std::size_t goalIndex, const Vec2* leftAt,
+                            const Vec2* rightAt) {
     const GoalModel& goal = field().goals[goalIndex];
     const auto id = static_cast<std::uint8_t>(goalIndex);
     LocalisationParams params;
@@ -909,11 +914,11 @@ TEST(SelfLocalisation, PostsPlaceResetPosesOnlyNearAndInPairs) {
       LandmarkPercepts seen;
       seen.landmarks.push_back({LandmarkType::GoalCenter, id, expectedBearing(truth, goal.center()),
                                 std::hypot(goal.x - truth.x, truth.y), 0.05F, 150.0F, 0.7F});
-      for (const auto& [type, post, wanted] : {std::tuple{LandmarkType::GoalPostLeft, goal.leftPost(), left},
-                                               std::tuple{LandmarkType::GoalPostRight, goal.rightPost(), right}})
-        if (wanted)
-          seen.landmarks.push_back({type, id, expectedBearing(truth, post),
-                                    std::hypot(post.x - truth.x, post.y - truth.y), 0.01F, 100.0F, 0.6F});
+      for (const auto& [type, at] :
+           {std::pair{LandmarkType::GoalPostLeft, leftAt}, std::pair{LandmarkType::GoalPostRight, rightAt}})
+        if (at != nullptr)
+          seen.landmarks.push_back({type, id, expectedBearing(truth, *at), std::hypot(at->x - truth.x, at->y - truth.y),
+                                    0.01F, 100.0F, 0.6F});
       loc.predict({0, 0, 0});
       loc.update(seen, {});
     }
@@ -921,13 +926,25 @@ TEST(SelfLocalisation, PostsPlaceResetPosesOnlyNearAndInPairs) {
     for (const auto& p : loc.particles()) xs.push_back(p.pose.x);
     return xs;
   };
+  auto sameAsBearingOnly = [&](float rangeMm, const Pose2& truth, std::size_t goal, const Vec2* left,
+                               const Vec2* right) {
+    return particlesAfter(rangeMm, truth, goal, left, right) == particlesAfter(0.0F, truth, goal, left, right);
+  };
+  const Vec2 blueLeft = field().goals[0].leftPost();
+  const Vec2 blueRight = field().goals[0].rightPost();
   const Pose2 far{-600.0F, -900.0F, kPi};
-  EXPECT_EQ(particlesAfter(2000.0F, far, 0, true, true), particlesAfter(0.0F, far, 0, true, true));
-  EXPECT_NE(particlesAfter(3000.0F, far, 0, true, true), particlesAfter(0.0F, far, 0, true, true));
+  EXPECT_TRUE(sameAsBearingOnly(2000.0F, far, 0, &blueLeft, &blueRight));
+  EXPECT_FALSE(sameAsBearingOnly(3000.0F, far, 0, &blueLeft, &blueRight));
+  const Vec2 yellowLeft = field().goals[1].leftPost();
+  const Vec2 yellowRight = field().goals[1].rightPost();
   const Pose2 beside{2566.0F, -1592.0F, -0.19F};
-  EXPECT_EQ(particlesAfter(2000.0F, beside, 1, false, true), particlesAfter(0.0F, beside, 1, false, true));
+  EXPECT_TRUE(sameAsBearingOnly(2000.0F, beside, 1, nullptr, &yellowRight));
+  const Pose2 oblique{-1887.0F, -1167.0F, 2.53F};
+  const Vec2 backCorner{blueLeft.x - field().goals[0].depth, blueLeft.y};
+  EXPECT_TRUE(sameAsBearingOnly(2000.0F, oblique, 0, &backCorner, &blueLeft));
+  EXPECT_FALSE(sameAsBearingOnly(2000.0F, oblique, 0, &blueLeft, &blueRight));
   const Pose2 near{1700.0F, -600.0F, 0.3F};
-  EXPECT_NE(particlesAfter(2000.0F, near, 1, true, true), particlesAfter(0.0F, near, 1, true, true));
+  EXPECT_FALSE(sameAsBearingOnly(2000.0F, near, 1, &yellowLeft, &yellowRight));
 }
 
 }  // namespace

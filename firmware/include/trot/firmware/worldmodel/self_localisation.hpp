@@ -46,7 +46,8 @@ struct LocalisationParams {
   // fit poses metres apart along a circle, which kept estimates 1.7 m off for seconds (README).
   float goalDistanceSigmaFraction = 0.25F;
   // A goal post's distance places reset poses (on its circle, as a beacon's does) when vision
-  // measures it at most this far and sees the goal's other post in the same frame (0: only
+  // measures it at most this far and sees the goal's other post in the same frame, as far from it
+  // as the goal is wide (0: only
   // beacons' distances place them). Near posts are measured well (0.89-1.18 of the truth within
   // 2.5 m, 5th-95th percentile); far ones and goal centres (seen in part, their foot anywhere on
   // the goal) are not. Beside a goal the beacons are often out of view, and bearings alone left
@@ -182,8 +183,9 @@ class SelfLocalisation {
     int key = -1;  // type * 64 + id; -1: empty slot
     int age = 0;   // updates since seen
   };
-  // postsSeen: the goal posts in the same frame (a post places resets only with its goal's other).
-  bool toObservation(const Landmark& landmark, std::uint32_t postsSeen, Observation& out) const;
+  // postPairs: goalsWithPostPair of the frame (a post places resets only as one of such a pair).
+  bool toObservation(const Landmark& landmark, std::uint32_t postPairs, Observation& out) const;
+  std::uint32_t goalsWithPostPair(const LandmarkPercepts& landmarks) const;
   void remember(const Landmark& landmark, const Observation& observation);
   void computePairPoses();
   // Drops the pair poses farther than radiusMm from `pose` (order kept).
