@@ -30,7 +30,8 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "(0: goals are bearing only)");
   s.addDouble("worldmodel.post_reset_range_mm", 2000.0, 0.0, 9000.0,
               "a goal post's distance from vision places reset poses (as a beacon's does) when it is at most this far "
-              "(0: only beacons' distances place them; needs goal_distance_sigma > 0)");
+              "and the goal's other post is in the frame, the goal's width apart (0: only beacons' distances place "
+              "them; needs goal_distance_sigma > 0)");
   s.addBool("worldmodel.penalty_return_reset", true,
             "when the GameController ends the robot's penalty, put the particles at the return poses (both touchlines "
             "of the own half)");

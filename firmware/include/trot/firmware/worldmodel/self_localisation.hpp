@@ -47,11 +47,10 @@ struct LocalisationParams {
   float goalDistanceSigmaFraction = 0.25F;
   // A goal post's distance places reset poses (on its circle, as a beacon's does) when vision
   // measures it at most this far and sees the goal's other post in the same frame, as far from it
-  // as the goal is wide (0: only
-  // beacons' distances place them). Near posts are measured well (0.89-1.18 of the truth within
-  // 2.5 m, 5th-95th percentile); far ones and goal centres (seen in part, their foot anywhere on
-  // the goal) are not. Beside a goal the beacons are often out of view, and bearings alone left
-  // kidnapped robots there lost for seconds (README).
+  // as the goal is wide (0: only beacons' distances place them). Near posts are measured well
+  // (0.89-1.18 of the truth within 2.5 m, 5th-95th percentile); far ones and goal centres (seen in
+  // part, their foot anywhere on the goal) are not. Beside a goal the beacons are often out of
+  // view, and bearings alone left kidnapped robots there lost for seconds (README).
   float postResetRangeMm = 2000.0F;
   float outlierFloor = 0.05F;           // uniform part of each likelihood
   float maxDistanceMm = 9000.0F;        // larger measured distances are impossible on this field
@@ -172,7 +171,7 @@ class SelfLocalisation {
     float bearingSigma = 0.0F;
     float distance = 0.0F;  // 0: bearing only
     float distanceSigma = 0.0F;
-    bool resetDistance = false;  // a distance that places reset poses (beacons; posts within postResetRangeMm)
+    bool resetDistance = false;  // a distance that places reset poses (beacons; near post pairs)
     float halfWidth = 0.0F;  // a goal centre: half the goal's width (its bearing noise grows with it)
     float distanceSlack = 0.0F;  // a goal centre: its depth (the foot vision sees lies up to that far behind)
   };
