@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -859,8 +858,8 @@ TEST(SelfLocalisation, NearGoalPostsPlaceResetPoses) {
   const Pose2 truth{2009.0F, 1232.0F, 0.17F};
   const Pose2 before{-365.0F, 737.0F, 0.42F};  // the trusted estimate before the kidnap
   auto seenFrom = [](const Pose2& pose, LandmarkType type, std::size_t id, Vec2 at) {
-    const float distance = std::hypot(at.x - pose.x, at.y - pose.y);
-    return Landmark{type, static_cast<std::uint8_t>(id), expectedBearing(pose, at), distance, 0.01F, 50.0F, 0.8F};
+    return Landmark{
+        type, static_cast<std::uint8_t>(id), expectedBearing(pose, at), expectedDistance(pose, at), 0.01F, 50.0F, 0.8F};
   };
   auto errorAfterKidnap = [&](float rangeMm, std::uint64_t seed, int updates) {
     LocalisationParams params;
@@ -913,12 +912,12 @@ TEST(SelfLocalisation, PostsPlaceResetPosesOnlyNearAndInPairs) {
     for (int i = 0; i < 5; ++i) {
       LandmarkPercepts seen;
       seen.landmarks.push_back({LandmarkType::GoalCenter, id, expectedBearing(truth, goal.center()),
-                                std::hypot(goal.x - truth.x, truth.y), 0.05F, 150.0F, 0.7F});
+                                expectedDistance(truth, goal.center()), 0.05F, 150.0F, 0.7F});
       for (const auto& [type, at] :
            {std::pair{LandmarkType::GoalPostLeft, leftAt}, std::pair{LandmarkType::GoalPostRight, rightAt}})
         if (at != nullptr)
-          seen.landmarks.push_back({type, id, expectedBearing(truth, *at), std::hypot(at->x - truth.x, at->y - truth.y),
-                                    0.01F, 100.0F, 0.6F});
+          seen.landmarks.push_back(
+              {type, id, expectedBearing(truth, *at), expectedDistance(truth, *at), 0.01F, 100.0F, 0.6F});
       loc.predict({0, 0, 0});
       loc.update(seen, {});
     }
