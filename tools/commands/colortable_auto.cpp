@@ -236,7 +236,7 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
   int goalEligible = 0, goalFound = 0, falseGoals = 0;
   std::vector<double> distanceErrors;
   std::vector<double> beaconDistanceErrors;  // signed, relative to the distance to the beacon's axis
-  int postEligible = 0, postFound = 0, falsePosts = 0, postsReported = 0;
+  int postEligible = 0, postFound = 0, falsePosts = 0, postsReported = 0, postsOffBy3 = 0;
   std::vector<double> postBearingErrors, postDistanceErrors;
   std::uint64_t backgroundPixels = 0, backgroundColoured = 0;  // unlabelled (hall, sky) pixels given a colour
   std::FILE* csv = nullptr;
@@ -386,6 +386,9 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
                         std::atan2(ry, rx) * 180.0 / kPi);
           dumpFrame(o.dumpDir, name, f, table, segmenter, result, ball, radiusPx, note);
         }
+        // Over 3 degrees but within 10 is mostly a back corner or the other post taken for it: a
+        // post's own bearing error is a fraction of a degree.
+        if (bearingError > 3.0 * kPi / 180.0) ++postsOffBy3;
         if (bearingError > 10.0 * kPi / 180.0)
           ++falsePosts;  // off by more than 10 degrees: the wrong thing
         else {
@@ -437,6 +440,7 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
       {"post_recall", ratio(postFound, postEligible)},
       {"posts_reported", postsReported},
       {"posts_off_by_over_10deg", falsePosts},
+      {"posts_off_by_over_3deg", postsOffBy3},
       {"post_bearing_error_median_deg", median(postBearingErrors)},
       {"post_distance_error_median", median(postDistanceErrors)},
       {"ball_misses", missReasons}};

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
+
+#include "goal_outline.hpp"
 
 namespace trot::vision {
 
@@ -505,41 +508,101 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     for (int x = r.x0; x <= r.x1; ++x)
       bottomRow_[static_cast<std::size_t>(x)] = std::max<std::int32_t>(bottomRow_[static_cast<std::size_t>(x)], r.y);
   }
+  const std::span<const std::int32_t> outline(bottomRow_);
+  const float drop = std::max(1.0F, p.goalPostMinDropPx * f.scale);
+  const int reach = std::max(3, static_cast<int>(std::lround(4.0F * f.scale)));
+
+  // Reports a post whose foot meets the ground at (`px`, `footRow`), if green lies below it.
+  const auto report = [&](ObjectKind kind, int footColumn, std::int32_t footRow, float px, bool atImageEdge) {
+    if (!f.vertical(footColumn, footRow + 1, footRow + reach, SymbolicColor::Green)) return;
+    Vec2 foot;
+    if (!f.camera.intersectPlane(px, static_cast<float>(footRow) + 0.5F, 0.0F, foot)) return;
+    DetectedObject o;
+    o.kind = kind;
+    o.id = static_cast<std::uint8_t>(goal);
+    o.colors = {g.color, SymbolicColor::None};
+    o.x = footColumn;
+    o.y = g.y0;
+    o.w = 1;
+    o.h = footRow - g.y0 + 1;
+    o.distanceMm = std::hypot(foot.x, foot.y);
+    o.bearing = std::atan2(foot.y, foot.x);
+    // One row of foot error at this range (ground projection), at least 5 %.
+    Vec2 nearer;
+    const float rowError = f.camera.intersectPlane(px, static_cast<float>(footRow) + 1.5F, 0.0F, nearer)
+                               ? std::abs(o.distanceMm - std::hypot(nearer.x, nearer.y))
+                               : 0.2F * o.distanceMm;
+    o.distanceSigmaMm = std::max(rowError, 0.05F * o.distanceMm);
+    // Lower than a goal's: about one post in twenty is something else (a robot's edge before it).
+    o.confidence = atImageEdge ? 0.4F : 0.5F;
+    o.centerPx = {px, static_cast<float>(footRow) + 0.5F};
+    out.objects.push_back(o);
+    Landmark l;
+    l.type = kind == ObjectKind::GoalPostLeft ? LandmarkType::GoalPostLeft : LandmarkType::GoalPostRight;
+    l.id = o.id;
+    l.bearing = o.bearing;
+    l.distanceMm = o.distanceMm;
+    l.bearingSigma = 1.5F / f.camera.fx();
+    l.distanceSigmaMm = o.distanceSigmaMm;
+    l.confidence = o.confidence;
+    out.landmarks.landmarks.push_back(l);
+  };
+
   // The front posts are the goal's nearest points, so the outline is lowest at their feet: the
   // left post is the lowest point of the left half, the right post of the right half. The outline
   // must rise again towards the blob's end (else the post may lie beyond the image edge or behind
   // something), and green must lie below the foot.
-  const float drop = std::max(1.0F, p.goalPostMinDropPx * f.scale);
   const int split = static_cast<int>(std::lround(g.cx));
-  const GoalModelSide sides[2] = {{g.x0, std::max(g.x0, split), ObjectKind::GoalPostLeft},
-                                  {std::min(g.x1, split), g.x1, ObjectKind::GoalPostRight}};
+  GoalModelSide sides[2] = {{g.x0, std::max(g.x0, split), ObjectKind::GoalPostLeft},
+                            {std::min(g.x1, split), g.x1, ObjectKind::GoalPostRight}};
+  // Seen from outside a side wall, the nearest point is the post on that wall's side, wherever the
+  // centroid falls (the wall's outer face can outweigh the mouth); the post is the plateau's side
+  // towards the mouth, and the other post lies beyond the mouth.
+  const goal_outline::Plateau nearest = goal_outline::lowestPlateau(outline, g.x0, g.x1);
+  const goal_outline::OuterFace candidate =
+      goal_outline::outerFace(outline, g.x0, g.x1, g.touchesLeft, g.touchesRight, nearest, drop, reach);
+  int face = 0;
+  if (candidate.side != 0) {
+    // The face is a side wall: from the post to the back corner it spans the goal's depth on the
+    // ground (a post's inner face and the back wall beyond it would span more).
+    const float side = static_cast<float>(candidate.side);
+    const float postPx = static_cast<float>(candidate.side > 0 ? nearest.first : nearest.last) - 0.5F * side;
+    const float endPx = static_cast<float>(candidate.endColumn) + 0.5F * side;
+    Vec2 post;
+    Vec2 corner;
+    if (f.camera.intersectPlane(postPx, static_cast<float>(nearest.row) + 0.5F, 0.0F, post) &&
+        f.camera.intersectPlane(endPx, static_cast<float>(candidate.endRow) + 0.5F, 0.0F, corner) &&
+        std::abs(std::hypot(corner.x - post.x, corner.y - post.y) - p.goalDepthMm) <= 0.5F * p.goalDepthMm)
+      face = candidate.side;
+  }
+  if (face > 0) {
+    report(ObjectKind::GoalPostRight, nearest.first, nearest.row, static_cast<float>(nearest.first) - 0.5F, false);
+    sides[0].to = nearest.first - reach;  // the step to the mouth belongs to neither post
+    sides[1].from = sides[1].to + 1;
+  } else if (face < 0) {
+    report(ObjectKind::GoalPostLeft, nearest.last, nearest.row, static_cast<float>(nearest.last) + 0.5F, false);
+    sides[1].from = nearest.last + reach;
+    sides[0].to = sides[0].from - 1;
+  }
   for (const GoalModelSide& side : sides) {
+    if (side.from > side.to) continue;
     const bool left = side.kind == ObjectKind::GoalPostLeft;
-    std::int32_t best = -1;
-    int first = -1;
-    int last = -1;
-    for (int x = side.from; x <= side.to; ++x) {
-      const std::int32_t row = bottomRow_[static_cast<std::size_t>(x)];
-      if (row > best) {
-        best = row;
-        first = last = x;
-      } else if (row == best && last == x - 1) {
-        last = x;
-      }
-    }
-    if (best < 0) continue;
+    const goal_outline::Plateau lowest = goal_outline::lowestPlateau(outline, side.from, side.to);
+    if (lowest.row < 0) continue;
     // Where the blob ends on this side: the outline there must be higher than the foot, and the
     // blob must not run into the image edge (the post could be beyond it).
     const int endColumn = left ? g.x0 : g.x1;
     const bool atImageEdge = left ? g.touchesLeft : g.touchesRight;
-    int footColumn = left ? first : last;
+    int footColumn = left ? lowest.first : lowest.last;
+    std::int32_t best = lowest.row;
     // Lowest where the half meets the other half: the goal is seen at a slant with its nearer
-    // post out of view, and the outline falls all the way to the far end, whose column is the
-    // far post (its foot is where the outline ends there).
-    if ((left ? last : first) == (left ? side.to : side.from) && side.from != side.to) {
+    // post out of view, and the outline falls all the way from the far end, whose column is the
+    // far post if the outline rises from it towards the back corner.
+    const int innerColumn = left ? side.to : side.from;
+    if ((left ? lowest.last : lowest.first) == innerColumn && footColumn != endColumn) {
       if (atImageEdge) continue;
       footColumn = endColumn;
-      best = bottomRow_[static_cast<std::size_t>(endColumn)];
+      best = goal_outline::farPostFootAtEnd(outline, endColumn, innerColumn, reach);
     }
     if (best < 0 || best >= f.height - 1) continue;
     // Cut by the image edge, the post may lie beyond it: the outline must rise again from the
@@ -547,8 +610,6 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     if (atImageEdge &&
         (footColumn == endColumn || static_cast<float>(best - bottomRow_[static_cast<std::size_t>(endColumn)]) < drop))
       continue;
-    const int reach = std::max(3, static_cast<int>(std::lround(4.0F * f.scale)));
-    if (!f.vertical(footColumn, best + 1, best + reach, SymbolicColor::Green)) continue;
     // Where the blob ends beside the post, a robot standing in front of the goal may end it:
     // above the foot no uniform colour may lie just outside (white would catch field lines).
     const int probeRow = best - std::max(2, (best - g.y0) / 3);
@@ -559,37 +620,7 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     if (occluded) continue;
     // The post is the outer side of the plateau at the foot; its foot meets the ground there.
     const float px = left ? static_cast<float>(footColumn) - 0.5F : static_cast<float>(footColumn) + 0.5F;
-    Vec2 foot;
-    if (!f.camera.intersectPlane(px, static_cast<float>(best) + 0.5F, 0.0F, foot)) continue;
-    DetectedObject o;
-    o.kind = side.kind;
-    o.id = static_cast<std::uint8_t>(goal);
-    o.colors = {g.color, SymbolicColor::None};
-    o.x = footColumn;
-    o.y = g.y0;
-    o.w = 1;
-    o.h = best - g.y0 + 1;
-    o.distanceMm = std::hypot(foot.x, foot.y);
-    o.bearing = std::atan2(foot.y, foot.x);
-    // One row of foot error at this range (ground projection), at least 5 %.
-    Vec2 nearer;
-    const float rowError = f.camera.intersectPlane(px, static_cast<float>(best) + 1.5F, 0.0F, nearer)
-                               ? std::abs(o.distanceMm - std::hypot(nearer.x, nearer.y))
-                               : 0.2F * o.distanceMm;
-    o.distanceSigmaMm = std::max(rowError, 0.05F * o.distanceMm);
-    // Lower than a goal's: about one post in twenty is something else (a robot's edge before it).
-    o.confidence = atImageEdge ? 0.4F : 0.5F;
-    o.centerPx = {px, static_cast<float>(best) + 0.5F};
-    out.objects.push_back(o);
-    Landmark l;
-    l.type = left ? LandmarkType::GoalPostLeft : LandmarkType::GoalPostRight;
-    l.id = o.id;
-    l.bearing = o.bearing;
-    l.distanceMm = o.distanceMm;
-    l.bearingSigma = 1.5F / f.camera.fx();
-    l.distanceSigmaMm = o.distanceSigmaMm;
-    l.confidence = o.confidence;
-    out.landmarks.landmarks.push_back(l);
+    report(side.kind, footColumn, best, px, atImageEdge);
   }
 }
 
@@ -690,6 +721,7 @@ void applyField(const FieldModel& field, RecognitionParameters& p) {
   p.goalCount = field.goals.size();
   for (std::size_t i = 0; i < field.goals.size(); ++i) p.goals[i].color = field.goals[i].colour;
   p.goalHeightMm = field.goals[0].height;
+  p.goalDepthMm = field.goals[0].depth;
   p.beaconBandHeightMm = field.beaconBandHeight;
   p.beaconWhiteHeightMm = field.beaconWhiteHeight;
   p.beaconRadiusMm = field.beaconRadius;

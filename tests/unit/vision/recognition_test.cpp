@@ -471,6 +471,68 @@ TEST(GoalPost, AtASlantTheVisiblePostIsFoundAndTheOtherNot) {
   }
 }
 
+// The camera panned by `pan` (level, tilted 0.15 rad down), with a goal's mouth `d` ahead and
+// centred `y` to the left: a robot beside the goal, looking along its side wall.
+void drawPannedGoal(Scene& s, float d, float y, float pan) {
+  s.camera = CameraModel{CameraIntrinsics{}, cameraPoseFromAngles(250.0F, 0.15F, pan)};
+  s.image = TestImage{208, 160, SymbolicColor::None};
+  s.carpet();
+  drawGoalBoxes(s, d, y, SymbolicColor::Yellow);
+  s.run();
+}
+
+TEST(GoalPost, FromOutsideASideWallTheNearPostIsNamedByThatWall) {
+  // Beside the goal, outside its right wall (the robot of localisation seed 50): the near post
+  // stands inside the blob, the wall's outer face running from it to the back corner (8 degrees
+  // further right), the mouth on its other side. The far post is out of view. The centroid alone
+  // would name the near post by the half it falls in, and take the corner for the other post.
+  for (const float mirror : {1.0F, -1.0F})
+    for (const float pan : {0.35F, 0.5F}) {
+      Scene s;
+      drawPannedGoal(s, 950.0F, mirror * 1252.0F, mirror * pan);
+      const LandmarkType nearType = mirror > 0 ? LandmarkType::GoalPostRight : LandmarkType::GoalPostLeft;
+      const LandmarkType farType = mirror > 0 ? LandmarkType::GoalPostLeft : LandmarkType::GoalPostRight;
+      const Landmark* nearPost = landmarkOf(s.result, nearType);
+      ASSERT_NE(nearPost, nullptr) << mirror << " " << pan;
+      EXPECT_NEAR(nearPost->bearing, std::atan2(mirror * 852.0F, 950.0F), 0.015F) << mirror << " " << pan;
+      EXPECT_NEAR(nearPost->distanceMm, std::hypot(950.0F, 852.0F), 0.05F * 1276.0F) << mirror << " " << pan;
+      EXPECT_EQ(landmarkOf(s.result, farType), nullptr) << mirror << " " << pan;
+    }
+}
+
+TEST(GoalPost, ABackCornerIsNotAPost) {
+  // The same, panned so far that the near post is beyond the image edge: only the wall's outer
+  // face shows, receding to the back corner, which no slant makes a far post.
+  for (const float mirror : {1.0F, -1.0F}) {
+    Scene s;
+    drawPannedGoal(s, 950.0F, mirror * 1252.0F, mirror * 0.2F);
+    ASSERT_NE(landmarkOf(s.result, LandmarkType::GoalCenter), nullptr) << mirror;
+    EXPECT_EQ(landmarkOf(s.result, LandmarkType::GoalPostLeft), nullptr) << mirror;
+    EXPECT_EQ(landmarkOf(s.result, LandmarkType::GoalPostRight), nullptr) << mirror;
+  }
+}
+
+TEST(GoalPost, BothPostsFromOutsideASideWall) {
+  // Outside the right wall with the whole goal in view: the near post with its outer face, and
+  // the far post at the blob's end beyond the mouth, its foot below a ragged end column.
+  for (const float mirror : {1.0F, -1.0F})
+    for (const float y : {1252.0F, 900.0F, 600.0F}) {
+      Scene s;
+      drawPannedGoal(s, 950.0F, mirror * y, mirror * 0.65F);
+      const Landmark* left = landmarkOf(s.result, LandmarkType::GoalPostLeft);
+      const Landmark* right = landmarkOf(s.result, LandmarkType::GoalPostRight);
+      ASSERT_NE(left, nullptr) << mirror << " " << y;
+      ASSERT_NE(right, nullptr) << mirror << " " << y;
+      const float leftY = mirror > 0 ? y + 400.0F : -y + 400.0F;
+      const float rightY = mirror > 0 ? y - 400.0F : -y - 400.0F;
+      EXPECT_NEAR(left->bearing, std::atan2(leftY, 950.0F), 0.02F) << mirror << " " << y;
+      EXPECT_NEAR(right->bearing, std::atan2(rightY, 950.0F), 0.02F) << mirror << " " << y;
+      EXPECT_NEAR(left->distanceMm, std::hypot(950.0F, leftY), 0.06F * std::hypot(950.0F, leftY)) << mirror << " " << y;
+      EXPECT_NEAR(right->distanceMm, std::hypot(950.0F, rightY), 0.06F * std::hypot(950.0F, rightY))
+          << mirror << " " << y;
+    }
+}
+
 TEST(GoalPost, APostBeyondTheImageEdgeIsNotReported) {
   Scene s;
   drawGoalBoxes(s, 1000.0F, 500.0F, SymbolicColor::Yellow);  // the left post is out of view

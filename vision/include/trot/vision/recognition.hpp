@@ -58,6 +58,7 @@ struct RecognitionParameters {
                                          GoalDefinition{SymbolicColor::Yellow}};
   std::size_t goalCount = 2;
   float goalHeightMm = 300.0F;
+  float goalDepthMm = 300.0F;  // a side wall's length on the ground, to tell its outer face
   float goalMinAreaPx = 40.0F;
   // Goal posts: the lowest point of the goal's bottom outline in its left and right half (the
   // front posts are the goal's nearest points), reported when it lies inside the image, at
