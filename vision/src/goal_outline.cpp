@@ -51,18 +51,20 @@ OuterFace outerFace(std::span<const std::int32_t> outline, int x0, int x1, bool 
   return {};
 }
 
-std::int32_t farPostFootAtEnd(std::span<const std::int32_t> outline, int end, int inner, int reachColumns) {
+int farPostFootAtEnd(std::span<const std::int32_t> outline, int end, int inner, int reachColumns) {
   const int inward = inner >= end ? 1 : -1;
   // The foot: the lowest row from the end inward, until the outline rises from it by more than a
   // row (the far wall's inner face, up to the back corner); ragged end columns above it are passed
   // over.
   std::int32_t foot = -1;
+  int footColumn = -1;
   for (int x = end; x != inner; x += inward) {
     const std::int32_t row = at(outline, x);
     if (row > foot) {
       foot = row;
+      footColumn = x;
     } else if (row < foot - 1) {
-      return foot;  // a low point
+      return footColumn;  // a low point
     }
   }
   // The outline never rises again: too flat to tell (far away, the back corner is within a row of
@@ -70,7 +72,7 @@ std::int32_t farPostFootAtEnd(std::span<const std::int32_t> outline, int end, in
   // the image edge is flat too, and tells nothing.
   const int span = (inner - end) * inward;
   if (span < 3 * reachColumns) return -1;
-  return foot - at(outline, end + inward * reachColumns) <= 1 ? foot : -1;
+  return foot - at(outline, end + inward * reachColumns) <= 1 ? footColumn : -1;
 }
 
 }  // namespace trot::vision::goal_outline

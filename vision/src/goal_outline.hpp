@@ -1,7 +1,9 @@
 #pragma once
 // The shape of a goal blob's bottom outline (per column, the lowest row of the blob): where the
 // goal's walls meet the ground. Lower rows are nearer, so the front posts, the goal's nearest
-// points, are its low points, and the back corners behind them are higher.
+// points, are its low points, and the back corners behind them are higher. The outline given here
+// is levelled (rows counted from a line parallel to the horizon), so that a rolled camera does not
+// tilt it.
 
 #include <cstdint>
 #include <span>
@@ -40,7 +42,7 @@ OuterFace outerFace(std::span<const std::int32_t> outline, int x0, int x1, bool 
 // the half is `inner`). It is a post where it is a low point, the far side wall's inner face rising
 // from it to the back corner, or where the half is too flat to tell; where the outline instead
 // recedes all the way from `inner` to the end, the end is a back corner, beyond a side wall's outer
-// face. Returns the foot row (passing over ragged end columns), or -1.
-std::int32_t farPostFootAtEnd(std::span<const std::int32_t> outline, int end, int inner, int reachColumns);
+// face. Returns the column holding the foot (passing over ragged end columns), or -1.
+int farPostFootAtEnd(std::span<const std::int32_t> outline, int end, int inner, int reachColumns);
 
 }  // namespace trot::vision::goal_outline

@@ -99,7 +99,7 @@ struct Recognizer::Frame {
 };
 
 Recognizer::Recognizer(const RecognitionParameters& parameters, std::size_t maxBlobs)
-    : parameters_(parameters), usedBlob_(maxBlobs, 0), bottomRow_(640, -1) {}
+    : parameters_(parameters), usedBlob_(maxBlobs, 0), bottomRow_(640, -1), levelRow_(640, -1) {}
 
 void Recognizer::recognize(const Segmenter& segments, const std::uint8_t* yuyv, const ColorTable& table,
                            const CameraModel& camera, VisionResult& out) {
@@ -508,7 +508,19 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     for (int x = r.x0; x <= r.x1; ++x)
       bottomRow_[static_cast<std::size_t>(x)] = std::max<std::int32_t>(bottomRow_[static_cast<std::size_t>(x)], r.y);
   }
-  const std::span<const std::int32_t> outline(bottomRow_);
+  // The shape is judged on the levelled outline: with the camera rolled (head panned while the
+  // neck is tilted), the ground line of a goal seen square on runs across the image at a slant.
+  const float horizonAtStart = f.camera.horizonRow(static_cast<float>(g.x0));
+  for (int x = g.x0; x <= g.x1; ++x) {
+    const auto i = static_cast<std::size_t>(x);
+    const float tilt =
+        std::isfinite(horizonAtStart) ? f.camera.horizonRow(static_cast<float>(x)) - horizonAtStart : 0.0F;
+    levelRow_[i] = bottomRow_[i] < 0 || !std::isfinite(tilt)
+                       ? bottomRow_[i]
+                       : bottomRow_[i] - static_cast<std::int32_t>(std::lround(tilt));
+  }
+  const std::span<const std::int32_t> outline(levelRow_);
+  const auto rowAt = [&](int column) { return bottomRow_[static_cast<std::size_t>(column)]; };
   const float drop = std::max(1.0F, p.goalPostMinDropPx * f.scale);
   const int reach = std::max(3, static_cast<int>(std::lround(4.0F * f.scale)));
 
@@ -570,17 +582,19 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     const float endPx = static_cast<float>(candidate.endColumn) + 0.5F * side;
     Vec2 post;
     Vec2 corner;
-    if (f.camera.intersectPlane(postPx, static_cast<float>(nearest.row) + 0.5F, 0.0F, post) &&
-        f.camera.intersectPlane(endPx, static_cast<float>(candidate.endRow) + 0.5F, 0.0F, corner) &&
+    const int postColumn = candidate.side > 0 ? nearest.first : nearest.last;
+    if (f.camera.intersectPlane(postPx, static_cast<float>(rowAt(postColumn)) + 0.5F, 0.0F, post) &&
+        f.camera.intersectPlane(endPx, static_cast<float>(rowAt(candidate.endColumn)) + 0.5F, 0.0F, corner) &&
         std::abs(std::hypot(corner.x - post.x, corner.y - post.y) - p.goalDepthMm) <= 0.5F * p.goalDepthMm)
       face = candidate.side;
   }
   if (face > 0) {
-    report(ObjectKind::GoalPostRight, nearest.first, nearest.row, static_cast<float>(nearest.first) - 0.5F, false);
+    report(ObjectKind::GoalPostRight, nearest.first, rowAt(nearest.first), static_cast<float>(nearest.first) - 0.5F,
+           false);
     sides[0].to = nearest.first - reach;  // the step to the mouth belongs to neither post
     sides[1].from = sides[1].to + 1;
   } else if (face < 0) {
-    report(ObjectKind::GoalPostLeft, nearest.last, nearest.row, static_cast<float>(nearest.last) + 0.5F, false);
+    report(ObjectKind::GoalPostLeft, nearest.last, rowAt(nearest.last), static_cast<float>(nearest.last) + 0.5F, false);
     sides[1].from = nearest.last + reach;
     sides[0].to = sides[0].from - 1;
   }
@@ -594,7 +608,7 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     const int endColumn = left ? g.x0 : g.x1;
     const bool atImageEdge = left ? g.touchesLeft : g.touchesRight;
     int footColumn = left ? lowest.first : lowest.last;
-    std::int32_t best = lowest.row;
+    int footRowColumn = footColumn;  // where the foot's row is read: the post's column but at a ragged end
     // Lowest where the half meets the other half: the goal is seen at a slant with its nearer
     // post out of view, and the outline falls all the way from the far end, whose column is the
     // far post if the outline rises from it towards the back corner.
@@ -602,13 +616,29 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     if ((left ? lowest.last : lowest.first) == innerColumn && footColumn != endColumn) {
       if (atImageEdge) continue;
       footColumn = endColumn;
-      best = goal_outline::farPostFootAtEnd(outline, endColumn, innerColumn, reach);
+      footRowColumn = goal_outline::farPostFootAtEnd(outline, endColumn, innerColumn, reach);
+      if (footRowColumn < 0) continue;
     }
+    // A low point with the blob running on beyond it is a post only with the mouth a step farther
+    // on its inner side (the post's outer face beyond it, cut by the image edge); else it is the
+    // back wall's nearest point, its post out of view or hidden. Ragged end columns do not count as
+    // the blob running on.
+    const int outwardRun = left ? lowest.first - g.x0 : g.x1 - lowest.last;
+    if (footColumn != endColumn && outwardRun >= reach) {
+      const int inward = left ? 1 : -1;
+      const int from = left ? lowest.last : lowest.first;
+      std::int32_t farthest = lowest.row;
+      for (int k = 1; k <= reach && from + inward * k >= g.x0 && from + inward * k <= g.x1; ++k)
+        farthest = std::min(farthest, outline[static_cast<std::size_t>(from + inward * k)]);
+      if (static_cast<float>(lowest.row - farthest) < drop) continue;
+    }
+    const std::int32_t best = rowAt(footRowColumn);
     if (best < 0 || best >= f.height - 1) continue;
     // Cut by the image edge, the post may lie beyond it: the outline must rise again from the
     // foot to the edge (the side wall behind the post) by `drop` rows.
     if (atImageEdge &&
-        (footColumn == endColumn || static_cast<float>(best - bottomRow_[static_cast<std::size_t>(endColumn)]) < drop))
+        (footColumn == endColumn || static_cast<float>(outline[static_cast<std::size_t>(footRowColumn)] -
+                                                       outline[static_cast<std::size_t>(endColumn)]) < drop))
       continue;
     // Where the blob ends beside the post, a robot standing in front of the goal may end it:
     // above the foot no uniform colour may lie just outside (white would catch field lines).
@@ -620,7 +650,7 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     if (occluded) continue;
     // The post is the outer side of the plateau at the foot; its foot meets the ground there.
     const float px = left ? static_cast<float>(footColumn) - 0.5F : static_cast<float>(footColumn) + 0.5F;
-    report(side.kind, footColumn, best, px, atImageEdge);
+    report(side.kind, footRowColumn, best, px, atImageEdge);
   }
 }
 

@@ -144,6 +144,7 @@ class Recognizer {
   RecognitionParameters parameters_;
   std::vector<std::uint8_t> usedBlob_;   // blobs taken by a beacon, so goals skip them
   std::vector<std::int32_t> bottomRow_;  // per column: lowest row of the goal blob (-1: none)
+  std::vector<std::int32_t> levelRow_;   // the same, counted from a line parallel to the horizon
 };
 
 }  // namespace trot::vision
