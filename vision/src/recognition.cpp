@@ -99,7 +99,7 @@ struct Recognizer::Frame {
 };
 
 Recognizer::Recognizer(const RecognitionParameters& parameters, std::size_t maxBlobs)
-    : parameters_(parameters), usedBlob_(maxBlobs, 0), bottomRow_(640, -1), levelRow_(640, -1) {}
+    : parameters_(parameters), usedBlob_(maxBlobs, 0), bottomOnBorder_(640, 0), bottomRow_(640, -1) {}
 
 void Recognizer::recognize(const Segmenter& segments, const std::uint8_t* yuyv, const ColorTable& table,
                            const CameraModel& camera, VisionResult& out) {
@@ -497,57 +497,120 @@ void Recognizer::findGoals(const Frame& f, VisionResult& out) {
 void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t blobIndex, const Blob& g,
                                VisionResult& out) {
   const RecognitionParameters& p = parameters_;
-  if (g.width() < 3 || static_cast<std::size_t>(g.x1) >= bottomRow_.size()) return;
-  // The goal's bottom outline: per column, the lowest row of the blob.
-  std::fill(bottomRow_.begin() + g.x0, bottomRow_.begin() + g.x1 + 1, -1);
+  if (g.width() < 3) return;
+  // The outline is taken in the image turned by the camera's roll (head panned while the neck is
+  // tilted), in which the horizon is level and a post's vertical edge upright: per column u, the
+  // lowest row v of the blob. Unrolled, u and v are the image's column and row (plus offsets).
+  const float horizonLeft = f.camera.horizonRow(0.0F);
+  const float horizonRight = f.camera.horizonRow(static_cast<float>(f.width - 1));
+  const float roll = std::isfinite(horizonLeft) && std::isfinite(horizonRight)
+                         ? std::atan2(horizonRight - horizonLeft, static_cast<float>(f.width - 1))
+                         : 0.0F;
+  const float cosRoll = std::cos(roll);
+  const float sinRoll = std::sin(roll);
+  const auto turnedU = [&](float x, float y) { return x * cosRoll + y * sinRoll; };
+  const auto turnedV = [&](float x, float y) { return y * cosRoll - x * sinRoll; };
+  float uLow = 1e9F, vLow = 1e9F;
+  for (const float x : {static_cast<float>(g.x0), static_cast<float>(g.x1)})
+    for (const float y : {static_cast<float>(g.y0), static_cast<float>(g.y1)}) {
+      uLow = std::min(uLow, turnedU(x, y));
+      vLow = std::min(vLow, turnedV(x, y));
+    }
+  const float uBase = std::floor(uLow);
+  const float vBase = std::floor(vLow);
+  const float uSpan =
+      std::ceil(turnedU(static_cast<float>(g.x1), static_cast<float>(roll > 0.0F ? g.y1 : g.y0))) - uBase;
+  if (!(uSpan >= 2.0F) || uSpan >= static_cast<float>(bottomRow_.size())) return;
+  const int columns = static_cast<int>(uSpan) + 1;
+  std::fill(bottomRow_.begin(), bottomRow_.begin() + columns, -1);
+  std::fill(bottomOnBorder_.begin(), bottomOnBorder_.begin() + columns, 0);
   const auto& runs = f.segments.runs();
   for (std::size_t i = static_cast<std::size_t>(g.firstRun); i < f.segments.runCount(); ++i) {
     const Run& r = runs[i];
     if (static_cast<std::int32_t>(r.y) > g.y1) break;
     if (r.blob != blobIndex) continue;
-    for (int x = r.x0; x <= r.x1; ++x)
-      bottomRow_[static_cast<std::size_t>(x)] = std::max<std::int32_t>(bottomRow_[static_cast<std::size_t>(x)], r.y);
+    const auto y = static_cast<float>(r.y);
+    for (int x = r.x0; x <= r.x1; ++x) {
+      const long u = std::lround(turnedU(static_cast<float>(x), y) - uBase);
+      if (u < 0 || u >= columns) continue;
+      const auto v = static_cast<std::int32_t>(std::lround(turnedV(static_cast<float>(x), y) - vBase));
+      const auto column = static_cast<std::size_t>(u);
+      if (v > bottomRow_[column]) {
+        bottomRow_[column] = v;
+        bottomOnBorder_[column] = x == 0 || x == f.width - 1 || static_cast<int>(r.y) + 1 >= f.height ? 1 : 0;
+      }
+    }
   }
-  // The shape is judged on the levelled outline: with the camera rolled (head panned while the
-  // neck is tilted), the ground line of a goal seen square on runs across the image at a slant.
-  const float horizonAtStart = f.camera.horizonRow(static_cast<float>(g.x0));
-  for (int x = g.x0; x <= g.x1; ++x) {
-    const auto i = static_cast<std::size_t>(x);
-    const float tilt =
-        std::isfinite(horizonAtStart) ? f.camera.horizonRow(static_cast<float>(x)) - horizonAtStart : 0.0F;
-    levelRow_[i] = bottomRow_[i] < 0 || !std::isfinite(tilt)
-                       ? bottomRow_[i]
-                       : bottomRow_[i] - static_cast<std::int32_t>(std::lround(tilt));
+  // Columns whose lowest pixel lies on the image border show no ground contact: the blob runs on
+  // beyond the border there (rolled, a side border cuts several columns at the outline's end).
+  int x0 = 0;
+  int x1 = columns - 1;
+  while (x0 < x1 && bottomRow_[static_cast<std::size_t>(x0)] < 0) ++x0;
+  while (x1 > x0 && bottomRow_[static_cast<std::size_t>(x1)] < 0) --x1;
+  bool leftCut = g.touchesLeft && roll == 0.0F;
+  bool rightCut = g.touchesRight && roll == 0.0F;
+  while (x0 < x1 &&
+         (bottomOnBorder_[static_cast<std::size_t>(x0)] != 0 || bottomRow_[static_cast<std::size_t>(x0)] < 0)) {
+    leftCut = true;
+    ++x0;
   }
-  const std::span<const std::int32_t> outline(levelRow_);
+  while (x1 > x0 &&
+         (bottomOnBorder_[static_cast<std::size_t>(x1)] != 0 || bottomRow_[static_cast<std::size_t>(x1)] < 0)) {
+    rightCut = true;
+    --x1;
+  }
+  if (x1 - x0 < 2) return;
+  const std::span<const std::int32_t> outline(bottomRow_);
   const auto rowAt = [&](int column) { return bottomRow_[static_cast<std::size_t>(column)]; };
+  // A point of the turned outline (column edge `u`, row edge `v`) in the image.
+  const auto toImage = [&](float u, float v) {
+    const float tu = u + uBase;
+    const float tv = v + vBase;
+    return Vec2{tu * cosRoll - tv * sinRoll, tu * sinRoll + tv * cosRoll};
+  };
   const float drop = std::max(1.0F, p.goalPostMinDropPx * f.scale);
   const int reach = std::max(3, static_cast<int>(std::lround(4.0F * f.scale)));
+  // Whether the outline's end at `column` lies on the image border: the blob may run on beyond
+  // it. Rolled, the top and bottom borders cut the outline's ends as well as the sides.
+  const auto onImageBorder = [&](int column, bool touchesSide) {
+    if (touchesSide) return true;
+    const Vec2 end = toImage(static_cast<float>(column), static_cast<float>(rowAt(column)));
+    return std::min(end.x, end.y) < 1.5F || end.x > static_cast<float>(f.width) - 2.5F ||
+           end.y > static_cast<float>(f.height) - 2.5F;
+  };
+  const bool leftEndOnBorder = onImageBorder(x0, leftCut);
+  const bool rightEndOnBorder = onImageBorder(x1, rightCut);
 
-  // Reports a post whose foot meets the ground at (`px`, `footRow`), if green lies below it.
-  const auto report = [&](ObjectKind kind, int footColumn, std::int32_t footRow, float px, bool atImageEdge) {
-    if (!f.vertical(footColumn, footRow + 1, footRow + reach, SymbolicColor::Green)) return;
+  // Reports a post whose foot meets the ground at (`u`, `footRow`) of the turned outline, if green
+  // lies below it; `column` is the outline's column holding the foot.
+  const auto report = [&](ObjectKind kind, int column, std::int32_t footRow, float u, bool atImageEdge) {
+    const Vec2 image = toImage(u, static_cast<float>(footRow) + 0.5F);
+    const Vec2 centre = toImage(static_cast<float>(column), static_cast<float>(footRow));
+    const int imageColumn = static_cast<int>(std::lround(centre.x));
+    const int imageRow = static_cast<int>(std::lround(centre.y));
+    if (imageColumn < 0 || imageColumn >= f.width || imageRow < 0 || imageRow >= f.height - 1) return;
+    if (!f.vertical(imageColumn, imageRow + 1, imageRow + reach, SymbolicColor::Green)) return;
     Vec2 foot;
-    if (!f.camera.intersectPlane(px, static_cast<float>(footRow) + 0.5F, 0.0F, foot)) return;
+    if (!f.camera.intersectPlane(image.x, image.y, 0.0F, foot)) return;
     DetectedObject o;
     o.kind = kind;
     o.id = static_cast<std::uint8_t>(goal);
     o.colors = {g.color, SymbolicColor::None};
-    o.x = footColumn;
+    o.x = imageColumn;
     o.y = g.y0;
     o.w = 1;
-    o.h = footRow - g.y0 + 1;
+    o.h = std::max(1, imageRow - g.y0 + 1);
     o.distanceMm = std::hypot(foot.x, foot.y);
     o.bearing = std::atan2(foot.y, foot.x);
     // One row of foot error at this range (ground projection), at least 5 %.
     Vec2 nearer;
-    const float rowError = f.camera.intersectPlane(px, static_cast<float>(footRow) + 1.5F, 0.0F, nearer)
+    const float rowError = f.camera.intersectPlane(image.x, image.y + 1.0F, 0.0F, nearer)
                                ? std::abs(o.distanceMm - std::hypot(nearer.x, nearer.y))
                                : 0.2F * o.distanceMm;
     o.distanceSigmaMm = std::max(rowError, 0.05F * o.distanceMm);
     // Lower than a goal's: about one post in twenty is something else (a robot's edge before it).
     o.confidence = atImageEdge ? 0.4F : 0.5F;
-    o.centerPx = {px, static_cast<float>(footRow) + 0.5F};
+    o.centerPx = {image.x, image.y};
     out.objects.push_back(o);
     Landmark l;
     l.type = kind == ObjectKind::GoalPostLeft ? LandmarkType::GoalPostLeft : LandmarkType::GoalPostRight;
@@ -564,37 +627,37 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
   // left post is the lowest point of the left half, the right post of the right half. The outline
   // must rise again towards the blob's end (else the post may lie beyond the image edge or behind
   // something), and green must lie below the foot.
-  const int split = static_cast<int>(std::lround(g.cx));
-  GoalModelSide sides[2] = {{g.x0, std::max(g.x0, split), ObjectKind::GoalPostLeft},
-                            {std::min(g.x1, split), g.x1, ObjectKind::GoalPostRight}};
+  const int split = std::clamp(static_cast<int>(std::lround(turnedU(g.cx, g.cy) - uBase)), x0, x1);
+  GoalModelSide sides[2] = {{x0, split, ObjectKind::GoalPostLeft}, {split, x1, ObjectKind::GoalPostRight}};
   // Seen from outside a side wall, the nearest point is the post on that wall's side, wherever the
   // centroid falls (the wall's outer face can outweigh the mouth); the post is the plateau's side
   // towards the mouth, and the other post lies beyond the mouth.
-  const goal_outline::Plateau nearest = goal_outline::lowestPlateau(outline, g.x0, g.x1);
+  const goal_outline::Plateau nearest = goal_outline::lowestPlateau(outline, x0, x1);
   const goal_outline::OuterFace candidate =
-      goal_outline::outerFace(outline, g.x0, g.x1, g.touchesLeft, g.touchesRight, nearest, drop, reach);
+      goal_outline::outerFace(outline, x0, x1, leftEndOnBorder, rightEndOnBorder, nearest, drop, reach);
   int face = 0;
   if (candidate.side != 0) {
     // The face is a side wall: from the post to the back corner it spans the goal's depth on the
     // ground (a post's inner face and the back wall beyond it would span more).
     const float side = static_cast<float>(candidate.side);
-    const float postPx = static_cast<float>(candidate.side > 0 ? nearest.first : nearest.last) - 0.5F * side;
-    const float endPx = static_cast<float>(candidate.endColumn) + 0.5F * side;
+    const int postColumn = candidate.side > 0 ? nearest.first : nearest.last;
+    const Vec2 postImage =
+        toImage(static_cast<float>(postColumn) - 0.5F * side, static_cast<float>(nearest.row) + 0.5F);
+    const Vec2 cornerImage =
+        toImage(static_cast<float>(candidate.endColumn) + 0.5F * side, static_cast<float>(candidate.endRow) + 0.5F);
     Vec2 post;
     Vec2 corner;
-    const int postColumn = candidate.side > 0 ? nearest.first : nearest.last;
-    if (f.camera.intersectPlane(postPx, static_cast<float>(rowAt(postColumn)) + 0.5F, 0.0F, post) &&
-        f.camera.intersectPlane(endPx, static_cast<float>(rowAt(candidate.endColumn)) + 0.5F, 0.0F, corner) &&
+    if (f.camera.intersectPlane(postImage.x, postImage.y, 0.0F, post) &&
+        f.camera.intersectPlane(cornerImage.x, cornerImage.y, 0.0F, corner) &&
         std::abs(std::hypot(corner.x - post.x, corner.y - post.y) - p.goalDepthMm) <= 0.5F * p.goalDepthMm)
       face = candidate.side;
   }
   if (face > 0) {
-    report(ObjectKind::GoalPostRight, nearest.first, rowAt(nearest.first), static_cast<float>(nearest.first) - 0.5F,
-           false);
+    report(ObjectKind::GoalPostRight, nearest.first, nearest.row, static_cast<float>(nearest.first) - 0.5F, false);
     sides[0].to = nearest.first - reach;  // the step to the mouth belongs to neither post
     sides[1].from = sides[1].to + 1;
   } else if (face < 0) {
-    report(ObjectKind::GoalPostLeft, nearest.last, rowAt(nearest.last), static_cast<float>(nearest.last) + 0.5F, false);
+    report(ObjectKind::GoalPostLeft, nearest.last, nearest.row, static_cast<float>(nearest.last) + 0.5F, false);
     sides[1].from = nearest.last + reach;
     sides[0].to = sides[0].from - 1;
   }
@@ -605,8 +668,8 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     if (lowest.row < 0) continue;
     // Where the blob ends on this side: the outline there must be higher than the foot, and the
     // blob must not run into the image edge (the post could be beyond it).
-    const int endColumn = left ? g.x0 : g.x1;
-    const bool atImageEdge = left ? g.touchesLeft : g.touchesRight;
+    const int endColumn = left ? x0 : x1;
+    const bool atImageEdge = left ? leftEndOnBorder : rightEndOnBorder;
     int footColumn = left ? lowest.first : lowest.last;
     int footRowColumn = footColumn;  // where the foot's row is read: the post's column but at a ragged end
     // Lowest where the half meets the other half: the goal is seen at a slant with its nearer
@@ -619,38 +682,40 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
       footRowColumn = goal_outline::farPostFootAtEnd(outline, endColumn, innerColumn, reach);
       if (footRowColumn < 0) continue;
     }
-    // A low point with the blob running on beyond it is a post only with the mouth a step farther
-    // on its inner side (the post's outer face beyond it, cut by the image edge); else it is the
-    // back wall's nearest point, its post out of view or hidden. Ragged end columns do not count as
-    // the blob running on.
-    const int outwardRun = left ? lowest.first - g.x0 : g.x1 - lowest.last;
-    if (footColumn != endColumn && outwardRun >= reach) {
+    // A low point with the blob running on beyond it is a post when the blob beyond is the post's
+    // own edge (off the image centre, a pitched camera leans vertical edges: it climbs at least a
+    // row per column to the blob's end), or with the mouth a step farther on its inner side (the
+    // post's outer face beyond it, cut by the image edge); else it is the back wall's nearest point,
+    // its post out of view or hidden. Ragged end columns do not count as the blob running on.
+    const int outwardRun = left ? lowest.first - x0 : x1 - lowest.last;
+    const bool postEdgeBeyond = lowest.row - rowAt(endColumn) >= outwardRun;
+    if (footColumn != endColumn && outwardRun >= reach && !postEdgeBeyond) {
       const int inward = left ? 1 : -1;
       const int from = left ? lowest.last : lowest.first;
       std::int32_t farthest = lowest.row;
-      for (int k = 1; k <= reach && from + inward * k >= g.x0 && from + inward * k <= g.x1; ++k)
-        farthest = std::min(farthest, outline[static_cast<std::size_t>(from + inward * k)]);
+      for (int k = 1; k <= reach && from + inward * k >= x0 && from + inward * k <= x1; ++k)
+        if (rowAt(from + inward * k) >= 0) farthest = std::min(farthest, rowAt(from + inward * k));
       if (static_cast<float>(lowest.row - farthest) < drop) continue;
     }
     const std::int32_t best = rowAt(footRowColumn);
-    if (best < 0 || best >= f.height - 1) continue;
+    if (best < 0) continue;
     // Cut by the image edge, the post may lie beyond it: the outline must rise again from the
     // foot to the edge (the side wall behind the post) by `drop` rows.
-    if (atImageEdge &&
-        (footColumn == endColumn || static_cast<float>(outline[static_cast<std::size_t>(footRowColumn)] -
-                                                       outline[static_cast<std::size_t>(endColumn)]) < drop))
-      continue;
+    if (atImageEdge && (footColumn == endColumn || static_cast<float>(best - rowAt(endColumn)) < drop)) continue;
     // Where the blob ends beside the post, a robot standing in front of the goal may end it:
     // above the foot no uniform colour may lie just outside (white would catch field lines).
-    const int probeRow = best - std::max(2, (best - g.y0) / 3);
+    const Vec2 footImage = toImage(static_cast<float>(footColumn), static_cast<float>(best));
+    const int footImageRow = static_cast<int>(std::lround(footImage.y));
+    const int probeRow = footImageRow - std::max(2, (footImageRow - g.y0) / 3);
+    const int blobEnd = left ? g.x0 : g.x1;
     const int outward = left ? -1 : 1;
     bool occluded = false;
     for (const SymbolicColor c : {SymbolicColor::Red, SymbolicColor::DarkBlue})
-      occluded = occluded || f.horizontal(probeRow, endColumn + outward, endColumn + outward * reach, c);
+      occluded = occluded || f.horizontal(probeRow, blobEnd + outward, blobEnd + outward * reach, c);
     if (occluded) continue;
     // The post is the outer side of the plateau at the foot; its foot meets the ground there.
-    const float px = left ? static_cast<float>(footColumn) - 0.5F : static_cast<float>(footColumn) + 0.5F;
-    report(side.kind, footRowColumn, best, px, atImageEdge);
+    const float u = left ? static_cast<float>(footColumn) - 0.5F : static_cast<float>(footColumn) + 0.5F;
+    report(side.kind, footRowColumn, best, u, atImageEdge);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
@@ -531,6 +532,71 @@ TEST(GoalPost, BothPostsFromOutsideASideWall) {
       EXPECT_NEAR(right->distanceMm, std::hypot(950.0F, rightY), 0.06F * std::hypot(950.0F, rightY))
           << mirror << " " << y;
     }
+}
+
+// A robot turned by `yaw`, its neck tilted down by `neckTilt` and its head panned by `pan` after
+// it, so that the camera is rolled; a goal's mouth `d` ahead, centred `y` to the left.
+void drawGoalFromRolledCamera(Scene& s, float d, float y, float yaw, float neckTilt, float pan) {
+  const Eigen::Matrix3f r =
+      (Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()) * Eigen::AngleAxisf(neckTilt, Eigen::Vector3f::UnitY()) *
+       Eigen::AngleAxisf(pan, Eigen::Vector3f::UnitZ()))
+          .toRotationMatrix();
+  CameraPose pose = cameraPoseFromAngles(250.0F, 0.0F, 0.0F);
+  for (int row = 0; row < 3; ++row)
+    for (int c = 0; c < 3; ++c) pose.rotation[static_cast<std::size_t>(row * 3 + c)] = r(row, c);
+  s.camera = CameraModel{CameraIntrinsics{}, pose};
+  s.image = TestImage{208, 160, SymbolicColor::None};
+  for (int row = 0; row < s.image.height; ++row)
+    for (int col = 0; col < s.image.width; ++col) {
+      Vec2 ground;
+      if (s.camera.intersectPlane(static_cast<float>(col), static_cast<float>(row), 0.0F, ground))
+        s.image.set(col, row, SymbolicColor::Green);
+    }
+  drawGoalBoxes(s, d, y, SymbolicColor::Yellow);
+  s.run();
+}
+
+TEST(GoalPost, UnderRollThePostAtTheBlobsEndIsFoundAndTheCutEndIsNot) {
+  // Localisation seed 8: the robot outside the goal's left wall, head panned far right with the
+  // neck tilted, the left post beyond the image's left border. Rolled, that border cuts the goal's
+  // outline over several columns, and the right post's edge leans; the outline is taken in the
+  // image turned by the roll (an image-row outline with the step rule lost this post).
+  for (const float pan : {-1.05F, -1.25F, -1.35F}) {
+    Scene s;
+    drawGoalFromRolledCamera(s, 1642.0F, -540.0F, 0.38F, 0.4F, pan);
+    const Landmark* right = landmarkOf(s.result, LandmarkType::GoalPostRight);
+    ASSERT_NE(right, nullptr) << pan;
+    EXPECT_NEAR(right->bearing, std::atan2(-940.0F, 1642.0F), 0.015F) << pan;
+    EXPECT_NEAR(right->distanceMm, std::hypot(1642.0F, 940.0F), 0.05F * 1892.0F) << pan;
+    EXPECT_EQ(landmarkOf(s.result, LandmarkType::GoalPostLeft), nullptr) << pan;
+  }
+}
+
+TEST(GoalPost, UnderRollNoPostIsReportedElsewhere) {
+  // Goals ahead, the head panned across them with the neck tilted 0.5 rad (the body turned so that
+  // the camera looks about at the goal): every post reported is within 3 degrees of a true post of
+  // its name, and most views report one. The code before the outline was turned by the roll
+  // reported 34 posts off by more than that in these 225 views (the back wall's nearest point, or
+  // the outline's end where the image border cuts it).
+  int views = 0;
+  int withPost = 0;
+  for (const float d : {1800.0F, 2400.0F, 3000.0F})
+    for (const float y : {-300.0F, 0.0F, 300.0F})
+      for (int k = -12; k <= 12; ++k) {
+        const float pan = 0.1F * static_cast<float>(k);
+        Scene s;
+        drawGoalFromRolledCamera(s, d, y, -pan, 0.5F, pan);
+        bool any = false;
+        for (const Landmark& l : s.result.landmarks.landmarks) {
+          if (l.type == LandmarkType::GoalCenter) continue;
+          const float truth = std::atan2(y + (l.type == LandmarkType::GoalPostLeft ? 400.0F : -400.0F), d);
+          EXPECT_NEAR(l.bearing, truth, 0.05F) << d << " " << y << " " << pan;
+          any = true;
+        }
+        ++views;
+        withPost += any ? 1 : 0;
+      }
+  EXPECT_GE(withPost, views * 8 / 10);
 }
 
 TEST(GoalPost, APostBeyondTheImageEdgeIsNotReported) {

@@ -143,8 +143,10 @@ class Recognizer {
 
   RecognitionParameters parameters_;
   std::vector<std::uint8_t> usedBlob_;   // blobs taken by a beacon, so goals skip them
-  std::vector<std::int32_t> bottomRow_;  // per column: lowest row of the goal blob (-1: none)
-  std::vector<std::int32_t> levelRow_;   // the same, counted from a line parallel to the horizon
+  // The goal blob's outline in the image turned by the camera's roll: per column, its lowest row
+  // (-1: none), and whether that pixel lies on the image border.
+  std::vector<std::uint8_t> bottomOnBorder_;
+  std::vector<std::int32_t> bottomRow_;
 };
 
 }  // namespace trot::vision
