@@ -529,20 +529,40 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     const Run& r = runs[i];
     if (static_cast<std::int32_t>(r.y) > g.y1) break;
     if (r.blob != blobIndex) continue;
-    const auto y = static_cast<float>(r.y);
-    for (int x = r.x0; x <= r.x1; ++x) {
-      const long u = std::lround(turnedU(static_cast<float>(x), y) - uBase);
-      if (u < 0 || u >= columns) continue;
-      const auto v = static_cast<std::int32_t>(std::lround(turnedV(static_cast<float>(x), y) - vBase));
-      const auto column = static_cast<std::size_t>(u);
-      if (v > bottomRow_[column]) {
-        bottomRow_[column] = v;
-        bottomOnBorder_[column] = x == 0 || x == f.width - 1 || static_cast<int>(r.y) + 1 >= f.height ? 1 : 0;
+    const int y = static_cast<int>(r.y);
+    if (roll == 0.0F) {  // the image's own columns and rows (uBase = x0, vBase = y0)
+      for (int x = r.x0; x <= r.x1; ++x) {
+        std::int32_t& lowest = bottomRow_[static_cast<std::size_t>(x - g.x0)];
+        lowest = std::max(lowest, y - g.y0);
       }
+      continue;
+    }
+    // Rounded half away from zero, as std::lround, without its call: exact in double, and values
+    // at or below -0.5 hold no column or row.
+    const auto rounded = [](float value) { return static_cast<int>(static_cast<double>(value) + 0.5); };
+    for (int x = r.x0; x <= r.x1; ++x) {
+      const float u = turnedU(static_cast<float>(x), static_cast<float>(y)) - uBase;
+      const float v = turnedV(static_cast<float>(x), static_cast<float>(y)) - vBase;
+      if (u <= -0.5F || v <= -0.5F) continue;
+      const int column = rounded(u);
+      if (column >= columns) continue;
+      const auto c = static_cast<std::size_t>(column);
+      const int row = rounded(v);
+      if (row <= bottomRow_[c]) continue;
+      bottomRow_[c] = row;
+      bottomOnBorder_[c] = x == 0 || x == f.width - 1 || y + 1 >= f.height ? 1 : 0;
     }
   }
   // Columns whose lowest pixel lies on the image border show no ground contact: the blob runs on
   // beyond the border there (rolled, a side border cuts several columns at the outline's end).
+  if (roll == 0.0F)
+    for (int u = 0; u < columns; ++u) {
+      const int x = u + g.x0;
+      const std::int32_t row = bottomRow_[static_cast<std::size_t>(u)];
+      const int y = row + g.y0;
+      bottomOnBorder_[static_cast<std::size_t>(u)] =
+          row >= 0 && (x == 0 || x == f.width - 1 || y + 1 >= f.height) ? 1 : 0;
+    }
   int x0 = 0;
   int x1 = columns - 1;
   while (x0 < x1 && bottomRow_[static_cast<std::size_t>(x0)] < 0) ++x0;
