@@ -537,9 +537,12 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
       }
       continue;
     }
-    // Rounded half away from zero, as std::lround, without its call: exact in double, and values
-    // at or below -0.5 hold no column or row.
-    const auto rounded = [](float value) { return static_cast<int>(static_cast<double>(value) + 0.5); };
+    // Rounded half away from zero, as std::lround, without its call (per pixel, it made the
+    // pipeline benchmark 1.4-2x slower): a float plus 0.5 is exact in double, and only values
+    // above -0.5 come here, so truncating floors.
+    const auto rounded = [](float value) {
+      return static_cast<int>(static_cast<double>(value) + 0.5);  // NOLINT(bugprone-incorrect-roundings)
+    };
     for (int x = r.x0; x <= r.x1; ++x) {
       const float u = turnedU(static_cast<float>(x), static_cast<float>(y)) - uBase;
       const float v = turnedV(static_cast<float>(x), static_cast<float>(y)) - vBase;
