@@ -2,8 +2,7 @@
 // The shape of a goal blob's bottom outline (per column, the lowest row of the blob): where the
 // goal's walls meet the ground. Lower rows are nearer, so the front posts, the goal's nearest
 // points, are its low points, and the back corners behind them are higher. The outline given here
-// is levelled (rows counted from a line parallel to the horizon), so that a rolled camera does not
-// tilt it.
+// is taken in the image turned by the camera's roll, so that a rolled camera does not tilt it.
 
 #include <cstdint>
 #include <span>
