@@ -21,6 +21,17 @@ Plateau lowestPlateau(std::span<const std::int32_t> outline, int from, int to) {
   return p;
 }
 
+bool stepBeyond(std::span<const std::int32_t> outline, int from, int direction, int x0, int x1, std::int32_t row,
+                float minStepRows, int reachColumns) {
+  std::int32_t farthest = row;
+  for (int k = 1; k <= reachColumns; ++k) {
+    const int x = from + direction * k;
+    if (x < x0 || x > x1) break;
+    if (at(outline, x) >= 0) farthest = std::min(farthest, at(outline, x));
+  }
+  return static_cast<float>(row - farthest) >= minStepRows;
+}
+
 OuterFace outerFace(std::span<const std::int32_t> outline, int x0, int x1, bool touchesLeft, bool touchesRight,
                     const Plateau& nearest, float minStepRows, int reachColumns) {
   // A nearest point at the blob's end is a post seen from in front, or cut by the image edge.
@@ -36,13 +47,9 @@ OuterFace outerFace(std::span<const std::int32_t> outline, int x0, int x1, bool 
       receding = at(outline, x + side) <= at(outline, x) + 1 && at(outline, x + side) >= 0;
     if (!receding || static_cast<float>(nearest.row - at(outline, end)) < minStepRows) continue;
     // Beyond the post on the other side, the mouth: the back wall, a step farther within reach.
-    const int mouthStart = side > 0 ? nearest.first - 1 : nearest.last + 1;
-    const int mouthEnd =
-        side > 0 ? std::max(x0, nearest.first - reachColumns) : std::min(x1, nearest.last + reachColumns);
-    std::int32_t farthest = nearest.row;
-    for (int x = mouthStart; x != mouthEnd - side; x -= side)
-      if (at(outline, x) >= 0) farthest = std::min(farthest, at(outline, x));
-    if (static_cast<float>(nearest.row - farthest) < minStepRows) continue;
+    if (!stepBeyond(outline, side > 0 ? nearest.first : nearest.last, -side, x0, x1, nearest.row, minStepRows,
+                    reachColumns))
+      continue;
     OuterFace face{side, end, at(outline, end)};
     for (int k = 1; k < reachColumns && end - side * k != start; ++k)
       if (at(outline, end - side * k) > face.endRow) face = {side, end - side * k, at(outline, end - side * k)};

@@ -19,6 +19,12 @@ struct Plateau {
 // The first lowest run of equal rows over columns [from, to]; `outline` is indexed by column.
 Plateau lowestPlateau(std::span<const std::int32_t> outline, int from, int to);
 
+// Whether the outline, within `reachColumns` columns of `from` going `direction` (+1 right, -1
+// left; columns [x0, x1] only), rises by at least `minStepRows` above `row`: a step to something
+// farther, such as the goal's mouth beside a post.
+bool stepBeyond(std::span<const std::int32_t> outline, int from, int direction, int x0, int x1, std::int32_t row,
+                float minStepRows, int reachColumns);
+
 // Seen from beside the goal, outside one of its side walls, the nearer post stands inside the
 // blob: that wall's outer face runs from the post to the blob's end (the back corner), its foot
 // receding, and on the post's other side the goal's mouth shows the back wall, a step farther

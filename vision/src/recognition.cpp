@@ -510,16 +510,16 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
   const float sinRoll = std::sin(roll);
   const auto turnedU = [&](float x, float y) { return x * cosRoll + y * sinRoll; };
   const auto turnedV = [&](float x, float y) { return y * cosRoll - x * sinRoll; };
-  float uLow = 1e9F, vLow = 1e9F;
+  float uLow = 1e9F, uHigh = -1e9F, vLow = 1e9F;
   for (const float x : {static_cast<float>(g.x0), static_cast<float>(g.x1)})
     for (const float y : {static_cast<float>(g.y0), static_cast<float>(g.y1)}) {
       uLow = std::min(uLow, turnedU(x, y));
+      uHigh = std::max(uHigh, turnedU(x, y));
       vLow = std::min(vLow, turnedV(x, y));
     }
   const float uBase = std::floor(uLow);
   const float vBase = std::floor(vLow);
-  const float uSpan =
-      std::ceil(turnedU(static_cast<float>(g.x1), static_cast<float>(roll > 0.0F ? g.y1 : g.y0))) - uBase;
+  const float uSpan = std::ceil(uHigh) - uBase;
   if (!(uSpan >= 2.0F) || uSpan >= static_cast<float>(bottomRow_.size())) return;
   const int columns = static_cast<int>(uSpan) + 1;
   std::fill(bottomRow_.begin(), bottomRow_.begin() + columns, -1);
@@ -570,8 +570,8 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
   int x1 = columns - 1;
   while (x0 < x1 && bottomRow_[static_cast<std::size_t>(x0)] < 0) ++x0;
   while (x1 > x0 && bottomRow_[static_cast<std::size_t>(x1)] < 0) --x1;
-  bool leftCut = g.touchesLeft && roll == 0.0F;
-  bool rightCut = g.touchesRight && roll == 0.0F;
+  bool leftCut = false;
+  bool rightCut = false;
   while (x0 < x1 &&
          (bottomOnBorder_[static_cast<std::size_t>(x0)] != 0 || bottomRow_[static_cast<std::size_t>(x0)] < 0)) {
     leftCut = true;
@@ -712,14 +712,10 @@ void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t bl
     // its post out of view or hidden. Ragged end columns do not count as the blob running on.
     const int outwardRun = left ? lowest.first - x0 : x1 - lowest.last;
     const bool postEdgeBeyond = lowest.row - rowAt(endColumn) >= outwardRun;
-    if (footColumn != endColumn && outwardRun >= reach && !postEdgeBeyond) {
-      const int inward = left ? 1 : -1;
-      const int from = left ? lowest.last : lowest.first;
-      std::int32_t farthest = lowest.row;
-      for (int k = 1; k <= reach && from + inward * k >= x0 && from + inward * k <= x1; ++k)
-        if (rowAt(from + inward * k) >= 0) farthest = std::min(farthest, rowAt(from + inward * k));
-      if (static_cast<float>(lowest.row - farthest) < drop) continue;
-    }
+    if (footColumn != endColumn && outwardRun >= reach && !postEdgeBeyond &&
+        !goal_outline::stepBeyond(outline, left ? lowest.last : lowest.first, left ? 1 : -1, x0, x1, lowest.row, drop,
+                                  reach))
+      continue;
     const std::int32_t best = rowAt(footRowColumn);
     if (best < 0) continue;
     // Cut by the image edge, the post may lie beyond it: the outline must rise again from the
