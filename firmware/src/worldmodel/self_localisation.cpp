@@ -214,8 +214,13 @@ bool SelfLocalisation::toObservation(const Landmark& l, std::uint32_t postPairs,
       l.distanceMm > params_.maxDistanceMm)
     return false;
   out.bearing = l.bearing;
-  out.bearingSigma =
-      std::isfinite(l.bearingSigma) ? std::max(l.bearingSigma, params_.bearingSigma) : params_.bearingSigma;
+  // Vision's bearings of beacons and posts are good to 0.3 deg and 1.0 deg (p90 over the
+  // experiment's runs); a goal centre seen in part is off by far more.
+  const bool post = l.type == LandmarkType::GoalPostLeft || l.type == LandmarkType::GoalPostRight;
+  const float leastSigma = l.type == LandmarkType::Beacon ? params_.beaconBearingSigma
+                           : post                         ? params_.postBearingSigma
+                                                          : params_.bearingSigma;
+  out.bearingSigma = std::isfinite(l.bearingSigma) ? std::max(l.bearingSigma, leastSigma) : leastSigma;
   out.distance = 0.0F;
   out.distanceSigma = 0.0F;
   float sigmaFraction = params_.distanceSigmaFraction;

@@ -116,6 +116,9 @@ class SelfLocator final : public Module {
     p.resetFitThreshold = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_threshold"));
     p.resetFitSmoothing = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_smoothing"));
     p.goalWidthSigma = static_cast<float>(env.config.getDouble("worldmodel.goal_width_sigma"));
+    p.bearingSigma = static_cast<float>(env.config.getDouble("worldmodel.bearing_sigma"));
+    p.beaconBearingSigma = static_cast<float>(env.config.getDouble("worldmodel.beacon_bearing_sigma"));
+    p.postBearingSigma = static_cast<float>(env.config.getDouble("worldmodel.post_bearing_sigma"));
     p.beaconDistanceSigmaFraction = static_cast<float>(env.config.getDouble("worldmodel.beacon_distance_sigma"));
     p.goalDistanceSigmaFraction = static_cast<float>(env.config.getDouble("worldmodel.goal_distance_sigma"));
     p.postResetRangeMm = static_cast<float>(env.config.getDouble("worldmodel.post_reset_range_mm"));

@@ -22,6 +22,13 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "weight of each update in the averaged fit that the reset threshold looks at (1: the frame's own fit)");
   s.addDouble("worldmodel.goal_width_sigma", 0.5, 0.0, 2.0,
               "a goal centre's bearing sigma grows by this share of the goal's angular half-width (0: off)");
+  s.addDouble("worldmodel.bearing_sigma", 0.08, 0.001, 1.0,
+              "least sigma of a goal centre's bearing from vision, and of the ball's set against the team's ball, rad "
+              "(vision's own counts when larger)");
+  s.addDouble("worldmodel.post_bearing_sigma", 0.03, 0.001, 1.0,
+              "least sigma of a goal post's bearing from vision, rad (vision's own counts when larger)");
+  s.addDouble("worldmodel.beacon_bearing_sigma", 0.03, 0.001, 1.0,
+              "least sigma of a beacon's bearing from vision, rad (vision's own counts when larger)");
   s.addDouble(
       "worldmodel.beacon_distance_sigma", 0.05, 0.0, 2.0,
       "least sigma of a beacon's distance from vision, as a share of it (vision's own sigma counts when larger)");
@@ -46,7 +53,7 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "share of the particles reset from single observations that are drawn near the estimate (a push puts "
               "the odometry off locally; 0: all anywhere the observation allows)");
   s.addDouble("worldmodel.local_reset_mm", 500.0, 10.0, 5000.0, "how near the estimate those are drawn, mm");
-  s.addInt("worldmodel.global_reset_delay", 50, 0, 1000,
+  s.addInt("worldmodel.global_reset_delay", 25, 0, 1000,
            "updates without a trusted estimate (worldmodel.trusted_confidence, worldmodel.trust_updates) before "
            "resets may draw poses far from it (until then all resets are local; 0: global resets at once)");
   s.addBool("worldmodel.global_reset_delay_pairs", true,

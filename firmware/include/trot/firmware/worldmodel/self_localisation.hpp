@@ -26,6 +26,11 @@ struct LocalisationParams {
   float rotNoisePerMm = 0.0004F;   // rad per mm travelled
   // Observation noise used when a percept gives none (or less).
   float bearingSigma = 0.08F;           // rad
+  // Beacons and posts: vision's bearings are off by 0.3 and 1.0 deg (p90, `trot experiment
+  // localization`); at 0.08 rad, as goal centres, a pose a few hundred millimetres off fitted far
+  // beacons and goals as well as the truth (README, "Bearings as vision measures them").
+  float beaconBearingSigma = 0.03F;     // rad, the least for a beacon's bearing
+  float postBearingSigma = 0.03F;       // rad, the least for a goal post's bearing
   float distanceSigmaFraction = 0.15F;  // of the distance (the ball's, for setBallReference)
   // A beacon's distance: at least this share of it as its sigma (vision's own, when larger). Vision
   // measures it to 1-2 % (median) from the bands' centroids; the floor was 0.15 while it read 3-7 %
@@ -85,7 +90,7 @@ struct LocalisationParams {
   // took the estimate metres away for seconds (README). 0: off (global resets at once, as before).
   // Trusted: confidence at least trustedConfidence for more than trustUpdates updates in a row (a
   // wrong cluster after a kidnap reaches the confidence now and then, but not for long).
-  int globalResetDelay = 50;
+  int globalResetDelay = 25;  // was 50; 25 with the tighter bearings (README)
   float trustedConfidence = 0.6F;
   int trustUpdates = 25;
   bool delayPairResets = true;  // false: landmark-pair poses far from the estimate are drawn at once
