@@ -847,6 +847,76 @@ TEST(SelfLocalisation, GoalCentreDistanceAllowsForTheGoalsDepth) {
   EXPECT_LT(truthShare(0.0F), 0.05);
 }
 
+// Percepts as vision measures them in `trot experiment localization`: beacons' bearings off by
+// 0.1 deg (median; 0.3 deg p90) and their distances by 1-2 %, posts' bearings by 0.3 deg (1.0 p90),
+// goal centres' by 1.4 deg; landmarks within +-30 deg of the camera's axis (the head scans it).
+LandmarkPercepts perceiveLikeVision(const Pose2& truth, float cameraPan, Rng& rng) {
+  LandmarkPercepts out;
+  auto inView = [&](float bearing) { return std::fabs(wrapAngle(bearing - cameraPan)) < 0.52F; };
+  for (std::uint8_t i = 0; i < field().beacons.size(); ++i) {
+    const Vec2 t = field().beacons[i].position;
+    const float b = expectedBearing(truth, t);
+    if (!inView(b)) continue;
+    const float d = expectedDistance(truth, t);
+    out.landmarks.push_back({LandmarkType::Beacon, i, b + rng.normalf(0.0F, 0.003F),
+                             d * (1.0F + rng.normalf(0.0F, 0.02F)), 0.01F, 0.02F * d, 0.9F});
+  }
+  for (std::uint8_t g = 0; g < 2; ++g) {
+    const GoalModel& goal = field().goals[g];
+    const Vec2 targets[] = {goal.center(), goal.leftPost(), goal.rightPost()};
+    const LandmarkType types[] = {LandmarkType::GoalCenter, LandmarkType::GoalPostLeft, LandmarkType::GoalPostRight};
+    const float noise[] = {0.025F, 0.006F, 0.006F};
+    for (int k = 0; k < 3; ++k) {
+      const float b = expectedBearing(truth, targets[k]);
+      if (!inView(b)) continue;
+      out.landmarks.push_back({types[k], g, b + rng.normalf(0.0F, noise[k]), 0.0F, 0.01F, 0.0F, 0.9F});
+    }
+  }
+  return out;
+}
+
+// With such percepts, the floors of the bearings' sigmas decide how fast a kidnap is found: poses
+// drawn from a landmark face it within the floor, and pair poses are kept only when every bearing
+// fits within it. The robot stands and its camera scans.
+TEST(SelfLocalisation, BearingsWeighedAtVisionsAccuracyFindAKidnapSooner) {
+  auto updatesToRecover = [](float leastSigma, std::uint64_t seed) {
+    LocalisationParams params;
+    params.beaconBearingSigma = params.postBearingSigma = leastSigma;
+    params.globalResetDelay = 0;  // what is measured is the resets alone, not the wait for the delay
+    SelfLocalisation loc(field(), params, seed);
+    Rng rng(seed + 100);
+    Pose2 truth{-900.0F, -500.0F, 0.3F};
+    loc.resetTo(truth, 50.0F, 0.05F);
+    int update = 0;
+    auto step = [&] {
+      const float pan = 1.2F * std::sin(0.25F * static_cast<float>(update++));
+      loc.predict({0, 0, 0});
+      loc.update(perceiveLikeVision(truth, pan, rng), {});
+    };
+    for (int i = 0; i < 40; ++i) step();
+    truth = {1300.0F - 200.0F * static_cast<float>(seed % 4), 700.0F, -2.0F + 0.7F * static_cast<float>(seed % 3)};
+    for (int i = 0; i < 200; ++i) {
+      step();
+      if (positionError(loc.estimate(), truth) < 200.0) return i;
+    }
+    return 200;
+  };
+  // Measured over the 16 seeds: 183 updates in all at 0.03 rad (worst 29), 416 at 0.08 (one seed
+  // not within the 200 updates). With the default delay (50 updates) both wait for it first: 329
+  // against 403.
+  int tightSum = 0;
+  int looseSum = 0;
+  int tightWorst = 0;
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    const int tight = updatesToRecover(0.03F, seed);
+    tightSum += tight;
+    tightWorst = std::max(tightWorst, tight);
+    looseSum += updatesToRecover(0.08F, seed);
+  }
+  EXPECT_LE(tightWorst, 40);
+  EXPECT_LT(tightSum, 0.6 * looseSum);
+}
+
 // A kidnap beside the yellow goal, facing the corner (experiment localization, seed 170): vision
 // saw the goal's centre (0.14 rad off, seen in part) and both posts, 1.1 and 1.8 m away, and no
 // beacon. The estimate had been trusted, so for globalResetDelay updates resets stay near it;
