@@ -53,7 +53,7 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "share of the particles reset from single observations that are drawn near the estimate (a push puts "
               "the odometry off locally; 0: all anywhere the observation allows)");
   s.addDouble("worldmodel.local_reset_mm", 500.0, 10.0, 5000.0, "how near the estimate those are drawn, mm");
-  s.addInt("worldmodel.global_reset_delay", 50, 0, 1000,
+  s.addInt("worldmodel.global_reset_delay", 25, 0, 1000,
            "updates without a trusted estimate (worldmodel.trusted_confidence, worldmodel.trust_updates) before "
            "resets may draw poses far from it (until then all resets are local; 0: global resets at once)");
   s.addBool("worldmodel.global_reset_delay_pairs", true,

@@ -90,7 +90,7 @@ struct LocalisationParams {
   // took the estimate metres away for seconds (README). 0: off (global resets at once, as before).
   // Trusted: confidence at least trustedConfidence for more than trustUpdates updates in a row (a
   // wrong cluster after a kidnap reaches the confidence now and then, but not for long).
-  int globalResetDelay = 50;
+  int globalResetDelay = 25;  // 50 before vision's bearing floors (README, "Bearings as vision measures them")
   float trustedConfidence = 0.6F;
   int trustUpdates = 25;
   bool delayPairResets = true;  // false: landmark-pair poses far from the estimate are drawn at once
