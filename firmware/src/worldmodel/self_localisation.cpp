@@ -214,7 +214,7 @@ bool SelfLocalisation::toObservation(const Landmark& l, std::uint32_t postPairs,
       l.distanceMm > params_.maxDistanceMm)
     return false;
   out.bearing = l.bearing;
-  // Vision's bearings of beacons and posts are good to 0.3 deg and 1.0 deg (p90 over the
+  // Vision's bearings of beacons and posts are good to 0.3 deg and 0.7 deg (p90 over the
   // experiment's runs); a goal centre seen in part is off by far more.
   const bool post = l.type == LandmarkType::GoalPostLeft || l.type == LandmarkType::GoalPostRight;
   const float leastSigma = l.type == LandmarkType::Beacon ? params_.beaconBearingSigma

@@ -848,7 +848,7 @@ TEST(SelfLocalisation, GoalCentreDistanceAllowsForTheGoalsDepth) {
 }
 
 // Percepts as vision measures them in `trot experiment localization`: beacons' bearings off by
-// 0.1 deg (median; 0.3 deg p90) and their distances by 1-2 %, posts' bearings by 0.3 deg (1.0 p90),
+// 0.1 deg (median; 0.3 deg p90) and their distances by 1-2 %, posts' bearings by 0.3 deg (0.7 p90),
 // goal centres' by 1.4 deg; landmarks within +-30 deg of the camera's axis (the head scans it).
 LandmarkPercepts perceiveLikeVision(const Pose2& truth, float cameraPan, Rng& rng) {
   LandmarkPercepts out;

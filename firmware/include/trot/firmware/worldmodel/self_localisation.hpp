@@ -26,9 +26,10 @@ struct LocalisationParams {
   float rotNoisePerMm = 0.0004F;   // rad per mm travelled
   // Observation noise used when a percept gives none (or less).
   float bearingSigma = 0.08F;           // rad
-  // Beacons and posts: vision's bearings are off by 0.3 and 1.0 deg (p90, `trot experiment
-  // localization`); at 0.08 rad, as goal centres, a pose a few hundred millimetres off fitted far
-  // beacons and goals as well as the truth (README, "Bearings as vision measures them").
+  // Beacons and posts: vision's bearings are off by 0.3 and 0.7 deg (p90, `trot experiment
+  // localization`). At 0.08 rad, as for goal centres, poses drawn from them faced their landmark
+  // only to within 4.6 deg, and pair poses passed with bearings that far off (README, "Bearings
+  // as vision measures them").
   float beaconBearingSigma = 0.03F;     // rad, the least for a beacon's bearing
   float postBearingSigma = 0.03F;       // rad, the least for a goal post's bearing
   float distanceSigmaFraction = 0.15F;  // of the distance (the ball's, for setBallReference)
