@@ -902,8 +902,8 @@ TEST(SelfLocalisation, BearingsWeighedAtVisionsAccuracyFindAKidnapSooner) {
     return 200;
   };
   // Measured over the 16 seeds: 183 updates in all at 0.03 rad (worst 29), 416 at 0.08 (one seed
-  // not within the 200 updates). With the default delay (50 updates) both wait for it first: 329
-  // against 403.
+  // not within the 200 updates). With the global-reset delay both also wait for it: 282 against
+  // 453 at 25 updates (the default), 329 against 403 at 50.
   int tightSum = 0;
   int looseSum = 0;
   int tightWorst = 0;
@@ -924,7 +924,7 @@ TEST(SelfLocalisation, BearingsWeighedAtVisionsAccuracyFindAKidnapSooner) {
 // creeps over at most that far per update (in the experiment, with the goal in view only now and
 // then, it never got there and later settled on a mirror pose). A near post's distance puts reset
 // poses on its circle, where the other post's bearing picks the truth: after 4 updates the
-// estimate is within 700 mm (it then settles 100-250 mm off, where the centre's biased bearing
+// estimate was within 700 mm on every seed at the old floors (it then settles 100-250 mm off, where the centre's biased bearing
 // pulls it), while the bearing-only estimate is still more than a metre away. With the floors for
 // vision's bearings of beacons and posts (0.03 rad, against 0.08) the set before the kidnap is
 // tighter, and three of the six seeds need more updates (two, two and six): measured after 4
