@@ -76,28 +76,47 @@ TEST(ObservationModel, LineDistanceMap) {
   EXPECT_GT(loc.lineDistance({5000.0F, 0.0F}), 2000.0F);             // off the map
 }
 
-// Synthetic percepts from a known pose: every landmark in front (within +-100 deg), with noise.
-LandmarkPercepts perceive(const Pose2& truth, Rng& rng) {
+// How noisy synthetic percepts are: bearing and distance noise, and the sigmas they report.
+struct PerceptNoise {
+  float beaconBearing = 0.0F;
+  float beaconDistanceShare = 0.0F;
+  float beaconBearingSigma = 0.0F;
+  float beaconDistanceSigmaShare = 0.0F;
+  std::array<float, 3> goalBearing{};  // centre, left post, right post
+  float goalBearingSigma = 0.0F;
+};
+
+// Synthetic percepts from a known pose: every landmark whose bearing `inView` accepts, with noise.
+template <typename InView>
+LandmarkPercepts perceiveWith(const Pose2& truth, Rng& rng, const PerceptNoise& noise, InView inView) {
   LandmarkPercepts out;
   for (std::uint8_t i = 0; i < field().beacons.size(); ++i) {
     const Vec2 t = field().beacons[i].position;
     const float b = expectedBearing(truth, t);
-    if (std::fabs(b) > 1.75F) continue;
+    if (!inView(b)) continue;
     const float d = expectedDistance(truth, t);
-    out.landmarks.push_back({LandmarkType::Beacon, i, b + rng.normalf(0.0F, 0.03F),
-                             d * (1.0F + rng.normalf(0.0F, 0.08F)), 0.05F, 0.1F * d, 0.9F});
+    out.landmarks.push_back({LandmarkType::Beacon, i, b + rng.normalf(0.0F, noise.beaconBearing),
+                             d * (1.0F + rng.normalf(0.0F, noise.beaconDistanceShare)), noise.beaconBearingSigma,
+                             noise.beaconDistanceSigmaShare * d, 0.9F});
   }
   for (std::uint8_t g = 0; g < 2; ++g) {
     const GoalModel& goal = field().goals[g];
     const Vec2 targets[] = {goal.center(), goal.leftPost(), goal.rightPost()};
     const LandmarkType types[] = {LandmarkType::GoalCenter, LandmarkType::GoalPostLeft, LandmarkType::GoalPostRight};
-    for (int k = 0; k < 3; ++k) {
+    for (std::size_t k = 0; k < 3; ++k) {
       const float b = expectedBearing(truth, targets[k]);
-      if (std::fabs(b) > 1.75F) continue;
-      out.landmarks.push_back({types[k], g, b + rng.normalf(0.0F, 0.03F), 0.0F, 0.05F, 0.0F, 0.9F});
+      if (!inView(b)) continue;
+      out.landmarks.push_back(
+          {types[k], g, b + rng.normalf(0.0F, noise.goalBearing[k]), 0.0F, noise.goalBearingSigma, 0.0F, 0.9F});
     }
   }
   return out;
+}
+
+// Every landmark in front (within +-100 deg), with noise.
+LandmarkPercepts perceive(const Pose2& truth, Rng& rng) {
+  const PerceptNoise noise{0.03F, 0.08F, 0.05F, 0.1F, {0.03F, 0.03F, 0.03F}, 0.05F};
+  return perceiveWith(truth, rng, noise, [](float bearing) { return !(std::fabs(bearing) > 1.75F); });
 }
 
 double positionError(const RobotPose& e, const Pose2& truth) {
@@ -851,28 +870,9 @@ TEST(SelfLocalisation, GoalCentreDistanceAllowsForTheGoalsDepth) {
 // 0.1 deg (median; 0.3 deg p90) and their distances by 1-2 %, posts' bearings by 0.3 deg (0.7 p90),
 // goal centres' by 1.4 deg; landmarks within +-30 deg of the camera's axis (the head scans it).
 LandmarkPercepts perceiveLikeVision(const Pose2& truth, float cameraPan, Rng& rng) {
-  LandmarkPercepts out;
-  auto inView = [&](float bearing) { return std::fabs(wrapAngle(bearing - cameraPan)) < 0.52F; };
-  for (std::uint8_t i = 0; i < field().beacons.size(); ++i) {
-    const Vec2 t = field().beacons[i].position;
-    const float b = expectedBearing(truth, t);
-    if (!inView(b)) continue;
-    const float d = expectedDistance(truth, t);
-    out.landmarks.push_back({LandmarkType::Beacon, i, b + rng.normalf(0.0F, 0.003F),
-                             d * (1.0F + rng.normalf(0.0F, 0.02F)), 0.01F, 0.02F * d, 0.9F});
-  }
-  for (std::uint8_t g = 0; g < 2; ++g) {
-    const GoalModel& goal = field().goals[g];
-    const Vec2 targets[] = {goal.center(), goal.leftPost(), goal.rightPost()};
-    const LandmarkType types[] = {LandmarkType::GoalCenter, LandmarkType::GoalPostLeft, LandmarkType::GoalPostRight};
-    const float noise[] = {0.025F, 0.006F, 0.006F};
-    for (int k = 0; k < 3; ++k) {
-      const float b = expectedBearing(truth, targets[k]);
-      if (!inView(b)) continue;
-      out.landmarks.push_back({types[k], g, b + rng.normalf(0.0F, noise[k]), 0.0F, 0.01F, 0.0F, 0.9F});
-    }
-  }
-  return out;
+  const PerceptNoise noise{0.003F, 0.02F, 0.01F, 0.02F, {0.025F, 0.006F, 0.006F}, 0.01F};
+  return perceiveWith(truth, rng, noise,
+                      [&](float bearing) { return std::fabs(wrapAngle(bearing - cameraPan)) < 0.52F; });
 }
 
 // With such percepts, the floors of the bearings' sigmas decide how fast a kidnap is found: poses
