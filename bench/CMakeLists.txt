@@ -6,8 +6,8 @@ foreach(area_dir ${areas})
     file(GLOB sources CONFIGURE_DEPENDS ${area_dir}/*.cpp)
     if(sources)
       add_executable(trot_bench_${area} ${sources})
-      target_link_libraries(trot_bench_${area} PRIVATE trot_firmware trot_vision trot_motion trot_behaviors
-        trot_hal trot_sim benchmark::benchmark ${OpenCV_LIBS})
+      target_link_libraries(trot_bench_${area} PRIVATE trot_firmware trot_vision trot_worldmodel trot_motion trot_behaviors
+        trot_hal trot_sim trot_experiments benchmark::benchmark ${OpenCV_LIBS})
       target_compile_definitions(trot_bench_${area} PRIVATE TROT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                  TROT_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
       trot_apply_warnings(trot_bench_${area})

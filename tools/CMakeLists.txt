@@ -1,8 +1,16 @@
-# tools: the host CLI `trot`, one program with subcommands. Each file in commands/ registers its
-# subcommand itself (TROT_COMMAND), so adding a command touches no shared file.
-file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(trot main.cpp command_registry.cpp ${command_sources})
-target_include_directories(trot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(trot PRIVATE trot_firmware trot_hal trot_sim trot_vision trot_motion trot_behaviors
-  trot_build_info CLI11::CLI11 nlohmann_json::nlohmann_json ${OpenCV_LIBS} box2d::box2d)
-trot_apply_warnings(trot)
+# tools: what only host programs and tests use.
+# trot_experiments: the ball-tracking experiment and its CSV format (also in robot builds, for the
+# world model's unit tests; the firmware never links it).
+trot_library(NAME trot_experiments LAYER tools DIR ${CMAKE_CURRENT_SOURCE_DIR}/experiments DEPS trot_worldmodel)
+
+if(TROT_HOST_TOOLS)
+  # The host CLI `trot`, one program with subcommands. Each file in commands/ registers its
+  # subcommand itself (TROT_COMMAND), so adding a command touches no shared file.
+  file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+  add_executable(trot main.cpp command_registry.cpp ${command_sources})
+  target_include_directories(trot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(trot PRIVATE trot_firmware trot_hal trot_sim trot_vision trot_worldmodel
+    trot_motion trot_behaviors trot_experiments trot_build_info CLI11::CLI11 nlohmann_json::nlohmann_json
+    ${OpenCV_LIBS} box2d::box2d)
+  trot_apply_warnings(trot)
+endif()

@@ -1,12 +1,12 @@
 #include "trot/behaviors/lua_behavior.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <ctime>
-
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include "trot/behaviors/folder_watcher.hpp"
 #include "trot/framework/stage_timer.hpp"
@@ -30,11 +30,11 @@ void copyName(std::array<char, N>& to, const std::string& from) {
 
 class LuaBehavior final : public Module {
  public:
-  LuaBehavior(const LuaBehaviorSettings& settings, std::bitset<kMaxRepresentations> available)
+  explicit LuaBehavior(const LuaBehaviorSettings& settings)
       : settings_(settings),
-        available_(available),
         rng_(Rng::stream(settings.seed, 0x4C7561)),  // "Lua"
-        engines_{std::make_unique<LuaEngine>(settings.limits, &rng_), std::make_unique<LuaEngine>(settings.limits, &rng_)} {
+        engines_{std::make_unique<LuaEngine>(settings.limits, &rng_),
+                 std::make_unique<LuaEngine>(settings.limits, &rng_)} {
     spec_.searchDirs = {settings.folder};
     spec_.entry = settings.folder + "/" + settings.entry;
     spec_.root = settings.root;
@@ -42,7 +42,8 @@ class LuaBehavior final : public Module {
   }
   ~LuaBehavior() override {
     // For match figures: the tick times of every in-process robot (behavior.lua.log_stats_at_exit).
-    if (settings_.logStatsAtExit) spdlog::warn("lua stats at exit (team {} player {}): {}", team_, player_, statsJson());
+    if (settings_.logStatsAtExit)
+      spdlog::warn("lua stats at exit (team {} player {}): {}", team_, player_, statsJson());
   }
   LuaBehavior(const LuaBehavior&) = delete;
   LuaBehavior& operator=(const LuaBehavior&) = delete;
@@ -50,15 +51,20 @@ class LuaBehavior final : public Module {
   std::string_view name() const override { return "LuaBehavior"; }
 
   void declare(Declarations& d) const override {
-    d.reads<FrameInfo>().writes<MotionRequest>().writes<TeamMessageFields>().writes<LedRequest>().writes<BehaviorStatus>();
-    optional<MotionInfo>(d);
-    optional<RobotIdentity>(d);
-    optional<GameState>(d);
-    optional<RobotPose>(d);
-    optional<BallModel>(d);
-    optional<TeamBall>(d);
-    optional<TeammateStates>(d);
-    optional<PlayerPercepts>(d);
+    d.reads<FrameInfo>()
+        .writes<MotionRequest>()
+        .writes<TeamMessageFields>()
+        .writes<LedRequest>()
+        .writes<BehaviorStatus>();
+    // Without a world model (tests, a bare loop) the script sees defaults.
+    d.readsIfWritten<MotionInfo>()
+        .readsIfWritten<RobotIdentity>()
+        .readsIfWritten<GameState>()
+        .readsIfWritten<RobotPose>()
+        .readsIfWritten<BallModel>()
+        .readsIfWritten<TeamBall>()
+        .readsIfWritten<TeammateStates>()
+        .readsIfWritten<PlayerPercepts>();
   }
 
   void start(Blackboard& /*blackboard*/) override {
@@ -72,18 +78,18 @@ class LuaBehavior final : public Module {
   void run(const ModuleContext& context) override {
     const auto& frame = context.read<FrameInfo>();
     world_.frame = &frame;
-    world_.motion = read<MotionInfo>(context);
-    world_.identity = read<RobotIdentity>(context);
+    world_.motion = context.readIfPresent<MotionInfo>();
+    world_.identity = context.readIfPresent<RobotIdentity>();
     if (world_.identity != nullptr) {
       team_ = world_.identity->team;
       player_ = world_.identity->player;
     }
-    world_.game = read<GameState>(context);
-    world_.pose = read<RobotPose>(context);
-    world_.ball = read<BallModel>(context);
-    world_.teamBall = read<TeamBall>(context);
-    world_.mates = read<TeammateStates>(context);
-    world_.players = read<PlayerPercepts>(context);
+    world_.game = context.readIfPresent<GameState>();
+    world_.pose = context.readIfPresent<RobotPose>();
+    world_.ball = context.readIfPresent<BallModel>();
+    world_.teamBall = context.readIfPresent<TeamBall>();
+    world_.mates = context.readIfPresent<TeammateStates>();
+    world_.players = context.readIfPresent<PlayerPercepts>();
     world_.role = requests_.team.role;
 
     const Clock::time_point t0 = Clock::now();
@@ -158,14 +164,6 @@ class LuaBehavior final : public Module {
   }
 
  private:
-  template <Representation T>
-  void optional(Declarations& d) const {
-    if (available_.test(representationId<T>())) d.reads<T>();
-  }
-  template <Representation T>
-  const T* read(const ModuleContext& context) const {
-    return available_.test(representationId<T>()) ? &context.read<T>() : nullptr;
-  }
   LuaEngine& active() const { return *engines_[0]; }
   LuaEngine& standby() const { return *engines_[1]; }
 
@@ -184,7 +182,9 @@ class LuaBehavior final : public Module {
       for (std::size_t i = 0; i < kLedCount; ++i)
         if (requests_.ledSet.test(i)) leds.leds[i] = requests_.leds.leds[i];
       for (const TextLine& line : requests_.logs) {
-        const auto level = line.level == 0 ? spdlog::level::info : line.level == 1 ? spdlog::level::warn : spdlog::level::err;
+        const auto level = line.level == 0   ? spdlog::level::info
+                           : line.level == 1 ? spdlog::level::warn
+                                             : spdlog::level::err;
         spdlog::log(level, "lua: {}", line.view());
       }
       copyName(status.behavior, active().running());
@@ -220,7 +220,6 @@ class LuaBehavior final : public Module {
   }
 
   LuaBehaviorSettings settings_;
-  std::bitset<kMaxRepresentations> available_;
   Rng rng_;
   std::array<std::unique_ptr<LuaEngine>, 2> engines_;
   LoadSpec spec_;
@@ -249,15 +248,8 @@ class LuaBehavior final : public Module {
 
 }  // namespace
 
-std::unique_ptr<Module> makeLuaBehavior(const LuaBehaviorSettings& settings, const std::vector<ModuleEntry>& earlier,
-                                        const Declarations& loopInputs) {
-  std::bitset<kMaxRepresentations> available = loopInputs.writeSet();
-  for (const ModuleEntry& entry : earlier) {
-    Declarations d;
-    entry.module->declare(d);
-    available |= d.writeSet();
-  }
-  return std::make_unique<LuaBehavior>(settings, available);
+std::unique_ptr<Module> makeLuaBehavior(const LuaBehaviorSettings& settings) {
+  return std::make_unique<LuaBehavior>(settings);
 }
 
 }  // namespace trot::behaviors

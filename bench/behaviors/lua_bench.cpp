@@ -205,9 +205,10 @@ void BM_HotReloadModule(benchmark::State& state) {
   s.limits = measuring();
   Declarations inputs;
   inputs.writes<FrameInfo>().writes<MotionInfo>().writes<RobotIdentity>();
-  auto module = makeLuaBehavior(s, {}, inputs);
+  auto module = makeLuaBehavior(s);
   Declarations declared;
   module->declare(declared);
+  declared.resolveOptionalReads(inputs.writeSet());
   Blackboard bb;
   inputs.createAll(bb);
   declared.createAll(bb);

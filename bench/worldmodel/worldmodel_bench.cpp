@@ -5,9 +5,9 @@
 #include <cmath>
 #include <utility>
 
-#include "trot/firmware/worldmodel/ball_tracker.hpp"
-#include "trot/firmware/worldmodel/observation_model.hpp"
-#include "trot/firmware/worldmodel/self_localisation.hpp"
+#include "trot/worldmodel/ball_tracker.hpp"
+#include "trot/worldmodel/observation_model.hpp"
+#include "trot/worldmodel/self_localisation.hpp"
 
 namespace {
 using namespace trot;

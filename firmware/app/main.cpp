@@ -12,9 +12,6 @@
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/runtime.hpp"
 #include "trot/hal/backends.hpp"
-#if TROT_WITH_SIM
-#include "trot/sim/register.hpp"
-#endif
 
 namespace {
 std::atomic<bool> gStop{false};
@@ -22,9 +19,6 @@ void onSignal(int /*signal*/) { gStop = true; }
 }  // namespace
 
 int main(int argc, char** argv) {
-#if TROT_WITH_SIM
-  trot::sim::registerBackends();
-#endif
   CLI::App app{"trot-firmware: the Trot robot firmware (cognition and motion loops over a HAL)"};
   app.set_version_flag("--version", std::string("trot-firmware ") + trot::build::version() + " (git " +
                                         trot::build::gitCommit() + ")");

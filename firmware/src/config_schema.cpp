@@ -2,7 +2,7 @@
 
 #include "trot/behaviors/lua_behavior.hpp"
 #include "trot/motion/motion_control.hpp"
-#include "trot/firmware/worldmodel/world_modules.hpp"
+#include "trot/worldmodel/world_modules.hpp"
 #include "trot/vision/vision_module.hpp"
 #include "health/health_monitor.hpp"
 

@@ -1,10 +1,10 @@
 #include "trot/firmware/module_setup.hpp"
 
 #include "builtin_behavior.hpp"
-#include "trot/behaviors/lua_behavior.hpp"
 #include "gamecontroller/receiver.hpp"
 #include "gamecontroller/return_sender.hpp"
 #include "health/health_monitor.hpp"
+#include "trot/behaviors/lua_behavior.hpp"
 #include "trot/motion/motion_control.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
@@ -12,7 +12,7 @@
 #include "trot/representations/network.hpp"
 #include "trot/vision/image_statistics.hpp"
 #include "trot/vision/vision_module.hpp"
-#include "trot/firmware/worldmodel/world_modules.hpp"
+#include "trot/worldmodel/world_modules.hpp"
 
 namespace trot::firmware {
 namespace {
@@ -26,19 +26,12 @@ void add(std::vector<ModuleEntry>& modules, const Config& config, std::unique_pt
   modules.push_back({std::move(module), budget});
 }
 
-// behavior.engine picks the behaviour. The Lua host goes last: it reads the world
-// representations that the modules before it write.
-void addBehavior(std::vector<ModuleEntry>& modules, const ModuleEnvironment& env) {
-  if (env.config.getString("behavior.engine") == "builtin") {
-    add(modules, env.config, makeBuiltinBehavior(env));
-    return;
-  }
-  if (env.config.getString("behavior.engine") == "chaser") {
-    add(modules, env.config, makeChaserBehavior(env));
-    return;
-  }
-  const auto settings = behaviors::luaBehaviorSettings(env.config, env.behaviorsDir, env.seed);
-  add(modules, env.config, behaviors::makeLuaBehavior(settings, modules, cognitionInputs()));
+// behavior.engine picks the behaviour.
+std::unique_ptr<Module> makeBehavior(const ModuleEnvironment& env) {
+  const std::string engine = env.config.getString("behavior.engine");
+  if (engine == "builtin") return makeBuiltinBehavior(env);
+  if (engine == "chaser") return makeChaserBehavior(env);
+  return behaviors::makeLuaBehavior(behaviors::luaBehaviorSettings(env.config, env.behaviorsDir, env.seed));
 }
 }  // namespace
 
@@ -68,10 +61,9 @@ std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
   add(modules, env.config, motion::makeCameraPoseProvider(motion::motionParametersFromConfig(env.config)));
   add(modules, env.config, vision::makeVision(vision::visionParametersFrom(env.config)));
   add(modules, env.config, makeGameControllerReceiver(env));
-  worldmodel::addWorldModelModules(modules, env, &add);  // checks what the modules above write
+  for (auto& module : worldmodel::makeWorldModelModules(env)) add(modules, env.config, std::move(module));
   add(modules, env.config, makeHealthMonitor(env));
-  addBehavior(modules, env);
-  worldmodel::addTeamSender(modules, env, &add);  // sends what the behaviour wrote
+  add(modules, env.config, makeBehavior(env));
   add(modules, env.config, makeGameControllerReturnSender(env));
   return modules;
 }

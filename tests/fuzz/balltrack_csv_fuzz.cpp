@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "trot/firmware/worldmodel/ball_csv.hpp"
+#include "trot/experiments/ball_csv.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "trot/firmware/worldmodel/team_message.hpp"
+#include "trot/worldmodel/team_message.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   trot::worldmodel::TeamMessage m;

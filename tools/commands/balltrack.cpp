@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "command_registry.hpp"
-#include "trot/firmware/worldmodel/ball_csv.hpp"
-#include "trot/firmware/worldmodel/ball_tracker.hpp"
+#include "trot/experiments/ball_csv.hpp"
+#include "trot/worldmodel/ball_tracker.hpp"
 
 namespace {
 struct Options {

@@ -11,7 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "command_registry.hpp"
-#include "trot/firmware/worldmodel/ball_experiment.hpp"
+#include "trot/experiments/ball_experiment.hpp"
 
 namespace {
 using trot::worldmodel::BallExperimentRow;

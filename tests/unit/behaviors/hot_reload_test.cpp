@@ -62,8 +62,9 @@ class Module : public ::testing::Test {
     s.limits.tickInstructions = 200000;
     s.limits.tickWallUs = tickWallUs;
     // The core comes from the shipped folder.
-    module = makeLuaBehavior(s, {}, inputs);
+    module = makeLuaBehavior(s);
     module->declare(declared);
+    declared.resolveOptionalReads(inputs.writeSet());
     inputs.createAll(blackboard);
     declared.createAll(blackboard);
     std::filesystem::create_directories(dir.path() + "/core");

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "trot/framework/pipeline.hpp"
 
 namespace {
@@ -38,7 +40,8 @@ class FakeModule final : public trot::Module {
   std::vector<std::string>* trace_;
 };
 
-trot::ModuleEntry entry(const std::string& name, FakeModule::Declare declare, std::vector<std::string>* trace = nullptr) {
+trot::ModuleEntry entry(const std::string& name, FakeModule::Declare declare,
+                        std::vector<std::string>* trace = nullptr) {
   return {std::make_unique<FakeModule>(name, declare, trace), 0};
 }
 
@@ -67,11 +70,69 @@ TEST(PipelineOrder, WritersRunBeforeReadersWhateverTheListOrder) {
   EXPECT_EQ(pipeline.orderedNames(), (std::vector<std::string>{"MakesA", "UsesA", "UsesB"}));
 }
 
+TEST(PipelineOrder, TheOrderComesFromTheDeclarationsAloneNotFromTheList) {
+  // Every permutation of the same four modules gives the same order: writers first, and modules
+  // that do not depend on each other by name.
+  const std::vector<std::pair<std::string, FakeModule::Declare>> declared = {
+      {"Zeta", [](trot::Declarations& d) { d.reads<Input>().writes<A>(); }},
+      {"Alpha", [](trot::Declarations& d) { d.reads<A>().writes<B>(); }},
+      {"Beta", [](trot::Declarations& d) { d.reads<Input>().writes<C>(); }},
+      {"Gamma", [](trot::Declarations& d) { d.reads<B>().reads<C>(); }},
+  };
+  std::vector<std::size_t> permutation = {0, 1, 2, 3};
+  int permutations = 0;
+  do {
+    std::vector<trot::ModuleEntry> modules;
+    for (std::size_t i : permutation) modules.push_back(entry(declared[i].first, declared[i].second));
+    trot::Pipeline pipeline("test", std::move(modules), inputs(), 1000);
+    EXPECT_EQ(pipeline.orderedNames(), (std::vector<std::string>{"Beta", "Zeta", "Alpha", "Gamma"}));
+    ++permutations;
+  } while (std::next_permutation(permutation.begin(), permutation.end()));
+  EXPECT_EQ(permutations, 24);
+}
+
+TEST(PipelineOrder, AnOptionalReadOrdersAfterItsWriterAndIsAbsentWithoutOne) {
+  struct Reader final : trot::Module {
+    std::string_view name() const override { return "AReader"; }
+    void declare(trot::Declarations& d) const override {
+      d.reads<Input>().readsIfWritten<A>().readsIfWritten<C>().writes<B>();
+    }
+    void run(const trot::ModuleContext& context) override {
+      const A* a = context.readIfPresent<A>();
+      sawA = a != nullptr ? a->value : -1;
+      sawC = context.readIfPresent<C>() != nullptr;
+    }
+    int sawA = 0;
+    bool sawC = true;
+  };
+  struct Writer final : trot::Module {
+    std::string_view name() const override { return "ZWriter"; }
+    void declare(trot::Declarations& d) const override { d.writes<A>(); }
+    void run(const trot::ModuleContext& context) override { context.write<A>().value = 42; }
+  };
+  std::vector<trot::ModuleEntry> modules;
+  auto reader = std::make_unique<Reader>();
+  Reader* seen = reader.get();
+  modules.push_back({std::move(reader), 0});
+  modules.push_back({std::make_unique<Writer>(), 0});
+  trot::Pipeline pipeline("test", std::move(modules), inputs(), 1000);
+  // By name AReader would run first; its optional read of A puts it after A's writer.
+  EXPECT_EQ(pipeline.orderedNames(), (std::vector<std::string>{"ZWriter", "AReader"}));
+  pipeline.start();
+  CountingClock clock;
+  pipeline.run(clock.costNow(), clock);
+  EXPECT_EQ(seen->sawA, 42);
+  EXPECT_FALSE(seen->sawC);  // nobody writes C: the reader goes without it, and nothing fails
+  EXPECT_FALSE(pipeline.blackboard().has<C>());
+}
+
 TEST(PipelineOrder, RunsModulesInDerivedOrderAndTimesEachStage) {
   std::vector<std::string> trace;
   std::vector<trot::ModuleEntry> modules;
-  modules.push_back(entry("Second", [](trot::Declarations& d) { d.reads<A>().writes<B>(); }, &trace));
-  modules.push_back(entry("First", [](trot::Declarations& d) { d.writes<A>(); }, &trace));
+  modules.push_back(entry(
+      "Second", [](trot::Declarations& d) { d.reads<A>().writes<B>(); }, &trace));
+  modules.push_back(entry(
+      "First", [](trot::Declarations& d) { d.writes<A>(); }, &trace));
   trot::Pipeline pipeline("test", std::move(modules), inputs(), 1000);
   pipeline.start();
   CountingClock clock;
@@ -158,9 +219,12 @@ TEST(PipelineOrder, OverrunsAndSlipsAreCountedPerStage) {
   // Each costNow() call advances 10 ns; budgets of 5 ns make every stage overrun, and the second
   // stage starts after the first one's budget so it has slipped.
   std::vector<trot::ModuleEntry> modules;
-  modules.push_back({std::make_unique<FakeModule>("First", [](trot::Declarations& d) { d.writes<A>(); }, nullptr), 5});
-  modules.push_back(
-      {std::make_unique<FakeModule>("Second", [](trot::Declarations& d) { d.reads<A>(); }, nullptr), 5});
+  modules.push_back({std::make_unique<FakeModule>(
+                         "First", [](trot::Declarations& d) { d.writes<A>(); }, nullptr),
+                     5});
+  modules.push_back({std::make_unique<FakeModule>(
+                         "Second", [](trot::Declarations& d) { d.reads<A>(); }, nullptr),
+                     5});
   trot::Pipeline pipeline("test", std::move(modules), inputs(), 10);
   pipeline.start();
   CountingClock clock;

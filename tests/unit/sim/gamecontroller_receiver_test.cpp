@@ -35,7 +35,7 @@ struct Harness {
   NullClock clock;
   explicit Harness(int team, int player = 1) {
     config.applyOverride("gamecontroller.timeout_s=2");
-    firmware::ModuleEnvironment env{config, 1, team, player, {}};
+    ModuleEnvironment env{config, 1, team, player, {}};
     std::vector<ModuleEntry> modules;
     modules.push_back({firmware::makeGameControllerReceiver(env), 0});
     Declarations inputs;

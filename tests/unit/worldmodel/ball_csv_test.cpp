@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "trot/firmware/worldmodel/ball_csv.hpp"
+#include "trot/experiments/ball_csv.hpp"
 
 namespace trot::worldmodel {
 namespace {

@@ -1,4 +1,4 @@
-#include "trot/firmware/worldmodel/ball_tracker.hpp"
+#include "trot/worldmodel/ball_tracker.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <limits>
 #include <numbers>
 
-#include "trot/firmware/worldmodel/ball_experiment.hpp"
+#include "trot/experiments/ball_experiment.hpp"
 #include "trot/util/rng.hpp"
 
 namespace trot::worldmodel {

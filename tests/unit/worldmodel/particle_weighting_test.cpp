@@ -1,6 +1,6 @@
 // The particle filter's vectorised weighting loops against the formulas they stand for, written
 // out with the standard library, and the branch-free fast functions they use at their edges.
-#include "../../../firmware/src/worldmodel/particle_weighting.hpp"
+#include "../../../worldmodel/src/particle_weighting.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <numbers>
 #include <vector>
 
-#include "../../../firmware/src/worldmodel/fast_math.hpp"
+#include "../../../worldmodel/src/fast_math.hpp"
 #include "trot/util/rng.hpp"
 
 namespace trot::worldmodel {

@@ -1,4 +1,4 @@
-#include "trot/firmware/worldmodel/self_localisation.hpp"
+#include "trot/worldmodel/self_localisation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "trot/firmware/worldmodel/observation_model.hpp"
+#include "trot/worldmodel/observation_model.hpp"
 #include "trot/util/rng.hpp"
 
 namespace trot::worldmodel {

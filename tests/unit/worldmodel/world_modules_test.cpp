@@ -1,14 +1,14 @@
+#include "trot/worldmodel/world_modules.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
+#include <bitset>
 #include <cmath>
 #include <memory>
 #include <string>
 
 #include "trot/firmware/config_schema.hpp"
-#include "trot/firmware/worldmodel/observation_model.hpp"
-#include "trot/firmware/worldmodel/team_message.hpp"
-#include "trot/firmware/worldmodel/world_modules.hpp"
 #include "trot/framework/field_model.hpp"
 #include "trot/framework/kickoff_plan.hpp"
 #include "trot/protocol/gamecontroller.hpp"
@@ -19,14 +19,17 @@
 #include "trot/representations/network.hpp"
 #include "trot/representations/percepts.hpp"
 #include "trot/representations/world.hpp"
+#include "trot/worldmodel/observation_model.hpp"
+#include "trot/worldmodel/team_message.hpp"
 
 namespace trot::worldmodel {
 namespace {
 
-// Runs one module on its own blackboard, as the pipeline would.
+// Runs one module on its own blackboard, as the pipeline would, with every optional read present.
 struct Harness {
   explicit Harness(std::unique_ptr<Module> m) : module(std::move(m)) {
     module->declare(declarations);
+    declarations.resolveOptionalReads(std::bitset<kMaxRepresentations>().set());
     declarations.createAll(blackboard);
     blackboard.add<FrameInfo>();
     module->start(blackboard);
@@ -44,7 +47,7 @@ struct Harness {
 struct Env {
   ConfigSchema schema = firmware::makeConfigSchema();
   Config config{schema};
-  firmware::ModuleEnvironment env() const { return {config, 7, 3, 2, ""}; }
+  ModuleEnvironment env() const { return {config, 7, 3, 2, ""}; }
 };
 
 constexpr hal::TimeNs kFrame = 40 * hal::kNsPerMs;
@@ -154,7 +157,7 @@ TEST(TeamReceiver, KeepsMatesAndDropsTheSilentOnes) {
 
 TEST(TeamSender, SendsAtItsPeriodOnTheTeamPort) {
   Env e;
-  Harness h(makeTeamSender(e.env(), true));
+  Harness h(makeTeamSender(e.env()));
   h.blackboard.get<RobotIdentity>() = {3, 2};
   h.blackboard.get<RobotPose>().pose = {100.0F, 200.0F, 0.0F};
   h.blackboard.get<TeamMessageFields>().role = PlayerRole::Defender;
@@ -342,9 +345,9 @@ TEST(SelfLocator, TheTeamsBallIsUsedOnlyFromConfidentFreshTeammates) {
     return at == std::string::npos ? -1 : std::stoi(stats.substr(at + 21));
   };
   EXPECT_EQ(teamBallUpdates(0.8F, 100 * hal::kNsPerMs, true, ""), 10);
-  EXPECT_EQ(teamBallUpdates(0.3F, 100 * hal::kNsPerMs, true, ""), 0);    // the mate does not trust its pose
-  EXPECT_EQ(teamBallUpdates(0.8F, 900 * hal::kNsPerMs, true, ""), 0);    // it saw the ball too long ago
-  EXPECT_EQ(teamBallUpdates(0.8F, 100 * hal::kNsPerMs, false, ""), 0);   // this robot does not see it
+  EXPECT_EQ(teamBallUpdates(0.3F, 100 * hal::kNsPerMs, true, ""), 0);   // the mate does not trust its pose
+  EXPECT_EQ(teamBallUpdates(0.8F, 900 * hal::kNsPerMs, true, ""), 0);   // it saw the ball too long ago
+  EXPECT_EQ(teamBallUpdates(0.8F, 100 * hal::kNsPerMs, false, ""), 0);  // this robot does not see it
   EXPECT_EQ(teamBallUpdates(0.8F, 100 * hal::kNsPerMs, true, "worldmodel.team_ball_observation=false"), 0);
 }
 

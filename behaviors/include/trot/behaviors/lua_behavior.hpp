@@ -32,10 +32,8 @@ void declareBehaviorConfig(ConfigSchema& schema);
 LuaBehaviorSettings luaBehaviorSettings(const Config& config, const std::string& behaviorsDirOption, std::uint64_t seed);
 std::string defaultBehaviorsDir();
 
-// `earlier` are the loop's other modules and `loopInputs` what the loop provides: the module
-// reads a world representation only when one of them writes it (before the world model exists
-// the script sees defaults), so it must come after them in the module list.
-std::unique_ptr<Module> makeLuaBehavior(const LuaBehaviorSettings& settings, const std::vector<ModuleEntry>& earlier,
-                                        const Declarations& loopInputs);
+// The module reads each world representation only where the loop has a writer of it (an optional
+// read); without one the script sees defaults.
+std::unique_ptr<Module> makeLuaBehavior(const LuaBehaviorSettings& settings);
 
 }  // namespace trot::behaviors

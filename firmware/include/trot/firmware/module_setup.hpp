@@ -6,17 +6,12 @@
 #include <vector>
 
 #include "trot/framework/config.hpp"
+#include "trot/framework/module_environment.hpp"
 #include "trot/framework/pipeline.hpp"
 
 namespace trot::firmware {
 
-struct ModuleEnvironment {
-  const Config& config;
-  std::uint64_t seed = 1;
-  int team = 1;
-  int player = 1;
-  std::string behaviorsDir;
-};
+using trot::ModuleEnvironment;
 
 std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& environment);
 std::vector<ModuleEntry> makeMotionModules(const ModuleEnvironment& environment);
