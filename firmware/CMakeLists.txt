@@ -1,7 +1,7 @@
 # firmware: the composition root. The runtime (loops, cycle log, replay), the GameController
 # client, the health monitor, the module list and the trot-firmware executable.
 trot_library(NAME trot_firmware LAYER root DIR ${CMAKE_CURRENT_SOURCE_DIR}
-  DEPS trot_framework trot_hal trot_vision trot_worldmodel trot_motion trot_behaviors Eigen3::Eigen spdlog::spdlog
+  DEPS trot_framework trot_hal trot_vision trot_audio trot_worldmodel trot_motion trot_behaviors Eigen3::Eigen spdlog::spdlog
        fmt::fmt nlohmann_json::nlohmann_json trot_build_info)
 
 add_executable(trot-firmware app/main.cpp)

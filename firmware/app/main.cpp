@@ -48,7 +48,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 600000));
   app.add_option("--silence-timeout-ms", backendOptions.silenceTimeoutMs, "bridge: a daemon silent this long is gone")
       ->check(CLI::Range(10, 600000));
-  app.add_option("--team", backendOptions.team, "team number")->check(CLI::Range(1, 254));
+  // The GameController and its TeamCommunicationMonitor know teams 1-100 only.
+  app.add_option("--team", backendOptions.team, "team number, 1-100 (the GameController's range)")
+      ->check(CLI::Range(1, 100));
   app.add_option("--player", backendOptions.player, "player number")->check(CLI::Range(1, 20));
   app.add_option("--behaviors", behaviorsDir, "folder of Lua behaviours");
   CLI11_PARSE(app, argc, argv);
@@ -77,7 +79,7 @@ int main(int argc, char** argv) {
   backendOptions.motionPeriod = config.getInt("motion.period_ms") * trot::hal::kNsPerMs;
   backendOptions.cameraPeriod = config.getInt("cognition.period_ms") * trot::hal::kNsPerMs;
   backendOptions.bindAddress = config.getString("network.bind_address");
-  backendOptions.sendAddress = config.getString("network.send_address");
+  backendOptions.sendAddress = config.getString("network.team_address");
 
   std::string error;
   auto backend = trot::hal::makeBackend(backendOptions, error);
@@ -88,7 +90,7 @@ int main(int argc, char** argv) {
   // A bridge daemon decides where this robot's ports are (several robots share one host).
   const trot::hal::NetworkSettings network = backend->networkSettings();
   if (!network.bindAddress.empty()) config.applyOverride("network.bind_address=" + network.bindAddress);
-  if (!network.sendAddress.empty()) config.applyOverride("network.send_address=" + network.sendAddress);
+  if (!network.sendAddress.empty()) config.applyOverride("network.team_address=" + network.sendAddress);
   if (network.gameControllerPort != 0)
     config.applyOverride("network.gamecontroller_port=" + std::to_string(network.gameControllerPort));
   if (network.returnPort != 0) config.applyOverride("network.return_port=" + std::to_string(network.returnPort));

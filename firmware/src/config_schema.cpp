@@ -1,5 +1,6 @@
 #include "trot/firmware/config_schema.hpp"
 
+#include "trot/audio/whistle_module.hpp"
 #include "trot/behaviors/lua_behavior.hpp"
 #include "trot/motion/motion_control.hpp"
 #include "trot/worldmodel/world_modules.hpp"
@@ -29,16 +30,29 @@ ConfigSchema makeConfigSchema() {
   s.addInt("network.gamecontroller_port", 3838, 1, 65535, "UDP port of GameController data");
   s.addInt("network.return_port", 3939, 1, 65535, "UDP port of GameController return data");
   s.addInt("network.team_port_base", 10000, 1, 65000, "team messages use this plus the team number");
-  s.addString("network.bind_address", "127.0.0.1", {}, "address debug and game ports bind to");
+  s.addString("network.bind_address", "127.0.0.1", {},
+              "address the GameController and team ports bind to: 0.0.0.0 on a robot network, to hear their broadcasts");
   s.addDouble("gamecontroller.timeout_s", 5.0, 0.1, 600.0, "after this silence the robot falls back to its buttons");
   s.addInt("gamecontroller.return_period_ms", 1000, 40, 60000, "how often return data goes to the GameController");
+  s.addDouble("gamecontroller.half_s", 600.0, 10.0, 3600.0, "playing time of a half, s (plans the team messages' budget)");
+  s.addString("gamecontroller.side_rule", "packet", {"packet", "colour"},
+              "which goal the team defends: packet (our place in teams[], as the SPL GameController keeps it) or colour "
+              "(the Four-Legged League's rule: red defends yellow, other colours sky-blue)");
+  s.addString("gamecontroller.first_listed_goal", "sky-blue", {"sky-blue", "yellow"},
+              "the venue: the goal defended by the team the GameController lists first (its left side); the order "
+              "swaps with the ends at half time");
+  s.addBool("gamecontroller.start_on_whistle", true, "in Set, play on the referee's whistle before the GameController says Playing");
+  s.addDouble("gamecontroller.whistle_confirm_s", 18.0, 1.0, 120.0,
+              "a whistle that the GameController has not confirmed with Playing this long after it was not ours: back to Set, s");
   s.addInt("stage.GameControllerReturnSender.budget_us", 200, 10, 1000000, "budget of the GameController return stage");
-  s.addString("network.send_address", "127.0.0.1", {}, "where datagrams go (a broadcast address on a robot's LAN)");
+  s.addString("network.team_address", "127.0.0.1", {},
+              "where team messages go: the robot network's broadcast address (SPL: 10.0.255.255); return data goes to the GameController's own address");
   behaviors::declareBehaviorConfig(s);
   motion::declareMotionConfig(s);
   worldmodel::declareWorldModelConfig(s);
   declareHealthConfig(s);
   vision::declareVisionConfig(s);
+  audio::declareAudioConfig(s);
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "trot/framework/serialize.hpp"
 #include "trot/util/crc32.hpp"
 
 namespace trot::firmware {
@@ -108,6 +109,35 @@ LogContents readCycleLog(const std::string& path) {
     offset += total;
   }
   return log;
+}
+
+LogHeader parseLogHeader(const LogFrame& frame) {
+  ByteReader in(frame.payload, frame.size);
+  LogHeader h;
+  readValue(in, h.version);
+  readValue(in, h.seed);
+  readValue(in, h.team);
+  readValue(in, h.player);
+  auto readString = [&](std::string& s) {
+    std::uint32_t n = 0;
+    readValue(in, n);
+    const std::uint8_t* data = in.take(n);
+    if (data != nullptr) s.assign(reinterpret_cast<const char*>(data), n);
+  };
+  readString(h.backend);
+  readString(h.commit);
+  readString(h.config);
+  if (in.failed()) throw std::runtime_error("log header is truncated");
+  if (h.version != kLogFormatVersion)
+    throw std::runtime_error("log format version " + std::to_string(h.version) + ", this build reads " +
+                             std::to_string(kLogFormatVersion));
+  return h;
+}
+
+LogHeader logHeaderOf(const LogContents& log, const std::string& path) {
+  if (log.frames.empty() || log.frames.front().kind != FrameKind::Header)
+    throw std::runtime_error(path + ": no log header" + (log.stopReason.empty() ? "" : " (" + log.stopReason + ")"));
+  return parseLogHeader(log.frames.front());
 }
 
 }  // namespace trot::firmware

@@ -1,8 +1,11 @@
 #include "trot/firmware/log_channels.hpp"
 
 #include <array>
+#include <memory>
 #include <vector>
 
+#include "trot/firmware/log_json.hpp"
+#include "trot/representations/audio.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/motion.hpp"
@@ -17,7 +20,12 @@ template <Representation T>
 LogChannel channel() {
   return {T::kRepresentationName, representationId<T>(),
           [](const Blackboard& b, ByteWriter& out) { writeValue(out, b.get<T>()); },
-          [](ByteReader& in, Blackboard& b) { readValue(in, b.get<T>()); }};
+          [](ByteReader& in, Blackboard& b) { readValue(in, b.get<T>()); },
+          [](ByteReader& in) {
+            const auto value = std::make_unique<T>();
+            readValue(in, *value);
+            return in.failed() ? std::string("null") : toJson(*value).dump();
+          }};
 }
 
 // Pixels are stored raw after the frame's geometry; on reading, the image points into the log.
@@ -38,6 +46,18 @@ LogChannel cameraChannel() {
             readValue(in, image.timestamp);
             readValue(in, image.sequence);
             image.yuyv = in.take(std::size_t{image.width} * image.height * 2);
+          },
+          [](ByteReader& in) {
+            // The geometry and timing: a JSON line per cycle must stay readable, so no pixels.
+            CameraImage image;
+            readValue(in, image.width);
+            readValue(in, image.height);
+            readValue(in, image.timestamp);
+            readValue(in, image.sequence);
+            const bool pixels = in.take(std::size_t{image.width} * image.height * 2) != nullptr;
+            const nlohmann::json j = {{"width", image.width}, {"height", image.height}, {"timestamp", image.timestamp},
+                                      {"sequence", image.sequence}, {"pixels", pixels}};
+            return j.dump();
           }};
 }
 
@@ -48,7 +68,7 @@ const std::vector<LogChannel>& channels() {
       channel<RobotIdentity>(),  channel<ImageSummary>(),  channel<CameraPose>(),       channel<BallPercept>(),
       channel<LandmarkPercepts>(), channel<PlayerPercepts>(), channel<LinePointPercepts>(), channel<RobotPose>(),
       channel<BallModel>(),      channel<TeammateStates>(), channel<TeamBall>(),        channel<GameState>(),
-      channel<MotionRequest>(),  channel<NetworkOutbox>(),
+      channel<MotionRequest>(),  channel<NetworkOutbox>(),   channel<AudioData>(),       channel<WhistleState>(),
   };
   return all;
 }

@@ -1,11 +1,13 @@
 #include "trot/firmware/module_setup.hpp"
 
 #include "builtin_behavior.hpp"
+#include "trot/audio/whistle_module.hpp"
 #include "gamecontroller/receiver.hpp"
 #include "gamecontroller/return_sender.hpp"
 #include "health/health_monitor.hpp"
 #include "trot/behaviors/lua_behavior.hpp"
 #include "trot/motion/motion_control.hpp"
+#include "trot/representations/audio.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/motion.hpp"
@@ -45,6 +47,7 @@ Declarations cognitionInputs() {
       .writes<ButtonInput>()
       .writes<MotionInfo>()
       .writes<NetworkInbox>()
+      .writes<AudioData>()
       .writes<RobotIdentity>();
   return d;
 }
@@ -60,6 +63,7 @@ std::vector<ModuleEntry> makeCognitionModules(const ModuleEnvironment& env) {
   add(modules, env.config, vision::makeImageStatistics());
   add(modules, env.config, motion::makeCameraPoseProvider(motion::motionParametersFromConfig(env.config)));
   add(modules, env.config, vision::makeVision(vision::visionParametersFrom(env.config)));
+  add(modules, env.config, audio::makeWhistleDetector(audio::whistleParamsFrom(env.config)));
   add(modules, env.config, makeGameControllerReceiver(env));
   for (auto& module : worldmodel::makeWorldModelModules(env)) add(modules, env.config, std::move(module));
   add(modules, env.config, makeHealthMonitor(env));

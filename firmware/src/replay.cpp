@@ -21,46 +21,11 @@ class StillClock final : public hal::Clock {
   hal::TimeNs costNow() const override { return 0; }
 };
 
-struct Header {
-  std::uint32_t version = 0;
-  std::uint64_t seed = 0;
-  std::int32_t team = 0;
-  std::int32_t player = 0;
-  std::string backend;
-  std::string commit;
-  std::string config;
-};
-
-Header parseHeader(const LogFrame& frame) {
-  ByteReader in(frame.payload, frame.size);
-  Header h;
-  readValue(in, h.version);
-  readValue(in, h.seed);
-  readValue(in, h.team);
-  readValue(in, h.player);
-  auto readString = [&](std::string& s) {
-    std::uint32_t n = 0;
-    readValue(in, n);
-    const std::uint8_t* data = in.take(n);
-    if (data != nullptr) s.assign(reinterpret_cast<const char*>(data), n);
-  };
-  readString(h.backend);
-  readString(h.commit);
-  readString(h.config);
-  if (in.failed()) throw std::runtime_error("log header is truncated");
-  if (h.version != kLogFormatVersion)
-    throw std::runtime_error("log format version " + std::to_string(h.version) + ", this build reads " +
-                             std::to_string(kLogFormatVersion));
-  return h;
-}
-
 }  // namespace
 
 ReplayReport replayLog(const std::string& path) {
   const LogContents log = readCycleLog(path);
-  if (log.frames.empty() || log.frames.front().kind != FrameKind::Header)
-    throw std::runtime_error(path + ": no log header" + (log.stopReason.empty() ? "" : " (" + log.stopReason + ")"));
-  const Header header = parseHeader(log.frames.front());
+  const LogHeader header = logHeaderOf(log, path);
   ReplayReport report;
   report.logComplete = log.complete;
   report.stopReason = log.stopReason;

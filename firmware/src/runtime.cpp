@@ -12,6 +12,7 @@
 
 #include "trot/build/version.hpp"
 #include "trot/framework/serialize.hpp"
+#include "trot/representations/audio.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/network.hpp"
 
@@ -146,6 +147,19 @@ bool Runtime::motionCycle() {
   return true;
 }
 
+void Runtime::takeAudio(AudioData& audio) {
+  audio.blocks.clear();
+  while (!audio.blocks.full() && backend_.microphones().read(audioBlock_)) {
+    AudioSamples* samples = audio.blocks.emplace();
+    samples->samples = audioBlock_.samples;
+    samples->timestamp = audioBlock_.timestamp;
+    samples->sequence = audioBlock_.sequence;
+    if (lastAudioSequence_ != 0 && audioBlock_.sequence > lastAudioSequence_ + 1)
+      audio.lostBlocks += audioBlock_.sequence - lastAudioSequence_ - 1;
+    lastAudioSequence_ = audioBlock_.sequence;
+  }
+}
+
 bool Runtime::cognitionCycle() {
   hal::Clock& clock = backend_.clock();
   const hal::TimeNs deadline = clock.now() + (backend_.ownsTime() ? 0 : 2 * cognitionPeriod_);
@@ -183,6 +197,7 @@ bool Runtime::cognitionCycle() {
   distance.chestValid = psd.chestValid;
   distance.headValid = psd.headValid;
   bb.get<ButtonInput>().pressed = backend_.buttons().read().pressed;
+  takeAudio(bb.get<AudioData>());
   auto& inbox = bb.get<NetworkInbox>();
   inbox.pool.clear();
   inbox.overflowed = 0;
@@ -220,7 +235,12 @@ void Runtime::logCognitionCycle() {
 
 template <class Pool>
 void Runtime::sendPool(const Pool& pool) {
-  for (const auto& packet : pool.packets) backend_.network().send(packet.port, pool.data(packet), packet.size);
+  for (const auto& packet : pool.packets) {
+    if (packet.peer != 0)
+      backend_.network().sendTo(packet.peer, packet.port, pool.data(packet), packet.size);
+    else
+      backend_.network().send(packet.port, pool.data(packet), packet.size);
+  }
 }
 
 bool Runtime::runLockstep(std::uint64_t cycles) {

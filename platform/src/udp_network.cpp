@@ -66,6 +66,22 @@ bool UdpNetwork::receive(Datagram& datagram) {
 }
 
 bool UdpNetwork::send(std::uint16_t port, const std::uint8_t* data, std::size_t size) {
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(port);
+  if (::inet_pton(AF_INET, sendAddress_.c_str(), &address.sin_addr) != 1) return false;
+  return sendToAddress(address, data, size);
+}
+
+bool UdpNetwork::sendTo(std::uint32_t host, std::uint16_t port, const std::uint8_t* data, std::size_t size) {
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(port);
+  address.sin_addr.s_addr = htonl(host);
+  return sendToAddress(address, data, size);
+}
+
+bool UdpNetwork::sendToAddress(const sockaddr_in& address, const std::uint8_t* data, std::size_t size) {
   if (sendFd_ < 0) {
     sendFd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
     if (sendFd_ < 0) return false;
@@ -78,11 +94,7 @@ bool UdpNetwork::send(std::uint16_t port, const std::uint8_t* data, std::size_t 
     if (::inet_pton(AF_INET, bindAddress_.c_str(), &local.sin_addr) == 1 && local.sin_addr.s_addr != htonl(INADDR_ANY))
       ::bind(sendFd_, reinterpret_cast<sockaddr*>(&local), sizeof local);
   }
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(port);
-  if (::inet_pton(AF_INET, sendAddress_.c_str(), &address.sin_addr) != 1) return false;
-  return ::sendto(sendFd_, data, size, 0, reinterpret_cast<sockaddr*>(&address), sizeof address) ==
+  return ::sendto(sendFd_, data, size, 0, reinterpret_cast<const sockaddr*>(&address), sizeof address) ==
          static_cast<ssize_t>(size);
 }
 

@@ -9,8 +9,9 @@ namespace gc = protocol::gc;
 namespace {
 constexpr double kBroadcastPeriodS = 0.5;  // the GameController sends twice a second
 constexpr std::uint8_t colourOf(Uniform team) { return team == Uniform::Red ? gc::kColourRed : gc::kColourBlue; }
-// The league's rule (trot/protocol/gamecontroller.hpp): blue defends -x, red defends +x.
-double ownGoalSign(Uniform team) { return gc::ownGoalSign(colourOf(team)); }
+constexpr std::size_t slot(Uniform team) { return team == Uniform::Red ? 0 : 1; }
+constexpr Uniform other(Uniform team) { return team == Uniform::Red ? Uniform::Blue : Uniform::Red; }
+constexpr double kSettleInSetS = 0.5;  // robots may finish their last step when Set begins
 }  // namespace
 
 Referee::Referee(World& world, RefereeOptions options)
@@ -21,29 +22,30 @@ Referee::Referee(World& world, RefereeOptions options)
   data_.competitionType = 0;
   data_.gamePhase = 0;
   data_.firstHalf = 1;
-  data_.teams[0].teamNumber = options_.redTeam;
-  data_.teams[0].fieldPlayerColour = data_.teams[0].goalkeeperColour = gc::kColourRed;
-  data_.teams[1].teamNumber = options_.blueTeam;
-  data_.teams[1].fieldPlayerColour = data_.teams[1].goalkeeperColour = gc::kColourBlue;
+  for (const Uniform team : order_) {
+    auto& info = data_.teams[indexOf(team)];
+    info.teamNumber = teamNumber(team);
+    info.fieldPlayerColour = info.goalkeeperColour = colourOf(team);
+  }
   for (auto& team : data_.teams) {
-    team.messageBudget = 1200;
+    team.messageBudget = options_.messageBudget;
     for (std::size_t p = data_.playersPerTeam; p < gc::kMaxPlayers; ++p) team.players[p].penalty = static_cast<std::uint8_t>(gc::Penalty::Substitute);
   }
   halfRemaining_ = options_.halfSeconds;
   goals_.reserve(64);
+  whistles_.reserve(64);
   penalties_.reserve(256);
   setState(gc::State::Initial);
   placeForKickoff();
 }
 
 gc::RobotInfo& Referee::info(const SimRobot& robot) {
-  return data_.teams[robot.team == Uniform::Red ? 0 : 1].players[static_cast<std::size_t>(std::clamp(robot.player, 1, 20) - 1)];
+  return data_.teams[indexOf(robot.team)].players[static_cast<std::size_t>(std::clamp(robot.player, 1, 20) - 1)];
 }
 
-void Referee::kickoffPose(const KickoffPlan& plan, Uniform team, int player, bool kicking, double& x, double& y,
+void Referee::kickoffPose(const KickoffPlan& plan, double own, int player, bool kicking, double& x, double& y,
                           double& theta) {
   // The slot is in the team frame (own goal at -x); a team defending +x stands turned by pi.
-  const double own = ownGoalSign(team);
   const Pose2 slot = plan.slot(player, kicking);
   x = -own * static_cast<double>(slot.x);
   y = -own * static_cast<double>(slot.y);
@@ -51,13 +53,14 @@ void Referee::kickoffPose(const KickoffPlan& plan, Uniform team, int player, boo
   if (theta > 3.14159265358979) theta -= 2.0 * 3.14159265358979;
 }
 
-void Referee::kickoffPose(const FieldModel& field, Uniform team, int player, bool kicking, double& x, double& y,
+void Referee::kickoffPose(const FieldModel& field, double own, int player, bool kicking, double& x, double& y,
                           double& theta) {
   static const KickoffPlan plan = loadKickoffPlan(defaultKickoffPath(), field);
-  kickoffPose(plan, team, player, kicking, x, y, theta);
+  kickoffPose(plan, own, player, kicking, x, y, theta);
 }
 
 void Referee::setState(gc::State state) {
+  if (state != gc::State::Set) whistled_ = false;
   data_.state = state;
   stateTime_ = 0.0;
   sinceBroadcast_ = 1e9;  // announce the change at once
@@ -68,7 +71,7 @@ void Referee::placeForKickoff() {
     SimRobot& r = world_.robot(i);
     if (r.removed && penaltyLeft_[static_cast<std::size_t>(i)] <= 0.0) continue;  // gone for good
     double x = 0, y = 0, theta = 0;
-    kickoffPose(plan_, r.team, r.player, r.team == kickingTeam_, x, y, theta);
+    kickoffPose(plan_, ownGoalSign(r.team), r.player, r.team == kickingTeam_, x, y, theta);
     world_.placeRobot(i, x, y, theta);
   }
   world_.placeBall(0.0, 0.0);
@@ -88,27 +91,10 @@ bool Referee::step(double dt) {
       }
       break;
     case gc::State::Set:
-      world_.placeBall(0.0, 0.0);
-      if (stateTime_ >= options_.setSeconds) setState(gc::State::Playing);
+      stepSet(dt);
       break;
     case gc::State::Playing:
-      matchTime_ += dt;
-      halfRemaining_ -= dt;
-      checkBall();
-      checkPenalties(dt);
-      if (halfRemaining_ <= 0.0) {
-        if (data_.firstHalf != 0) {
-          data_.firstHalf = 0;
-          halfRemaining_ = options_.halfSeconds;
-          kickingTeam_ = kickingTeam_ == Uniform::Red ? Uniform::Blue : Uniform::Red;
-          releasePenalties();
-          placeForKickoff();
-          setState(gc::State::Initial);
-        } else {
-          halfRemaining_ = 0.0;
-          setState(gc::State::Finished);
-        }
-      }
+      playOn(dt);
       break;
     case gc::State::Finished:
     case gc::State::Standby:
@@ -119,6 +105,59 @@ bool Referee::step(double dt) {
   sinceBroadcast_ = 0.0;
   encode();
   return true;
+}
+
+// Set: robots stand; after setSeconds the referee whistles and the ball is in play, while the
+// packets say Set for whistleToPlayingSeconds more, as the real GameController's do.
+void Referee::stepSet(double dt) {
+  if (whistled_) {
+    playOn(dt);
+    if (data_.state == gc::State::Set && stateTime_ >= options_.setSeconds + options_.whistleToPlayingSeconds)
+      setState(gc::State::Playing);
+    return;
+  }
+  world_.placeBall(0.0, 0.0);
+  if (stateTime_ >= kSettleInSetS && stateTime_ - dt < kSettleInSetS) {
+    for (int i = 0; i < world_.robotCount(); ++i)
+      setPosition_[static_cast<std::size_t>(i)] = {world_.robot(i).x, world_.robot(i).y};
+  }
+  if (stateTime_ > kSettleInSetS) checkMotionInSet();
+  if (stateTime_ >= options_.setSeconds) {
+    whistled_ = true;
+    whistles_.push_back(world_.time());
+    world_.sound().refereeWhistle(world_.time());
+  }
+}
+
+void Referee::playOn(double dt) {
+  matchTime_ += dt;
+  halfRemaining_ -= dt;
+  checkBall();
+  checkPenalties(dt);
+  if (halfRemaining_ <= 0.0 && data_.state != gc::State::Ready) endHalf();
+}
+
+void Referee::endHalf() {
+  if (data_.firstHalf == 0) {
+    halfRemaining_ = 0.0;
+    setState(gc::State::Finished);
+    return;
+  }
+  data_.firstHalf = 0;
+  halfRemaining_ = options_.halfSeconds;
+  kickingTeam_ = other(kickingTeam_);
+  releasePenalties();
+  changeEnds();
+  placeForKickoff();
+  setState(gc::State::Initial);
+}
+
+// Half time: the teams change ends; the GameController lists them the other way round and keeps
+// their colours, so the team listed first still defends the same goal.
+void Referee::changeEnds() {
+  negativeXDefender_ = other(negativeXDefender_);
+  std::swap(order_[0], order_[1]);
+  std::swap(data_.teams[0], data_.teams[1]);
 }
 
 void Referee::checkBall() {
@@ -136,8 +175,8 @@ void Referee::checkBall() {
       goal.ownGoal = toucher.team != scorer;
     }
     goals_.push_back(goal);
-    ++data_.teams[scorer == Uniform::Red ? 0 : 1].score;
-    kickingTeam_ = scorer == Uniform::Red ? Uniform::Blue : Uniform::Red;
+    if (!overBudget_[slot(scorer)]) ++data_.teams[indexOf(scorer)].score;
+    kickingTeam_ = other(scorer);
     placeForKickoff();
     setState(gc::State::Ready);
     return;
@@ -179,13 +218,43 @@ void Referee::checkPenalties(double dt) {
     if (inGoalBox_[idx] > options_.illegalDefenderSeconds) penalty = gc::Penalty::IllegalPosition;
     if (std::abs(r.x) > f.halfLength() + 150.0 || std::abs(r.y) > f.halfWidth() + 150.0) penalty = gc::Penalty::LeavingTheField;
     if (penalty == gc::Penalty::None) continue;
-    penalties_.push_back({r.team, r.player, penalty, matchTime_});
-    penaltyLeft_[idx] = options_.penaltySeconds;
-    inGoalBox_[idx] = 0.0;
-    info(r).penalty = static_cast<std::uint8_t>(penalty);
-    info(r).secsTillUnpenalised = static_cast<std::uint8_t>(options_.penaltySeconds);
-    world_.setRemoved(i, true);
+    penalise(i, penalty, options_.penaltySeconds);
   }
+}
+
+// Before the whistle no robot may walk: one that has moved from where it stood half a second
+// into Set is penalised (a false start, e.g. on a whistle from the next field).
+void Referee::checkMotionInSet() {
+  for (int i = 0; i < world_.robotCount(); ++i) {
+    const SimRobot& r = world_.robot(i);
+    const auto& at = setPosition_[static_cast<std::size_t>(i)];
+    if (r.removed || std::hypot(r.x - at[0], r.y - at[1]) <= options_.setMotionToleranceMm) continue;
+    penalise(i, gc::Penalty::IllegalMotionInSet, options_.illegalMotionSeconds);
+  }
+}
+
+void Referee::penalise(int robot, gc::Penalty penalty, double seconds) {
+  SimRobot& r = world_.robot(robot);
+  const auto idx = static_cast<std::size_t>(robot);
+  penalties_.push_back({r.team, r.player, penalty, matchTime_});
+  penaltyLeft_[idx] = seconds;
+  inGoalBox_[idx] = 0.0;
+  info(r).penalty = static_cast<std::uint8_t>(penalty);
+  info(r).secsTillUnpenalised = static_cast<std::uint8_t>(std::ceil(seconds));
+  world_.setRemoved(robot, true);
+}
+
+void Referee::countTeamMessage(Uniform team) {
+  if (data_.state != gc::State::Ready && data_.state != gc::State::Set && data_.state != gc::State::Playing) return;
+  ++messages_[slot(team)];
+  auto& info = data_.teams[indexOf(team)];
+  if (info.messageBudget > 0) {
+    --info.messageBudget;
+    return;
+  }
+  // Over the budget: the real GameController takes the team's goals away.
+  overBudget_[slot(team)] = true;
+  info.score = 0;
 }
 
 void Referee::releasePenalties() {
@@ -201,9 +270,9 @@ void Referee::releasePenalties() {
 void Referee::encode() {
   ++data_.packetNumber;
   data_.secsRemaining = static_cast<std::int16_t>(std::ceil(halfRemaining_));
-  data_.secondaryTime = static_cast<std::int16_t>(data_.state == gc::State::Ready   ? std::ceil(options_.readySeconds - stateTime_)
-                                                  : data_.state == gc::State::Set ? std::ceil(options_.setSeconds - stateTime_)
-                                                                                   : 0.0);
+  // The real GameController counts Ready down in secondaryTime and sends 0 in Set.
+  data_.secondaryTime =
+      static_cast<std::int16_t>(data_.state == gc::State::Ready ? std::ceil(options_.readySeconds - stateTime_) : 0.0);
   gc::encode(data_, bytes_);
 }
 

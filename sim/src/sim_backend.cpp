@@ -36,7 +36,8 @@ SimBackend::SimBackend(const hal::BackendOptions& options, const FieldModel& fie
       rng_(Rng::stream(options.seed, 200)),
       labels_(hal::kMaxCameraWidth * hal::kMaxCameraHeight),
       lastImage_(hal::kMaxCameraBytes),
-      network_(nullptr, 0) {
+      network_(nullptr, 0),
+      audioRng_(Rng::stream(options.seed, 300)) {
   ownWorld_->placeBall(0.0, 0.0);
 }
 
@@ -48,7 +49,8 @@ SimBackend::SimBackend(const hal::BackendOptions& options, World& world, int rob
       rng_(Rng::stream(options.seed, 200 + static_cast<std::uint64_t>(robot))),
       labels_(hal::kMaxCameraWidth * hal::kMaxCameraHeight),
       lastImage_(hal::kMaxCameraBytes),
-      network_(router, robot) {}
+      network_(router, robot),
+      audioRng_(Rng::stream(options.seed, 300 + static_cast<std::uint64_t>(robot))) {}
 
 void SimBackend::setFailures(const Failures& failures) {
   std::lock_guard lock(mutex());
@@ -96,6 +98,23 @@ void SimBackend::simulateStep(hal::TimeNs now, const hal::JointTargets& targets,
   psd.headValid = psd.chestValid;
   psd.timestamp = now;
   psd_.set(psd);
+  hear(now);
+}
+
+void SimBackend::hear(hal::TimeNs now) {
+  constexpr hal::TimeNs kBlockNs = static_cast<hal::TimeNs>(hal::kAudioBlockFrames) * 1'000'000'000 / hal::kAudioSampleRate;
+  const SimRobot& r = world_->robot(robot_);
+  while (static_cast<hal::TimeNs>(blocks_ + 1) * kBlockNs <= now) {
+    // How hard the servos work: the legs' joint travel over the block, full at half a radian.
+    double travel = 0.0;
+    for (std::size_t j = 3; j < hal::kJointCount; ++j) travel += std::abs(r.angles[j] - anglesAtBlock_[j]);
+    anglesAtBlock_ = r.angles;
+    block_.timestamp = static_cast<hal::TimeNs>(blocks_) * kBlockNs;
+    block_.sequence = ++blocks_;
+    world_->sound().render(static_cast<double>(block_.timestamp) * 1e-9, r.x, r.y, r.removed ? 0.0 : travel / 0.5,
+                           audioRng_, block_);
+    microphones_.push(block_);
+  }
 }
 
 void SimBackend::renderFrame(hal::TimeNs /*now*/, std::uint8_t* yuyv, std::uint16_t& width, std::uint16_t& height) {

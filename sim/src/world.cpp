@@ -41,7 +41,8 @@ World::World(const FieldModel& field, WorldOptions options, std::uint64_t seed)
       model_(motion::loadRobotModel(options_.robotFile.empty() ? motion::defaultRobotModelPath() : options_.robotFile)),
       library_(motion::loadMotionLibrary(options_.motionDir.empty() ? motion::defaultMotionDir() : options_.motionDir, model_)),
       rng_(Rng::stream(seed, 0x574F524C44)),
-      physics_(std::make_unique<b2World>(b2Vec2(0.0F, 0.0F))) {
+      physics_(std::make_unique<b2World>(b2Vec2(0.0F, 0.0F))),
+      sound_(field_, options_.sound, seed) {
   for (const auto& goal : field_.goals) {
     const double out = goal.x > 0 ? 1.0 : -1.0;
     const double wall = 20.0;
@@ -309,6 +310,7 @@ void World::step(double dt) {
     }
   }
   time_ += dt;
+  sound_.advance(time_);
 }
 
 CameraView World::camera(int i) const {

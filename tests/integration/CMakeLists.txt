@@ -49,3 +49,8 @@ if(TROT_HOST_TOOLS)
            COMMAND trot_test_label_tool $<TARGET_FILE:trot> "${TROT_XVFB_RUN}")
   set_tests_properties(integration.label_tool PROPERTIES LABELS "integration" TIMEOUT 120)
 endif()
+if(TROT_HOST_TOOLS)
+  add_test(NAME integration.log_show
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_show.sh $<TARGET_FILE:trot> $<TARGET_FILE:trot-firmware>)
+  set_tests_properties(integration.log_show PROPERTIES LABELS "integration" TIMEOUT 120)
+endif()

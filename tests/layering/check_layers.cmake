@@ -1,5 +1,5 @@
 # Checks the #include lines of every library folder against the layering of DESIGN.md:
-#   platform < framework < {vision, worldmodel, motion, behaviors} < firmware < sim < tools
+#   platform < framework < {vision, audio, worldmodel, motion, behaviors} < firmware < sim < tools
 # A file may include its own folder's headers and those of lower layers only; the four pipeline
 # stages are siblings and may not include one another. Relative includes that leave the folder
 # are refused too. Usage: cmake -DROOT=<tree> -P check_layers.cmake (fails with file:line).
@@ -12,6 +12,7 @@ set(owner_build toolchain)
 set(owner_framework framework)
 set(owner_representations framework)
 set(owner_vision vision)
+set(owner_audio audio)
 set(owner_worldmodel worldmodel)
 set(owner_motion motion)
 set(owner_behaviors behaviors)
@@ -24,6 +25,7 @@ set(rank_toolchain 0)
 set(rank_platform 0)
 set(rank_framework 1)
 set(rank_vision 2)
+set(rank_audio 2)
 set(rank_worldmodel 2)
 set(rank_motion 2)
 set(rank_behaviors 2)
@@ -32,7 +34,7 @@ set(rank_sim 4)
 set(rank_tools 5)
 
 cmake_policy(SET CMP0007 NEW)
-set(folders platform framework vision worldmodel motion behaviors firmware sim tools)
+set(folders platform framework vision audio worldmodel motion behaviors firmware sim tools)
 set(violations "")
 set(checked 0)
 foreach(folder ${folders})

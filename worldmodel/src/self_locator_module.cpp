@@ -9,7 +9,6 @@
 #include "trot/worldmodel/observation_model.hpp"
 #include "trot/worldmodel/self_localisation.hpp"
 #include "trot/worldmodel/world_modules.hpp"
-#include "trot/protocol/gamecontroller.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/motion.hpp"
@@ -64,7 +63,7 @@ class SelfLocator final : public Module {
     wasPenalized_ = game.penalized;
     const bool standing = game.state == GamePhaseState::Initial || game.state == GamePhaseState::Set;
     filter_.setHalfConstraint(ownHalfPrior_ && game.fromGameController && standing && !game.penalized
-                                  ? static_cast<float>(protocol::gc::ownGoalSign(game.ourColour))
+                                  ? game.ownGoalSign
                                   : 0.0F,
                               200.0F);
     if (kickoffReset_) seedAtKickoffSlot(game, context.read<RobotIdentity>(), context.read<FrameInfo>().time);
@@ -131,11 +130,11 @@ class SelfLocator final : public Module {
     p.ballResetShare = static_cast<float>(env.config.getDouble("worldmodel.team_ball_reset_share"));
     return p;
   }
-  // The return poses: both touchlines of the own half (the GameController's colour gives the
+  // The return poses: both touchlines of the own half (the GameController's packet gives the
   // half; without a GameController, both halves).
   void resetToPenaltyReturn(const GameState& game) {
     const float y = field_.halfWidth() - penaltyReturnInset_;
-    const float ownSign = static_cast<float>(protocol::gc::ownGoalSign(game.ourColour));
+    const float ownSign = game.ownGoalSign;
     std::array<Pose2, 4> poses{};
     int count = 0;
     for (float sign : {ownSign, -ownSign}) {

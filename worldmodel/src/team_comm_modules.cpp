@@ -8,6 +8,7 @@
 #include "trot/representations/network.hpp"
 #include "trot/representations/world.hpp"
 #include "trot/worldmodel/team_message.hpp"
+#include "trot/worldmodel/message_pacer.hpp"
 #include "trot/worldmodel/world_modules.hpp"
 
 namespace trot::worldmodel {
@@ -79,11 +80,13 @@ class TeamSender final : public Module {
  public:
   explicit TeamSender(const ModuleEnvironment& env)
       : portBase_(static_cast<int>(env.config.getInt("network.team_port_base"))),
-        periodNs_(env.config.getInt("worldmodel.team_send_period_ms") * hal::kNsPerMs),
+        pacer_(pacerSettingsFrom(env.config)),
+        ballLostNs_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.message_ball_lost_s") * 1e9)),
         periodFrames_(static_cast<float>(env.config.getInt("cognition.period_ms")) / 1000.0F) {}
   std::string_view name() const override { return "TeamSender"; }
   void declare(Declarations& d) const override {
-    d.reads<RobotPose>().reads<BallModel>().reads<FrameInfo>().reads<RobotIdentity>().writes<NetworkOutbox>();
+    d.reads<RobotPose>().reads<BallModel>().reads<FrameInfo>().reads<RobotIdentity>().reads<GameState>();
+    d.writes<NetworkOutbox>();
     // Role, intention and the rest come from the behaviour; a behaviour that writes none of
     // them (the built-in ones) has them sent as "none".
     d.readsIfWritten<TeamMessageFields>();
@@ -92,13 +95,13 @@ class TeamSender final : public Module {
     auto& outbox = context.write<NetworkOutbox>();
     outbox.pool.clear();
     const hal::TimeNs now = context.read<FrameInfo>().time;
-    if (sentOnce_ && now - lastSent_ < periodNs_) return;
-    const auto& identity = context.read<RobotIdentity>();
-    const auto& pose = context.read<RobotPose>();
     const auto& ball = context.read<BallModel>();
     static const TeamMessageFields kNone{};
     const TeamMessageFields* written = context.readIfPresent<TeamMessageFields>();
     const auto& fields = written != nullptr ? *written : kNone;
+    if (!pacer_.due(now, pacerInput(context.read<GameState>(), event(fields, ball)))) return;
+    const auto& identity = context.read<RobotIdentity>();
+    const auto& pose = context.read<RobotPose>();
     TeamMessage m;
     m.team = identity.team;
     m.player = identity.player;
@@ -124,18 +127,60 @@ class TeamSender final : public Module {
     std::array<std::uint8_t, kTeamMessageSize> bytes{};
     const std::size_t size = encodeTeamMessage(m, bytes.data(), bytes.size());
     if (size > 0 && outbox.pool.add(static_cast<std::uint16_t>(portBase_ + identity.team), bytes.data(), size)) {
-      lastSent_ = now;
-      sentOnce_ = true;
+      pacer_.sent(now);
+      lastRole_ = fields.role;
+      lastIntention_ = fields.intention;
+      lastChasing_ = fields.chasing;
+      ballFreshWhenSent_ = ball.age < ballLostNs_ && ball.confidence > 0.0F;
+      ++sent_;
     }
   }
 
+  std::string_view statsKey() const override { return "team_sender"; }
+  std::string statsJson() const override { return "{\"sent\":" + std::to_string(sent_) + "}"; }
+
  private:
+  static PacerSettings pacerSettingsFrom(const Config& c) {
+    PacerSettings p;
+    p.halfSeconds = c.getDouble("gamecontroller.half_s");
+    p.stoppageFactor = c.getDouble("worldmodel.message_stoppage_factor");
+    p.reserve = static_cast<int>(c.getInt("worldmodel.message_reserve"));
+    p.minIntervalS = c.getDouble("worldmodel.message_min_interval_s");
+    p.withoutBudgetIntervalS = static_cast<double>(c.getInt("worldmodel.team_send_period_ms")) / 1000.0;
+    return p;
+  }
+
+  static PacerInput pacerInput(const GameState& game, bool event) {
+    PacerInput in;
+    in.fromGameController = game.fromGameController;
+    in.countedState = game.state == GamePhaseState::Ready || game.state == GamePhaseState::Set ||
+                      game.state == GamePhaseState::Playing;
+    in.penalized = game.penalized;
+    in.firstHalf = game.firstHalf;
+    in.secsRemaining = game.secsRemaining;
+    in.budgetLeft = game.messageBudget;
+    in.robots = std::max<int>(1, game.playersOnTeam);
+    in.event = event;
+    return in;
+  }
+
+  // What the team should hear at once: a new role, intention or chaser, or the ball found again.
+  bool event(const TeamMessageFields& fields, const BallModel& ball) const {
+    const bool ballFresh = ball.age < ballLostNs_ && ball.confidence > 0.0F;
+    return fields.role != lastRole_ || fields.intention != lastIntention_ || fields.chasing != lastChasing_ ||
+           (ballFresh && !ballFreshWhenSent_);
+  }
+
   int portBase_;
-  hal::TimeNs periodNs_;
+  MessagePacer pacer_;
+  hal::TimeNs ballLostNs_;
   float periodFrames_;  // seconds per frame
-  hal::TimeNs lastSent_ = 0;
-  bool sentOnce_ = false;
   std::uint16_t sequence_ = 0;
+  std::uint64_t sent_ = 0;
+  PlayerRole lastRole_ = PlayerRole::None;
+  std::uint8_t lastIntention_ = 0;
+  bool lastChasing_ = false;
+  bool ballFreshWhenSent_ = false;
 };
 }  // namespace
 

@@ -104,8 +104,14 @@ void declareWorldModelConfig(ConfigSchema& s) {
               "an unseen ball slows as exp(-this * t) from its last seen velocity (the carpet's rolling friction; 0: "
               "the tracker's constant-velocity prediction)");
   s.addDouble("worldmodel.ball_lost_s", 3.0, 0.1, 60.0, "ball confidence falls to 0 over this long unseen");
-  s.addDouble("worldmodel.teammate_timeout_s", 2.0, 0.1, 60.0, "a teammate silent for longer is dropped");
-  s.addInt("worldmodel.team_send_period_ms", 200, 40, 10000, "how often the team message is sent");
+  s.addDouble("worldmodel.teammate_timeout_s", 12.0, 0.1, 60.0,
+              "a teammate silent for longer is dropped, s (the message budget allows one message per robot every 4-5 s)");
+  s.addInt("worldmodel.team_send_period_ms", 200, 40, 10000, "how often the team message is sent without a GameController (no budget), ms");
+  s.addInt("worldmodel.message_reserve", 60, 0, 1200, "team messages the team keeps back from the GameController's budget");
+  s.addDouble("worldmodel.message_min_interval_s", 1.0, 0.04, 60.0, "no robot sends team messages more often than this, events included, s");
+  s.addDouble("worldmodel.message_stoppage_factor", 1.3, 1.0, 5.0,
+              "counted game time per second of playing time (Ready and Set count against the budget too)");
+  s.addDouble("worldmodel.message_ball_lost_s", 3.0, 0.1, 60.0, "a ball unseen this long and then seen again is news for the team, s");
   s.addInt("stage.SelfLocator.budget_us", 2000, 10, 1000000, "budget of the self-localisation stage");
   s.addInt("stage.BallLocator.budget_us", 500, 10, 1000000, "budget of the ball tracking stage");
   s.addInt("stage.TeamReceiver.budget_us", 300, 10, 1000000, "budget of the team message receiver");

@@ -1,8 +1,10 @@
 #include "receiver.hpp"
 
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include "trot/protocol/gamecontroller.hpp"
+#include "trot/representations/audio.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/network.hpp"
@@ -11,23 +13,66 @@ namespace trot::firmware {
 namespace {
 namespace gc = protocol::gc;
 
+struct ReceiverSettings {
+  std::uint16_t port = gc::kDataPort;
+  hal::TimeNs timeout = 0;
+  bool sideByColour = false;             // the Four-Legged League's rule instead of the packet's order
+  double firstListedOwnGoalSign = -1.0;  // the venue: which goal the team listed first defends
+  bool startOnWhistle = true;
+  hal::TimeNs whistleConfirm = 0;  // Set this long after the whistle: it was not ours, back to Set
+};
+
+ReceiverSettings settingsFrom(const Config& c) {
+  ReceiverSettings s;
+  s.port = static_cast<std::uint16_t>(c.getInt("network.gamecontroller_port"));
+  s.timeout = static_cast<hal::TimeNs>(c.getDouble("gamecontroller.timeout_s") * 1e9);
+  s.sideByColour = c.getString("gamecontroller.side_rule") == "colour";
+  s.firstListedOwnGoalSign = c.getString("gamecontroller.first_listed_goal") == "yellow" ? 1.0 : -1.0;
+  s.startOnWhistle = c.getBool("gamecontroller.start_on_whistle");
+  s.whistleConfirm = static_cast<hal::TimeNs>(c.getDouble("gamecontroller.whistle_confirm_s") * 1e9);
+  return s;
+}
+
+std::string_view stateName(GamePhaseState state) { return gc::stateName(static_cast<gc::State>(state)); }
+
 class GameControllerReceiver final : public Module {
  public:
-  explicit GameControllerReceiver(const ModuleEnvironment& env)
-      : port_(static_cast<std::uint16_t>(env.config.getInt("network.gamecontroller_port"))),
-        timeout_(static_cast<hal::TimeNs>(env.config.getDouble("gamecontroller.timeout_s") * 1e9)) {}
+  explicit GameControllerReceiver(const ModuleEnvironment& env) : settings_(settingsFrom(env.config)) {}
   std::string_view name() const override { return "GameControllerReceiver"; }
   void declare(Declarations& d) const override {
     d.reads<FrameInfo>().reads<NetworkInbox>().reads<RobotIdentity>().reads<ButtonInput>().writes<GameState>();
+    d.readsIfWritten<WhistleState>();
   }
 
   void run(const ModuleContext& context) override {
     const auto& frame = context.read<FrameInfo>();
-    const auto& inbox = context.read<NetworkInbox>();
-    const auto& identity = context.read<RobotIdentity>();
     auto& game = context.write<GameState>();
+    receive(context.read<NetworkInbox>(), context.read<RobotIdentity>(), frame.time, game);
+    if (game.fromGameController && frame.time - game.lastPacket > settings_.timeout) {
+      // Silence: from now on the buttons decide, starting from what the GameController last said.
+      game.fromGameController = false;
+      game.playingOnWhistle = false;
+      ++timeouts_;
+    }
+    if (game.fromGameController) followWhistle(context.readIfPresent<WhistleState>(), frame.time, game);
+    const bool chest = context.read<ButtonInput>().pressed[static_cast<std::size_t>(hal::Button::Chest)];
+    if (!game.fromGameController && chest && !chestWasPressed_) pressChest(game);
+    chestWasPressed_ = chest;
+    reportChanges(game);
+  }
+
+  std::string_view statsKey() const override { return "gamecontroller"; }
+  std::string statsJson() const override {
+    nlohmann::json j = {{"accepted", accepted_},       {"wrong_size", byError_[1]},  {"wrong_header", byError_[2]},
+                        {"wrong_version", byError_[3]}, {"bad_value", byError_[4]},   {"wrong_team", wrongTeam_},
+                        {"timeouts", timeouts_},       {"whistle_starts", whistleStarts_}, {"whistle_reverts", whistleReverts_}};
+    return j.dump();
+  }
+
+ private:
+  void receive(const NetworkInbox& inbox, const RobotIdentity& identity, hal::TimeNs now, GameState& game) {
     for (const auto& ref : inbox.pool.packets) {
-      if (ref.port != port_) continue;
+      if (ref.port != settings_.port) continue;
       if (ref.truncated) {
         drop(game, gc::Error::WrongSize);
         continue;
@@ -43,36 +88,26 @@ class GameControllerReceiver final : public Module {
         ++game.packetsDropped;
         continue;
       }
-      accept(game, ours, identity.player, frame.time);
+      accept(game, ours, identity.player, now, ref.peer);
     }
-    if (game.fromGameController && frame.time - game.lastPacket > timeout_) {
-      // Silence: from now on the buttons decide, starting from what the GameController last said.
-      game.fromGameController = false;
-      ++timeouts_;
-    }
-    const bool chest = context.read<ButtonInput>().pressed[static_cast<std::size_t>(hal::Button::Chest)];
-    if (!game.fromGameController && chest && !chestWasPressed_) pressChest(game);
-    chestWasPressed_ = chest;
   }
 
-  std::string_view statsKey() const override { return "gamecontroller"; }
-  std::string statsJson() const override {
-    nlohmann::json j = {{"accepted", accepted_},     {"wrong_size", byError_[1]}, {"wrong_header", byError_[2]},
-                        {"wrong_version", byError_[3]}, {"bad_value", byError_[4]}, {"wrong_team", wrongTeam_},
-                        {"timeouts", timeouts_}};
-    return j.dump();
-  }
-
- private:
   void drop(GameState& game, gc::Error error) {
     ++byError_[static_cast<std::size_t>(error)];
     ++game.packetsDropped;
   }
 
-  void accept(GameState& game, int ours, int player, hal::TimeNs now) {
+  void accept(GameState& game, int ours, int player, hal::TimeNs now, std::uint32_t source) {
     const auto& us = packet_.teams[static_cast<std::size_t>(ours)];
     const auto& them = packet_.teams[static_cast<std::size_t>(1 - ours)];
-    game.state = static_cast<GamePhaseState>(packet_.state);
+    const auto state = static_cast<GamePhaseState>(packet_.state);
+    if (state != GamePhaseState::Set) {
+      game.playingOnWhistle = false;
+      setSince_ = -1;
+    } else if (setSince_ < 0) {
+      setSince_ = now;
+    }
+    game.state = game.playingOnWhistle ? GamePhaseState::Playing : state;
     game.firstHalf = packet_.firstHalf != 0;
     game.ourKickOff = packet_.kickingTeam == us.teamNumber;
     game.setPlay = packet_.setPlay;
@@ -81,16 +116,76 @@ class GameControllerReceiver final : public Module {
     game.ourScore = us.score;
     game.theirScore = them.score;
     game.ourColour = us.fieldPlayerColour;
+    game.teamIndex = static_cast<std::uint8_t>(ours);
+    game.ownGoalSign = static_cast<float>(settings_.sideByColour ? gc::ownGoalSignByColour(us.fieldPlayerColour)
+                                                                 : gc::ownGoalSignByIndex(ours, settings_.firstListedOwnGoalSign));
+    game.messageBudget = us.messageBudget;
+    game.playersOnTeam = playersOnTeam(us);
     if (player >= 1 && static_cast<std::size_t>(player) <= gc::kMaxPlayers) {
       const auto& info = us.players[static_cast<std::size_t>(player - 1)];
       game.penalty = info.penalty;
       game.secsTillUnpenalised = info.secsTillUnpenalised;
       game.penalized = info.penalty != 0;
+      game.substitute = info.penalty == static_cast<std::uint8_t>(gc::Penalty::Substitute);
     }
     game.fromGameController = true;
     game.lastPacket = now;
+    game.lastPacketSource = source;
     ++game.packetsAccepted;
     ++accepted_;
+  }
+
+  std::uint8_t playersOnTeam(const gc::TeamInfo& team) const {
+    const std::size_t listed = packet_.playersPerTeam == 0 ? gc::kMaxPlayers : std::min<std::size_t>(packet_.playersPerTeam, gc::kMaxPlayers);
+    std::uint8_t count = 0;
+    for (std::size_t p = 0; p < listed; ++p) {
+      const auto penalty = static_cast<gc::Penalty>(team.players[p].penalty);
+      if (penalty != gc::Penalty::Substitute && penalty != gc::Penalty::RequestForPickup) ++count;
+    }
+    return count;
+  }
+
+  // In Set the robot starts on the referee's whistle, heard after Set began; when the
+  // GameController still says Set `whistleConfirm` after it, the whistle was not ours (the next
+  // field's, or noise) and the robot goes back to Set, as the rules want.
+  void followWhistle(const WhistleState* whistle, hal::TimeNs now, GameState& game) {
+    if (setSince_ < 0) return;
+    if (game.playingOnWhistle) {
+      if (now - game.whistleHeard <= settings_.whistleConfirm) return;
+      game.playingOnWhistle = false;
+      game.state = GamePhaseState::Set;
+      ++whistleReverts_;
+      spdlog::warn("game: still set {:.1f} s after the whistle; it was not ours, back to set",
+                   static_cast<double>(now - game.whistleHeard) * 1e-9);
+      return;
+    }
+    if (!settings_.startOnWhistle || whistle == nullptr || !whistle->heard || game.penalized) return;
+    if (whistle->lastOnset < setSince_ - kOnsetSlack || whistle->lastOnset <= game.whistleHeard) return;
+    game.playingOnWhistle = true;
+    game.whistleHeard = whistle->lastOnset;
+    game.state = GamePhaseState::Playing;
+    ++whistleStarts_;
+  }
+
+  // One line in the human log for each change a coach would want to see.
+  void reportChanges(const GameState& game) {
+    if (!reported_) {
+      reported_ = true;
+      last_ = game;
+      return;
+    }
+    if (game.state != last_.state)
+      spdlog::info("game: {} -> {}{}", stateName(last_.state), stateName(game.state),
+                   game.playingOnWhistle ? " (on the whistle)" : "");
+    if (game.penalty != last_.penalty)
+      spdlog::info("game: penalty {} -> {}", gc::penaltyName(last_.penalty), gc::penaltyName(game.penalty));
+    if (game.ourScore != last_.ourScore || game.theirScore != last_.theirScore)
+      spdlog::info("game: score {} : {} (ours first)", game.ourScore, game.theirScore);
+    if (game.ourKickOff != last_.ourKickOff) spdlog::info("game: kick-off to {}", game.ourKickOff ? "us" : "them");
+    if (game.ownGoalSign != last_.ownGoalSign)
+      spdlog::info("game: we defend the goal at {}x", game.ownGoalSign < 0.0F ? "-" : "+");
+    if (game.firstHalf != last_.firstHalf) spdlog::info("game: {} half", game.firstHalf ? "first" : "second");
+    last_ = game;
   }
 
   static void pressChest(GameState& game) {
@@ -103,13 +198,20 @@ class GameControllerReceiver final : public Module {
     game.penalty = game.penalized ? static_cast<std::uint8_t>(gc::Penalty::Manual) : 0;
   }
 
-  std::uint16_t port_;
-  hal::TimeNs timeout_;
+  // A whistle may begin a little before the first Set packet arrives (packets come at 2 Hz).
+  static constexpr hal::TimeNs kOnsetSlack = 500 * hal::kNsPerMs;
+
+  ReceiverSettings settings_;
   gc::Data packet_{};
+  hal::TimeNs setSince_ = -1;
+  GameState last_{};
+  bool reported_ = false;
   std::uint64_t accepted_ = 0;
   std::array<std::uint64_t, 5> byError_{};
   std::uint64_t wrongTeam_ = 0;
   std::uint64_t timeouts_ = 0;
+  std::uint64_t whistleStarts_ = 0;
+  std::uint64_t whistleReverts_ = 0;
   bool chestWasPressed_ = false;
 };
 }  // namespace

@@ -23,6 +23,7 @@ class GameControllerReturnSender final : public Module {
         .reads<RobotPose>()
         .reads<BallModel>()
         .reads<RobotHealth>()
+        .reads<GameState>()
         .writes<GameControllerReturn>();
   }
 
@@ -30,10 +31,13 @@ class GameControllerReturnSender final : public Module {
     auto& out = context.write<GameControllerReturn>();
     out.pool.clear();
     const hal::TimeNs now = context.read<FrameInfo>().time;
-    if (lastSent_ >= 0 && now - lastSent_ < period_) return;
+    const auto& game = context.read<GameState>();
+    // The GameController listens only on its own address: no packet heard, no one to answer.
+    if (game.lastPacketSource == 0 || (lastSent_ >= 0 && now - lastSent_ < period_)) return;
     lastSent_ = now;
     const auto& identity = context.read<RobotIdentity>();
-    const auto& pose = context.read<RobotPose>().pose;
+    // The SPL frame: +x towards the goal the robot attacks (the team frame).
+    const Pose2 pose = teamFrameOf(game).pose(context.read<RobotPose>().pose);
     const auto& ball = context.read<BallModel>();
     gc::ReturnData data;
     data.playerNum = identity.player;
@@ -43,7 +47,7 @@ class GameControllerReturnSender final : public Module {
     data.ballAge = ball.lastSeen > 0 ? static_cast<float>(ball.age) * 1e-9F : -1.0F;
     data.ball = {ball.position.x, ball.position.y};
     gc::encodeReturn(data, bytes_);
-    if (out.pool.add(port_, bytes_.data(), bytes_.size())) ++out.sent;
+    if (out.pool.add(port_, bytes_.data(), bytes_.size(), false, game.lastPacketSource)) ++out.sent;
   }
 
  private:

@@ -197,6 +197,13 @@ bool BridgeBackend::receiveStep(int timeoutMs) {
         pendingFrame_ = true;
         continue;
       }
+      case pb::Kind::Audio: {
+        pb::Audio block;
+        parsed = pb::decode(link_.payload(), header.payloadSize, block);
+        if (!parsed.ok()) break;
+        microphones_.push(block);
+        continue;
+      }
       case pb::Kind::Sensors: {
         pb::Sensors in;
         parsed = pb::decode(link_.payload(), header.payloadSize, in);

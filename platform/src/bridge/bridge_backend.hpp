@@ -42,6 +42,7 @@ class BridgeBackend final : public Backend, Clock, Camera, JointSensors, JointAc
   Buttons& buttons() override { return buttons_; }
   Leds& leds() override { return *this; }
   Network& network() override { return *network_; }
+  Microphones& microphones() override { return microphones_; }
 
   bool ownsTime() const override { return lockstep_; }
   bool advance() override;
@@ -103,6 +104,7 @@ class BridgeBackend final : public Backend, Clock, Camera, JointSensors, JointAc
   HeldImu imu_;
   HeldDistanceSensors psd_;
   HeldButtons buttons_;
+  AudioQueue microphones_;
 };
 
 }  // namespace trot::hal

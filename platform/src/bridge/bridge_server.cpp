@@ -140,6 +140,11 @@ void Server::sendStep() {
       status = peer->link.send(pb::Kind::Camera, static_cast<std::uint32_t>(frame.sequence),
                                pb::kCameraHeaderSize + frame.bytes(), options_.replyTimeoutMs);
     }
+    // Every block of sound the robot's microphones made since the last step goes before its sensors.
+    AudioBlock block;
+    while (status == Link::Status::Ok && b.microphones().read(block))
+      status = peer->link.send(pb::Kind::Audio, static_cast<std::uint32_t>(block.sequence),
+                               pb::encode(block, peer->link.sendPayload()), options_.replyTimeoutMs);
     if (status == Link::Status::Ok) {
       pb::Sensors sensors;
       sensors.time = joints.timestamp;

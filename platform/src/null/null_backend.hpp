@@ -16,6 +16,8 @@ class NullBackend final : public PacedBackend {
   Buttons& buttons() override { return buttons_; }
   Leds& leds() override { return leds_; }
   Network& network() override { return network_; }
+  // No world, no sound: the queue stays empty.
+  Microphones& microphones() override { return microphones_; }
 
  private:
   void simulateStep(TimeNs now, const JointTargets& targets, JointSensorFrame& sensors) override;
@@ -26,6 +28,7 @@ class NullBackend final : public PacedBackend {
   HeldButtons buttons_;
   HeldLeds leds_;
   NullNetwork network_;
+  AudioQueue microphones_;
 };
 
 }  // namespace trot::hal

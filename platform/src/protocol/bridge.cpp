@@ -43,6 +43,7 @@ std::size_t expectedPayload(Kind kind) {
     case Kind::Actuators: return kActuatorsSize;
     case Kind::Bye: return kByeSize;
     case Kind::Camera: return 0;  // variable
+    case Kind::Audio: return kAudioSize;
   }
   return 0;
 }
@@ -70,6 +71,7 @@ std::string_view kindName(Kind kind) {
     case Kind::Camera: return "camera";
     case Kind::Actuators: return "actuators";
     case Kind::Bye: return "bye";
+    case Kind::Audio: return "audio";
   }
   return "unknown";
 }
@@ -315,6 +317,27 @@ std::size_t encode(const Bye& in, std::uint8_t* payload) {
   w.zeros(3);
   w.chars(in.text);
   return kByeSize;
+}
+
+ParseResult decode(const std::uint8_t* payload, std::size_t size, Audio& out) {
+  if (auto r = needSize(size, kAudioSize); !r.ok()) return r;
+  ByteReader r{payload};
+  out.timestamp = r.i64();
+  if (out.timestamp < 0) return fail(Error::BadValue, 0, "timestamp", out.timestamp);
+  out.sequence = r.u32();
+  if (out.sequence == 0) return fail(Error::BadValue, 8, "sequence", 0);
+  (void)r.u32();
+  for (auto& sample : out.samples) sample = r.i16();
+  return {};
+}
+
+std::size_t encode(const Audio& in, std::uint8_t* payload) {
+  ByteWriter w{payload};
+  w.i64(in.timestamp);
+  w.u32(static_cast<std::uint32_t>(in.sequence));
+  w.u32(0);
+  for (const std::int16_t sample : in.samples) w.i16(sample);
+  return kAudioSize;
 }
 
 }  // namespace trot::protocol::bridge

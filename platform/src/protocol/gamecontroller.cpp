@@ -156,10 +156,17 @@ std::string_view penaltyName(std::uint8_t penalty) {
     case Penalty::RequestForPickup: return "request_for_pickup";
     case Penalty::LocalGameStuck: return "local_game_stuck";
     case Penalty::IllegalPositionInSet: return "illegal_position_in_set";
+    case Penalty::PlayerStance: return "player_stance";
     case Penalty::Substitute: return "substitute";
     case Penalty::Manual: return "manual";
   }
   return "unknown";
+}
+
+std::string_view colourName(std::uint8_t colour) {
+  static constexpr std::string_view kNames[] = {"blue",  "red",    "yellow", "black", "white",
+                                                "green", "orange", "purple", "brown", "gray"};
+  return colour < std::size(kNames) ? kNames[colour] : "unknown";
 }
 
 std::string_view errorName(Error error) {

@@ -62,4 +62,19 @@ struct LogContents {
 // Reads every complete frame. Throws std::runtime_error only when the file cannot be read.
 LogContents readCycleLog(const std::string& path);
 
+// The header frame: who ran, with which build and configuration.
+struct LogHeader {
+  std::uint32_t version = 0;
+  std::uint64_t seed = 0;
+  std::int32_t team = 0;
+  std::int32_t player = 0;
+  std::string backend;
+  std::string commit;
+  std::string config;  // the whole effective configuration, as --dump-config prints it
+};
+// Throws std::runtime_error naming what is wrong: a truncated header or another format version.
+LogHeader parseLogHeader(const LogFrame& frame);
+// The first frame of `log` as its header; throws when `path`'s log has none.
+LogHeader logHeaderOf(const LogContents& log, const std::string& path);
+
 }  // namespace trot::firmware

@@ -2,6 +2,7 @@
 // Every representation the cycle log can carry, by name, with how to write it from a blackboard
 // and read it back into one. Cognition logs its inputs and its outputs through these.
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "trot/framework/blackboard.hpp"
@@ -14,6 +15,8 @@ struct LogChannel {
   RepresentationId id;
   void (*write)(const Blackboard&, ByteWriter&);
   void (*read)(ByteReader&, Blackboard&);
+  // The section's bytes as a JSON object text, field by field (`trot log show`; allocates).
+  std::string (*json)(ByteReader&);
 };
 
 std::span<const LogChannel> logChannels();

@@ -13,6 +13,7 @@
 #include "trot/firmware/cycle_log.hpp"
 #include "trot/framework/latest_value.hpp"
 #include "trot/hal/hal.hpp"
+#include "trot/representations/audio.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/motion.hpp"
 
@@ -61,6 +62,8 @@ class Runtime {
   void writeStatsToLog();
 
  private:
+  // Moves the microphones' waiting blocks onto the blackboard, counting the lost ones.
+  void takeAudio(AudioData& audio);
   struct MotionFeedback {
     JointAngles joints;
     MotionInfo info;
@@ -93,6 +96,8 @@ class Runtime {
   std::atomic<std::uint64_t> cognitionCycleCount_{0};
   std::atomic<std::uint64_t> motionCycleCount_{0};
   hal::CameraFrame frame_{};
+  hal::AudioBlock audioBlock_{};
+  std::uint64_t lastAudioSequence_ = 0;
   hal::JointSensorFrame jointFrame_{};
 };
 

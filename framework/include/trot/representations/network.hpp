@@ -14,17 +14,19 @@ struct PacketRef {
   std::uint16_t offset = 0;
   std::uint16_t size = 0;
   bool truncated = false;
-  std::uint32_t source = 0;
-  TROT_FIELDS(port, offset, size, truncated, source)
+  // The other end (IPv4, host order): the sender of a received packet; the destination of one to
+  // send, where 0 means the team's address.
+  std::uint32_t peer = 0;
+  TROT_FIELDS(port, offset, size, truncated, peer)
 };
 
 template <std::size_t Packets, std::size_t Bytes>
 struct PacketPool {
   FixedVector<PacketRef, Packets> packets;
   FixedVector<std::uint8_t, Bytes> bytes;
-  bool add(std::uint16_t port, const std::uint8_t* data, std::size_t size, bool truncated = false, std::uint32_t source = 0) {
+  bool add(std::uint16_t port, const std::uint8_t* data, std::size_t size, bool truncated = false, std::uint32_t peer = 0) {
     if (packets.full() || bytes.size() + size > Bytes) return false;
-    PacketRef ref{port, static_cast<std::uint16_t>(bytes.size()), static_cast<std::uint16_t>(size), truncated, source};
+    PacketRef ref{port, static_cast<std::uint16_t>(bytes.size()), static_cast<std::uint16_t>(size), truncated, peer};
     for (std::size_t i = 0; i < size; ++i) bytes.push_back(data[i]);
     return packets.push_back(ref);
   }

@@ -63,6 +63,15 @@ class Leds {
   virtual void write(const LedState& state) = 0;
 };
 
+class Microphones {
+ public:
+  virtual ~Microphones() = default;
+  // Non-blocking: the oldest block not read yet, or false when none is waiting. A backend keeps
+  // a few blocks (AudioQueue); a reader that falls further behind loses the oldest ones and sees
+  // the gap in AudioBlock::sequence.
+  virtual bool read(AudioBlock& block) = 0;
+};
+
 class Network {
  public:
   virtual ~Network() = default;
@@ -70,7 +79,10 @@ class Network {
   virtual bool open(std::uint16_t port, std::string& error) = 0;
   // Non-blocking: false when nothing is queued.
   virtual bool receive(Datagram& datagram) = 0;
+  // To the team's address (the robot network's broadcast address): team messages.
   virtual bool send(std::uint16_t port, const std::uint8_t* data, std::size_t size) = 0;
+  // To one host (IPv4, host order): return data to the GameController that sent the last packet.
+  virtual bool sendTo(std::uint32_t address, std::uint16_t port, const std::uint8_t* data, std::size_t size) = 0;
 };
 
 // Network settings a backend imposes: a bridge daemon decides where a robot's UDP ports live
@@ -97,6 +109,7 @@ class Backend {
   virtual Buttons& buttons() = 0;
   virtual Leds& leds() = 0;
   virtual Network& network() = 0;
+  virtual Microphones& microphones() = 0;
 
   // Lockstep: the backend owns time. advance() moves the world one motion step (5 ms by
   // default) so that the next joint frame, and every eighth step a camera frame, is ready.

@@ -83,6 +83,19 @@ struct LedState {
   std::array<float, kLedCount> intensity{};  // 0..1
 };
 
+// Sound from the robot's microphones (the ERS-7 has two, left and right of the head): blocks of
+// 20 ms at 16 kHz, 16-bit signed, interleaved left, right. The sample rate and block length are
+// fixed, so the whistle detector's windows and the bridge's audio frames need no negotiation.
+constexpr int kAudioSampleRate = 16000;
+constexpr std::size_t kAudioChannels = 2;
+constexpr std::size_t kAudioBlockFrames = 320;  // samples per channel in one block
+constexpr std::size_t kAudioBlockSamples = kAudioChannels * kAudioBlockFrames;
+struct AudioBlock {
+  std::array<std::int16_t, kAudioBlockSamples> samples{};  // L0 R0 L1 R1 ...
+  TimeNs timestamp = 0;      // of the block's first sample
+  std::uint64_t sequence = 0;  // counts blocks from 1; a gap means blocks were lost
+};
+
 // One UDP datagram. 1 KiB covers GameController (118 bytes) and team messages (128 bytes).
 constexpr std::size_t kMaxDatagramBytes = 1024;
 struct Datagram {

@@ -1,4 +1,6 @@
 #pragma once
+#include <netinet/in.h>
+
 #include <string>
 #include <vector>
 
@@ -6,8 +8,9 @@
 
 namespace trot::hal {
 
-// Real UDP sockets. Binds to loopback unless a bind address is configured, and sends to the
-// configured destination (loopback broadcast stand-in by default).
+// Real UDP sockets. Binds to loopback unless a bind address is configured; team messages go to
+// the configured team address (a broadcast address on a robot network), return data to the
+// GameController's own address.
 class UdpNetwork final : public Network {
  public:
   explicit UdpNetwork(std::string bindAddress = "127.0.0.1", std::string sendAddress = "127.0.0.1");
@@ -18,8 +21,11 @@ class UdpNetwork final : public Network {
   bool open(std::uint16_t port, std::string& error) override;
   bool receive(Datagram& datagram) override;
   bool send(std::uint16_t port, const std::uint8_t* data, std::size_t size) override;
+  bool sendTo(std::uint32_t address, std::uint16_t port, const std::uint8_t* data, std::size_t size) override;
 
  private:
+  bool sendToAddress(const sockaddr_in& address, const std::uint8_t* data, std::size_t size);
+
   struct Socket {
     int fd = -1;
     std::uint16_t port = 0;
@@ -37,6 +43,7 @@ class NullNetwork final : public Network {
   bool open(std::uint16_t, std::string&) override { return true; }
   bool receive(Datagram&) override { return false; }
   bool send(std::uint16_t, const std::uint8_t*, std::size_t) override { return true; }
+  bool sendTo(std::uint32_t, std::uint16_t, const std::uint8_t*, std::size_t) override { return true; }
 };
 
 }  // namespace trot::hal

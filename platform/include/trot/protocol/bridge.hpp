@@ -18,7 +18,7 @@
 namespace trot::protocol::bridge {
 
 constexpr std::array<char, 4> kMagic{'T', 'B', 'R', 'G'};
-constexpr std::uint8_t kVersion = 1;
+constexpr std::uint8_t kVersion = 2;  // 2: the audio frame
 constexpr std::size_t kHeaderSize = 16;
 constexpr std::size_t kCrcSize = 4;
 constexpr std::size_t kNameSize = 32;
@@ -31,8 +31,9 @@ enum class Kind : std::uint8_t {
   Camera = 4,     // daemon -> firmware: one camera frame (sent before the Sensors of its step)
   Actuators = 5,  // firmware -> daemon: joint targets and LEDs, answering one Sensors frame
   Bye = 6,        // either side: the session ends, with a reason
+  Audio = 7,      // daemon -> firmware: one block of microphone sound (sent before the Sensors of its step)
 };
-constexpr std::uint8_t kMaxKind = 6;
+constexpr std::uint8_t kMaxKind = 7;
 
 // Payload sizes (bytes). Camera is kCameraHeaderSize plus width * height * 2 pixel bytes.
 constexpr std::size_t kHelloSize = 48;
@@ -41,6 +42,7 @@ constexpr std::size_t kSensorsSize = 104;
 constexpr std::size_t kCameraHeaderSize = 16;
 constexpr std::size_t kActuatorsSize = 188;
 constexpr std::size_t kByeSize = 68;
+constexpr std::size_t kAudioSize = 16 + hal::kAudioBlockSamples * 2;
 constexpr std::size_t kMaxPayloadSize = kCameraHeaderSize + hal::kMaxCameraBytes;
 constexpr std::size_t kMaxFrameSize = kHeaderSize + kMaxPayloadSize + kCrcSize;
 
@@ -106,6 +108,9 @@ struct Actuators {
   std::array<float, hal::kLedCount> leds{};
 };
 
+// One hal::AudioBlock: its timestamp and sequence, then the samples as 16-bit little-endian.
+using Audio = hal::AudioBlock;
+
 enum class ByeReason : std::uint8_t { Finished = 0, Removed = 1, Shutdown = 2, ProtocolError = 3 };
 struct Bye {
   ByeReason reason = ByeReason::Finished;
@@ -141,6 +146,7 @@ ParseResult decode(const std::uint8_t* payload, std::size_t size, Sensors& out);
 ParseResult decode(const std::uint8_t* payload, std::size_t size, CameraHeader& out);
 ParseResult decode(const std::uint8_t* payload, std::size_t size, Actuators& out);
 ParseResult decode(const std::uint8_t* payload, std::size_t size, Bye& out);
+ParseResult decode(const std::uint8_t* payload, std::size_t size, Audio& out);
 // Each writes exactly its k...Size bytes at payload and returns that size.
 std::size_t encode(const Hello& in, std::uint8_t* payload);
 std::size_t encode(const Welcome& in, std::uint8_t* payload);
@@ -148,6 +154,7 @@ std::size_t encode(const Sensors& in, std::uint8_t* payload);
 std::size_t encode(const CameraHeader& in, std::uint8_t* payload);
 std::size_t encode(const Actuators& in, std::uint8_t* payload);
 std::size_t encode(const Bye& in, std::uint8_t* payload);
+std::size_t encode(const Audio& in, std::uint8_t* payload);
 
 // Zero-padded fixed text fields.
 template <std::size_t N>

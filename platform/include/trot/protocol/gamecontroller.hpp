@@ -22,16 +22,31 @@ constexpr std::uint16_t kDataPort = 3838;
 constexpr std::uint16_t kReturnPort = 3939;
 constexpr std::uint8_t kNoKickingTeam = 255;
 
-// Team colour codes of the GameController (fieldPlayerColour).
+// Team colour codes of the GameController (fieldPlayerColour, goalkeeperColour).
 constexpr std::uint8_t kColourBlue = 0;
 constexpr std::uint8_t kColourRed = 1;
+constexpr std::uint8_t kColourYellow = 2;
+constexpr std::uint8_t kColourBlack = 3;
+constexpr std::uint8_t kColourWhite = 4;
+constexpr std::uint8_t kColourGreen = 5;
+constexpr std::uint8_t kColourOrange = 6;
+constexpr std::uint8_t kColourPurple = 7;
+constexpr std::uint8_t kColourBrown = 8;
+constexpr std::uint8_t kColourGray = 9;
+std::string_view colourName(std::uint8_t colour);  // "blue", ..., "gray", or "unknown"
 
-// Which end of the field a team defends, from its colour: -1 for the goal at -x (sky-blue), +1
-// for the goal at +x (yellow). The Four-Legged League ties the goal to the uniform: the blue
-// team defends the blue goal, the red team the yellow one (NUbots 2006, Fig. 2). A side swap
-// at half time therefore comes with a colour swap in the GameController data. Colours the league
-// does not use are treated as blue. The referee and the firmware both use this one rule.
-constexpr double ownGoalSign(std::uint8_t colour) { return colour == kColourRed ? 1.0 : -1.0; }
+// Which end of the field a team defends, as -1 for the goal at -x (sky-blue) and +1 for the goal
+// at +x (yellow).
+// The real GameController keeps a team's colour for the whole game and, at half time, swaps the
+// order of the two teams in teams[]: the team listed first stays on the same end. So the side
+// follows our index in teams[], given which goal the team listed first defends at this venue.
+constexpr double ownGoalSignByIndex(int teamIndex, double firstListedOwnGoalSign) {
+  return teamIndex == 0 ? firstListedOwnGoalSign : -firstListedOwnGoalSign;
+}
+// The Four-Legged League's rule, for GameControllers that swap colours instead: the blue team
+// defends the sky-blue goal, the red team the yellow one (NUbots 2006, Fig. 2); other colours
+// count as blue.
+constexpr double ownGoalSignByColour(std::uint8_t colour) { return colour == kColourRed ? 1.0 : -1.0; }
 
 enum class State : std::uint8_t { Initial = 0, Ready = 1, Set = 2, Playing = 3, Finished = 4, Standby = 5 };
 constexpr std::uint8_t kMaxState = 5;
@@ -49,6 +64,7 @@ enum class Penalty : std::uint8_t {
   RequestForPickup = 7,
   LocalGameStuck = 8,
   IllegalPositionInSet = 9,
+  PlayerStance = 10,
   Substitute = 14,
   Manual = 15,
 };

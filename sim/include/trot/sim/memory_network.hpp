@@ -24,6 +24,10 @@ class MemoryNetwork final : public hal::Network {
   bool open(std::uint16_t, std::string&) override { return true; }
   bool receive(hal::Datagram& datagram) override;
   bool send(std::uint16_t port, const std::uint8_t* data, std::size_t size) override;
+  // The match's router decides by port (the referee takes the return port): one address serves.
+  bool sendTo(std::uint32_t /*address*/, std::uint16_t port, const std::uint8_t* data, std::size_t size) override {
+    return send(port, data, size);
+  }
   // Queues a datagram for this robot; false (and counted) when the queue is full.
   bool deliver(std::uint16_t port, const std::uint8_t* data, std::size_t size);
   std::uint64_t dropped() const { return dropped_; }

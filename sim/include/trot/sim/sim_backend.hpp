@@ -32,6 +32,7 @@ class SimBackend final : public hal::PacedBackend {
   hal::Buttons& buttons() override { return buttons_; }
   hal::Leds& leds() override { return leds_; }
   hal::Network& network() override { return network_; }
+  hal::Microphones& microphones() override { return microphones_; }
 
   MemoryNetwork& memoryNetwork() { return network_; }
   World& world() { return *world_; }
@@ -47,6 +48,8 @@ class SimBackend final : public hal::PacedBackend {
  private:
   void simulateStep(hal::TimeNs now, const hal::JointTargets& targets, hal::JointSensorFrame& sensors) override;
   void renderFrame(hal::TimeNs now, std::uint8_t* yuyv, std::uint16_t& width, std::uint16_t& height) override;
+  // Fills and queues the microphones' blocks that ended by `now`.
+  void hear(hal::TimeNs now);
 
   std::unique_ptr<World> ownWorld_;
   World* world_;
@@ -64,6 +67,11 @@ class SimBackend final : public hal::PacedBackend {
   hal::HeldButtons buttons_;
   hal::HeldLeds leds_;
   MemoryNetwork network_;
+  hal::AudioQueue microphones_;
+  Rng audioRng_;
+  hal::AudioBlock block_{};
+  std::uint64_t blocks_ = 0;
+  std::array<float, hal::kJointCount> anglesAtBlock_{};
 };
 
 }  // namespace trot::sim

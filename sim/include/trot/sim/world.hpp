@@ -17,6 +17,7 @@
 #include "trot/motion/motion_file.hpp"
 #include "trot/motion/robot_model.hpp"
 #include "trot/sim/renderer.hpp"
+#include "trot/sim/sound.hpp"
 #include "trot/util/rng.hpp"
 
 class b2World;
@@ -32,6 +33,7 @@ struct WorldOptions {
   double ballRestitution = 0.6;      // rebound off robots and goal walls
   double kickDirectionSigmaRad = 0.05;  // s.d. of a shot's direction around its effect's
   double kickSpeedSigma = 0.1;          // relative s.d. of a shot's speed
+  SoundOptions sound;                   // what the microphones hear
   std::string robotFile;  // robot model; empty: motion::defaultRobotModelPath()
   std::string motionDir;  // motion files; empty: motion::defaultMotionDir()
 };
@@ -96,6 +98,8 @@ class World {
   const motion::RobotModel& robotModel() const { return model_; }
   const motion::MotionLibrary& motions() const { return library_; }
   double time() const { return time_; }
+  Soundscape& sound() { return sound_; }
+  const Soundscape& sound() const { return sound_; }
 
  private:
   void legOdometry(SimRobot& r, double dt);
@@ -113,6 +117,7 @@ class World {
   int lastTouch_ = -1;
   double time_ = 0.0;
   Scene scene_{};
+  Soundscape sound_;
 };
 
 }  // namespace trot::sim

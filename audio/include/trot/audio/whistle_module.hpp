@@ -1,0 +1,16 @@
+#pragma once
+// The cognition module "WhistleDetector": reads AudioData, writes WhistleState.
+#include <memory>
+
+#include "trot/audio/whistle_detector.hpp"
+#include "trot/framework/config.hpp"
+#include "trot/framework/module.hpp"
+
+namespace trot::audio {
+
+// The whistle.* keys and the stage budget.
+void declareAudioConfig(ConfigSchema& schema);
+WhistleParams whistleParamsFrom(const Config& config);
+std::unique_ptr<Module> makeWhistleDetector(const WhistleParams& params);
+
+}  // namespace trot::audio
