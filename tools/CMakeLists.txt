@@ -3,6 +3,12 @@
 # world model's unit tests; the firmware never links it).
 trot_library(NAME trot_experiments LAYER tools DIR ${CMAKE_CURRENT_SOURCE_DIR}/experiments DEPS trot_worldmodel)
 
+# trot_series: runs a list of independent command lines on a local process pool or as one Slurm
+# job array (host only: the robot never runs a series).
+if(TROT_HOST_TOOLS)
+  trot_library(NAME trot_series LAYER tools DIR ${CMAKE_CURRENT_SOURCE_DIR}/series)
+endif()
+
 if(TROT_HOST_TOOLS)
   # The host CLI `trot`, one program with subcommands. Each file in commands/ registers its
   # subcommand itself (TROT_COMMAND), so adding a command touches no shared file.

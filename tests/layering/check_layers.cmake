@@ -18,6 +18,7 @@ set(owner_behaviors behaviors)
 set(owner_firmware firmware)
 set(owner_sim sim)
 set(owner_experiments tools)
+set(owner_series tools)
 
 # Folder -> layer rank; folders of one rank may not include each other.
 set(rank_toolchain 0)
