@@ -37,13 +37,14 @@ timeout="${TROT_SLURM_TIMEOUT:-60}"
 node="$(hostname -s)"
 export SLURM_CONF="$conf"
 
-daemons=(slurmd slurmctld munged)  # the order they are stopped in
+daemons=(munged slurmctld slurmd)
 
 pid_of() {  # the live pid of daemon $1, or nothing
   local file="$dir/run/$1.pid" pid
   [[ -s "$file" ]] || return 0
   pid="$(<"$file")"
-  if [[ "$pid" =~ ^[0-9]+$ ]] && kill -0 "$pid" 2>/dev/null; then
+  # The name check keeps a stale pid file that another process's pid now matches from naming it.
+  if [[ "$pid" =~ ^[0-9]+$ && "$(cat "/proc/$pid/comm" 2>/dev/null)" == "$1" ]]; then
     echo "$pid"
   fi
 }
@@ -141,10 +142,16 @@ start_slurm() {
 }
 
 wait_idle() {
-  local waited=0 state=""
+  local waited=0 state="" d
   while ((waited < timeout * 2)); do
     state="$(node_state)"
     [[ "$state" != "idle" ]] || return 0
+    # A daemon that died (a port in use, a bad key) will not come back: say so without waiting.
+    if ((waited >= 4)); then
+      for d in "${daemons[@]}"; do
+        [[ -n "$(pid_of "$d")" ]] || fail "$d exited; see its log below (ports $port and $((port + 1)) in use? TROT_SLURM_PORT moves them)"
+      done
+    fi
     sleep 0.5
     waited=$((waited + 1))
   done
@@ -172,19 +179,26 @@ do_start() {
 }
 
 do_stop() {
-  local d pid waited
+  local d pid pids=() waited=0
+  # All at once: each takes a second or two to shut down.
   for d in "${daemons[@]}"; do
     pid="$(pid_of "$d")"
-    [[ -n "$pid" ]] || continue
-    kill "$pid" 2>/dev/null || true
-    waited=0
-    while kill -0 "$pid" 2>/dev/null && ((waited < 100)); do
+    [[ -z "$pid" ]] || pids+=("$pid")
+  done
+  if [[ ${#pids[@]} -gt 0 ]]; then
+    kill "${pids[@]}" 2>/dev/null || true
+    while ((waited < 100)); do
+      for pid in "${pids[@]}"; do
+        kill -0 "$pid" 2>/dev/null && break
+        pid=""
+      done
+      [[ -n "$pid" ]] || break
       sleep 0.1
       waited=$((waited + 1))
     done
-    kill -KILL "$pid" 2>/dev/null || true
-    rm -f "$dir/run/$d.pid"
-  done
+    kill -KILL "${pids[@]}" 2>/dev/null || true
+  fi
+  for d in "${daemons[@]}"; do rm -f "$dir/run/$d.pid"; done
   echo "slurm-local: stopped ($dir)"
 }
 
