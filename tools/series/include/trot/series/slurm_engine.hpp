@@ -19,7 +19,7 @@ struct SlurmOptions {
   std::filesystem::path sharedDir;     // a folder every node mounts (required)
   std::filesystem::path binDir;        // folder of sbatch, squeue, scancel; empty: PATH
   double pollSeconds = 1.0;            // how often the markers and squeue are read
-  double timeoutSeconds = 0.0;         // give up (and scancel) after this long; 0: never
+  double timeoutSeconds = 0.0;         // a submission not done by then is cancelled: SeriesError; 0: none
 
   // The fields from TROT_SLURM_PARTITION, TROT_SLURM_ACCOUNT, TROT_SLURM_SHARED and
   // TROT_SLURM_ARGS (sbatch options separated by spaces); unset ones keep their defaults.
