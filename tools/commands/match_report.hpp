@@ -1,6 +1,6 @@
 #pragma once
-// What `trot match` writes: the track of the ball and the robots, summary.json, field.png and
-// heatmap.png. Kept apart from the match loop so the loop file stays about running the match.
+// The pictures of a `trot match`: the track of the ball and the robots (track.csv, field.png) and
+// the ball's heat map (heatmap.png). summary.json and timing.json are match_summary.hpp's.
 #include <array>
 #include <string>
 #include <vector>

@@ -1,0 +1,71 @@
+#pragma once
+// The steps of a `trot match`, from the kick-off placement to the final whistle: failures in
+// force, the robots' frames and cycles, the network, the physics and the referee, and what is
+// recorded on the way (the track, the heat map, the localisation tally and series).
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "match_failures.hpp"
+#include "match_localization.hpp"
+#include "match_options.hpp"
+#include "match_report.hpp"
+#include "match_setup.hpp"
+#include "match_stepper.hpp"
+#include "trot/hal/bridge_server.hpp"
+
+namespace trot::tools {
+
+// Wall-clock seconds in the serial parts of the steps (the robots' own are the stepper's).
+struct StageClock {
+  double physicsS = 0, refereeS = 0, bridgeS = 0;
+};
+
+class MatchLoop {
+ public:
+  MatchLoop(Match& match, const Config& config, const std::vector<FailureSpec>& failures, const MatchOptions& o);
+  MatchLoop(const MatchLoop&) = delete;
+  MatchLoop& operator=(const MatchLoop&) = delete;
+
+  // Steps until the referee ends the match (or far past the time it should take).
+  void run();
+
+  double simTime() const { return simTime_; }
+  double wallS() const { return wallS_; }
+  const MatchTrack& track() const { return track_; }
+  const LocalizationTally& localization() const { return localization_; }
+  const RobotStepper& stepper() const { return stepper_; }
+  const StageClock& stages() const { return stages_; }
+
+ private:
+  void injectFailures();
+  void stepRobots();
+  void collectDepartures();
+  void stepWorld();
+  void record();
+  void recordLocalization();
+  void recordTrack();
+  void showProgress(double fraction) const;
+  void pace() const;
+
+  Match& match_;
+  const MatchOptions& o_;
+  const std::vector<FailureSpec>& failures_;
+  const double dt_;
+  MatchTrack track_;
+  StageClock stages_;
+  RobotStepper stepper_;
+  LocalizationTally localization_;
+  LocalizationSeries localizationSeries_;
+  const std::uint64_t stepsPerFrame_;
+  const double maxTime_;
+  std::vector<sim::SimBackend*> backends_;
+  std::vector<hal::bridge::Departure> departures_;
+  bool gameControllerSilent_ = false;
+  double simTime_ = 0.0;
+  std::uint64_t step_ = 0;
+  std::chrono::steady_clock::time_point wallStart_;
+  double wallS_ = 0.0;
+};
+
+}  // namespace trot::tools
