@@ -3,6 +3,7 @@
 local field = require("lib.field")
 local potential = require("lib.potential")
 local shots = require("lib.shots")
+local walking = require("lib.walking")
 
 local K = {}
 
@@ -21,6 +22,20 @@ function K.approachTarget(bx, by, tx, ty)
   local ang = math.atan(ty - by, tx - bx)
   local behind = K.approachBehindMm
   return bx - behind * math.cos(ang), by - behind * math.sin(ang), ang
+end
+
+-- An approach: a walking behaviour (lib.walking) whose `walk(w, ax, ay, ang, bx, by)` goes for
+-- the approach pose behind the ball on the field, for the opponent goal; with the ball nowhere
+-- on the field it does nothing that tick. `shortcut(w)`, when given, comes first and takes the
+-- tick when it returns true.
+function K.approaching(b, walk, shortcut)
+  return walking.behavior(b, function(w)
+    if shortcut ~= nil and shortcut(w) then return end
+    local bx, by = field.ball(w)
+    if bx == nil then return end
+    local ax, ay, ang = K.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
+    walk(w, ax, ay, ang, bx, by)
+  end)
 end
 
 function K.approachField(bx, by, ax, ay)
@@ -57,21 +72,19 @@ local function goalBearingOf(w)
   return field.wrap(math.atan(field.oppGoal.y - w.self.y, field.oppGoal.x - w.self.x) - w.self.theta)
 end
 
-K.approach = Behavior("approach")
-function K.approach.init() K.approach.setState("walk") end
-function K.approach.walk()
-  local w = world
-  if K.ownBallFresh(w) then
-    -- The straight walk needs no pose for itself, only to tell the side the goal is on.
-    local behindBall = math.abs(field.wrap(goalBearingOf(w) - w.ball.bearing)) < K.directWithinRad
-    if w.self.confidence < 0.5 or w.ball.distance < 700 or behindBall then
-      K.walkAtBall(w.ball.x, w.ball.y)
-      return
-    end
+-- Straight at the robot's own fresh ball when that pushes it on, or when the pose is poor or the
+-- ball close. The straight walk needs no pose for itself, only to tell the side the goal is on.
+local function walkStraightAtBall(w)
+  if not K.ownBallFresh(w) then return false end
+  local behindBall = math.abs(field.wrap(goalBearingOf(w) - w.ball.bearing)) < K.directWithinRad
+  if w.self.confidence < 0.5 or w.ball.distance < 700 or behindBall then
+    K.walkAtBall(w.ball.x, w.ball.y)
+    return true
   end
-  local bx, by = field.ball(w)
-  if bx == nil then return end
-  local ax, ay, ang = K.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
+  return false
+end
+
+K.approach = K.approaching(Behavior("approach"), function(w, ax, ay, ang, bx, by)
   if w.self.player ~= 1 then ax, ay = field.outOfOwnPenaltyArea(ax, ay) end  -- the goalie may enter
   local d = field.dist(w.self.x, w.self.y, ax, ay)
   if d > 250 then
@@ -82,7 +95,7 @@ function K.approach.walk()
     trot.walkTo(ax + close * math.cos(ang), ay + close * math.sin(ang), ang)
   end
   if w.ball.seen then trot.lookAt(w.ball.x, w.ball.y) else trot.headScan(0) end
-end
+end, walkStraightAtBall)
 
 -- A shot: choose by area and target bearing, play the motion until it finishes (non-stop).
 local function makeShot(name, pick)
@@ -136,20 +149,14 @@ end
 K.shootAfterCatch = ComboBehavior("shootAfterCatch", K.catch, K.turnWithBall, K.shotAfterCatch)
 
 -- AtMAX approaches more carefully: slower, straighter, closer.
-K.carefulApproach = Behavior("carefulApproach")
-function K.carefulApproach.init() K.carefulApproach.setState("walk") end
-function K.carefulApproach.walk()
-  local w = world
-  local bx, by = field.ball(w)
-  if bx == nil then return end
-  local ax, ay, ang = K.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
+K.carefulApproach = K.approaching(Behavior("carefulApproach"), function(w, ax, ay, ang)
   if field.dist(w.self.x, w.self.y, ax, ay) > 80 then
     trot.walkTo(ax, ay, ang)
   else
     trot.walk(60, w.ball.y * 0.8, 0)
   end
   trot.lookAt(w.ball.x, w.ball.y)
-end
+end)
 
 function K.canCatch(w)
   return w.ball.seen and w.ball.x > 120 and w.ball.distance < K.catchRangeMm and math.abs(w.ball.y) < 50

@@ -3,6 +3,7 @@
 -- keeper and the field borders. Also support (6.1.4) and localize (6.1.5).
 local field = require("lib.field")
 local potential = require("lib.potential")
+local walking = require("lib.walking")
 
 local K = {}
 
@@ -41,24 +42,19 @@ function K.walkField(w, hx, hy, maxX)
   return d
 end
 
-K.position = Behavior("position")
-function K.position.init() K.position.setState("walk") end
-function K.position.walk()
+K.position = walking.behavior(Behavior("position"), function(w)
   local home = memory.home or { x = -1000, y = 0 }
-  K.walkField(world, home.x, home.y, memory.maxX)
-end
+  K.walkField(w, home.x, home.y, memory.maxX)
+end)
 
 -- Support: between the ball and the opponent goal, staying out of the chaser's way.
-K.support = Behavior("support")
-function K.support.init() K.support.setState("walk") end
-function K.support.walk()
-  local w = world
+K.support = walking.behavior(Behavior("support"), function(w)
   local bx, by = field.ball(w)
   if bx == nil then bx, by = 0, 0 end
   local sx = math.min(bx + 900, field.halfLength - 600)
   local sy = by > 0 and by - 700 or by + 700
   K.walkField(w, sx, sy)
-end
+end)
 
 -- Localize: stop and look around (6.1.5).
 K.localize = NonstopBehavior("localize")
@@ -78,12 +74,10 @@ function K.standStill.stand()
 end
 
 -- Ready state: walk to the kick-off position (in the own half).
-K.kickoffPosition = Behavior("kickoffPosition")
-function K.kickoffPosition.init() K.kickoffPosition.setState("walk") end
-function K.kickoffPosition.walk()
+K.kickoffPosition = walking.behavior(Behavior("kickoffPosition"), function()
   local home = memory.kickoffHome or { x = -1000, y = 0 }
   trot.walkTo(math.min(home.x, -150), home.y, 0)
   trot.headScan(0)
-end
+end)
 
 return K

@@ -31,13 +31,7 @@ function D.strategy(w, home, chaser)
 end
 
 -- Approach for a clear that never crosses the half line or enters the penalty area.
-D.clearApproach = Behavior("defenderClear")
-function D.clearApproach.init() D.clearApproach.setState("walk") end
-function D.clearApproach.walk()
-  local w = world
-  local bx, by = field.ball(w)
-  if bx == nil then return end
-  local ax, ay, ang = ball.approachTarget(bx, by, field.oppGoal.x, field.oppGoal.y)
+D.clearApproach = ball.approaching(Behavior("defenderClear"), function(w, ax, ay, ang)
   ax = math.min(ax, D.maxX)
   ax, ay = field.outOfOwnPenaltyArea(ax, ay)
   if field.dist(w.self.x, w.self.y, ax, ay) < 250 then
@@ -47,6 +41,6 @@ function D.clearApproach.walk()
   end
   trot.walkTo(ax, ay, ang)
   if w.ball.seen then trot.lookAt(w.ball.x, w.ball.y) end
-end
+end)
 
 return D
