@@ -412,10 +412,7 @@ void installSandbox(lua_State* L) {
 
 void makeGlobalsStrict(lua_State* L) {
   lua_pushglobaltable(L);
-  lua_newtable(L);
-  lua_pushcfunction(L, strictIndex);
-  lua_setfield(L, -2, "__index");
-  lua_setmetatable(L, -2);
+  setMetatable(L, {{"__index", strictIndex}});
   lua_pop(L, 1);
 }
 

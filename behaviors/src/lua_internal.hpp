@@ -2,10 +2,10 @@
 // Pieces of the Lua host shared between its source files; not a public interface.
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
+#include <lua.hpp>
 #include <span>
 #include <string_view>
-
-#include <lua.hpp>
 
 #include "trot/behaviors/lua_engine.hpp"
 
@@ -37,6 +37,19 @@ struct WorldField {
   const char* doc;
 };
 std::span<const WorldField> worldFields();
+
+// One field of a metatable the host sets: a C function, with the value at stack index
+// `upvalue` (absolute) as its one upvalue unless that is 0; with no function, the value at
+// `upvalue` itself (e.g. a table as __index).
+struct MetaField {
+  const char* name;
+  lua_CFunction fn;
+  int upvalue = 0;
+};
+// Sets a metatable of `fields` on the table at the top of the stack. With `lock`, the metatable
+// is sealed: its __metatable is that string, which getmetatable returns instead of it and which
+// makes setmetatable refuse to replace it.
+void setMetatable(lua_State* L, std::initializer_list<MetaField> fields, const char* lock = nullptr);
 
 // Installs the whitelisted libraries, print, require, math.random and the trot table.
 void installSandbox(lua_State* L);

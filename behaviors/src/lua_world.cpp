@@ -79,34 +79,15 @@ int listPairs(lua_State* L) {
 // Pushes a proxy of the raw table at `raw` (absolute index).
 void pushProxy(lua_State* L, int raw) {
   lua_newtable(L);
-  lua_createtable(L, 0, 4);
-  lua_pushvalue(L, raw);
-  lua_setfield(L, -2, "__index");
-  lua_pushcfunction(L, readOnly);
-  lua_setfield(L, -2, "__newindex");
-  lua_pushcfunction(L, rawPairs);
-  lua_setfield(L, -2, "__pairs");
-  lua_pushliteral(L, "read-only");
-  lua_setfield(L, -2, "__metatable");
-  lua_setmetatable(L, -2);
+  setMetatable(L, {{"__index", nullptr, raw}, {"__newindex", readOnly}, {"__pairs", rawPairs}}, "read-only");
 }
 
+// A list's proxy counts only the entries the host filled this tick (the raw table's n).
 void pushListProxy(lua_State* L, int raw) {
   lua_newtable(L);
-  lua_createtable(L, 0, 5);
-  lua_pushvalue(L, raw);
-  lua_pushcclosure(L, listIndex, 1);
-  lua_setfield(L, -2, "__index");
-  lua_pushvalue(L, raw);
-  lua_pushcclosure(L, listLen, 1);
-  lua_setfield(L, -2, "__len");
-  lua_pushcfunction(L, readOnly);
-  lua_setfield(L, -2, "__newindex");
-  lua_pushcfunction(L, listPairs);
-  lua_setfield(L, -2, "__pairs");
-  lua_pushliteral(L, "read-only");
-  lua_setfield(L, -2, "__metatable");
-  lua_setmetatable(L, -2);
+  setMetatable(L,
+               {{"__index", listIndex, raw}, {"__len", listLen, raw}, {"__newindex", readOnly}, {"__pairs", listPairs}},
+               "read-only");
 }
 
 // Creates a raw table, keeps a reference, and sets its proxy as field `name` of the raw table at
