@@ -4,31 +4,25 @@
 
 #include <cstring>
 
+#include "../../tests/support/motion_fixture.hpp"
 #include "trot/motion/motion_engine.hpp"
 
 namespace {
 using namespace trot::motion;
-
-const RobotModel& model() {
-  static const RobotModel m = loadRobotModel(defaultRobotModelPath());
-  return m;
-}
-const MotionLibrary& library() {
-  static const MotionLibrary l = loadMotionLibrary(defaultMotionDir(), model());
-  return l;
-}
+using trot::testing::motionLibrary;
+using trot::testing::robotModel;
 
 void BM_FourLegIk(benchmark::State& state) {
-  const WalkEngine walk(model(), WalkParameters{});
-  const auto feet = footPositions(model(), walk.standPose());
+  const WalkEngine walk(robotModel(), WalkParameters{});
+  const auto feet = footPositions(robotModel(), walk.standPose());
   for (auto _ : state) {
-    for (Leg leg : kLegs) benchmark::DoNotOptimize(legIk(model(), leg, feet[legIndex(leg)]));
+    for (Leg leg : kLegs) benchmark::DoNotOptimize(legIk(robotModel(), leg, feet[legIndex(leg)]));
   }
 }
 BENCHMARK(BM_FourLegIk);
 
 void BM_WalkStep(benchmark::State& state) {
-  WalkEngine walk(model(), WalkParameters{});
+  WalkEngine walk(robotModel(), WalkParameters{});
   JointArray angles = walk.standPose();
   const trot::Pose2 request{200.0F, 50.0F, 0.5F};
   for (auto _ : state) {
@@ -39,7 +33,7 @@ void BM_WalkStep(benchmark::State& state) {
 BENCHMARK(BM_WalkStep);
 
 void BM_EngineWalking(benchmark::State& state) {
-  MotionEngine engine(model(), library(), MotionControlParameters{});
+  MotionEngine engine(robotModel(), motionLibrary(), MotionControlParameters{});
   trot::MotionRequest request;
   request.kind = trot::MotionKind::Walk;
   request.walk = {200.0F, 50.0F, 0.5F};
@@ -55,7 +49,7 @@ void BM_EngineWalking(benchmark::State& state) {
 BENCHMARK(BM_EngineWalking);
 
 void BM_EngineKeyframePlayback(benchmark::State& state) {
-  MotionEngine engine(model(), library(), MotionControlParameters{});
+  MotionEngine engine(robotModel(), motionLibrary(), MotionControlParameters{});
   trot::MotionRequest shot;
   shot.kind = trot::MotionKind::Keyframe;
   std::strncpy(shot.motion.data(), "shot_fl_left", shot.motion.size() - 1);
@@ -72,8 +66,8 @@ void BM_EngineKeyframePlayback(benchmark::State& state) {
 BENCHMARK(BM_EngineKeyframePlayback);
 
 void BM_KeyframePoseAt(benchmark::State& state) {
-  const KeyframeMotion* m = library().find("shot_fl_left");
-  const JointArray start = WalkEngine(model(), WalkParameters{}).standPose();
+  const KeyframeMotion* m = motionLibrary().find("shot_fl_left");
+  const JointArray start = WalkEngine(robotModel(), WalkParameters{}).standPose();
   int step = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(m->poseAt(step, start));

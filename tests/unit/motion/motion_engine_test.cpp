@@ -1,21 +1,16 @@
+#include "trot/motion/motion_engine.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 
-#include "trot/motion/motion_engine.hpp"
+#include "motion_fixture.hpp"
 
 namespace trot::motion {
 namespace {
-
-const RobotModel& model() {
-  static const RobotModel m = loadRobotModel(defaultRobotModelPath());
-  return m;
-}
-const MotionLibrary& library() {
-  static const MotionLibrary l = loadMotionLibrary(defaultMotionDir(), model());
-  return l;
-}
+using trot::testing::motionLibrary;
+using trot::testing::robotModel;
 
 MotionRequest keyframe(const char* name) {
   MotionRequest r;
@@ -38,12 +33,12 @@ float largestChange(const JointArray& a, const JointArray& b) {
 
 class Engine : public ::testing::Test {
  protected:
-  Engine() : engine(model(), library(), MotionControlParameters{}) {}
+  Engine() : engine(robotModel(), motionLibrary(), MotionControlParameters{}) {}
   // Steps the engine; checks limits and the servo speed bound on every step.
   void run(const MotionRequest& r, int steps) {
     for (int i = 0; i < steps; ++i) {
       engine.step(r, previous, out);
-      ASSERT_TRUE(model().withinLimits(out.angles));
+      ASSERT_TRUE(robotModel().withinLimits(out.angles));
       // Head servos 5 rad/s, legs 7 rad/s: no step moves more than 0.035 rad.
       ASSERT_LE(largestChange(out.angles, previous), 7.0F * 0.005F + 1e-6F) << "step " << i;
       previous = out.angles;
@@ -60,7 +55,7 @@ TEST_F(Engine, TrapPlaysSixtyStepsThenReturnsToStand) {
   run(MotionRequest{}, 20);
   trace.clear();
   run(keyframe("trap"), 200);
-  const int trap = library().indexOf("trap");
+  const int trap = motionLibrary().indexOf("trap");
   int steps = 0;
   for (std::size_t i = 0; i < trace.size(); ++i) {
     if (trace[i].motion == trap) {
@@ -78,7 +73,7 @@ TEST_F(Engine, TrapPlaysSixtyStepsThenReturnsToStand) {
 TEST_F(Engine, NonInterruptibleShotRunsToItsEnd) {
   run(MotionRequest{}, 10);
   trace.clear();
-  const KeyframeMotion* shot = library().find("shot_fc_forward");
+  const KeyframeMotion* shot = motionLibrary().find("shot_fc_forward");
   ASSERT_NE(shot, nullptr);
   run(keyframe("shot_fc_forward"), 5);
   run(walking(300, 0, 0), shot->totalSteps);  // ignored until the shot is done
@@ -97,11 +92,11 @@ TEST_F(Engine, BlendsIntoAMotionFromMidStride) {
 }
 
 TEST_F(Engine, EveryMotionStartsAndEndsWithoutAJump) {
-  for (const KeyframeMotion& m : library().motions()) {
+  for (const KeyframeMotion& m : motionLibrary().motions()) {
     run(MotionRequest{}, 150);
     run(keyframe(m.name.c_str()), m.totalSteps + 150);
   }
-  EXPECT_EQ(engine.stats().motionsStarted, static_cast<int>(library().motions().size()));
+  EXPECT_EQ(engine.stats().motionsStarted, static_cast<int>(motionLibrary().motions().size()));
   EXPECT_EQ(engine.stats().unknownMotionRequests, 0);
 }
 

@@ -1,27 +1,20 @@
-#include <gtest/gtest.h>
+#include "trot/motion/motion_file.hpp"
 
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include "trot/motion/motion_file.hpp"
+#include "motion_fixture.hpp"
 
 namespace trot::motion {
 namespace {
+using trot::testing::motionLibrary;
+using trot::testing::robotModel;
 
 using ::testing::HasSubstr;
-
-const RobotModel& model() {
-  static const RobotModel m = loadRobotModel(defaultRobotModelPath());
-  return m;
-}
-
-const MotionLibrary& library() {
-  static const MotionLibrary l = loadMotionLibrary(defaultMotionDir(), model());
-  return l;
-}
 
 constexpr const char* kStand = "0 0 0 -38 8.8 82.5 -38 8.8 82.5 37.2 8 77.5 37.2 8 77.5";
 
@@ -33,7 +26,7 @@ std::string valid() {
 
 std::string errorOf(const std::string& text) {
   try {
-    parseMotion(text, "test.motion", model());
+    parseMotion(text, "test.motion", robotModel());
   } catch (const MotionFileError& e) {
     return e.what();
   }
@@ -41,7 +34,7 @@ std::string errorOf(const std::string& text) {
 }
 
 TEST(MotionFile, ParsesAValidMotion) {
-  const KeyframeMotion m = parseMotion(valid(), "test.motion", model());
+  const KeyframeMotion m = parseMotion(valid(), "test.motion", robotModel());
   EXPECT_EQ(m.name, "test_motion");
   EXPECT_EQ(m.totalSteps, 20);
   EXPECT_TRUE(m.inContact(2));
@@ -80,7 +73,7 @@ TEST(MotionFile, TooFastKeysAreRefused) {
 }
 
 TEST(MotionFile, PlaybackBlendsInFromTheStartPose) {
-  const KeyframeMotion m = parseMotion(valid(), "test.motion", model());
+  const KeyframeMotion m = parseMotion(valid(), "test.motion", robotModel());
   JointArray start{};
   start[0] = -0.5F;
   const JointArray first = m.poseAt(0, start);
@@ -94,10 +87,10 @@ TEST(MotionLibrary, HasEveryMotionTheIssueNames) {
   for (const char* name : {"chest_shot", "leg_shot_left", "leg_shot_right", "head_shot_type1", "head_shot_type2",
                            "catch", "chest_shot_after_catch", "long_shot", "trap", "prejudge", "guard_down_left",
                            "guard_down_right", "guard_up_left", "guard_up_right", "getup"})
-    EXPECT_NE(library().find(name), nullptr) << name;
+    EXPECT_NE(motionLibrary().find(name), nullptr) << name;
   for (std::size_t a = 0; a < kShotAreaCount; ++a)
     for (std::size_t d = 0; d < kShotDirectionCount; ++d) {
-      const KeyframeMotion* shot = library().shot(static_cast<ShotArea>(a), static_cast<ShotDirection>(d));
+      const KeyframeMotion* shot = motionLibrary().shot(static_cast<ShotArea>(a), static_cast<ShotDirection>(d));
       ASSERT_NE(shot, nullptr);
       EXPECT_EQ(shot->category, MotionCategory::Shot);
       EXPECT_NEAR(shot->effect.directionRad, nominalDirectionRad(static_cast<ShotDirection>(d)), 1e-6);
@@ -105,19 +98,19 @@ TEST(MotionLibrary, HasEveryMotionTheIssueNames) {
 }
 
 TEST(MotionLibrary, TrapAndPrejudgeTiming) {
-  const KeyframeMotion* trap = library().find("trap");
+  const KeyframeMotion* trap = motionLibrary().find("trap");
   ASSERT_NE(trap, nullptr);
   EXPECT_EQ(trap->totalSteps, 60);  // 300 ms
   EXPECT_FALSE(trap->interruptible);
   EXPECT_EQ(trap->category, MotionCategory::Trap);
-  const KeyframeMotion* judge = library().find("prejudge");
+  const KeyframeMotion* judge = motionLibrary().find("prejudge");
   ASSERT_NE(judge, nullptr);
   EXPECT_EQ(judge->totalSteps, 10);  // 50 ms
   EXPECT_EQ(judge->category, MotionCategory::Judge);
 }
 
 TEST(MotionLibrary, ShotsMakeContactBeforeTheyEndAndReturnNearStand) {
-  for (const KeyframeMotion& m : library().motions()) {
+  for (const KeyframeMotion& m : motionLibrary().motions()) {
     if (m.category != MotionCategory::Shot) continue;
     EXPECT_TRUE(m.hasContact) << m.name;
     EXPECT_GT(m.contactFirst, 0) << m.name;
@@ -127,15 +120,15 @@ TEST(MotionLibrary, ShotsMakeContactBeforeTheyEndAndReturnNearStand) {
 }
 
 TEST(MotionLibrary, BallEffectLookup) {
-  const KeyframeMotion* m = library().find("shot_fc_forward");
+  const KeyframeMotion* m = motionLibrary().find("shot_fc_forward");
   ASSERT_NE(m, nullptr);
-  const BallEffectQuery before = library().ballEffect("shot_fc_forward", m->contactFirst - 1);
+  const BallEffectQuery before = motionLibrary().ballEffect("shot_fc_forward", m->contactFirst - 1);
   EXPECT_TRUE(before.known);
   EXPECT_FALSE(before.inContact);
-  const BallEffectQuery during = library().ballEffect("shot_fc_forward", m->contactFirst);
+  const BallEffectQuery during = motionLibrary().ballEffect("shot_fc_forward", m->contactFirst);
   EXPECT_TRUE(during.inContact);
   EXPECT_NEAR(during.effect.directionRad, 0.0F, 1e-6);
-  EXPECT_FALSE(library().ballEffect("no_such_motion", 3).known);
+  EXPECT_FALSE(motionLibrary().ballEffect("no_such_motion", 3).known);
 }
 
 TEST(MotionLibrary, BrokenFileInAFolderIsNamed) {
@@ -149,7 +142,7 @@ TEST(MotionLibrary, BrokenFileInAFolderIsNamed) {
     std::ofstream(dir + "/bad.motion") << bad;
   }
   try {
-    loadMotionLibrary(dir, model());
+    loadMotionLibrary(dir, robotModel());
     FAIL() << "a broken motion must stop loading";
   } catch (const MotionFileError& e) {
     EXPECT_THAT(e.what(), HasSubstr("bad.motion:6: effect.reach: value 0 out of range [1, 300]"));
@@ -166,24 +159,24 @@ namespace trot::motion {
 namespace {
 
 TEST(ShotSelection, PicksAreaAndDirection) {
-  const ShotChoice nearLeft = selectShot(library(), {160.0F, 60.0F}, 0.7F);
+  const ShotChoice nearLeft = selectShot(motionLibrary(), {160.0F, 60.0F}, 0.7F);
   ASSERT_TRUE(nearLeft.inArea);
   EXPECT_EQ(nearLeft.area, ShotArea::NL);
   EXPECT_EQ(nearLeft.direction, ShotDirection::LeftOblique);
   ASSERT_NE(nearLeft.motion, nullptr);
   EXPECT_EQ(nearLeft.motion->name, "shot_nl_left_oblique");
-  const ShotChoice farCentre = selectShot(library(), {240.0F, -10.0F}, -0.1F);
+  const ShotChoice farCentre = selectShot(motionLibrary(), {240.0F, -10.0F}, -0.1F);
   EXPECT_EQ(farCentre.motion->name, "shot_fc_forward");
   EXPECT_NEAR(farCentre.directionErrorRad, -0.1F, 1e-6);
-  EXPECT_EQ(selectShot(library(), {230.0F, -80.0F}, -3.0F).motion->name, "shot_fr_right");
-  EXPECT_FALSE(selectShot(library(), {400.0F, 0.0F}, 0.0F).inArea);
-  EXPECT_FALSE(selectShot(library(), {170.0F, 130.0F}, 0.0F).inArea);
+  EXPECT_EQ(selectShot(motionLibrary(), {230.0F, -80.0F}, -3.0F).motion->name, "shot_fr_right");
+  EXPECT_FALSE(selectShot(motionLibrary(), {400.0F, 0.0F}, 0.0F).inArea);
+  EXPECT_FALSE(selectShot(motionLibrary(), {170.0F, 130.0F}, 0.0F).inArea);
 }
 
 TEST(ShotSelection, EachShotsContactPointLiesInItsArea) {
   for (std::size_t a = 0; a < kShotAreaCount; ++a)
     for (std::size_t d = 0; d < kShotDirectionCount; ++d) {
-      const KeyframeMotion* shot = library().shot(static_cast<ShotArea>(a), static_cast<ShotDirection>(d));
+      const KeyframeMotion* shot = motionLibrary().shot(static_cast<ShotArea>(a), static_cast<ShotDirection>(d));
       ASSERT_NE(shot, nullptr);
       const auto area = shotArea({shot->effect.pointX, shot->effect.pointY});
       ASSERT_TRUE(area.has_value()) << shot->name;

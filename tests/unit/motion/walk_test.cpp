@@ -1,19 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <limits>
 
+#include "motion_fixture.hpp"
 #include "trot/motion/leg_odometry.hpp"
 #include "trot/motion/walk_engine.hpp"
 
 namespace trot::motion {
 namespace {
-
-const RobotModel& model() {
-  static const RobotModel m = loadRobotModel(defaultRobotModelPath());
-  return m;
-}
+using trot::testing::robotModel;
 
 constexpr float kDt = 0.005F;
 
@@ -24,9 +20,9 @@ float largestChange(const JointArray& a, const JointArray& b) {
 }
 
 TEST(Walk, StandPoseIsTheStanceThroughIk) {
-  const WalkEngine walk(model(), WalkParameters{});
-  EXPECT_TRUE(model().withinLimits(walk.standPose()));
-  const Eigen::Vector3d foot = footPosition(model(), Leg::LF, walk.standPose());
+  const WalkEngine walk(robotModel(), WalkParameters{});
+  EXPECT_TRUE(robotModel().withinLimits(walk.standPose()));
+  const Eigen::Vector3d foot = footPosition(robotModel(), Leg::LF, walk.standPose());
   EXPECT_NEAR(foot.z(), -105.0, 1e-3);
 }
 
@@ -38,14 +34,14 @@ TEST(Walk, StaysWithinLimitsAndMovesSmoothlyOverAGridOfRequests) {
   for (float vx : {-300.0F, -150.0F, 0.0F, 150.0F, 300.0F, 600.0F})
     for (float vy : {-180.0F, 0.0F, 180.0F})
       for (float w : {-1.6F, 0.0F, 1.6F}) {
-        WalkEngine walk(model(), p);
+        WalkEngine walk(robotModel(), p);
         JointArray angles = walk.standPose();
         JointArray previous = angles;
         for (int i = 0; i < 600; ++i) {
           // Walk for 2 s, then ask to stop.
           const Pose2 request = i < 400 ? Pose2{vx, vy, w} : Pose2{};
           walk.step(request, kDt, angles);
-          ASSERT_TRUE(model().withinLimits(angles)) << vx << " " << vy << " " << w << " step " << i;
+          ASSERT_TRUE(robotModel().withinLimits(angles)) << vx << " " << vy << " " << w << " step " << i;
           ASSERT_LT(largestChange(angles, previous), servoStep) << vx << " " << vy << " " << w << " step " << i;
           previous = angles;
         }
@@ -59,7 +55,7 @@ TEST(Walk, StaysWithinLimitsAndMovesSmoothlyOverAGridOfRequests) {
 }
 
 TEST(Walk, SuddenRequestChangesDoNotJump) {
-  WalkEngine walk(model(), WalkParameters{});
+  WalkEngine walk(robotModel(), WalkParameters{});
   JointArray angles = walk.standPose();
   JointArray previous = angles;
   const Pose2 requests[] = {{300, 0, 0}, {-300, 180, 1.6F}, {0, -180, -1.6F}, {300, 180, 0}};
@@ -71,7 +67,7 @@ TEST(Walk, SuddenRequestChangesDoNotJump) {
 }
 
 TEST(Walk, OdometryFollowsTheExecutedVelocity) {
-  WalkEngine walk(model(), WalkParameters{});
+  WalkEngine walk(robotModel(), WalkParameters{});
   JointArray angles = walk.standPose();
   for (int i = 0; i < 400; ++i) walk.step({200, 0, 0}, kDt, angles);  // 2 s
   EXPECT_NEAR(walk.velocity().x, 200.0F, 1e-3);
@@ -79,19 +75,19 @@ TEST(Walk, OdometryFollowsTheExecutedVelocity) {
   EXPECT_GT(walk.odometry().x, 330.0F);
   EXPECT_LT(walk.odometry().x, 400.0F);
   EXPECT_NEAR(walk.odometry().y, 0.0F, 1e-3);
-  WalkEngine turn(model(), WalkParameters{});
+  WalkEngine turn(robotModel(), WalkParameters{});
   for (int i = 0; i < 400; ++i) turn.step({0, 0, 1.0F}, kDt, angles);
   EXPECT_GT(turn.odometry().theta, 1.5F);
   EXPECT_LT(turn.odometry().theta, 2.0F);
 }
 
 TEST(Walk, FeetLiftInPairs) {
-  WalkEngine walk(model(), WalkParameters{});
+  WalkEngine walk(robotModel(), WalkParameters{});
   JointArray angles = walk.standPose();
   double lfMax = -1e9;
   for (int i = 0; i < 400; ++i) {
     walk.step({150, 0, 0}, kDt, angles);
-    const auto feet = footPositions(model(), angles);
+    const auto feet = footPositions(robotModel(), angles);
     // Diagonal partners share their height; the other pair is on the ground while one swings.
     EXPECT_NEAR(feet[legIndex(Leg::LF)].z() + 105.0, feet[legIndex(Leg::RH)].z() + 113.0, 1e-2);
     lfMax = std::max(lfMax, feet[legIndex(Leg::LF)].z());
@@ -106,8 +102,8 @@ TEST(Walk, FeetLiftInPairs) {
 TEST(LegOdometry, OnTheWalksAnglesIsTheWalksOdometry) {
   for (const Pose2& request : {Pose2{150, 0, 0}, Pose2{250, 0, 0}, Pose2{-200, 0, 0}, Pose2{0, 150, 0},
                                Pose2{0, 0, 1.2F}, Pose2{120, -80, 0.6F}}) {
-    WalkEngine walk(model(), WalkParameters{});
-    LegOdometry legs(model());
+    WalkEngine walk(robotModel(), WalkParameters{});
+    LegOdometry legs(robotModel());
     JointArray angles = walk.standPose();
     legs.update(angles);
     for (int i = 0; i < 500; ++i) {
@@ -125,8 +121,8 @@ TEST(LegOdometry, OnTheWalksAnglesIsTheWalksOdometry) {
 }
 
 TEST(LegOdometry, StandingStillAndBadAnglesMoveNothing) {
-  const WalkEngine walk(model(), WalkParameters{});
-  LegOdometry legs(model());
+  const WalkEngine walk(robotModel(), WalkParameters{});
+  LegOdometry legs(robotModel());
   for (int i = 0; i < 100; ++i) legs.update(walk.standPose());
   JointArray bad = walk.standPose();
   bad[4] = std::numeric_limits<float>::quiet_NaN();
