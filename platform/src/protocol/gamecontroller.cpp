@@ -16,6 +16,61 @@ using Writer = ByteWriter;
 ParseResult fail(Error error, std::size_t offset, std::string_view field, int value) {
   return ParseResult{error, offset, field, value};
 }
+
+// One field each way; the enum goes as its byte.
+void field(Reader& r, std::uint8_t& v) { v = r.u8(); }
+void field(Reader& r, std::uint16_t& v) { v = r.u16(); }
+void field(Reader& r, std::int16_t& v) { v = r.i16(); }
+void field(Reader& r, float& v) { v = r.f32(); }
+void field(Reader& r, State& v) { v = static_cast<State>(r.u8()); }
+void field(Writer& w, std::uint8_t v) { w.u8(v); }
+void field(Writer& w, std::uint16_t v) { w.u16(v); }
+void field(Writer& w, std::int16_t v) { w.i16(v); }
+void field(Writer& w, float v) { w.f32(v); }
+void field(Writer& w, State v) { w.u8(static_cast<std::uint8_t>(v)); }
+
+// The fields after the header, in wire order: the one list that parse reads and encode writes
+// (Cursor a Reader with a Data, or a Writer with a const Data).
+template <class Cursor, class D>
+void dataFields(Cursor& c, D& d) {
+  field(c, d.version);
+  field(c, d.packetNumber);
+  field(c, d.playersPerTeam);
+  field(c, d.competitionPhase);
+  field(c, d.competitionType);
+  field(c, d.gamePhase);
+  field(c, d.state);
+  field(c, d.setPlay);
+  field(c, d.firstHalf);
+  field(c, d.kickingTeam);
+  field(c, d.secsRemaining);
+  field(c, d.secondaryTime);
+  for (auto& team : d.teams) {
+    field(c, team.teamNumber);
+    field(c, team.fieldPlayerColour);
+    field(c, team.goalkeeperColour);
+    field(c, team.goalkeeper);
+    field(c, team.score);
+    field(c, team.penaltyShot);
+    field(c, team.singleShots);
+    field(c, team.messageBudget);
+    for (auto& player : team.players) {
+      field(c, player.penalty);
+      field(c, player.secsTillUnpenalised);
+    }
+  }
+}
+
+// The return packet's fields after its header and version.
+template <class Cursor, class D>
+void returnFields(Cursor& c, D& d) {
+  field(c, d.playerNum);
+  field(c, d.teamNum);
+  field(c, d.fallen);
+  for (auto& v : d.pose) field(c, v);
+  field(c, d.ballAge);
+  for (auto& v : d.ball) field(c, v);
+}
 }  // namespace
 
 int Data::teamIndex(std::uint8_t teamNumber) const {
@@ -24,72 +79,24 @@ int Data::teamIndex(std::uint8_t teamNumber) const {
   return -1;
 }
 
+// The size is checked first, so reading every field stays inside the packet; the values are
+// checked after, in wire order.
 ParseResult parse(const std::uint8_t* bytes, std::size_t size, Data& out) {
   if (size != kDataSize) return fail(Error::WrongSize, 0, "size", static_cast<int>(size));
   if (std::memcmp(bytes, kDataHeader.data(), 4) != 0) return fail(Error::WrongHeader, 0, "header", bytes[0]);
   Reader r{bytes, 4};
-  out.version = r.u8();
+  dataFields(r, out);
   if (out.version != kDataVersion) return fail(Error::WrongVersion, 4, "version", out.version);
-  out.packetNumber = r.u8();
-  out.playersPerTeam = r.u8();
   if (out.playersPerTeam > kMaxPlayers) return fail(Error::BadValue, 6, "playersPerTeam", out.playersPerTeam);
-  out.competitionPhase = r.u8();
-  out.competitionType = r.u8();
-  out.gamePhase = r.u8();
-  const std::uint8_t state = r.u8();
+  const auto state = static_cast<std::uint8_t>(out.state);
   if (state > kMaxState) return fail(Error::BadValue, 10, "state", state);
-  out.state = static_cast<State>(state);
-  out.setPlay = r.u8();
-  out.firstHalf = r.u8();
-  out.kickingTeam = r.u8();
-  out.secsRemaining = r.i16();
-  out.secondaryTime = r.i16();
-  for (auto& team : out.teams) {
-    team.teamNumber = r.u8();
-    team.fieldPlayerColour = r.u8();
-    team.goalkeeperColour = r.u8();
-    team.goalkeeper = r.u8();
-    team.score = r.u8();
-    team.penaltyShot = r.u8();
-    team.singleShots = r.u16();
-    team.messageBudget = r.u16();
-    for (auto& player : team.players) {
-      player.penalty = r.u8();
-      player.secsTillUnpenalised = r.u8();
-    }
-  }
   return {};
 }
 
 void encode(const Data& data, std::array<std::uint8_t, kDataSize>& bytes) {
   Writer w{bytes.data()};
   for (char c : kDataHeader) w.u8(static_cast<std::uint8_t>(c));
-  w.u8(data.version);
-  w.u8(data.packetNumber);
-  w.u8(data.playersPerTeam);
-  w.u8(data.competitionPhase);
-  w.u8(data.competitionType);
-  w.u8(data.gamePhase);
-  w.u8(static_cast<std::uint8_t>(data.state));
-  w.u8(data.setPlay);
-  w.u8(data.firstHalf);
-  w.u8(data.kickingTeam);
-  w.i16(data.secsRemaining);
-  w.i16(data.secondaryTime);
-  for (const auto& team : data.teams) {
-    w.u8(team.teamNumber);
-    w.u8(team.fieldPlayerColour);
-    w.u8(team.goalkeeperColour);
-    w.u8(team.goalkeeper);
-    w.u8(team.score);
-    w.u8(team.penaltyShot);
-    w.u16(team.singleShots);
-    w.u16(team.messageBudget);
-    for (const auto& player : team.players) {
-      w.u8(player.penalty);
-      w.u8(player.secsTillUnpenalised);
-    }
-  }
+  dataFields(w, data);
 }
 
 ParseResult parseReturn(const std::uint8_t* bytes, std::size_t size, ReturnData& out) {
@@ -98,12 +105,7 @@ ParseResult parseReturn(const std::uint8_t* bytes, std::size_t size, ReturnData&
   Reader r{bytes, 4};
   const std::uint8_t version = r.u8();
   if (version != kReturnVersion) return fail(Error::WrongVersion, 4, "version", version);
-  out.playerNum = r.u8();
-  out.teamNum = r.u8();
-  out.fallen = r.u8();
-  for (auto& v : out.pose) v = r.f32();
-  out.ballAge = r.f32();
-  for (auto& v : out.ball) v = r.f32();
+  returnFields(r, out);
   return {};
 }
 
@@ -111,12 +113,7 @@ void encodeReturn(const ReturnData& data, std::array<std::uint8_t, kReturnSize>&
   Writer w{bytes.data()};
   for (char c : kReturnHeader) w.u8(static_cast<std::uint8_t>(c));
   w.u8(kReturnVersion);
-  w.u8(data.playerNum);
-  w.u8(data.teamNum);
-  w.u8(data.fallen);
-  for (float v : data.pose) w.f32(v);
-  w.f32(data.ballAge);
-  for (float v : data.ball) w.f32(v);
+  returnFields(w, data);
 }
 
 std::string ParseResult::message() const {
