@@ -1,25 +1,20 @@
 # Integration tests: whole programs against the simulator.
+# trot_script_test(<name> <script> <timeout s> <labels>): the script run with the host `trot` CLI
+# and the further arguments.
+function(trot_script_test name script timeout labels)
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:trot> ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+endfunction()
+
 if(TROT_HOST_TOOLS)
-  add_test(NAME integration.match_same_seed
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/match_same_seed.sh $<TARGET_FILE:trot>)
-  set_tests_properties(integration.match_same_seed PROPERTIES LABELS "integration" TIMEOUT 600)
-endif()
-if(TROT_HOST_TOOLS)
-  add_test(NAME integration.match_gc_silence
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/match_gc_silence.sh $<TARGET_FILE:trot>)
-  set_tests_properties(integration.match_gc_silence PROPERTIES LABELS "integration" TIMEOUT 300)
-endif()
-if(TROT_HOST_TOOLS)
-  add_test(NAME integration.main_job_default_match
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/main_job.sh $<TARGET_FILE:trot>)
-  set_tests_properties(integration.main_job_default_match PROPERTIES LABELS "integration" TIMEOUT 900)
+  trot_script_test(integration.match_same_seed match_same_seed.sh 600 integration)
+  trot_script_test(integration.match_gc_silence match_gc_silence.sh 300 integration)
+  trot_script_test(integration.main_job_default_match main_job.sh 900 integration)
 endif()
 # Hardware in the loop: the real trot-firmware binary over the bridge against `trot match`.
 if(TROT_HOST_TOOLS)
   foreach(hil match robot_lost failures)
-    add_test(NAME hil.${hil}
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_${hil}.sh $<TARGET_FILE:trot> $<TARGET_FILE:trot-firmware>)
-    set_tests_properties(hil.${hil} PROPERTIES LABELS "integration;hil" TIMEOUT 300)
+    trot_script_test(hil.${hil} hil_${hil}.sh 300 "integration;hil" $<TARGET_FILE:trot-firmware>)
   endforeach()
 endif()
 # The same with the cross-built firmware under qemu-user (robot builds; toolchain/cross-test.sh
@@ -32,11 +27,7 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
   set_tests_properties(hil.target_firmware PROPERTIES LABELS "hil" TIMEOUT 600)
 endif()
 if(TROT_HOST_TOOLS)
-  add_test(NAME integration.experiment_localization
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_localization.sh $<TARGET_FILE:trot>)
-  set_tests_properties(integration.experiment_localization PROPERTIES LABELS "integration" TIMEOUT 300)
-endif()
-if(TROT_HOST_TOOLS)
+  trot_script_test(integration.experiment_localization experiment_localization.sh 300 integration)
   # The labelling tool driven by --script, with its window under Xvfb and headless; the masks it
   # writes are read back and checked (xvfb-run comes from toolchain/install-deps.sh).
   find_program(TROT_XVFB_RUN xvfb-run)

@@ -96,6 +96,18 @@ struct Scene {
   }
 };
 
+// No ball in the scene, and the biggest candidate (the first rejection) refused for `why`.
+::testing::AssertionResult refusedAs(const Scene& s, BallRejection why) {
+  if (s.result.ball.seen) return ::testing::AssertionFailure() << "a ball was seen";
+  if (s.result.ballRejections.empty()) return ::testing::AssertionFailure() << "no candidate was refused";
+  const BallRejection first = s.result.ballRejections[0];
+  if (first != why) {
+    return ::testing::AssertionFailure() << "refused as " << static_cast<int>(first) << ", not "
+                                         << static_cast<int>(why);
+  }
+  return ::testing::AssertionSuccess();
+}
+
 TEST(Circle, ThroughThreePoints) {
   Circle c;
   ASSERT_TRUE(circleThroughPoints(10.0F, 0.0F, 0.0F, 10.0F, -10.0F, 0.0F, c));
@@ -156,18 +168,14 @@ TEST(Ball, TooSmallIsRefused) {
   Scene s;
   s.image.disc(100.0F, 130.0F, 2.0F, SymbolicColor::Orange);  // 5 px across, at most 5.05 allowed
   s.run();
-  EXPECT_FALSE(s.result.ball.seen);
-  ASSERT_FALSE(s.result.ballRejections.empty());
-  EXPECT_EQ(s.result.ballRejections[0], BallRejection::TooSmall);
+  EXPECT_TRUE(refusedAs(s, BallRejection::TooSmall));
 }
 
 TEST(Ball, LowFillIsRefused) {
   Scene s;
   for (int k = 0; k < 20; ++k) s.image.rect(60 + k, 100 + k, 61 + k, 100 + k, SymbolicColor::Orange);  // a diagonal
   s.run();
-  EXPECT_FALSE(s.result.ball.seen);
-  ASSERT_FALSE(s.result.ballRejections.empty());
-  EXPECT_EQ(s.result.ballRejections[0], BallRejection::LowFill);
+  EXPECT_TRUE(refusedAs(s, BallRejection::LowFill));
 }
 
 TEST(Ball, SmallCutAtTheEdgeIsRefused) {
@@ -178,9 +186,7 @@ TEST(Ball, SmallCutAtTheEdgeIsRefused) {
   s.recognizer = Recognizer(literal);
   s.image.disc(0.0F, 120.0F, 4.5F, SymbolicColor::Orange);  // 6 px wide, 10 px tall: under 10.1 at the edge
   s.run();
-  EXPECT_FALSE(s.result.ball.seen);
-  ASSERT_FALSE(s.result.ballRejections.empty());
-  EXPECT_EQ(s.result.ballRejections[0], BallRejection::EdgeTooSmall);
+  EXPECT_TRUE(refusedAs(s, BallRejection::EdgeTooSmall));
   // The default also takes it: the circle through three edge points shows over half of it.
   Scene d;
   d.image.disc(0.0F, 120.0F, 4.5F, SymbolicColor::Orange);
@@ -193,9 +199,7 @@ TEST(Ball, SmallSliverAtTheEdgeIsRefused) {
   Scene s;
   s.image.disc(-2.0F, 120.0F, 4.5F, SymbolicColor::Orange);  // 3 x 9 px: a quarter of the ball in view
   s.run();
-  EXPECT_FALSE(s.result.ball.seen);
-  ASSERT_FALSE(s.result.ballRejections.empty());
-  EXPECT_EQ(s.result.ballRejections[0], BallRejection::EdgeTooSmall);
+  EXPECT_TRUE(refusedAs(s, BallRejection::EdgeTooSmall));
 }
 
 TEST(Ball, BetweenYellowAndPinkIsABeaconBoundary) {
@@ -204,9 +208,7 @@ TEST(Ball, BetweenYellowAndPinkIsABeaconBoundary) {
   s.image.disc(100.0F, 76.0F, 6.0F, SymbolicColor::Orange);
   s.image.rect(90, 83, 110, 92, SymbolicColor::Pink);
   s.run();
-  EXPECT_FALSE(s.result.ball.seen);
-  ASSERT_FALSE(s.result.ballRejections.empty());
-  EXPECT_EQ(s.result.ballRejections[0], BallRejection::BeaconBoundary);
+  EXPECT_TRUE(refusedAs(s, BallRejection::BeaconBoundary));
 }
 
 TEST(Ball, SurroundedByRedOrWhiteIsAUniform) {
@@ -215,9 +217,7 @@ TEST(Ball, SurroundedByRedOrWhiteIsAUniform) {
     s.image.rect(80, 100, 120, 140, around);
     s.image.disc(100.0F, 120.0F, 8.0F, SymbolicColor::Orange);
     s.run();
-    EXPECT_FALSE(s.result.ball.seen) << symbolicColorName(around);
-    ASSERT_FALSE(s.result.ballRejections.empty());
-    EXPECT_EQ(s.result.ballRejections[0], BallRejection::Uniform) << symbolicColorName(around);
+    EXPECT_TRUE(refusedAs(s, BallRejection::Uniform)) << symbolicColorName(around);
   }
 }
 
@@ -234,9 +234,7 @@ TEST(Ball, WithoutGreenAroundIsOffTheField) {
   s.image.fill(SymbolicColor::None);
   s.image.disc(100.0F, 120.0F, 8.0F, SymbolicColor::Orange);
   s.run();
-  EXPECT_FALSE(s.result.ball.seen);
-  ASSERT_FALSE(s.result.ballRejections.empty());
-  EXPECT_EQ(s.result.ballRejections[0], BallRejection::NoGreen);
+  EXPECT_TRUE(refusedAs(s, BallRejection::NoGreen));
 }
 
 TEST(Ball, BiggestCandidateThatPassesWins) {

@@ -336,6 +336,22 @@ LinePointPercepts linePointsSeen(const Pose2& truth) {
   return out;
 }
 
+// `updates` cycles standing at `truth`, seeing the landmarks in front (perceive) and the lines.
+void standSeeing(SelfLocalisation& loc, const Pose2& truth, Rng& rng, int updates) {
+  for (int i = 0; i < updates; ++i) {
+    loc.predict({0, 0, 0});
+    loc.update(perceive(truth, rng), linePointsSeen(truth));
+  }
+}
+
+// The goal percepts of `seen`, without its beacons: a view with only a goal in it.
+LandmarkPercepts goalsOf(const LandmarkPercepts& seen) {
+  LandmarkPercepts out;
+  for (const auto& l : seen.landmarks)
+    if (l.type != LandmarkType::Beacon) out.landmarks.push_back(l);
+  return out;
+}
+
 // A penalty's return (or any placement the game announces) puts the particles at the given
 // poses, evenly; the landmarks then pick the one the robot is at.
 TEST(SelfLocalisation, PlacementResetSplitsTheSetAndTheLandmarksPickThePose) {
@@ -422,13 +438,6 @@ TEST(SelfLocalisation, ResetPosesFromAFarBeaconStayOnTheCarpetNotAtItsEdge) {
 // back where it was.
 TEST(SelfLocalisation, LocalResetsRepairABlockedTurnInPlace) {
   const Pose2 truth{-600.0F, 400.0F, 0.4F};
-  auto goalOnly = [&](Rng& rng) {
-    LandmarkPercepts all = perceive(truth, rng);
-    LandmarkPercepts out;
-    for (const auto& l : all.landmarks)
-      if (l.type != LandmarkType::Beacon) out.landmarks.push_back(l);
-    return out;
-  };
   int stayedNear[2] = {0, 0};
   double worstSum[2] = {0.0, 0.0};
   for (int local = 0; local < 2; ++local) {
@@ -438,19 +447,16 @@ TEST(SelfLocalisation, LocalResetsRepairABlockedTurnInPlace) {
       SelfLocalisation loc(field(), params, seed);
       Rng rng(seed + 10);
       loc.resetTo(truth, 50.0F, 0.05F);
-      for (int i = 0; i < 10; ++i) {
-        loc.predict({0, 0, 0});
-        loc.update(perceive(truth, rng), linePointsSeen(truth));
-      }
+      standSeeing(loc, truth, rng, 10);
       double worst = 0.0;
       for (int i = 0; i < 12; ++i) {
         loc.predict({0.0F, 0.0F, 0.1F});  // the robot does not turn
-        loc.update(goalOnly(rng), linePointsSeen(truth));
+        loc.update(goalsOf(perceive(truth, rng)), linePointsSeen(truth));
         worst = std::max(worst, positionError(loc.estimate(), truth));
       }
       for (int i = 0; i < 25; ++i) {
         loc.predict({0, 0, 0});
-        loc.update(goalOnly(rng), linePointsSeen(truth));
+        loc.update(goalsOf(perceive(truth, rng)), linePointsSeen(truth));
         worst = std::max(worst, positionError(loc.estimate(), truth));
       }
       stayedNear[local] += worst < 1000.0 ? 1 : 0;
@@ -500,17 +506,12 @@ TEST(SelfLocalisation, ResetsOfATrustedEstimateStayNearIt) {
     SelfLocalisation loc(field(), params, seed);
     Rng rng(seed + 30);
     loc.resetTo(truth, 50.0F, 0.05F);
-    for (int i = 0; i < 40; ++i) {
-      loc.predict({0, 0, 0});
-      loc.update(perceive(truth, rng), linePointsSeen(truth));
-    }
+    standSeeing(loc, truth, rng, 40);
     EXPECT_GE(loc.estimate().confidence, params.trustedConfidence);
     const std::uint64_t resetsBefore = loc.resetParticles();
     int far = 0;
     for (int i = 0; i < 12; ++i) {
-      LandmarkPercepts goalOnly;
-      for (const auto& l : perceive(truth, rng).landmarks)
-        if (l.type != LandmarkType::Beacon) goalOnly.landmarks.push_back(l);
+      const LandmarkPercepts goalOnly = goalsOf(perceive(truth, rng));
       loc.predict({0.0F, 0.0F, 0.1F});  // blocked: the legs turn, the robot does not
       loc.update(goalOnly, linePointsSeen(truth));
       for (const auto& p : loc.particles())
@@ -725,10 +726,7 @@ TEST(SelfLocalisation, OneFrameWithAFalseLinePointDoesNotReset) {
     SelfLocalisation loc(field(), params, 13);
     loc.resetTo(truth, 50.0F, 0.05F);
     Rng rng(17);
-    for (int i = 0; i < 15; ++i) {
-      loc.predict({0, 0, 0});
-      loc.update(perceive(truth, rng), linePointsSeen(truth));
-    }
+    standSeeing(loc, truth, rng, 15);
     const std::uint64_t before = loc.resetParticles();
     const LandmarkPercepts all = perceive(truth, rng);
     LandmarkPercepts one;
