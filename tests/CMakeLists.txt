@@ -3,6 +3,7 @@
 trot_test_suite(framework DEPS trot_framework)
 trot_test_suite(platform DEPS trot_hal)
 trot_test_suite(vision DEPS trot_vision trot_firmware)
+trot_test_suite(audio DEPS trot_audio)
 trot_test_suite(motion DEPS trot_motion trot_firmware)
 trot_test_suite(worldmodel DEPS trot_worldmodel trot_experiments trot_firmware)
 trot_test_suite(behaviors DEPS trot_behaviors trot_firmware)

@@ -16,7 +16,7 @@ if(TROT_HOST_TOOLS)
   add_executable(trot main.cpp command_registry.cpp ${command_sources})
   target_include_directories(trot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(trot PRIVATE trot_firmware trot_hal trot_sim trot_vision trot_worldmodel
-    trot_motion trot_behaviors trot_experiments trot_build_info CLI11::CLI11 nlohmann_json::nlohmann_json
+    trot_motion trot_behaviors trot_audio trot_experiments trot_build_info CLI11::CLI11 nlohmann_json::nlohmann_json
     ${OpenCV_LIBS} box2d::box2d)
   trot_apply_warnings(trot)
 endif()

@@ -159,7 +159,10 @@ constexpr WorldField kFields[] = {
     {"game.state", "string", "initial, ready, set, playing, finished, standby"},
     {"game.firstHalf, game.ourKickOff, game.penalized, game.fromGameController", "boolean", "from GameState"},
     {"game.secsRemaining, game.secondaryTime, game.ourScore, game.theirScore, game.setPlay", "integer", "from GameState"},
-    {"game.ourColour", "integer", "GameController colour code: 0 blue (defends the sky-blue goal, team frame = field frame), 1 red (defends the yellow goal, team frame = field frame turned by pi)"},
+    {"game.ourColour", "integer", "GameController colour code (0 blue, 1 red, 2 yellow, 3 black, ...): the uniform, not the side"},
+    {"game.ownGoal", "string", "the goal the team defends now: sky-blue (at -x: team frame = field frame) or yellow (at +x: turned by pi)"},
+    {"game.substitute, game.playingOnWhistle", "boolean", "a substitute stays out of play; playing on the referee's whistle before the GameController says so"},
+    {"game.messageBudget, game.playersOnTeam", "integer", "team messages the team may still send this game; its players in play"},
     {"motion.kind, motion.name", "string", "what motion runs: stand, walk, keyframe, safe; keyframe name"},
     {"motion.finished", "boolean", "the keyframe motion has finished"},
 };
@@ -259,6 +262,11 @@ void fillWorld(lua_State* L, const int refs[], const WorldInput& w) {
   integer(L, "ourScore", g.ourScore);
   integer(L, "theirScore", g.theirScore);
   integer(L, "ourColour", g.ourColour);
+  text(L, "ownGoal", g.ownGoalSign > 0.0F ? "yellow" : "sky-blue");
+  flag(L, "substitute", g.substitute);
+  flag(L, "playingOnWhistle", g.playingOnWhistle);
+  integer(L, "messageBudget", g.messageBudget);
+  integer(L, "playersOnTeam", g.playersOnTeam);
   lua_pop(L, 1);
 
   lua_rawgeti(L, LUA_REGISTRYINDEX, refs[kMotion]);

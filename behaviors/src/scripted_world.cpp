@@ -146,6 +146,7 @@ void ScriptedWorld::apply(const YAML::Node& node) {
         p->confidence = 1.0F;
       }
     } else if (key == "game") {
+      bool ownGoalGiven = false;
       for (const auto& g : v) {
         const std::string k = g.first.as<std::string>();
         const YAML::Node& gv = g.second;
@@ -164,8 +165,16 @@ void ScriptedWorld::apply(const YAML::Node& node) {
         else if (k == "firstHalf") game_.firstHalf = as<bool>(src, gv, k);
         else if (k == "ourKickOff") game_.ourKickOff = as<bool>(src, gv, k);
         else if (k == "penalized") game_.penalized = as<bool>(src, gv, k);
-        else if (k == "ourColour") game_.ourColour = static_cast<std::uint8_t>(as<int>(src, gv, k));
-        else fail(src, g.first, "unknown game field '" + k + "'");
+        else if (k == "ourColour") {
+          game_.ourColour = static_cast<std::uint8_t>(as<int>(src, gv, k));
+          // A world that names only the colour defends by the Four-Legged League's rule.
+          if (!ownGoalGiven) game_.ownGoalSign = game_.ourColour == 1 ? 1.0F : -1.0F;
+        } else if (k == "ownGoal") {
+          const auto goal = as<std::string>(src, gv, k);
+          if (goal != "sky-blue" && goal != "yellow") fail(src, gv, "game.ownGoal must be sky-blue (at -x) or yellow (at +x)");
+          game_.ownGoalSign = goal == "yellow" ? 1.0F : -1.0F;
+          ownGoalGiven = true;
+        } else fail(src, g.first, "unknown game field '" + k + "'");
       }
     } else {
       fail(src, kv.first, "unknown world key '" + key + "' (player, team, self, ball, teamBall, teammates, opponents, game)");

@@ -22,7 +22,7 @@ void fillTeams(World& world) {
   for (Uniform t : {Uniform::Red, Uniform::Blue})
     for (int p = 1; p <= 4; ++p) {
       double x = 0, y = 0, th = 0;
-      Referee::kickoffPose(world.field(), t, p, t == Uniform::Red, x, y, th);
+      Referee::kickoffPose(world.field(), Referee::firstHalfOwnGoalSign(t), p, t == Uniform::Red, x, y, th);
       world.addRobot(t, p, x, y, th);
     }
 }

@@ -34,7 +34,7 @@ ConfigSchema makeConfigSchema() {
               "address the GameController and team ports bind to: 0.0.0.0 on a robot network, to hear their broadcasts");
   s.addDouble("gamecontroller.timeout_s", 5.0, 0.1, 600.0, "after this silence the robot falls back to its buttons");
   s.addInt("gamecontroller.return_period_ms", 1000, 40, 60000, "how often return data goes to the GameController");
-  s.addDouble("gamecontroller.half_s", 600.0, 10.0, 3600.0, "playing time of a half, s (plans the team messages' budget)");
+  s.addDouble("gamecontroller.half_s", 600.0, 1.0, 3600.0, "playing time of a half, s (plans the team messages' budget)");
   s.addString("gamecontroller.side_rule", "packet", {"packet", "colour"},
               "which goal the team defends: packet (our place in teams[], as the SPL GameController keeps it) or colour "
               "(the Four-Legged League's rule: red defends yellow, other colours sky-blue)");

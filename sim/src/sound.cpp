@@ -55,6 +55,7 @@ void Soundscape::advance(double time) {
     w.start = nextNeighbour_;
     w.duration = rng_.uniform(0.3, 1.0);
     w.pitchHz = rng_.uniform(2600.0, 3800.0);
+    w.amplitude = options_.neighbourAmplitude * std::exp(rng_.uniform(std::log(0.3), std::log(2.0)));
     whistles_.push_back(w);
     nextNeighbour_ += -std::log(1.0 - rng_.uniform()) * 60.0 / options_.neighbourWhistlesPerMinute;
   }
@@ -85,7 +86,7 @@ void Soundscape::render(double time, double x, double y, double motorActivity, R
     if (w.start > blockEnd || w.start + w.duration < time) continue;
     const double amplitude = w.source == WhistleSource::Referee
                                  ? options_.whistleAmplitude / std::max(kNearestM, std::hypot(w.x - x, w.y - y) / 1000.0)
-                                 : options_.neighbourAmplitude;
+                                 : w.amplitude;
     active[count++] = {&w, amplitude};
   }
   const double motor = options_.motorRms * std::clamp(motorActivity, 0.0, 1.0);

@@ -41,7 +41,5 @@ if(TROT_HOST_TOOLS)
   set_tests_properties(integration.label_tool PROPERTIES LABELS "integration" TIMEOUT 120)
 endif()
 if(TROT_HOST_TOOLS)
-  add_test(NAME integration.log_show
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_show.sh $<TARGET_FILE:trot> $<TARGET_FILE:trot-firmware>)
-  set_tests_properties(integration.log_show PROPERTIES LABELS "integration" TIMEOUT 120)
+  trot_script_test(integration.log_show log_show.sh 120 integration $<TARGET_FILE:trot-firmware>)
 endif()

@@ -112,6 +112,7 @@ void MatchLoop::stepWorld() {
   sim::Referee& referee = match_.referee;
   if (referee.step(dt_) && !gameControllerSilent_)
     match_.network.broadcastGameController(referee.packet().data(), referee.packet().size());
+  whistleReaction_.observe(match_.world, referee);
   stages_.refereeS += seconds(t1, Clock::now());
 }
 

@@ -12,6 +12,7 @@
 #include "match_report.hpp"
 #include "match_setup.hpp"
 #include "match_stepper.hpp"
+#include "match_whistle.hpp"
 #include "trot/hal/bridge_server.hpp"
 
 namespace trot::tools {
@@ -35,6 +36,7 @@ class MatchLoop {
   const MatchTrack& track() const { return track_; }
   const LocalizationTally& localization() const { return localization_; }
   const RobotStepper& stepper() const { return stepper_; }
+  const WhistleReaction& whistleReaction() const { return whistleReaction_; }
   const StageClock& stages() const { return stages_; }
 
  private:
@@ -57,6 +59,7 @@ class MatchLoop {
   RobotStepper stepper_;
   LocalizationTally localization_;
   LocalizationSeries localizationSeries_;
+  WhistleReaction whistleReaction_;
   const std::uint64_t stepsPerFrame_;
   const double maxTime_;
   std::vector<sim::SimBackend*> backends_;

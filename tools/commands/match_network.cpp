@@ -89,6 +89,8 @@ void MatchNetwork::fromRobot(int from, std::uint16_t port, const std::uint8_t* d
   }
   const Robot& sender = robots_[static_cast<std::size_t>(from)];
   if (port != options_.teamPortBase + sender.team) return;  // nobody listens there
+  // The GameController hears every team message and counts it against the team's budget.
+  referee_.countTeamMessage(sender.team == referee_.teamNumber(sim::Uniform::Red) ? sim::Uniform::Red : sim::Uniform::Blue);
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     const Robot& target = robots_[i];
     if (static_cast<int>(i) == from || target.team != sender.team || target.removed) continue;

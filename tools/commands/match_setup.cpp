@@ -1,5 +1,6 @@
 #include "match_setup.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -27,9 +28,15 @@ hal::bridge::ServerOptions bridgeOptionsFor(const Config& config, const MatchOpt
   return b;
 }
 
+// The real game's budget is 1,200 messages for two halves of 10 minutes: a shorter match gets
+// its share, so that its teams meet the same rate.
+constexpr double kRealGameMessages = 1200.0;
+constexpr double kRealGameMinutes = 20.0;
+
 sim::RefereeOptions refereeOptionsFor(const MatchOptions& o) {
   sim::RefereeOptions r;
   r.halfSeconds = o.minutes * 60.0 / 2.0;
+  r.messageBudget = static_cast<std::uint16_t>(std::lround(kRealGameMessages * o.minutes / kRealGameMinutes));
   return r;
 }
 
@@ -72,6 +79,8 @@ MatchConfigs matchConfigs(const ConfigSchema& schema, const MatchOptions& o) {
   config.applyOverride("network.gamecontroller_port=" + std::to_string(o.gameControllerPort));
   config.applyOverride("network.return_port=" + std::to_string(o.returnPort));
   config.applyOverride("network.team_port_base=" + std::to_string(o.teamPortBase));
+  // The robots plan their messages over the halves the referee will play.
+  config.applyOverride("gamecontroller.half_s=" + std::to_string(o.minutes * 30.0));
   MatchConfigs configs{config, config, config};
   configs.red.applyOverride("behavior.engine=" + o.redStrategy);
   configs.blue.applyOverride("behavior.engine=" + o.blueStrategy);
@@ -100,7 +109,7 @@ void addPlayers(Match& match, const MatchConfigs& configs, const MatchOptions& o
     const Config& teamConfig = team == sim::Uniform::Red ? configs.red : configs.blue;
     for (int p = 1; p <= o.players; ++p) {
       double x = 0, y = 0, theta = 0;
-      sim::Referee::kickoffPose(match.referee.kickoffPlan(), team, p, team == sim::Uniform::Red, x, y, theta);
+      sim::Referee::kickoffPose(match.referee.kickoffPlan(), match.referee.ownGoalSign(team), p, team == sim::Uniform::Red, x, y, theta);
       const int index = match.world.addRobot(team, p, x, y, theta);
       const hal::BackendOptions b = backendOptions(match, configs.base, o, team, p, index);
       Player player;

@@ -86,6 +86,17 @@ nlohmann::json moduleStagesJson(const std::vector<Player>& players) {
   return moduleStages;
 }
 
+// The GameController's message budget: what each team sent in ready, set and playing, what was
+// left, and whether the team lost its goals for going over.
+nlohmann::json messageBudgetJson(const sim::Referee& referee) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const sim::Uniform team : {sim::Uniform::Red, sim::Uniform::Blue})
+    out[teamName(team)] = {{"sent", referee.teamMessages(team)},
+                           {"budget_left", referee.messageBudget(team)},
+                           {"over_budget", referee.overBudget(team)}};
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json summaryJson(const Match& match, const MatchLoop& loop, const MatchOptions& o) {
@@ -107,6 +118,8 @@ nlohmann::json summaryJson(const Match& match, const MatchLoop& loop, const Matc
           {"sim_time_s", std::round(simTime * 1000.0) / 1000.0},
           {"team_messages_lost", match.network.lost()},
           {"team_messages_delivered", match.network.delivered()},
+          {"message_budget", messageBudgetJson(referee)},
+          {"whistle", loop.whistleReaction().summary()},
           {"external_robots", o.external},
           {"removed", removed},
           {"failures", o.failures},

@@ -66,6 +66,7 @@ Result play(bool teamComm, int ticks, std::uint64_t seed, const LoadSpec& spec, 
     robots.push_back(std::make_unique<Robot>(p, &rng));
     Robot& r = *robots.back();
     r.game.ourColour = colour;
+    r.game.ownGoalSign = colour == 1 ? 1.0F : -1.0F;
     r.pose.pose = {static_cast<float>(attacks * start[p - 1][0]), static_cast<float>(attacks * start[p - 1][1]),
                    attacks > 0.0 ? 0.0F : static_cast<float>(M_PI)};
     EXPECT_TRUE(r.engine.load(spec)) << r.engine.error().text();

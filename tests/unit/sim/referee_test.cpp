@@ -84,7 +84,7 @@ TEST(Referee, PlacesRobotsAtTheKickoffFileSlotsInTheTeamFrame) {
   for (int i = 0; i < world.robotCount(); ++i) {
     const auto& r = world.robot(i);
     const Pose2 slot = referee.kickoffPlan().slot(r.player, r.team == Uniform::Red);  // red kicks off first
-    const double own = gc::ownGoalSign(r.team == Uniform::Red ? gc::kColourRed : gc::kColourBlue);
+    const double own = referee.ownGoalSign(r.team);
     EXPECT_NEAR(r.x, -own * slot.x, 1e-3) << i;
     EXPECT_NEAR(r.y, -own * slot.y, 1e-3) << i;
     EXPECT_NEAR(std::cos(r.theta - slot.theta), -own, 1e-6) << i;  // red turned by pi

@@ -28,7 +28,7 @@ Scene matchScene(const FieldModel& field, int viewer) {
   for (Uniform t : {Uniform::Red, Uniform::Blue})
     for (int p = 1; p <= 4; ++p) {
       double x = 0, y = 0, th = 0;
-      Referee::kickoffPose(field, t, p, t == Uniform::Red, x, y, th);
+      Referee::kickoffPose(field, Referee::firstHalfOwnGoalSign(t), p, t == Uniform::Red, x, y, th);
       world.addRobot(t, p, x, y, th);
     }
   world.placeBall(600.0, 100.0);

@@ -279,14 +279,14 @@ TEST(SelfLocator, PenaltyReturnPutsThePoseAtTheOwnHalfsReturnPoses) {
   const FieldModel field = loadField(defaultFieldPath());
   auto& game = h.blackboard.get<GameState>();
   game.fromGameController = true;
-  game.ourColour = protocol::gc::kColourRed;
+  game.ownGoalSign = 1.0F;  // defending the goal at +x
   game.state = GamePhaseState::Playing;
   game.penalized = true;
   for (int f = 0; f < 5; ++f) h.run(f * kFrame);
   game.penalized = false;
   h.run(5 * kFrame);
   const auto& pose = h.blackboard.get<RobotPose>().pose;
-  const float own = static_cast<float>(protocol::gc::ownGoalSign(protocol::gc::kColourRed));
+  const float own = game.ownGoalSign;
   EXPECT_NEAR(pose.x, own * 500.0F, 150.0F);
   EXPECT_NEAR(std::fabs(pose.y), field.halfWidth() - 100.0F, 150.0F);
   EXPECT_NEAR(pose.theta, pose.y > 0.0F ? -1.5708F : 1.5708F, 0.2F);
@@ -358,12 +358,11 @@ TEST(SelfLocator, EnteringSetPutsThePoseAtThePlayersKickoffSlot) {
   const FieldModel field = loadField(defaultFieldPath());
   const KickoffPlan plan = loadKickoffPlan(defaultKickoffPath(), field);
   struct Case {
-    std::uint8_t colour;
+    float ownGoalSign;
     int player;
     bool kicking;
   };
-  for (const Case c : {Case{protocol::gc::kColourRed, 3, false}, Case{protocol::gc::kColourBlue, 4, true},
-                       Case{protocol::gc::kColourBlue, 4, false}}) {
+  for (const Case c : {Case{1.0F, 3, false}, Case{-1.0F, 4, true}, Case{-1.0F, 4, false}}) {
     for (bool on : {true, false}) {
       Env e;
       e.config.applyOverride(std::string("worldmodel.kickoff_reset=") + (on ? "true" : "false"));
@@ -371,15 +370,14 @@ TEST(SelfLocator, EnteringSetPutsThePoseAtThePlayersKickoffSlot) {
       h.blackboard.get<RobotIdentity>().player = static_cast<std::uint8_t>(c.player);
       auto& game = h.blackboard.get<GameState>();
       game.fromGameController = true;
-      game.ourColour = c.colour;
+      game.ownGoalSign = c.ownGoalSign;
       game.ourKickOff = c.kicking;
       game.state = GamePhaseState::Ready;
       for (int f = 0; f < 5; ++f) h.run(f * kFrame);
       game.state = GamePhaseState::Set;
       h.run(5 * kFrame);
       const Pose2 slot = teamFrameOf(game).pose(plan.slot(c.player, c.kicking));
-      const float own = static_cast<float>(protocol::gc::ownGoalSign(c.colour));
-      EXPECT_GT(slot.x * own, 0.0F);  // in the own half (ownGoalSign: the side of the own goal)
+      EXPECT_GT(slot.x * c.ownGoalSign, 0.0F);  // in the own half
       const auto& pose = h.blackboard.get<RobotPose>().pose;
       const float error = std::hypot(pose.x - slot.x, pose.y - slot.y);
       if (on) {

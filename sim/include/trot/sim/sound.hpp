@@ -19,7 +19,8 @@ struct SoundOptions {
   double motorRms = 0.01;               // a robot's own servos while its legs move at full speed (rms)
   double whistleAmplitude = 0.3;        // the referee's whistle heard from 1 m (peak)
   double neighbourWhistlesPerMinute = 2.0;  // whistles from the next field, at random
-  double neighbourAmplitude = 0.03;     // a neighbouring field's whistle as heard on this one (peak)
+  double neighbourAmplitude = 0.03;     // a neighbouring field's whistle as heard on this one (peak, median;
+                                        // each whistle between 0.3 and 2 times it)
 };
 
 enum class WhistleSource : std::uint8_t { Referee, NeighbourField };
@@ -30,6 +31,7 @@ struct Whistle {
   double duration = 0.8;  // s
   double pitchHz = 3200.0;
   double x = 0.0, y = 0.0;  // mm: where the referee stood (neighbour whistles: unused)
+  double amplitude = 0.0;   // neighbour whistles: as heard here (peak)
 };
 
 class Soundscape {
