@@ -34,3 +34,4 @@ endif()
 add_subdirectory(layering)  # include lines against the layers
 add_subdirectory(lua)  # Lua behaviour tests and luacheck (behaviours owner)
 add_subdirectory(deploy)  # deploy tests against a stand-in robot (toolchain owner)
+add_subdirectory(docs)  # no dates or commit hashes in docs and comments
