@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 7's match figures: a series of seeded `trot match` runs, the Lua team against a chosen
+"""Match figures: a series of seeded `trot match` runs, the Lua team against a chosen
 opponent (default the built-in chaser), and what they show. By default the Lua team plays red
 in the odd-numbered matches of the series and blue in the others (--lua-colour), since the two
 colours defend different ends:

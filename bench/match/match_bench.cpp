@@ -1,4 +1,4 @@
-// The match speed (issue 3's figure): a whole 4-vs-4 `trot match`, all 8 robots running the
+// The match speed (the root README's figure): a whole 4-vs-4 `trot match`, all 8 robots running the
 // whole firmware with vision, timed as a process, as a user runs it. The real-time factor
 // (simulated seconds per wall-clock second) and the per-stage thread time come from the match's
 // own timing.json. Slow by nature: one iteration per repetition.
@@ -34,7 +34,7 @@ void BM_Match(benchmark::State& state) {
   state.counters["cognition_thread_s"] = timing.at("stages_s").at("firmware_cognition").get<double>();
   state.counters["motion_thread_s"] = timing.at("stages_s").at("firmware_motion").get<double>();
 }
-// 1 minute for a quick look; 10 minutes is the issue's figure (about a minute of wall time).
+// 1 minute for a quick look; 10 minutes is the README's figure (about a minute of wall time).
 BENCHMARK(BM_Match)->Arg(1)->Arg(10)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Simulator speed: one camera frame (208x160 YUYV + labels), one physics step of the 4-vs-4
 // world, and one lockstep step of a robot's whole firmware over the sim backend.
-// BM_RenderFrameReference is the renderer as it was before the per-row rewrite
-// (tests/support/reference_renderer.hpp), measured in the same run as the baseline.
+// BM_RenderFrameReference is the per-pixel reference renderer (tests/support/reference_renderer.hpp),
+// measured in the same run as the baseline.
 #include <benchmark/benchmark.h>
 
 #include <vector>

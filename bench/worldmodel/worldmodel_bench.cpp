@@ -39,8 +39,8 @@ void observationsFrom(const Pose2& truth, LandmarkPercepts& landmarks, LinePoint
   for (int k = 0; k < 5; ++k) lines.points.push_back({300.0F + 100.0F * static_cast<float>(k), -truth.y + 1800.0F});
 }
 
-// Args: particles, and whether goals' distances are weighed (1, the default; 0: bearing only, the
-// model before, as the baseline in the same run).
+// Args: particles, and whether goals' distances are weighed (1, the default; 0: bearing only, as
+// a baseline in the same run).
 void BM_SelfLocalisationUpdate(benchmark::State& state) {
   LocalisationParams params;
   params.particles = static_cast<int>(state.range(0));

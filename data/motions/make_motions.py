@@ -330,7 +330,7 @@ def build():
         low[1] = 40 * sign
         m.key(20, "smooth", low)
         # Held low for 0.7 s: the goalie dives on a predicted arrival that is off by a few
-        # frames (a kicked ball's speed is overestimated at first), so a short block missed.
+        # frames (a kicked ball's speed is overestimated at first), which a short block would miss.
         m.contact_key(140, "linear", low)
         m.key(30, "smooth", STAND)
         m.effect = (180, 0, 120, 100, 120 * sign)

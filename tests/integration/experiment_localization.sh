@@ -3,14 +3,12 @@
 # `trot experiment localization` must write its outputs, and the figures that hold today must
 # hold with margins that do not depend on fine details of the renderer or vision. Three seeds,
 # 60 s and 2 kidnaps each (about 5 s wall each):
-# - ball error while seen within 2 m: median <= 100 mm on every seed (measured 37-64 mm; seed 4,
-#   not run here, 80 mm);
+# - ball error while seen within 2 m: median <= 100 mm on every seed (the seeds read 37-64 mm);
 # - self-localisation: the mean over the seeds of the median position error <= 100 mm and of
-#   the median heading error <= 5 deg (measured 30 mm and 1.1 deg with the landmark-pair resets
-#   and the retuned line points; 53 mm and 1.4 deg before them; 233 mm and 4.0 deg before the
-#   leg odometry and camera pitch fixes);
+#   the median heading error <= 5 deg (they read about 30 mm and 1.1 deg);
 # - at least 5 of the 6 kidnaps are recovered (error under 200 mm for 1 s) within 5 s
-#   (measured 6 of 6, the slowest 4.8 s; before the pair resets 5 of 6 before the run ended).
+#   (all 6 are).
+# The margins are wide on purpose: the figures themselves are in worldmodel/README.md.
 set -euo pipefail
 trot="$1"
 work="$(mktemp -d)"

@@ -1,5 +1,5 @@
 #pragma once
-// The simulator renderer as it was before the per-row rewrite (commit aa31382): one ray per
+// The per-pixel reference renderer: the simulator's scene traced the plain way, one ray per
 // pixel through castRay, candidates filtered per pixel, one Rng draw per pixel pair. Kept only as
 // a reference: tests/unit/sim/renderer_reference_test.cpp checks that the current renderer draws
 // the same labels, and bench/sim measures the speed-up against it in the same run.

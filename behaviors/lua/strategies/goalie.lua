@@ -28,7 +28,7 @@ function G.strategy(w)
   local bx, by = field.ball(w)
   -- guard: only in front of the goal while watching the ball, and only once two frames in a row
   -- agree: right after a kick the tracker's speed runs high, and a dive on the first frame's
-  -- prediction was over before the ball arrived.
+  -- prediction is over before the ball arrives.
   if w.ball.seen and goalie.shotComing(w) then
     memory.shotFrames = (memory.shotFrames or 0) + 1
   else
@@ -41,8 +41,8 @@ function G.strategy(w)
   -- clear: the ball is near the goalie or the goal. A ball right in front of the chest drops out
   -- of the camera's view for a moment, so a fresh one counts as seen. The clear is a plain shot
   -- (direction nearest the opponent goal): the catch-turn-shoot of 6.3 needs the ball to stay
-  -- under the chin while turning, which the simulator does not model, and a ball the goalie had
-  -- walked up to was left lying in the box for an opponent to push in.
+  -- under the chin while turning, which the simulator does not model, so a ball the goalie walks
+  -- up to would be left lying in the box for an opponent to push in.
   local fresh = w.ball.age < 0.5 and field.ownBallUsable(w)
   if fresh and bx ~= nil and reachable(w, bx, by) then
     memory.goalieClearing = true

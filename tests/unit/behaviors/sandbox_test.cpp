@@ -48,7 +48,7 @@ print('clean')
 }
 
 // A finalizer would run in the collector's step or in lua_close, outside the tick budget: a
-// looping one used to hang the loop. setmetatable refuses it, and plain metatables still work.
+// looping one would hang the loop. setmetatable refuses it, and plain metatables still work.
 TEST(Sandbox, FinalizersAreRefused) {
   ScriptRun r;
   ASSERT_TRUE(r.load(each(R"(

@@ -1,7 +1,7 @@
 // Four robots running the shipped team strategy in a toy kinematic world (no opponents, no
 // simulator: walking integrates the request, a shot motion near the ball kicks it along the shot's
 // direction). It checks
-// the team-level properties issue 7 asks of the strategy, with and without team messages:
+// the team-level properties asked of the strategy, with and without team messages:
 // it scores, and at most two robots are within 50 cm of the ball at least 90% of the time.
 // The real figures need the simulator; these are the strategy's own share of them.
 #include <gmock/gmock.h>

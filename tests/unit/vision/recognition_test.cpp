@@ -300,10 +300,10 @@ TEST(Beacon, PinkOverYellowWithWhiteBelowIsBeaconZero) {
   EXPECT_EQ(s.find(ObjectKind::Goal), nullptr);
 }
 
-// Two defects behind beacon distances 3-7 % short: the bands were measured on the beacon's near
-// side, a radius (50 mm) short of its axis; and with the camera rolled (the head panned while the
-// neck is tilted) the bands' bounding box is taller than their height. The band centres' distance
-// apart is the same under any roll.
+// A beacon's distance is to its axis, where the field file places it: the bands are seen on the
+// beacon's near side, a radius (50 mm) short of the axis; and with the camera rolled (the head
+// panned while the neck is tilted) the bands' bounding box is taller than their height, while the
+// band centres' distance apart is the same under any roll (docs/results/beacon-distances.md).
 TEST(Beacon, DistanceIsToTheAxisUnderAnyRoll) {
   for (const float rollDeg : {0.0F, 10.0F, -20.0F}) {
     for (const float d : {700.0F, 1500.0F, 3000.0F}) {
@@ -575,9 +575,9 @@ TEST(GoalPost, UnderRollThePostAtTheBlobsEndIsFoundAndTheCutEndIsNot) {
 TEST(GoalPost, UnderRollNoPostIsReportedElsewhere) {
   // Goals ahead, the head panned across them with the neck tilted 0.5 rad (the body turned so that
   // the camera looks about at the goal): every post reported is within 3 degrees of a true post of
-  // its name, and most views report one. The code before the outline was turned by the roll
-  // reported 34 posts off by more than that in these 225 views (the back wall's nearest point, or
-  // the outline's end where the image border cuts it).
+  // its name, and most views report one. Read in unturned image rows, these 225 views give posts
+  // off by more than that (the back wall's nearest point, or the outline's end where the image
+  // border cuts it; docs/results/goal-posts.md).
   int views = 0;
   int withPost = 0;
   for (const float d : {1800.0F, 2400.0F, 3000.0F})

@@ -89,9 +89,9 @@ TEST(ColorLearning, BackgroundSamplesKeepCellsEmpty) {
   EXPECT_DOUBLE_EQ(score.accuracy(), 1.0);
 }
 
-// The defect behind half the balls lost under bright light: the bright hall (background) and the
-// darkest white shared table cells, and a tie at distance zero went to white, so the hall behind
-// a ball read as "white around it" (a uniform). A sampled cell now belongs to its majority.
+// The bright hall (background) and the darkest white share table cells; were a tie at distance
+// zero to go to white, the hall behind a ball would read as "white around it" (a uniform) and half
+// the balls under bright light would be lost. A sampled cell belongs to its majority.
 TEST(ColorLearning, ACellSampledAsBothGoesToTheMajority) {
   ColorSamples samples;
   samples.add(150, 128, 128, SymbolicColor::White, 3);   // cell (37, 32, 32): a few dark whites

@@ -50,8 +50,8 @@ struct Harness {
   }
 };
 
-// One file per test process: ctest runs these tests in parallel, and a shared name let one test
-// read the table while another was rewriting it.
+// One file per test process: ctest runs these tests in parallel, and with a shared name one test
+// could read the table while another rewrites it.
 std::string writeTable() {
   const auto path =
       (std::filesystem::temp_directory_path() / ("trot_vision_module_" + std::to_string(getpid()) + ".ctab")).string();

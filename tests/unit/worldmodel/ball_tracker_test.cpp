@@ -106,8 +106,8 @@ TEST(BallTrackers, TransformMovesEstimateIntoTheNewFrame) {
 }
 
 // What holds over many trials at 150 samples: the improved two-set method beats the literal
-// Fig. 3.6 procedure while the ball is seen and far more while it is not. (The paper's ordering
-// two-set < position-only is NOT reproduced; see README.md.)
+// Fig. 3.6 procedure while the ball is seen and far more while it is not
+// (docs/results/ball-tracking.md).
 TEST(BallExperiment, ImprovedTwoSetsBeatLiteralTwoSetsAt150Samples) {
   BallExperimentSpec spec;
   spec.sampleCounts = {150};

@@ -716,7 +716,7 @@ TEST(SelfLocalisation, BallReferenceIsIgnoredWhenInvalidAndLastsOneUpdate) {
 }
 
 // One frame with a single landmark and a false line point (a white robot body) halves the fit
-// of a right estimate; averaged over updates it no longer resets particles away from it.
+// of a right estimate; averaged over updates it does not reset particles away from it.
 TEST(SelfLocalisation, OneFrameWithAFalseLinePointDoesNotReset) {
   const Pose2 truth{-1300.0F, 300.0F, 0.4F};
   auto run = [&](float smoothing) {
@@ -744,7 +744,7 @@ TEST(SelfLocalisation, OneFrameWithAFalseLinePointDoesNotReset) {
   const auto [averaged, averagedError] = run(0.3F);
   const auto [frame, frameError] = run(1.0F);
   EXPECT_EQ(averaged, 0U);
-  EXPECT_GT(frame, 0U);  // the frame's own fit, as before: a reset
+  EXPECT_GT(frame, 0U);  // the frame's own fit (smoothing 1): a reset
   EXPECT_LT(averagedError, 100.0);
 }
 
@@ -923,13 +923,12 @@ TEST(SelfLocalisation, BearingsWeighedAtVisionsAccuracyFindAKidnapSooner) {
 // bearings alone place them within localResetMm of the old pose, 2.4 m away, and the estimate
 // creeps over at most that far per update (in the experiment, with the goal in view only now and
 // then, it never got there and later settled on a mirror pose). A near post's distance puts reset
-// poses on its circle, where the other post's bearing picks the truth: after 4 updates the
-// estimate was within 700 mm on every seed at the old floors (it then settles 100-250 mm off, where the centre's biased bearing
-// pulls it), while the bearing-only estimate is still more than a metre away. With the floors for
-// vision's bearings of beacons and posts (0.03 rad, against 0.08) the set before the kidnap is
-// tighter, and three of the six seeds need more updates (two, two and six): measured after 4
-// updates 205-1380 mm (3 of 6 within 700), bearings only 1153-2478 mm, at least 876 mm farther
-// on every seed.
+// poses on its circle, where the other post's bearing picks the truth, while the bearing-only
+// estimate is still more than a metre away (it then settles 100-250 mm off, where the centre's
+// biased bearing pulls it). With bearing floors of 0.03 rad for beacons and posts the set before
+// the kidnap is tight, and three of the six seeds need a few more updates: after 4 updates the
+// estimates are 205-1380 mm off (3 of 6 within 700), bearings only 1153-2478 mm, at least 876 mm
+// farther on every seed.
 TEST(SelfLocalisation, NearGoalPostsPlaceResetPoses) {
   const GoalModel& goal = field().goals[1];
   const Pose2 truth{2009.0F, 1232.0F, 0.17F};

@@ -1,7 +1,7 @@
 #pragma once
 // Regions of similar colour for the labelling tool's "click a region" (Jolly Pochie ch. 2).
 // The report merges hierarchically over a pyramid, then by colour. This is the simpler merger
-// the issue allows, in the same two steps: (1) neighbouring pixels (4-connected) whose YUV
+// the design allows, in the same two steps: (1) neighbouring pixels (4-connected) whose YUV
 // differ by at most `pixelThreshold` (sum of absolute differences) join one region, by
 // union-find; (2) colour merging: neighbouring regions whose mean YUV differ by at most
 // `regionThreshold` are merged, with the means of step 1. Unlike the pyramid it can leak along a
