@@ -2,10 +2,10 @@
 # One robot with the whole firmware (vision, world model, behaviour, motion) in the simulator:
 # `trot experiment localization` must write its outputs, and the figures that hold today must
 # hold with margins that do not depend on fine details of the renderer or vision. Three seeds,
-# 60 s and 2 kidnaps each (about 5 s wall each):
-# - ball error while seen within 2 m: median <= 100 mm on every seed (the seeds read 37-64 mm);
+# 60 s and 2 kidnaps each (about a second of wall time each):
+# - ball error while seen within 2 m: median <= 100 mm on every seed (the seeds read 34-66 mm);
 # - self-localisation: the mean over the seeds of the median position error <= 100 mm and of
-#   the median heading error <= 5 deg (they read about 30 mm and 1.1 deg);
+#   the median heading error <= 5 deg (they read 24 mm and 0.7 deg);
 # - at least 5 of the 6 kidnaps are recovered (error under 200 mm for 1 s) within 5 s
 #   (all 6 are).
 # The margins are wide on purpose: the figures themselves are in worldmodel/README.md.
