@@ -31,6 +31,10 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
+if(TARGET trot)
+  # docs/parameters.md must be what `trot parameters` prints (the target parameters_doc rewrites it).
+  add_test(NAME docs.parameters COMMAND trot parameters --check ${CMAKE_SOURCE_DIR}/docs/parameters.md)
+endif()
 add_subdirectory(layering)  # include lines against the layers
 add_subdirectory(lua)  # Lua behaviour tests and luacheck (behaviours owner)
 add_subdirectory(deploy)  # deploy tests against a stand-in robot (toolchain owner)

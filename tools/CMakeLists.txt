@@ -13,4 +13,9 @@ if(TROT_HOST_TOOLS)
     trot_motion trot_behaviors trot_experiments trot_build_info CLI11::CLI11 nlohmann_json::nlohmann_json
     ${OpenCV_LIBS} box2d::box2d)
   trot_apply_warnings(trot)
+
+  # docs/parameters.md is printed from the parameter declarations; this target rewrites it (ctest
+  # docs.parameters fails while the checked-in copy differs).
+  add_custom_target(parameters_doc COMMAND trot parameters --out ${CMAKE_SOURCE_DIR}/docs/parameters.md
+    COMMENT "Writing docs/parameters.md" VERBATIM)
 endif()

@@ -1,39 +1,84 @@
 #include "trot/firmware/config_schema.hpp"
 
-#include "trot/behaviors/lua_behavior.hpp"
-#include "trot/motion/motion_control.hpp"
-#include "trot/worldmodel/world_modules.hpp"
-#include "trot/vision/vision_module.hpp"
 #include "health/health_monitor.hpp"
+#include "trot/behaviors/lua_behavior.hpp"
+#include "trot/framework/parameters.hpp"
+#include "trot/motion/motion_control.hpp"
+#include "trot/vision/vision_module.hpp"
+#include "trot/worldmodel/world_modules.hpp"
 
 namespace trot::firmware {
+namespace {
+
+// The keys that belong to no module's parameter struct: the loops, the log, the network, the
+// GameController link and the built-in behaviour. They are read by name where they are used.
+void declareRuntimeConfig(ConfigSchema& s) {
+  using param::Double, param::Int, param::Text, param::range;
+  param::declare<Int>(s, "cognition.period_ms", 40, range(5, 1000), "ms",
+                      "camera frame period, which paces the cognition loop");
+  param::declare<Int>(s, "cognition.budget_us", 30000, range(100, 1000000), "us", "time budget of one cognition cycle");
+  param::declare<Int>(s, "cognition.slip_tolerance_us", 5000, range(0, 1000000), "us",
+                      "a cognition cycle that starts later than this after its frame has slipped");
+  param::declare<Int>(s, "motion.period_ms", 5, range(1, 100), "ms",
+                      "joint sensor frame period, which paces the motion loop and is its step time");
+  param::declare<Int>(s, "motion.budget_us", 2000, range(50, 100000), "us", "time budget of one motion cycle");
+  param::declare<Int>(s, "motion.watchdog_ms", 200, range(10, 10000), "ms",
+                      "motion takes a safe stance when no fresh request came for this long");
+  param::declare<Int>(s, "motion.slip_tolerance_us", 1000, range(0, 100000), "us",
+                      "a motion cycle that starts later than this after its frame has slipped");
+  param::declare<Int>(s, "log.image_every", 1, range(0, 1000), "",
+                      "the cycle log (--log) keeps the camera image of every Nth cognition cycle (0: none)");
+  param::declare<Text>(s, "log.level", "info", range("trace", "debug", "info", "warn", "error", "off"), "",
+                       "level of the human log");
+  param::declare<Double>(s, "behavior.head_scan_period_s", 4.0, range(0.5, 60.0), "s",
+                         "period of the built-in behaviour's head scan");
+  param::declare<Double>(s, "behavior.head_scan_amplitude", 1.2, range(0.0, 1.6), "rad",
+                         "pan amplitude of the built-in behaviour's head scan");
+  param::declare<Int>(s, "network.gamecontroller_port", 3838, range(1, 65535), "",
+                      "UDP port of the GameController's data");
+  param::declare<Int>(s, "network.return_port", 3939, range(1, 65535), "",
+                      "UDP port that return data goes to, at the GameController's address");
+  param::declare<Int>(s, "network.team_port_base", 10000, range(1, 65000), "",
+                      "team messages use this UDP port plus the team number");
+  param::declare<Text>(s, "network.bind_address", "127.0.0.1", range(), "", "address the debug and game ports bind to");
+  param::declare<Text>(s, "network.send_address", "127.0.0.1", range(), "",
+                       "where datagrams go (on a robot's LAN, a broadcast address)");
+  param::declare<Double>(s, "gamecontroller.timeout_s", 5.0, range(0.1, 600.0), "s",
+                         "after this long without GameController data the robot falls back to its buttons");
+  param::declare<Int>(s, "gamecontroller.return_period_ms", 1000, range(40, 60000), "ms",
+                      "how often return data goes to the GameController");
+}
+
+// Every stage's budget, cognition's stages and then motion's: side by side they show how the
+// cycle budgets (cognition.budget_us, motion.budget_us) are shared out.
+struct StageBudget {
+  const char* module;
+  long long defaultUs;
+  const char* stage;
+};
+constexpr StageBudget kStageBudgets[] = {
+    {"ImageStatistics", 2000, "image statistics"},
+    {"CameraPoseProvider", 200, "camera pose"},
+    {"Vision", 8000, "vision"},
+    {"GameControllerReceiver", 500, "GameController receiver"},
+    {"SelfLocator", 2000, "self-localisation"},
+    {"BallLocator", 500, "ball tracking"},
+    {"TeamReceiver", 300, "team message receiver"},
+    {"TeamBallLocator", 200, "team ball"},
+    {"TeamSender", 300, "team message sender"},
+    {"HealthMonitor", 300, "health monitor"},
+    {"LuaBehavior", 2000, "Lua behaviour"},
+    {"BuiltinBehavior", 1000, "built-in behaviour"},
+    {"GameControllerReturnSender", 200, "GameController return"},
+    {"MotionControl", 1000, "motion engine"},
+};
+
+}  // namespace
 
 ConfigSchema makeConfigSchema() {
   ConfigSchema s;
-  s.addInt("cognition.period_ms", 40, 5, 1000, "camera frame period that paces cognition");
-  s.addInt("cognition.budget_us", 30000, 100, 1000000, "time budget of one cognition cycle");
-  s.addInt("cognition.slip_tolerance_us", 5000, 0, 1000000, "a cycle starting later than this after its frame has slipped");
-  s.addInt("motion.period_ms", 5, 1, 100, "joint sensor frame period that paces motion");
-  s.addInt("motion.budget_us", 2000, 50, 100000, "time budget of one motion cycle");
-  s.addInt("motion.watchdog_ms", 200, 10, 10000, "motion takes a safe stance when no fresh request came for this long");
-  s.addInt("motion.slip_tolerance_us", 1000, 0, 100000, "a motion cycle starting later than this after its frame has slipped");
-  s.addDouble("motion.max_joint_speed", 3.0, 0.1, 20.0, "rad/s cap on any joint target change");
-  s.addInt("log.image_every", 1, 0, 1000, "log every Nth camera frame (0: none)");
-  s.addString("log.level", "info", {"trace", "debug", "info", "warn", "error", "off"}, "human log level");
-  s.addInt("stage.ImageStatistics.budget_us", 2000, 10, 1000000, "budget of the image statistics stage");
-  s.addInt("stage.BuiltinBehavior.budget_us", 1000, 10, 1000000, "budget of the built-in behaviour stage");
-  s.addInt("stage.GameControllerReceiver.budget_us", 500, 10, 1000000, "budget of the GameController stage");
-  s.addInt("stage.MotionControl.budget_us", 1000, 10, 1000000, "budget of the motion engine stage");
-  s.addDouble("behavior.head_scan_period_s", 4.0, 0.5, 60.0, "period of the built-in behaviour's head scan");
-  s.addDouble("behavior.head_scan_amplitude", 1.2, 0.0, 1.6, "pan amplitude (rad) of the built-in head scan");
-  s.addInt("network.gamecontroller_port", 3838, 1, 65535, "UDP port of GameController data");
-  s.addInt("network.return_port", 3939, 1, 65535, "UDP port of GameController return data");
-  s.addInt("network.team_port_base", 10000, 1, 65000, "team messages use this plus the team number");
-  s.addString("network.bind_address", "127.0.0.1", {}, "address debug and game ports bind to");
-  s.addDouble("gamecontroller.timeout_s", 5.0, 0.1, 600.0, "after this silence the robot falls back to its buttons");
-  s.addInt("gamecontroller.return_period_ms", 1000, 40, 60000, "how often return data goes to the GameController");
-  s.addInt("stage.GameControllerReturnSender.budget_us", 200, 10, 1000000, "budget of the GameController return stage");
-  s.addString("network.send_address", "127.0.0.1", {}, "where datagrams go (a broadcast address on a robot's LAN)");
+  declareRuntimeConfig(s);
+  for (const StageBudget& b : kStageBudgets) param::declareStageBudget(s, b.module, b.defaultUs, b.stage);
   behaviors::declareBehaviorConfig(s);
   motion::declareMotionConfig(s);
   worldmodel::declareWorldModelConfig(s);

@@ -5,6 +5,7 @@
 #include "gamecontroller/return_sender.hpp"
 #include "health/health_monitor.hpp"
 #include "trot/behaviors/lua_behavior.hpp"
+#include "trot/framework/parameters.hpp"
 #include "trot/motion/motion_control.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
@@ -16,13 +17,8 @@
 
 namespace trot::firmware {
 namespace {
-hal::TimeNs stageBudget(const Config& config, std::string_view module) {
-  const std::string key = "stage." + std::string(module) + ".budget_us";
-  return config.schema().find(key) != nullptr ? config.getInt(key) * hal::kNsPerUs : 0;
-}
-
 void add(std::vector<ModuleEntry>& modules, const Config& config, std::unique_ptr<Module> module) {
-  const hal::TimeNs budget = stageBudget(config, module->name());
+  const hal::TimeNs budget = param::stageBudget(config, module->name());
   modules.push_back({std::move(module), budget});
 }
 

@@ -26,6 +26,55 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// Whether `value` has the key's type and lies in its range (numbers) or among its choices (strings).
+bool admits(const ConfigSchema::Key& key, const Config::Value& value) {
+  switch (key.type) {
+    case ConfigSchema::Type::Int: {
+      const auto* v = std::get_if<long long>(&value);
+      return v != nullptr && static_cast<double>(*v) >= key.min && static_cast<double>(*v) <= key.max;
+    }
+    case ConfigSchema::Type::Double: {
+      const auto* v = std::get_if<double>(&value);
+      return v != nullptr && *v >= key.min && *v <= key.max;
+    }
+    case ConfigSchema::Type::Bool:
+      return std::holds_alternative<bool>(value);
+    case ConfigSchema::Type::String: {
+      const auto* v = std::get_if<std::string>(&value);
+      return v != nullptr &&
+             (key.choices.empty() || std::find(key.choices.begin(), key.choices.end(), *v) != key.choices.end());
+    }
+  }
+  return false;
+}
+
+void flatten(const YAML::Node& node, const std::string& prefix, const std::string& source,
+             std::vector<std::tuple<std::string, std::string, std::string>>& out) {
+  if (node.IsMap()) {
+    for (const auto& item : node) {
+      // A list or map as a key (`[1, 2]: x`, found by the fuzzer) has no name to look up.
+      if (!item.first.IsScalar())
+        throw ConfigError(source + ":" + std::to_string(item.first.Mark().line + 1) + ": a key must be a name" +
+                          (prefix.empty() ? std::string() : " (under '" + prefix + "')") + ", found a list or map");
+      const std::string key = item.first.Scalar();
+      flatten(item.second, prefix.empty() ? key : prefix + "." + key, source, out);
+    }
+    return;
+  }
+  const std::string where = source + ":" + std::to_string(node.Mark().line + 1);
+  if (!node.IsScalar())
+    throw ConfigError(where + ": key '" + prefix + "': expected a single value, found a list or null");
+  out.emplace_back(prefix, node.Scalar(), where);
+}
+
+}  // namespace
+
 std::string typeName(ConfigSchema::Type type) {
   switch (type) {
     case ConfigSchema::Type::Int: return "integer";
@@ -36,17 +85,13 @@ std::string typeName(ConfigSchema::Type type) {
   return "?";
 }
 
-std::string formatNumber(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
-std::string allowed(const ConfigSchema::Key& key) {
+std::string rangeText(const ConfigSchema::Key& key) {
   switch (key.type) {
     case ConfigSchema::Type::Int:
+      return "[" + std::to_string(static_cast<long long>(key.min)) + ", " +
+             std::to_string(static_cast<long long>(key.max)) + "]";
     case ConfigSchema::Type::Double:
-      return typeName(key.type) + " in [" + formatNumber(key.min) + ", " + formatNumber(key.max) + "]";
+      return "[" + formatNumber(key.min) + ", " + formatNumber(key.max) + "]";
     case ConfigSchema::Type::Bool: return "true or false";
     case ConfigSchema::Type::String: {
       if (key.choices.empty()) return "any string";
@@ -56,6 +101,11 @@ std::string allowed(const ConfigSchema::Key& key) {
     }
   }
   return "?";
+}
+
+std::string allowedText(const ConfigSchema::Key& key) {
+  if (key.type != ConfigSchema::Type::Int && key.type != ConfigSchema::Type::Double) return rangeText(key);
+  return typeName(key.type) + " in " + rangeText(key) + (key.unit.empty() ? "" : " " + key.unit);
 }
 
 std::string valueText(const Config::Value& value) {
@@ -70,42 +120,24 @@ std::string valueText(const Config::Value& value) {
       value);
 }
 
-void flatten(const YAML::Node& node, const std::string& prefix, const std::string& source,
-             std::vector<std::tuple<std::string, std::string, std::string>>& out) {
-  if (node.IsMap()) {
-    for (const auto& item : node) {
-      // A list or map as a key (`[1, 2]: x`, found by the fuzzer) has no name to look up.
-      if (!item.first.IsScalar())
-        throw ConfigError(source + ":" + std::to_string(item.first.Mark().line + 1) + ": a key must be a name" +
-                          (prefix.empty() ? std::string() : " (under '" + prefix + "')") +
-                          ", found a list or map");
-      const std::string key = item.first.Scalar();
-      flatten(item.second, prefix.empty() ? key : prefix + "." + key, source, out);
-    }
-    return;
-  }
-  const std::string where = source + ":" + std::to_string(node.Mark().line + 1);
-  if (!node.IsScalar()) throw ConfigError(where + ": key '" + prefix + "': expected a single value, found a list or null");
-  out.emplace_back(prefix, node.Scalar(), where);
-}
-
-}  // namespace
-
 void ConfigSchema::add(Key key) {
   if (keys_.contains(key.name)) throw std::logic_error("config key declared twice: " + key.name);
+  if (!admits(key, key.defaultValue))
+    throw std::logic_error("config key " + key.name + ": default " + valueText(key.defaultValue) + " is not " +
+                           allowedText(key));
   keys_.emplace(key.name, std::move(key));
 }
 void ConfigSchema::addInt(const std::string& name, long long defaultValue, long long min, long long max, std::string doc) {
-  add({name, Type::Int, static_cast<double>(min), static_cast<double>(max), {}, defaultValue, std::move(doc)});
+  add({name, Type::Int, static_cast<double>(min), static_cast<double>(max), {}, defaultValue, std::move(doc), {}});
 }
 void ConfigSchema::addDouble(const std::string& name, double defaultValue, double min, double max, std::string doc) {
-  add({name, Type::Double, min, max, {}, defaultValue, std::move(doc)});
+  add({name, Type::Double, min, max, {}, defaultValue, std::move(doc), {}});
 }
 void ConfigSchema::addBool(const std::string& name, bool defaultValue, std::string doc) {
-  add({name, Type::Bool, 0, 1, {}, defaultValue, std::move(doc)});
+  add({name, Type::Bool, 0, 1, {}, defaultValue, std::move(doc), {}});
 }
 void ConfigSchema::addString(const std::string& name, std::string defaultValue, std::vector<std::string> choices, std::string doc) {
-  add({name, Type::String, 0, 0, std::move(choices), std::move(defaultValue), std::move(doc)});
+  add({name, Type::String, 0, 0, std::move(choices), std::move(defaultValue), std::move(doc), {}});
 }
 const ConfigSchema::Key* ConfigSchema::find(const std::string& name) const {
   const auto it = keys_.find(name);
@@ -138,7 +170,7 @@ void Config::set(const std::string& name, const std::string& text, const std::st
   }
   const std::string prefix = where + ": key '" + name + "': ";
   auto bad = [&](const std::string& why) {
-    return ConfigError(prefix + why + " '" + text + "'; allowed: " + allowed(*key));
+    return ConfigError(prefix + why + " '" + text + "'; allowed: " + allowedText(*key));
   };
   Value value;
   switch (key->type) {
@@ -146,7 +178,6 @@ void Config::set(const std::string& name, const std::string& text, const std::st
       long long v = 0;
       const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
       if (ec != std::errc() || end != text.data() + text.size()) throw bad("not an integer:");
-      if (static_cast<double>(v) < key->min || static_cast<double>(v) > key->max) throw bad("out of range:");
       value = v;
       break;
     }
@@ -159,7 +190,6 @@ void Config::set(const std::string& name, const std::string& text, const std::st
         throw bad("not a number:");
       }
       if (used != text.size() || !std::isfinite(v)) throw bad("not a number:");
-      if (v < key->min || v > key->max) throw bad("out of range:");
       value = v;
       break;
     }
@@ -169,11 +199,10 @@ void Config::set(const std::string& name, const std::string& text, const std::st
       else throw bad("not a boolean:");
       break;
     case ConfigSchema::Type::String:
-      if (!key->choices.empty() && std::find(key->choices.begin(), key->choices.end(), text) == key->choices.end())
-        throw bad("not allowed:");
       value = text;
       break;
   }
+  if (!admits(*key, value)) throw bad(key->type == ConfigSchema::Type::String ? "not allowed:" : "out of range:");
   values_[name] = {std::move(value), where};
 }
 

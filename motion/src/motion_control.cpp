@@ -97,56 +97,16 @@ class CameraPoseProvider final : public Module {
 }  // namespace
 
 void declareMotionConfig(ConfigSchema& s) {
-  const WalkParameters w;
-  const HeadParameters h;
-  s.addString("motion.robot_file", "", {}, "robot model file (empty: data/robots/ers7.yaml of the build)");
-  s.addString("motion.motion_dir", "", {}, "folder of *.motion files (empty: data/motions of the build)");
-  s.addDouble("motion.walk.step_period_s", w.stepPeriodS, 0.1, 2.0, "trot cycle: each diagonal pair swings once");
-  s.addDouble("motion.walk.step_height_mm", w.stepHeightMm, 0.0, 50.0, "swing foot lift");
-  s.addDouble("motion.walk.stance_width_mm", w.stanceWidthMm, -20.0, 50.0, "feet outside the shoulders");
-  s.addDouble("motion.walk.stance_height_mm", w.stanceHeightMm, 70.0, 135.0, "front shoulders above the ground");
-  s.addDouble("motion.walk.hind_raise_mm", w.hindRaiseMm, -20.0, 20.0, "hind shoulders this much higher than the front");
-  s.addDouble("motion.walk.max_forward", w.maxForwardMmPerS, 0.0, 500.0, "mm/s cap on forward and backward speed");
-  s.addDouble("motion.walk.max_sideways", w.maxSidewaysMmPerS, 0.0, 400.0, "mm/s cap on sideways speed");
-  s.addDouble("motion.walk.max_turn", w.maxTurnRadPerS, 0.0, 4.0, "rad/s cap on turning");
-  s.addDouble("motion.walk.max_foot_speed", w.maxFootSpeedMmPerS, 50.0, 600.0, "mm/s: combined requests are scaled so no foot is faster");
-  s.addDouble("motion.walk.max_accel", w.maxAccelMmPerS2, 50.0, 5000.0, "mm/s^2 acceleration limit per axis");
-  s.addDouble("motion.walk.max_turn_accel", w.maxTurnAccelRadPerS2, 0.5, 30.0, "rad/s^2 turning acceleration limit");
-  s.addDouble("motion.walk.fade_s", w.fadeS, 0.02, 1.0, "the gait's lift fades in and out over this long");
-  s.addDouble("motion.head.max_speed", h.maxSpeedRadPerS, 0.1, 10.0, "rad/s cap on each head joint");
-  s.addDouble("motion.head.scan_period_s", h.scanPeriodS, 0.5, 20.0, "period of the ellipse scans");
-  s.addDouble("motion.head.scan_pan_amplitude", h.scanPanAmplitude, 0.0, 1.62, "rad, half width of the scans");
-  s.addDouble("motion.head.scan_tilt_centre", h.scanTiltCentre, -1.3, 0.05, "rad, tilt at the scans' middle");
-  s.addDouble("motion.head.scan_tilt_amplitude", h.scanTiltAmplitude, 0.0, 0.7, "rad, half height of the ellipse");
-  s.addDouble("motion.head.ground_tilt", h.groundTilt, -1.31, 0.0, "rad, lowest tilt of the modified ellipse");
-  s.addInt("stage.CameraPoseProvider.budget_us", 200, 10, 1000000, "budget of the camera pose stage");
+  param::declare<MotionControlParameters>(s);
+  param::declare<WalkParameters>(s);
+  param::declare<HeadParameters>(s);
 }
 
 MotionControlParameters motionParametersFromConfig(const Config& c) {
-  MotionControlParameters p;
-  auto f = [&](const char* key) { return static_cast<float>(c.getDouble(key)); };
-  p.maxJointSpeedRadPerS = f("motion.max_joint_speed");
+  auto p = param::load<MotionControlParameters>(c);
   p.stepSeconds = static_cast<float>(c.getInt("motion.period_ms")) / 1000.0F;
-  p.robotFile = c.getString("motion.robot_file");
-  p.motionDir = c.getString("motion.motion_dir");
-  p.walk.stepPeriodS = f("motion.walk.step_period_s");
-  p.walk.stepHeightMm = f("motion.walk.step_height_mm");
-  p.walk.stanceWidthMm = f("motion.walk.stance_width_mm");
-  p.walk.stanceHeightMm = f("motion.walk.stance_height_mm");
-  p.walk.hindRaiseMm = f("motion.walk.hind_raise_mm");
-  p.walk.maxForwardMmPerS = f("motion.walk.max_forward");
-  p.walk.maxSidewaysMmPerS = f("motion.walk.max_sideways");
-  p.walk.maxTurnRadPerS = f("motion.walk.max_turn");
-  p.walk.maxFootSpeedMmPerS = f("motion.walk.max_foot_speed");
-  p.walk.maxAccelMmPerS2 = f("motion.walk.max_accel");
-  p.walk.maxTurnAccelRadPerS2 = f("motion.walk.max_turn_accel");
-  p.walk.fadeS = f("motion.walk.fade_s");
-  p.head.maxSpeedRadPerS = f("motion.head.max_speed");
-  p.head.scanPeriodS = f("motion.head.scan_period_s");
-  p.head.scanPanAmplitude = f("motion.head.scan_pan_amplitude");
-  p.head.scanTiltCentre = f("motion.head.scan_tilt_centre");
-  p.head.scanTiltAmplitude = f("motion.head.scan_tilt_amplitude");
-  p.head.groundTilt = f("motion.head.ground_tilt");
+  param::load(c, p.walk);
+  param::load(c, p.head);
   return p;
 }
 

@@ -97,30 +97,13 @@ class Vision final : public Module {
 }  // namespace
 
 void declareVisionConfig(ConfigSchema& s) {
-  s.addString("vision.color_table", "", {},
-              "colour-table file (trot colortable train); empty: colortables/default.ctab of the data folder");
-  s.addBool("vision.use_camera_pose", true,
-            "take the camera pose from CameraPose (motion's camera-pose provider); else the fixed pose below");
-  s.addDouble("vision.fixed_camera_height_mm", 250.0, 50.0, 1000.0, "camera height of the fixed pose");
-  s.addDouble("vision.fixed_camera_tilt_down_deg", 0.0, -90.0, 90.0, "camera pitch below level of the fixed pose");
-  s.addDouble("vision.ball_diameter_mm", 80.0, 10.0, 500.0, "ball diameter for its distance");
-  s.addDouble("vision.sky_elevation_deg", 25.0, 0.0, 90.0, "rays this far above level are sky and not segmented");
-  s.addDouble("vision.line_scan_spacing_px", 16.0, 2.0, 200.0, "field-line scan spacing at 412 px width");
-  s.addInt("stage.Vision.budget_us", 8000, 10, 1000000, "budget of the vision stage");
+  param::declare<VisionParameters>(s);
+  param::declare<RecognitionParameters>(s);
 }
 
 VisionParameters visionParametersFrom(const Config& config) {
-  VisionParameters p;
-  p.colorTablePath = config.getString("vision.color_table");
-  // The default is found like every other data file, so the firmware sees its table whatever
-  // its working directory ($TROT_DATA_DIR, the installed share folder, then the source tree).
-  if (p.colorTablePath.empty()) p.colorTablePath = dataPath("colortables/default.ctab");
-  p.useCameraPose = config.getBool("vision.use_camera_pose");
-  p.fixedCameraHeightMm = static_cast<float>(config.getDouble("vision.fixed_camera_height_mm"));
-  p.fixedCameraTiltDownDeg = static_cast<float>(config.getDouble("vision.fixed_camera_tilt_down_deg"));
-  p.recognition.ballDiameterMm = static_cast<float>(config.getDouble("vision.ball_diameter_mm"));
-  p.recognition.skyElevationDeg = static_cast<float>(config.getDouble("vision.sky_elevation_deg"));
-  p.recognition.lineScanSpacingPx = static_cast<float>(config.getDouble("vision.line_scan_spacing_px"));
+  auto p = param::load<VisionParameters>(config);
+  param::load(config, p.recognition);
   return p;
 }
 

@@ -4,27 +4,27 @@
 #include <cstdint>
 
 #include "ball_common.hpp"
-#include "trot/worldmodel/ball_tracker.hpp"
-#include "trot/worldmodel/observation_model.hpp"
-#include "trot/worldmodel/world_modules.hpp"
+#include "module_parameters.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/motion.hpp"
 #include "trot/representations/percepts.hpp"
 #include "trot/representations/world.hpp"
 #include "trot/util/rng.hpp"
+#include "trot/worldmodel/ball_tracker.hpp"
+#include "trot/worldmodel/observation_model.hpp"
+#include "trot/worldmodel/world_modules.hpp"
 
 namespace trot::worldmodel {
 namespace {
 class BallLocator final : public Module {
  public:
-  explicit BallLocator(const ModuleEnvironment& env)
-      : tracker_(makeBallTracker(*parseBallMethod(env.config.getString("worldmodel.ball_method")), params(env),
-                                 Rng::stream(env.seed, kBallLocatorStream).next())),
+  explicit BallLocator(const ModuleEnvironment& env) : BallLocator(env, param::load<BallLocatorParams>(env.config)) {}
+  BallLocator(const ModuleEnvironment& env, const BallLocatorParams& p)
+      : tracker_(makeBallTracker(p.method, trackerParams(p), Rng::stream(env.seed, kBallLocatorStream).next())),
         periodNs_(std::max<hal::TimeNs>(1, env.config.getInt("cognition.period_ms") * hal::kNsPerMs)),
-        lostNs_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.ball_lost_s") * 1e9)),
-        rollDecayPerFrame_(static_cast<float>(std::exp(-env.config.getDouble("worldmodel.ball_roll_friction_per_s") *
-                                                       static_cast<double>(periodNs_) * 1e-9))),
-        rollFriction_(env.config.getDouble("worldmodel.ball_roll_friction_per_s") > 0.0) {}
+        lostNs_(p.lost),
+        rollDecayPerFrame_(static_cast<float>(std::exp(-p.rollFrictionPerS * static_cast<double>(periodNs_) * 1e-9))),
+        rollFriction_(p.rollFrictionPerS > 0.0) {}
   std::string_view name() const override { return "BallLocator"; }
   void declare(Declarations& d) const override {
     d.reads<BallPercept>().reads<MotionInfo>().reads<RobotPose>().reads<FrameInfo>().writes<BallModel>();
@@ -80,9 +80,9 @@ class BallLocator final : public Module {
   }
 
  private:
-  static BallTrackerParams params(const ModuleEnvironment& env) {
+  static BallTrackerParams trackerParams(const BallLocatorParams& locator) {
     BallTrackerParams p;
-    p.samples = static_cast<int>(env.config.getInt("worldmodel.ball_samples"));
+    p.samples = locator.samples;
     // Robot frame: the ball can be anywhere on the carpet around the robot.
     p.region = {-6500.0F, 6500.0F, -6500.0F, 6500.0F};
     return p;

@@ -4,17 +4,17 @@
 #include <cmath>
 #include <numbers>
 
+#include "module_parameters.hpp"
 #include "trot/framework/kickoff_plan.hpp"
-
-#include "trot/worldmodel/observation_model.hpp"
-#include "trot/worldmodel/self_localisation.hpp"
-#include "trot/worldmodel/world_modules.hpp"
 #include "trot/protocol/gamecontroller.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/motion.hpp"
 #include "trot/representations/percepts.hpp"
 #include "trot/representations/world.hpp"
+#include "trot/worldmodel/observation_model.hpp"
+#include "trot/worldmodel/self_localisation.hpp"
+#include "trot/worldmodel/world_modules.hpp"
 
 namespace trot::worldmodel {
 namespace {
@@ -22,24 +22,9 @@ class SelfLocator final : public Module {
  public:
   explicit SelfLocator(const ModuleEnvironment& env)
       : field_(loadField(defaultFieldPath())),
-        filter_(field_, params(env), Rng::stream(env.seed, kSelfLocatorStream).next()),
-        odometryScale_(static_cast<float>(env.config.getDouble("worldmodel.odometry_scale"))),
-        penaltyReturnReset_(env.config.getBool("worldmodel.penalty_return_reset")),
-        ownHalfPrior_(env.config.getBool("worldmodel.own_half_prior")),
-        penaltyReturnX_(static_cast<float>(env.config.getDouble("worldmodel.penalty_return_x_mm"))),
-        penaltyReturnInset_(static_cast<float>(env.config.getDouble("worldmodel.penalty_return_inset_mm"))),
-        kickoffReset_(env.config.getBool("worldmodel.kickoff_reset")),
-        kickoffShare_(static_cast<float>(env.config.getDouble("worldmodel.kickoff_share"))),
-        kickoffSpread_(static_cast<float>(env.config.getDouble("worldmodel.kickoff_spread_mm"))),
-        kickoffFar_(static_cast<float>(env.config.getDouble("worldmodel.kickoff_far_mm"))),
-        contactMm_(static_cast<float>(env.config.getDouble("worldmodel.contact_distance_mm"))),
-        contactHold_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.contact_hold_s") * 1e9)),
-        teamBall_(env.config.getBool("worldmodel.team_ball_observation")),
-        teamBallConfidence_(static_cast<float>(env.config.getDouble("worldmodel.team_ball_min_pose_confidence"))),
-        teamBallMaxAge_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.team_ball_max_age_s") * 1e9)),
-        teamBallSigma_(static_cast<float>(env.config.getDouble("worldmodel.team_ball_sigma_mm"))),
-        teamBallSigmaPerS_(static_cast<float>(env.config.getDouble("worldmodel.team_ball_sigma_per_s"))) {
-    if (kickoffReset_) plan_ = loadKickoffPlan(defaultKickoffPath(), field_);
+        filter_(field_, param::load<LocalisationParams>(env.config), Rng::stream(env.seed, kSelfLocatorStream).next()),
+        params_(param::load<SelfLocatorParams>(env.config)) {
+    if (params_.kickoffReset) plan_ = loadKickoffPlan(defaultKickoffPath(), field_);
   }
   std::string_view name() const override { return "SelfLocator"; }
   void declare(Declarations& d) const override {
@@ -60,33 +45,34 @@ class SelfLocator final : public Module {
     // announces, so the particles go to those poses instead of being found by resetting (as
     // B-Human's self-locator does on a penalty's return).
     const GameState& game = context.read<GameState>();
-    if (penaltyReturnReset_ && wasPenalized_ && !game.penalized) resetToPenaltyReturn(game);
+    if (params_.penaltyReturnReset && wasPenalized_ && !game.penalized) resetToPenaltyReturn(game);
     wasPenalized_ = game.penalized;
     const bool standing = game.state == GamePhaseState::Initial || game.state == GamePhaseState::Set;
-    filter_.setHalfConstraint(ownHalfPrior_ && game.fromGameController && standing && !game.penalized
+    filter_.setHalfConstraint(params_.ownHalfPrior && game.fromGameController && standing && !game.penalized
                                   ? static_cast<float>(protocol::gc::ownGoalSign(game.ourColour))
                                   : 0.0F,
                               200.0F);
-    if (kickoffReset_) seedAtKickoffSlot(game, context.read<RobotIdentity>(), context.read<FrameInfo>().time);
+    if (params_.kickoffReset) seedAtKickoffSlot(game, context.read<RobotIdentity>(), context.read<FrameInfo>().time);
     // A robot seen this near is probably touching this one (vision sees the ones in front; the
     // contact lasts a while after it drops out of view).
     const hal::TimeNs now = context.read<FrameInfo>().time;
     for (const PlayerPercept& p : context.read<PlayerPercepts>().players)
-      if (contactMm_ > 0.0F && std::isfinite(p.distanceMm) && p.distanceMm < contactMm_) lastContact_ = now, seenContact_ = true;
-    const bool contact = seenContact_ && now - lastContact_ <= contactHold_;
+      if (params_.contactMm > 0.0F && std::isfinite(p.distanceMm) && p.distanceMm < params_.contactMm)
+        lastContact_ = now, seenContact_ = true;
+    const bool contact = seenContact_ && now - lastContact_ <= params_.contactHold;
     contactUpdates_ += contact ? 1 : 0;
     filter_.setContact(contact);
     const Pose2& odometry = context.read<MotionInfo>().odometry;
     if (started_) {
       Pose2 delta = relativeMotion(lastOdometry_, odometry);
-      delta.x *= odometryScale_;
-      delta.y *= odometryScale_;
-      delta.theta *= odometryScale_;
+      delta.x *= params_.odometryScale;
+      delta.y *= params_.odometryScale;
+      delta.theta *= params_.odometryScale;
       filter_.predict(delta);
     }
     lastOdometry_ = odometry;
     started_ = true;
-    if (teamBall_) setBallReference(context.read<BallPercept>(), context.read<TeammateStates>(), now);
+    if (params_.teamBall) setBallReference(context.read<BallPercept>(), context.read<TeammateStates>(), now);
     filter_.update(context.read<LandmarkPercepts>(), context.read<LinePointPercepts>());
     context.write<RobotPose>() = filter_.estimate();
   }
@@ -102,46 +88,17 @@ class SelfLocator final : public Module {
   }
 
  private:
-  static LocalisationParams params(const ModuleEnvironment& env) {
-    LocalisationParams p;
-    p.particles = static_cast<int>(env.config.getInt("worldmodel.particles"));
-    p.transNoisePerMm = static_cast<float>(env.config.getDouble("worldmodel.odometry_trans_noise"));
-    p.rotNoisePerRad = static_cast<float>(env.config.getDouble("worldmodel.odometry_rot_noise"));
-    p.linePointMaxRange = static_cast<float>(env.config.getDouble("worldmodel.line_point_max_range_mm"));
-    p.linePointSigma = static_cast<float>(env.config.getDouble("worldmodel.line_point_sigma_mm"));
-    p.linePointSigmaPerMm = static_cast<float>(env.config.getDouble("worldmodel.line_point_sigma_per_mm"));
-    p.pairMemory = static_cast<int>(env.config.getInt("worldmodel.pair_memory"));
-    p.pairInject = static_cast<float>(env.config.getDouble("worldmodel.pair_inject"));
-    p.linePointsWorth = static_cast<float>(env.config.getDouble("worldmodel.line_points_worth"));
-    p.resetFitThreshold = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_threshold"));
-    p.resetFitSmoothing = static_cast<float>(env.config.getDouble("worldmodel.reset_fit_smoothing"));
-    p.goalWidthSigma = static_cast<float>(env.config.getDouble("worldmodel.goal_width_sigma"));
-    p.bearingSigma = static_cast<float>(env.config.getDouble("worldmodel.bearing_sigma"));
-    p.beaconBearingSigma = static_cast<float>(env.config.getDouble("worldmodel.beacon_bearing_sigma"));
-    p.postBearingSigma = static_cast<float>(env.config.getDouble("worldmodel.post_bearing_sigma"));
-    p.beaconDistanceSigmaFraction = static_cast<float>(env.config.getDouble("worldmodel.beacon_distance_sigma"));
-    p.goalDistanceSigmaFraction = static_cast<float>(env.config.getDouble("worldmodel.goal_distance_sigma"));
-    p.postResetRangeMm = static_cast<float>(env.config.getDouble("worldmodel.post_reset_range_mm"));
-    p.localResetShare = static_cast<float>(env.config.getDouble("worldmodel.local_reset_share"));
-    p.localResetMm = static_cast<float>(env.config.getDouble("worldmodel.local_reset_mm"));
-    p.globalResetDelay = static_cast<int>(env.config.getInt("worldmodel.global_reset_delay"));
-    p.delayPairResets = env.config.getBool("worldmodel.global_reset_delay_pairs");
-    p.trustUpdates = static_cast<int>(env.config.getInt("worldmodel.trust_updates"));
-    p.trustedConfidence = static_cast<float>(env.config.getDouble("worldmodel.trusted_confidence"));
-    p.ballResetShare = static_cast<float>(env.config.getDouble("worldmodel.team_ball_reset_share"));
-    return p;
-  }
   // The return poses: both touchlines of the own half (the GameController's colour gives the
   // half; without a GameController, both halves).
   void resetToPenaltyReturn(const GameState& game) {
-    const float y = field_.halfWidth() - penaltyReturnInset_;
+    const float y = field_.halfWidth() - params_.penaltyReturnInset;
     const float ownSign = static_cast<float>(protocol::gc::ownGoalSign(game.ourColour));
     std::array<Pose2, 4> poses{};
     int count = 0;
     for (float sign : {ownSign, -ownSign}) {
       if (count == 2 && game.fromGameController) break;
-      poses[static_cast<std::size_t>(count++)] = {sign * penaltyReturnX_, y, -std::numbers::pi_v<float> / 2.0F};
-      poses[static_cast<std::size_t>(count++)] = {sign * penaltyReturnX_, -y, std::numbers::pi_v<float> / 2.0F};
+      poses[static_cast<std::size_t>(count++)] = {sign * params_.penaltyReturnX, y, -std::numbers::pi_v<float> / 2.0F};
+      poses[static_cast<std::size_t>(count++)] = {sign * params_.penaltyReturnX, -y, std::numbers::pi_v<float> / 2.0F};
     }
     filter_.resetToPlacements(poses.data(), count, 100.0F, 0.15F);
     ++penaltyReturns_;
@@ -160,11 +117,11 @@ class SelfLocator final : public Module {
     const Pose2 slot = teamFrameOf(game).pose(plan_.slot(identity.player, game.ourKickOff));
     if (!entering) {
       const Pose2& at = filter_.estimate().pose;
-      if (!(kickoffFar_ > 0.0F) || now - lastSeed_ < 1000 * hal::kNsPerMs ||
-          std::hypot(at.x - slot.x, at.y - slot.y) <= kickoffFar_)
+      if (!(params_.kickoffFar > 0.0F) || now - lastSeed_ < 1000 * hal::kNsPerMs ||
+          std::hypot(at.x - slot.x, at.y - slot.y) <= params_.kickoffFar)
         return;
     }
-    filter_.seedAround(slot, kickoffShare_, kickoffSpread_, 0.1F);
+    filter_.seedAround(slot, params_.kickoffShare, params_.kickoffSpread, 0.1F);
     lastSeed_ = now;
     ++kickoffSeeds_;
   }
@@ -179,9 +136,10 @@ class SelfLocator final : public Module {
     if (!ball.seen || !(ball.distanceMm > 0.0F)) return;
     double w = 0.0, x = 0.0, y = 0.0, xx = 0.0, yy = 0.0, sigma = 0.0;
     for (const Teammate& mate : team.mates) {
-      if (mate.fallen || !(mate.poseConfidence >= teamBallConfidence_) || !(mate.ballConfidence > 0.0F)) continue;
+      if (mate.fallen || !(mate.poseConfidence >= params_.teamBallConfidence) || !(mate.ballConfidence > 0.0F))
+        continue;
       const hal::TimeNs age = mate.ballAgeAt(now);
-      if (age > teamBallMaxAge_ || !std::isfinite(mate.ball.x) || !std::isfinite(mate.ball.y)) continue;
+      if (age > params_.teamBallMaxAge || !std::isfinite(mate.ball.x) || !std::isfinite(mate.ball.y)) continue;
       const float range = std::hypot(mate.ball.x - mate.pose.x, mate.ball.y - mate.pose.y);
       const double weight = static_cast<double>(mate.poseConfidence * mate.ballConfidence);
       w += weight;
@@ -189,8 +147,9 @@ class SelfLocator final : public Module {
       y += weight * static_cast<double>(mate.ball.y);
       xx += weight * static_cast<double>(mate.ball.x) * static_cast<double>(mate.ball.x);
       yy += weight * static_cast<double>(mate.ball.y) * static_cast<double>(mate.ball.y);
-      sigma += weight * static_cast<double>(teamBallSigma_ + teamBallSigmaPerS_ * static_cast<float>(age) * 1e-9F +
-                                            0.1F * (std::isfinite(range) ? range : 0.0F));
+      sigma += weight *
+               static_cast<double>(params_.teamBallSigma + params_.teamBallSigmaPerS * static_cast<float>(age) * 1e-9F +
+                                   0.1F * (std::isfinite(range) ? range : 0.0F));
     }
     if (!(w > 0.0)) return;
     const Vec2 mean{static_cast<float>(x / w), static_cast<float>(y / w)};
@@ -202,33 +161,18 @@ class SelfLocator final : public Module {
 
   FieldModel field_;  // before filter_, which refers to it
   SelfLocalisation filter_;
-  float odometryScale_;
-  bool penaltyReturnReset_;
-  bool ownHalfPrior_;
-  float penaltyReturnX_;
-  float penaltyReturnInset_;
+  SelfLocatorParams params_;
   Pose2 lastOdometry_;
   bool started_ = false;
   bool wasPenalized_ = false;
   std::uint64_t penaltyReturns_ = 0;
-  bool kickoffReset_;
-  float kickoffShare_;
-  float kickoffSpread_;
-  float kickoffFar_;
   KickoffPlan plan_;
   bool wasInSet_ = false;
   hal::TimeNs lastSeed_ = 0;
   std::uint64_t kickoffSeeds_ = 0;
-  float contactMm_;
-  hal::TimeNs contactHold_;
   hal::TimeNs lastContact_ = 0;
   bool seenContact_ = false;
   std::uint64_t contactUpdates_ = 0;
-  bool teamBall_;
-  float teamBallConfidence_;
-  hal::TimeNs teamBallMaxAge_;
-  float teamBallSigma_;
-  float teamBallSigmaPerS_;
   std::uint64_t teamBallUpdates_ = 0;
 };
 }  // namespace

@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "trot/worldmodel/world_modules.hpp"
+#include "module_parameters.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/world.hpp"
+#include "trot/worldmodel/world_modules.hpp"
 
 namespace trot::worldmodel {
 namespace {
 class TeamBallLocator final : public Module {
  public:
-  explicit TeamBallLocator(const ModuleEnvironment& env)
-      : lostNs_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.ball_lost_s") * 1e9)) {}
+  explicit TeamBallLocator(const ModuleEnvironment& env) : lostNs_(param::load<BallLocatorParams>(env.config).lost) {}
   std::string_view name() const override { return "TeamBallLocator"; }
   void declare(Declarations& d) const override {
     d.reads<TeammateStates>().reads<BallModel>().reads<RobotPose>().reads<FrameInfo>().writes<TeamBall>();

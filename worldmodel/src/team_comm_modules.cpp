@@ -2,6 +2,7 @@
 #include <array>
 #include <cmath>
 
+#include "module_parameters.hpp"
 #include "trot/representations/behavior.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
@@ -16,7 +17,7 @@ class TeamReceiver final : public Module {
  public:
   explicit TeamReceiver(const ModuleEnvironment& env)
       : portBase_(static_cast<int>(env.config.getInt("network.team_port_base"))),
-        timeoutNs_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.teammate_timeout_s") * 1e9)) {}
+        timeoutNs_(param::load<TeamCommParams>(env.config).mateTimeout) {}
   std::string_view name() const override { return "TeamReceiver"; }
   void declare(Declarations& d) const override {
     d.reads<NetworkInbox>().reads<FrameInfo>().reads<RobotIdentity>().writes<TeammateStates>();
@@ -79,7 +80,7 @@ class TeamSender final : public Module {
  public:
   explicit TeamSender(const ModuleEnvironment& env)
       : portBase_(static_cast<int>(env.config.getInt("network.team_port_base"))),
-        periodNs_(env.config.getInt("worldmodel.team_send_period_ms") * hal::kNsPerMs),
+        periodNs_(param::load<TeamCommParams>(env.config).sendPeriod),
         periodFrames_(static_cast<float>(env.config.getInt("cognition.period_ms")) / 1000.0F) {}
   std::string_view name() const override { return "TeamSender"; }
   void declare(Declarations& d) const override {

@@ -57,12 +57,7 @@ constexpr std::array<const char*, kFaults> kFaultNames = {"camera_dark", "camera
 
 class HealthMonitor final : public Module {
  public:
-  explicit HealthMonitor(const ModuleEnvironment& env)
-      : darkY_(static_cast<std::uint32_t>(env.config.getInt("health.camera_dark_y"))),
-        cameraFrames_(static_cast<int>(env.config.getInt("health.camera_frames"))),
-        fallFrames_(static_cast<int>(env.config.getInt("health.fall_frames"))),
-        jointError_(static_cast<float>(env.config.getDouble("health.joint_error_rad"))),
-        teamSilence_(static_cast<hal::TimeNs>(env.config.getDouble("health.team_silence_s") * 1e9)) {}
+  explicit HealthMonitor(const ModuleEnvironment& env) : params_(param::load<HealthParameters>(env.config)) {}
   std::string_view name() const override { return "HealthMonitor"; }
   void declare(Declarations& d) const override {
     d.reads<FrameInfo>()
@@ -80,21 +75,21 @@ class HealthMonitor final : public Module {
     const auto& summary = context.read<ImageSummary>();
     auto& health = context.write<RobotHealth>();
 
-    const bool dark = summary.meanY < darkY_;
+    const bool dark = summary.meanY < params_.darkY;
     const bool frozen = haveChecksum_ && summary.checksum == lastChecksum_;
     lastChecksum_ = summary.checksum;
     haveChecksum_ = true;
     const bool noisy = !dark && wildNeighbourShare(context.read<CameraImage>()) > 0.3F;
-    track(CameraDark, dark, cameraFrames_, frame.time);
-    track(CameraFrozen, frozen && !dark, cameraFrames_, frame.time);
-    track(CameraNoisy, noisy, cameraFrames_, frame.time);
+    track(CameraDark, dark, params_.cameraFrames, frame.time);
+    track(CameraFrozen, frozen && !dark, params_.cameraFrames, frame.time);
+    track(CameraNoisy, noisy, params_.cameraFrames, frame.time);
     health.camera = faults_[CameraDark].active     ? CameraHealth::Dark
                     : faults_[CameraFrozen].active ? CameraHealth::Frozen
                     : faults_[CameraNoisy].active  ? CameraHealth::Noisy
                                                    : CameraHealth::Ok;
 
     const auto& inertial = context.read<InertialData>();
-    track(Fallen, inertial.acceleration[2] < 0.5F * kGravity, fallFrames_, frame.time);
+    track(Fallen, inertial.acceleration[2] < 0.5F * kGravity, params_.fallFrames, frame.time);
     health.fallen = faults_[Fallen].active;
 
     // Joint error, low-passed over about 25 frames (one second at 40 ms).
@@ -103,7 +98,7 @@ class HealthMonitor final : public Module {
     for (std::size_t j = 0; j < hal::kJointCount; ++j) {
       const float error = joints.stiffness[j] > 0.5F ? std::abs(joints.targets[j] - joints.angles[j]) : 0.0F;
       meanError_[j] += (error - meanError_[j]) * 0.04F;
-      if (meanError_[j] > jointError_) stuck = static_cast<std::uint16_t>(stuck | (1U << j));
+      if (meanError_[j] > params_.jointError) stuck = static_cast<std::uint16_t>(stuck | (1U << j));
     }
     if (stuck != 0 && stuck != health.stuckJoints) {
       for (std::size_t j = 0; j < hal::kJointCount; ++j)
@@ -122,7 +117,7 @@ class HealthMonitor final : public Module {
     hal::TimeNs newest = 0;
     for (const auto& mate : context.read<TeammateStates>().mates) newest = std::max(newest, mate.received);
     if (newest > 0) heardTeam_ = true;
-    track(TeamSilent, heardTeam_ && frame.time - newest > teamSilence_, 1, frame.time);
+    track(TeamSilent, heardTeam_ && frame.time - newest > params_.teamSilence, 1, frame.time);
     health.teamSilent = faults_[TeamSilent].active;
 
     health.faultsStarted = totalStarted_;
@@ -148,11 +143,7 @@ class HealthMonitor final : public Module {
     }
   }
 
-  std::uint32_t darkY_;
-  int cameraFrames_;
-  int fallFrames_;
-  float jointError_;
-  hal::TimeNs teamSilence_;
+  HealthParameters params_;
   std::array<Debounce, kFaults> faults_{};
   std::array<std::uint32_t, kFaults> started_{};
   std::uint32_t totalStarted_ = 0;
@@ -168,12 +159,5 @@ std::unique_ptr<Module> makeHealthMonitor(const ModuleEnvironment& environment) 
   return std::make_unique<HealthMonitor>(environment);
 }
 
-void declareHealthConfig(ConfigSchema& s) {
-  s.addInt("health.camera_dark_y", 12, 0, 255, "an image darker than this mean Y counts as a dark (off) camera");
-  s.addInt("health.camera_frames", 5, 1, 1000, "frames in a row before a camera fault is reported");
-  s.addInt("health.fall_frames", 5, 1, 1000, "frames in a row with gravity off the up axis before a fall is reported");
-  s.addDouble("health.joint_error_rad", 0.15, 0.01, 3.0, "mean error to target above which a stiff joint counts as stuck (walking: about 0.06)");
-  s.addDouble("health.team_silence_s", 3.0, 0.2, 600.0, "no teammate heard for this long (after one was) is team silence");
-  s.addInt("stage.HealthMonitor.budget_us", 300, 10, 1000000, "budget of the health monitor stage");
-}
+void declareHealthConfig(ConfigSchema& s) { param::declare<HealthParameters>(s); }
 }  // namespace trot::firmware

@@ -14,18 +14,28 @@
 
 namespace trot::behaviors {
 
+// The module's configurable settings (docs/parameters.md#behavior); the folder and the seed come
+// from luaBehaviorSettings' other arguments.
+#define TROT_LUA_BEHAVIOR_PARAMETERS(P)                                                             \
+  P(param::Text, entry, "behavior.lua.entry", "main.lua", (), "",                                   \
+    "script loaded after the core, relative to the behaviour folder")                               \
+  P(param::Text, root, "behavior.lua.root", "team", (), "",                                         \
+    "behaviour or strategy function that each decision cycle runs")                                 \
+  P(param::Bool, hotReload, "behavior.lua.hot_reload", true, (), "",                                \
+    "watch the behaviour folder (inotify) and swap in edited code between ticks")                   \
+  P(param::Double, errorLogIntervalS, "behavior.lua.error_log_interval_s", 2.0, (0.0, 3600.0), "s", \
+    "at most one Lua error line in the log per this much game time")                                \
+  P(param::Bool, logStatsAtExit, "behavior.lua.log_stats_at_exit", false, (), "",                   \
+    "log the Lua statistics (tick p50, p99 and max, errors, heap) at warn level when the robot stops")
+
 struct LuaBehaviorSettings {
-  std::string folder;              // the behaviour folder; require resolves inside it
-  std::string entry = "main.lua";  // relative to folder
-  std::string root = "team";
+  TROT_PARAMETERS(LuaBehaviorSettings, TROT_LUA_BEHAVIOR_PARAMETERS)
+  std::string folder;  // the behaviour folder; require resolves inside it
   EngineLimits limits;
   std::uint64_t seed = 1;
-  bool hotReload = true;
-  double errorLogIntervalS = 2.0;  // at most one error line per this much game time
-  bool logStatsAtExit = false;     // warn-level line with the lua stats when the module ends
 };
 
-// Config keys of the behaviour engine (behavior.engine, behavior.lua.*, the stage budget).
+// Config keys of the behaviour engine (behavior.engine, behavior.lua.*).
 void declareBehaviorConfig(ConfigSchema& schema);
 // The folder: --behaviors DIR if given, else behavior.lua.dir, else the source tree's or the
 // installed behaviors/lua.

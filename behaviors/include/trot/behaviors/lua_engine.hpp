@@ -13,6 +13,7 @@
 #include "trot/behaviors/capped_allocator.hpp"
 #include "trot/behaviors/requests.hpp"
 #include "trot/behaviors/world_input.hpp"
+#include "trot/framework/parameters.hpp"
 #include "trot/util/rng.hpp"
 
 struct lua_State;
@@ -20,12 +21,22 @@ struct lua_Debug;
 
 namespace trot::behaviors {
 
+// The sandbox's budgets (docs/parameters.md#behavior). The wall-clock budgets back up the
+// instruction counts, on the steady clock.
+#define TROT_ENGINE_LIMITS(P)                                                                            \
+  P(param::KibAsBytes, memoryBytes, "behavior.lua.memory_kib", 8192, (256, 262144), "KiB",               \
+    "cap of the Lua heap (the capped allocator refuses more)")                                           \
+  P(param::UInt64, tickInstructions, "behavior.lua.tick_instructions", 500000, (1000, 1000000000), "",   \
+    "Lua instructions one tick may run before it is aborted")                                            \
+  P(param::Int64, tickWallUs, "behavior.lua.tick_wall_us", 20000, (100, 10000000), "us",                 \
+    "wall-clock time one tick may take before it is aborted")                                            \
+  P(param::UInt64, loadInstructions, "behavior.lua.load_instructions", 50000000, (1000, 2000000000), "", \
+    "Lua instructions that loading the scripts may run")                                                 \
+  P(param::Int64, loadWallUs, "behavior.lua.load_wall_us", 500000, (1000, 60000000), "us",               \
+    "wall-clock time that loading the scripts may take")
+
 struct EngineLimits {
-  std::size_t memoryBytes = 8U * 1024U * 1024U;
-  std::uint64_t tickInstructions = 500'000;
-  std::int64_t tickWallUs = 20'000;
-  std::uint64_t loadInstructions = 50'000'000;
-  std::int64_t loadWallUs = 500'000;
+  TROT_PARAMETERS(EngineLimits, TROT_ENGINE_LIMITS)
 };
 
 struct LoadSpec {

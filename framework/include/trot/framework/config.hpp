@@ -26,8 +26,13 @@ class ConfigSchema {
     double max = 0.0;
     std::vector<std::string> choices;  // for strings; empty means any
     std::variant<long long, double, bool, std::string> defaultValue;
-    std::string doc;
+    std::string doc;   // what the key means, in one line
+    std::string unit;  // of a number ("ms", "rad/s"); empty for counts, shares and non-numbers
   };
+
+  // Adds a key; declaring a name twice, or a default outside its own range, is a programming
+  // error (std::logic_error). Parameter structs declare theirs through param::declare.
+  void add(Key key);
 
   void addInt(const std::string& name, long long defaultValue, long long min, long long max, std::string doc);
   void addDouble(const std::string& name, double defaultValue, double min, double max, std::string doc);
@@ -40,7 +45,6 @@ class ConfigSchema {
   std::string closest(const std::string& name) const;
 
  private:
-  void add(Key key);
   std::map<std::string, Key> keys_;
 };
 
@@ -77,5 +81,11 @@ class Config {
   const ConfigSchema& schema_;
   std::map<std::string, Entry> values_;
 };
+
+// The texts that the dump, the error messages and docs/parameters.md share, so they agree.
+std::string typeName(ConfigSchema::Type type);          // "integer", "number", "boolean", "string"
+std::string rangeText(const ConfigSchema::Key& key);    // "[10, 5000]", "one of a, b", "true or false", "any string"
+std::string allowedText(const ConfigSchema::Key& key);  // "integer in [10, 5000] ms", as errors name it
+std::string valueText(const Config::Value& value);      // 40, 0.3, true, "info": as the dump writes values
 
 }  // namespace trot

@@ -9,16 +9,24 @@
 
 namespace trot::motion {
 
+// The motion engine's own parameters (docs/parameters.md#motion); the walk's and the head's are
+// in WalkParameters and HeadParameters.
+#define TROT_MOTION_CONTROL_PARAMETERS(P)                                                             \
+  P(param::Float, maxJointSpeedRadPerS, "motion.max_joint_speed", 3.0, (0.1, 20.0), "rad/s",          \
+    "speed limit of every joint on its way back to standing after a motion and into the safe stance") \
+  P(param::Text, robotFile, "motion.robot_file", "", (), "",                                          \
+    "robot model file (empty: robots/ers7.yaml in the build's data folder)")                          \
+  P(param::Text, motionDir, "motion.motion_dir", "", (), "",                                          \
+    "folder of the keyframe motion files, *.motion (empty: motions/ in the build's data folder)")
+
 struct MotionControlParameters {
-  float maxJointSpeedRadPerS = 3.0F;  // transitions: back to stand after a motion, safe stance
-  float stepSeconds = 0.005F;
-  std::string robotFile;  // empty: defaultRobotModelPath()
-  std::string motionDir;  // empty: defaultMotionDir()
+  TROT_PARAMETERS(MotionControlParameters, TROT_MOTION_CONTROL_PARAMETERS)
+  float stepSeconds = 0.005F;  // the motion loop's period (motion.period_ms)
   WalkParameters walk;
   HeadParameters head;
 };
 
-// Config keys motion.robot_file, motion.motion_dir, motion.walk.*, motion.head.* (README).
+// Declares the motion.* keys of the engine, the walk and the head control.
 void declareMotionConfig(ConfigSchema& schema);
 MotionControlParameters motionParametersFromConfig(const Config& config);
 

@@ -4,32 +4,46 @@
 // velocity follows the request under acceleration limits, and the gait's lift fades in and out,
 // so starting, stopping and changing the request never jump a joint. Odometry integrates the
 // executed velocity. step() does not allocate.
+#include <Eigen/Core>
 #include <array>
 
-#include <Eigen/Core>
-
+#include "trot/framework/parameters.hpp"
 #include "trot/motion/kinematics.hpp"
 #include "trot/representations/geometry.hpp"
 
 namespace trot::motion {
 
+// The walk's configurable parameters (docs/parameters.md#motion). A swing's peak speed is pi/2
+// times its foot's ground speed, and the servos must keep up with it: so the fastest foot, not
+// each axis alone, bounds a combined request.
+#define TROT_WALK_PARAMETERS(P)                                                                                       \
+  P(param::Float, stepPeriodS, "motion.walk.step_period_s", 0.5, (0.1, 2.0), "s",                                     \
+    "one full gait cycle, in which each diagonal leg pair swings once")                                               \
+  P(param::Float, stepHeightMm, "motion.walk.step_height_mm", 15.0, (0.0, 50.0), "mm",                                \
+    "how high a swinging foot lifts")                                                                                 \
+  P(param::Float, stanceWidthMm, "motion.walk.stance_width_mm", 25.0, (-20.0, 50.0), "mm",                            \
+    "how far the feet stand outside the shoulders")                                                                   \
+  P(param::Float, stanceHeightMm, "motion.walk.stance_height_mm", 105.0, (70.0, 135.0), "mm",                         \
+    "height of the front shoulders above the feet")                                                                   \
+  P(param::Float, hindRaiseMm, "motion.walk.hind_raise_mm", 8.0, (-20.0, 20.0), "mm",                                 \
+    "how much higher the hind shoulders stand than the front ones (positive: nose down)")                             \
+  P(param::Float, maxForwardMmPerS, "motion.walk.max_forward", 250.0, (0.0, 500.0), "mm/s",                           \
+    "speed limit forwards and backwards")                                                                             \
+  P(param::Float, maxSidewaysMmPerS, "motion.walk.max_sideways", 180.0, (0.0, 400.0), "mm/s", "sideways speed limit") \
+  P(param::Float, maxTurnRadPerS, "motion.walk.max_turn", 1.6, (0.0, 4.0), "rad/s", "turning speed limit")            \
+  P(param::Float, maxFootSpeedMmPerS, "motion.walk.max_foot_speed", 250.0, (50.0, 600.0), "mm/s",                     \
+    "a combined request is scaled down so that no foot moves faster than this over the ground")                       \
+  P(param::Float, maxAccelMmPerS2, "motion.walk.max_accel", 900.0, (50.0, 5000.0), "mm/s^2",                          \
+    "acceleration limit of the forward and the sideways speed")                                                       \
+  P(param::Float, maxTurnAccelRadPerS2, "motion.walk.max_turn_accel", 5.0, (0.5, 30.0), "rad/s^2",                    \
+    "acceleration limit of the turning speed")                                                                        \
+  P(param::Float, fadeS, "motion.walk.fade_s", 0.15, (0.02, 1.0), "s",                                                \
+    "the gait's lift fades in as the walk starts and out as it stops, over this long")
+
 struct WalkParameters {
-  float stepPeriodS = 0.50F;         // one full gait cycle: each pair swings once
-  float stepHeightMm = 15.0F;        // swing foot lift
-  float stanceWidthMm = 25.0F;       // feet this far outside the shoulders
-  float stanceHeightMm = 105.0F;     // front shoulders above the feet
-  float hindRaiseMm = 8.0F;          // hind shoulders this much higher (nose slightly down)
-  float frontOffsetMm = 8.0F;        // front feet ahead of their shoulders
-  float hindOffsetMm = -8.0F;        // hind feet relative to their shoulders
-  float maxForwardMmPerS = 250.0F;   // |forward|, backwards too
-  float maxSidewaysMmPerS = 180.0F;
-  float maxTurnRadPerS = 1.6F;
-  // The fastest foot bounds a combined request: a swing's peak speed is pi/2 times its foot's
-  // ground speed, and the servos must keep up with it.
-  float maxFootSpeedMmPerS = 250.0F;
-  float maxAccelMmPerS2 = 900.0F;    // per axis
-  float maxTurnAccelRadPerS2 = 5.0F;
-  float fadeS = 0.15F;               // lift fades in and out over this long
+  TROT_PARAMETERS(WalkParameters, TROT_WALK_PARAMETERS)
+  float frontOffsetMm = 8.0F;  // front feet ahead of their shoulders
+  float hindOffsetMm = -8.0F;  // hind feet relative to their shoulders
 };
 
 class WalkEngine {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "trot/framework/fixed_vector.hpp"
+#include "trot/framework/parameters.hpp"
 #include "trot/representations/percepts.hpp"
 #include "trot/vision/camera_model.hpp"
 #include "trot/vision/color_table.hpp"
@@ -27,10 +28,19 @@ struct GoalDefinition {
   SymbolicColor color = SymbolicColor::Yellow;
 };
 
+// The configurable recognition parameters (docs/parameters.md#vision).
+#define TROT_RECOGNITION_PARAMETERS(P)                                                        \
+  P(param::Float, ballDiameterMm, "vision.ball_diameter_mm", 80.0, (10.0, 500.0), "mm",       \
+    "the ball's diameter, from which its distance follows")                                   \
+  P(param::Float, skyElevationDeg, "vision.sky_elevation_deg", 25.0, (0.0, 90.0), "deg",      \
+    "rays more than this above level are sky: segmentation starts below them")                \
+  P(param::Float, lineScanSpacingPx, "vision.line_scan_spacing_px", 16.0, (2.0, 200.0), "px", \
+    "spacing of the vertical field-line scan lines, at 412 px image width (scaled with the width)")
+
 struct RecognitionParameters {
+  TROT_PARAMETERS(RecognitionParameters, TROT_RECOGNITION_PARAMETERS)
   float referenceWidthPx = 412.0F;
   // Ball (3.2): edge over 10 px, fill over 40 %, over 20 px when cut by the image edge.
-  float ballDiameterMm = 80.0F;
   float ballMinLongerSidePx = 10.0F;
   float ballMinFill = 0.4F;
   float ballMinLongerSideAtEdgePx = 20.0F;
@@ -68,11 +78,8 @@ struct RecognitionParameters {
   float playerMinLongerSidePx = 3.0F;
   float playerMinAreaPx = 5.0F;
   float playerUniformHeightMm = 100.0F;  // ground-plane height of the uniform's lower edge
-  // Field lines: vertical scan lines this far apart, white runs between green.
-  float lineScanSpacingPx = 16.0F;
+  // Field lines: white runs between green on vertical scan lines (lineScanSpacingPx apart).
   float lineMaxRangeMm = 4000.0F;
-  // Rays further than this above level are sky: segmentation starts below them.
-  float skyElevationDeg = 25.0F;
 };
 
 enum class ObjectKind : std::uint8_t { Ball, Beacon, Goal, Player, GoalPostLeft, GoalPostRight };

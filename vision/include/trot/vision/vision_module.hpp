@@ -9,17 +9,26 @@
 
 namespace trot::vision {
 
+inline constexpr char kDefaultColorTable[] = "colortables/default.ctab";
+
+// The module's configurable parameters (docs/parameters.md#vision). Without a valid CameraPose
+// (or with use_camera_pose false) the fixed pose is used.
+#define TROT_VISION_PARAMETERS(P)                                                                                   \
+  P(param::DataFile<kDefaultColorTable>, colorTablePath, "vision.color_table", "", (), "",                          \
+    "colour-table file, as `trot colortable train` writes it (empty: colortables/default.ctab in the data folder)") \
+  P(param::Bool, useCameraPose, "vision.use_camera_pose", true, (), "",                                             \
+    "take the camera pose from CameraPose (motion's camera-pose provider); false: the fixed pose")                  \
+  P(param::Float, fixedCameraHeightMm, "vision.fixed_camera_height_mm", 250.0, (50.0, 1000.0), "mm",                \
+    "camera height above the ground in the fixed pose")                                                             \
+  P(param::Float, fixedCameraTiltDownDeg, "vision.fixed_camera_tilt_down_deg", 0.0, (-90.0, 90.0), "deg",           \
+    "camera pitch below level in the fixed pose")
+
 struct VisionParameters {
-  std::string colorTablePath = "data/colortables/default.ctab";
-  // Read CameraPose from the blackboard (its writer is motion's camera-pose module); when false
-  // or when the pose is not valid, the fixed pose below is used.
-  bool useCameraPose = true;
-  float fixedCameraHeightMm = 250.0F;
-  float fixedCameraTiltDownDeg = 0.0F;
+  TROT_PARAMETERS(VisionParameters, TROT_VISION_PARAMETERS)
   RecognitionParameters recognition;
 };
 
-// vision.* keys and the stage budget of the module.
+// Declares the vision.* keys.
 void declareVisionConfig(ConfigSchema& schema);
 VisionParameters visionParametersFrom(const Config& config);
 

@@ -8,112 +8,139 @@
 #include <vector>
 
 #include "trot/framework/field_model.hpp"
+#include "trot/framework/parameters.hpp"
 #include "trot/representations/percepts.hpp"
 #include "trot/representations/world.hpp"
 #include "trot/util/rng.hpp"
 
 namespace trot::worldmodel {
 
+// The filter's configurable parameters (docs/parameters.md#worldmodel). Why some are as they are:
+// - odometry_trans_noise: the leg odometry is off by about 14 % per second in the simulator,
+//   mostly the carpet's slip; odometry_rot_noise covers about 4 % per second.
+// - beacon_bearing_sigma, post_bearing_sigma: vision measures these bearings to 0.3 and 0.7 deg
+//   (p90, `trot experiment localization`), far better than a goal centre's, so poses drawn from
+//   them face their landmark closely and pair poses with bearings that far off do not pass.
+// - beacon_distance_sigma: vision measures a beacon's distance to 1-2 % (median) from the
+//   centroids of its bands.
+// - goal_distance_sigma: vision measures a goal's distance from its foot in the image, about 15 %
+//   off at 3 m (more when the foot is hidden); with bearings alone, two sightings of one goal fit
+//   poses metres apart along a circle.
+// - post_reset_range_mm: near posts are measured well (0.89-1.18 of the truth within 2.5 m, 5th to
+//   95th percentile); far ones and goal centres (seen in part, their foot anywhere on the goal)
+//   are not. Beside a goal the beacons are often out of view, and bearings alone leave a kidnapped
+//   robot there lost for seconds.
+// - local_reset_share: a push or a blocked walk puts the odometry off by a turn and some
+//   centimetres, not across the field, and an observation-fitted heading near the old place
+//   repairs it; the rest of the reset stays global, for kidnaps.
+// - global_reset_delay: in matches most resets of a right estimate follow a push, a false goal
+//   post or a white robot body seen as a line, and global poses that fit one frame's symmetric
+//   line points take the estimate metres away. trust_updates: a wrong cluster after a kidnap
+//   reaches trusted_confidence now and then, but not for long.
+#define TROT_LOCALISATION_PARAMETERS(P)                                                                                \
+  P(param::Int, particles, "worldmodel.particles", 200, (10, 5000), "",                                                \
+    "particles of the self-localisation filter (allocated once at start-up)")                                          \
+  P(param::Float, transNoisePerMm, "worldmodel.odometry_trans_noise", 0.3, (0.0, 2.0), "mm/mm",                        \
+    "motion noise: translation sigma per mm walked")                                                                   \
+  P(param::Float, rotNoisePerRad, "worldmodel.odometry_rot_noise", 0.1, (0.0, 2.0), "rad/rad",                         \
+    "motion noise: rotation sigma per rad turned")                                                                     \
+  P(param::Float, bearingSigma, "worldmodel.bearing_sigma", 0.08, (0.001, 1.0), "rad",                                 \
+    "least sigma of a goal centre's bearing, and of the ball's when it is weighed against the team's ball "            \
+    "(vision's own sigma counts when larger)")                                                                         \
+  P(param::Float, beaconBearingSigma, "worldmodel.beacon_bearing_sigma", 0.03, (0.001, 1.0), "rad",                    \
+    "least sigma of a beacon's bearing (vision's own sigma counts when larger)")                                       \
+  P(param::Float, postBearingSigma, "worldmodel.post_bearing_sigma", 0.03, (0.001, 1.0), "rad",                        \
+    "least sigma of a goal post's bearing (vision's own sigma counts when larger)")                                    \
+  P(param::Float, beaconDistanceSigmaFraction, "worldmodel.beacon_distance_sigma", 0.05, (0.0, 2.0), "",               \
+    "least sigma of a beacon's distance, as a share of the distance (vision's own sigma counts when larger)")          \
+  P(param::Float, linePointSigma, "worldmodel.line_point_sigma_mm", 30.0, (1.0, 1000.0), "mm",                         \
+    "noise of a line point (its distance to the nearest line) at range 0")                                             \
+  P(param::Float, linePointSigmaPerMm, "worldmodel.line_point_sigma_per_mm", 0.06, (0.0, 1.0), "mm/mm",                \
+    "growth of a line point's noise per mm of range (projection errors grow with it)")                                 \
+  P(param::Float, linePointMaxRange, "worldmodel.line_point_max_range_mm", 2000.0, (0.0, 9000.0), "mm",                \
+    "line points farther than this are not used")                                                                      \
+  P(param::Float, linePointsWorth, "worldmodel.line_points_worth", 3.0, (0.1, 10.0), "",                               \
+    "one frame's line points together count as this many independent observations (they share the frame's "            \
+    "projection error)")                                                                                               \
+  P(param::Float, goalWidthSigma, "worldmodel.goal_width_sigma", 0.5, (0.0, 2.0), "",                                  \
+    "a goal centre's bearing sigma grows by this share of the goal's angular half-width at the particle (a "           \
+    "goal seen in part puts its centre off by up to that; 0: off)")                                                    \
+  P(param::Float, goalDistanceSigmaFraction, "worldmodel.goal_distance_sigma", 0.25, (0.0, 2.0), "",                   \
+    "a goal's and a goal post's distance is weighed too, with at least this share of it as its sigma (0: goals "       \
+    "are bearing only)")                                                                                               \
+  P(param::Float, postResetRangeMm, "worldmodel.post_reset_range_mm", 2000.0, (0.0, 9000.0), "mm",                     \
+    "a goal post's distance places reset poses, as a beacon's does, when it is at most this far and the goal's "       \
+    "other post is in the frame, the goal's width apart (0: only beacons' distances do; needs "                        \
+    "worldmodel.goal_distance_sigma > 0)")                                                                             \
+  P(param::Float, resetFitThreshold, "worldmodel.reset_fit_threshold", 0.35, (0.0, 1.0), "",                           \
+    "sensor resetting also when the averaged per-observation fit is below this (0: only augmented MCL's "              \
+    "likelihood averages)")                                                                                            \
+  P(param::Float, resetFitSmoothing, "worldmodel.reset_fit_smoothing", 0.3, (0.0, 1.0), "",                            \
+    "weight of each update in the averaged fit that worldmodel.reset_fit_threshold looks at (1: the frame's own fit, " \
+    "which one false line point halves)")                                                                              \
+  P(param::Float, localResetShare, "worldmodel.local_reset_share", 0.5, (0.0, 1.0), "",                                \
+    "share of the particles reset from single observations that are drawn near the estimate (0: all anywhere "         \
+    "the observation allows)")                                                                                         \
+  P(param::Float, localResetMm, "worldmodel.local_reset_mm", 500.0, (10.0, 5000.0), "mm",                              \
+    "how near the estimate the local resets (worldmodel.local_reset_share) are drawn")                                 \
+  P(param::Int, globalResetDelay, "worldmodel.global_reset_delay", 25, (0, 1000), "updates",                           \
+    "updates without a trusted estimate (worldmodel.trusted_confidence) before resets may draw poses far from "        \
+    "it; until then all resets are local (0: global resets at once)")                                                  \
+  P(param::Float, trustedConfidence, "worldmodel.trusted_confidence", 0.6, (0.0, 1.0), "",                             \
+    "confidence at which the estimate counts as trusted, for worldmodel.global_reset_delay")                           \
+  P(param::Int, trustUpdates, "worldmodel.trust_updates", 25, (0, 1000), "updates",                                    \
+    "the estimate counts as trusted only after this many updates in a row at worldmodel.trusted_confidence")           \
+  P(param::Bool, delayPairResets, "worldmodel.global_reset_delay_pairs", true, (), "",                                 \
+    "worldmodel.global_reset_delay holds back landmark-pair poses far from the estimate too (false: only "             \
+    "single-observation poses wait)")                                                                                  \
+  P(param::Int, pairMemory, "worldmodel.pair_memory", 25, (0, 250), "updates",                                         \
+    "how long a seen landmark is remembered for poses from landmark pairs (0: no pair resets)")                        \
+  P(param::Float, pairInject, "worldmodel.pair_inject", 0.0, (0.0, 1.0), "",                                           \
+    "share of the particles reset around landmark-pair poses when none of them is near the estimate (0: off)")         \
+  P(param::Float, ballResetShare, "worldmodel.team_ball_reset_share", 0.0, (0.0, 1.0), "",                             \
+    "share of the reset particles not drawn from landmark pairs that are drawn around the team's ball when it "        \
+    "is weighed, on the circle of the seen distance (all of them when no landmark is seen; 0: the ball is only "       \
+    "weighed, never drawn from)")
+
 struct LocalisationParams {
-  int particles = 200;
-  // Motion noise (sigma) = base + gain * motion, per update.
+  TROT_PARAMETERS(LocalisationParams, TROT_LOCALISATION_PARAMETERS)
+  // Motion noise (sigma) = base + gain * motion, per update; the configurable gains are above.
   float transNoiseBase = 2.0F;     // mm
-  float transNoisePerMm = 0.30F;   // mm per mm travelled (leg odometry is off by about 14 %
-                                   // per second in the simulator, mostly the carpet's slip: README)
   float transNoisePerRad = 20.0F;  // mm per rad turned
   float rotNoiseBase = 0.004F;     // rad
-  float rotNoisePerRad = 0.10F;    // rad per rad turned (about 4 % per second measured)
   float rotNoisePerMm = 0.0004F;   // rad per mm travelled
-  // Observation noise used when a percept gives none (or less).
-  float bearingSigma = 0.08F;           // rad
-  // Beacons and posts: vision's bearings are off by 0.3 and 0.7 deg (p90, `trot experiment
-  // localization`). At 0.08 rad, as for goal centres, poses drawn from them faced their landmark
-  // only to within 4.6 deg, and pair poses passed with bearings that far off (README, "Bearings
-  // as vision measures them").
-  float beaconBearingSigma = 0.03F;     // rad, the least for a beacon's bearing
-  float postBearingSigma = 0.03F;       // rad, the least for a goal post's bearing
+  // Observation noise used when a percept gives none (or less); the configurable ones are above.
   float distanceSigmaFraction = 0.15F;  // of the distance (the ball's, for setBallReference)
-  // A beacon's distance: at least this share of it as its sigma (vision's own, when larger). Vision
-  // measures it to 1-2 % (median) from the bands' centroids; the floor was 0.15 while it read 3-7 %
-  // short (its bounding box and the beacon's near side, vision README finding 4).
-  float beaconDistanceSigmaFraction = 0.05F;
-  float linePointSigma = 30.0F;         // mm, distance to the nearest line, at range 0 ...
-  float linePointSigmaPerMm = 0.06F;    // ... growing with the range (projection errors grow)
-  float linePointMaxRange = 2000.0F;    // mm; farther line points are not used
   int maxLinePoints = 10;               // line points used per frame (spread over the set)
-  float linePointsWorth = 3.0F;         // one frame's line points count as this many independent
-                                        // observations (they share the frame's projection error)
-  float goalWidthSigma = 0.5F;          // a goal centre's bearing sigma grows by this share of the goal's
-                                        // angular half-width at the particle (a goal seen in part, or partly
-                                        // hidden by a robot, puts its centre off by up to that; 0: off)
-  // A goal's (or goal post's) distance from vision, weighed with at least this share of it as its
-  // sigma (0: goals are bearing only). Vision measures it from the goal's foot in the image, about
-  // 15 % off at 3 m (more when the foot is hidden); with bearings alone, two sightings of one goal
-  // fit poses metres apart along a circle, which kept estimates 1.7 m off for seconds (README).
-  float goalDistanceSigmaFraction = 0.25F;
-  // A goal post's distance places reset poses (on its circle, as a beacon's does) when vision
-  // measures it at most this far and sees the goal's other post in the same frame, as far from it
-  // as the goal is wide (0: only beacons' distances place them). Near posts are measured well
-  // (0.89-1.18 of the truth within 2.5 m, 5th-95th percentile); far ones and goal centres (seen in
-  // part, their foot anywhere on the goal) are not. Beside a goal the beacons are often out of
-  // view, and bearings alone left kidnapped robots there lost for seconds (README).
-  float postResetRangeMm = 2000.0F;
   float outlierFloor = 0.05F;           // uniform part of each likelihood
   float maxDistanceMm = 9000.0F;        // larger measured distances are impossible on this field
   // Sensor resetting (augmented MCL).
   float alphaSlow = 0.02F;
   float alphaFast = 0.3F;
-  float resetRatio = 0.5F;          // reset only when the short-term fit falls below this
-                                    // share of the long-term one (frame-to-frame changes of
-                                    // what is seen make the plain ratio flicker)
-  float maxResetFraction = 0.5F;    // of the particles, per update
-  float resetFitThreshold = 0.35F;  // below this mean per-observation fit, reset as well ...
-  float resetFitSmoothing = 0.3F;   // ... the fit averaged with this weight per update (1: the frame's
-                                    // own fit, which one false line point halves)
-  float resetSpread = 80.0F;        // mm, noise on poses drawn from observations
-  // Of the reset particles drawn from single observations, this share is drawn near the
-  // estimate (within localResetMm) instead of anywhere the observation allows: a push or a
-  // blocked walk puts the odometry off by a turn and some centimetres, not across the field, and
-  // an observation-fitted heading near the old place repairs it; the rest stay global (kidnaps).
+  float resetRatio = 0.5F;        // reset only when the short-term fit falls below this
+                                  // share of the long-term one (frame-to-frame changes of
+                                  // what is seen make the plain ratio flicker)
+  float maxResetFraction = 0.5F;  // of the particles, per update
+  float resetSpread = 80.0F;      // mm, noise on poses drawn from observations
   // In contact with another robot (setContact), the leg odometry is no measure of the motion: a
   // blocked robot's legs walk on, a pushed one moves without walking. The motion noise then grows
   // to these (per mm / per rad of odometry, and a floor per update).
   float contactTransNoisePerMm = 1.0F;
   float contactRotNoisePerRad = 0.6F;
-  float contactTransNoiseBase = 6.0F;   // mm per update
-  float contactRotNoiseBase = 0.02F;    // rad per update
-  float localResetShare = 0.5F;     // 0: off
-  float localResetMm = 500.0F;
-  // Global resets (anywhere an observation allows, and landmark-pair poses far from the estimate)
-  // only once the estimate has not been trusted for globalResetDelay updates; until then every
-  // reset is local. In matches most resets of a right estimate follow a push, a false goal post or
-  // a white robot body seen as a line, and global poses that fit one frame's symmetric line points
-  // took the estimate metres away for seconds (README). 0: off (global resets at once, as before).
-  // Trusted: confidence at least trustedConfidence for more than trustUpdates updates in a row (a
-  // wrong cluster after a kidnap reaches the confidence now and then, but not for long).
-  int globalResetDelay = 25;  // 50 before vision's bearing floors (README, "Bearings as vision measures them")
-  float trustedConfidence = 0.6F;
-  int trustUpdates = 25;
-  bool delayPairResets = true;  // false: landmark-pair poses far from the estimate are drawn at once
-                                // (a kidnap's evidence; only single-observation draws wait)
+  float contactTransNoiseBase = 6.0F;  // mm per update
+  float contactRotNoiseBase = 0.02F;   // rad per update
   // Poses from pairs of landmarks seen within the last pairMemory updates (a beacon's bearing
   // and distance with any other landmark's bearing fix the pose, up to one or two solutions):
   // reset particles are drawn around them (pairShare of the reset), and when none of them is
   // near the estimate (pairAgreeMm / pairAgreeRad), at least pairInject of the set is reset.
-  int pairMemory = 25;            // updates (about 1 s)
   float pairShare = 0.75F;
-  float pairInject = 0.0F;        // off: 0.1 recovered as well but made rare jumps (README)
   float pairAgreeMm = 400.0F;
   float pairAgreeRad = 0.4F;
   float pairSpreadMm = 50.0F;
   float pairSpreadRad = 0.05F;
   int pairEvery = 8;              // updates between checks while not resetting
-  // Of the reset particles not drawn from landmark pairs, this share is drawn around the team's
-  // ball when one is set (setBallReference): on the circle of the seen distance around it (and all
-  // of them when no landmark is seen). 0: the ball is weighed but never drawn from.
-  float ballResetShare = 0.0F;
-  float keepClusterRatio = 0.5F;    // the estimate stays with the cluster at the previous
-                                    // estimate while it holds this share of the best one's weight
+  float keepClusterRatio = 0.5F;  // the estimate stays with the cluster at the previous
+                                  // estimate while it holds this share of the best one's weight
 };
 
 class SelfLocalisation {

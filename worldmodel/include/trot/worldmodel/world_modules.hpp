@@ -9,7 +9,7 @@
 
 namespace trot::worldmodel {
 
-// Declares the worldmodel.* and stage.* keys of these modules.
+// Declares the worldmodel.* keys of these modules.
 void declareWorldModelConfig(ConfigSchema& schema);
 
 std::unique_ptr<Module> makeSelfLocator(const ModuleEnvironment& environment);
