@@ -9,8 +9,8 @@ void declareBehaviorConfig(ConfigSchema& s) {
                               "which behaviour runs: the Lua behaviours, the built-in head scan, or the built-in "
                               "trivial chaser");
   param::declare<param::Text>(s, "behavior.lua.dir", "", param::range(), "",
-                              "behaviour folder (empty: the --behaviors folder if given, else the shipped "
-                              "behaviors/lua)");
+                              "behaviour folder, unless --behaviors names one (empty: behaviors/lua of the source "
+                              "tree if it exists, else <prefix>/share/trot/behaviors)");
   param::declare<LuaBehaviorSettings>(s);
   param::declare<EngineLimits>(s);
 }

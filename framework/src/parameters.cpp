@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "trot/framework/field_model.hpp"
+
 namespace trot::param {
 namespace detail {
 
@@ -34,6 +36,10 @@ void checkChoice(const char* key, const std::string& name, bool accepted) {
 }
 
 }  // namespace detail
+
+std::string dataFileOr(const std::string& path, const char* relative) {
+  return path.empty() ? dataPath(relative) : path;
+}
 
 std::string stageBudgetKey(std::string_view module) { return "stage." + std::string(module) + ".budget_us"; }
 

@@ -1,7 +1,5 @@
 #include "trot/vision/vision_module.hpp"
 
-#include "trot/framework/field_model.hpp"
-
 #include <spdlog/spdlog.h>
 
 #include <numbers>

@@ -9,6 +9,7 @@
 #include "../../../worldmodel/src/module_parameters.hpp"
 #include "trot/behaviors/lua_behavior.hpp"
 #include "trot/firmware/config_schema.hpp"
+#include "trot/framework/field_model.hpp"
 #include "trot/motion/motion_control.hpp"
 #include "trot/vision/vision_module.hpp"
 #include "trot/worldmodel/self_localisation.hpp"

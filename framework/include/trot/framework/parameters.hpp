@@ -29,7 +29,6 @@
 #include <vector>
 
 #include "trot/framework/config.hpp"
-#include "trot/framework/field_model.hpp"
 #include "trot/hal/types.hpp"
 
 namespace trot::param {
@@ -82,13 +81,16 @@ struct Choice {
   static Field field(const std::string& name) { return Parse(name).value(); }
 };
 
-// A file name in the config; empty stands for the shipped data file `Relative` (found by dataPath:
-// $TROT_DATA_DIR, the installed share folder, then the source tree).
+// `path`, or when it is empty the data file `relative` as dataPath finds it ($TROT_DATA_DIR, the
+// installed share folder, then the source tree).
+std::string dataFileOr(const std::string& path, const char* relative);
+
+// A file name in the config; empty stands for the shipped data file `Relative`.
 template <const char* Relative>
 struct DataFile {
   using Field = std::string;
   using Value = std::string;
-  static Field field(const std::string& path) { return path.empty() ? dataPath(Relative) : path; }
+  static Field field(const std::string& path) { return dataFileOr(path, Relative); }
 };
 
 struct Range {
