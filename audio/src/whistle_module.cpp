@@ -38,29 +38,9 @@ class WhistleModule final : public Module {
 };
 }  // namespace
 
-void declareAudioConfig(ConfigSchema& s) {
-  const WhistleParams d;
-  s.addDouble("whistle.min_hz", d.minHz, 500.0, 7900.0, "lower edge of the whistle band, Hz");
-  s.addDouble("whistle.max_hz", d.maxHz, 500.0, 7900.0, "upper edge of the whistle band, Hz");
-  s.addDouble("whistle.min_tonality", d.minTonality, 1.0, 1e6,
-              "a window counts when the band's strongest bin has this many times the spectrum's median power");
-  s.addDouble("whistle.min_level", d.minLevel, 0.0, 1.0,
-              "and when that peak's amplitude reaches this share of the microphones' full scale");
-  s.addDouble("whistle.min_duration_s", d.minDurationS, 0.032, 5.0, "counting windows in a row that make a whistle, s");
-  s.addDouble("whistle.refractory_s", d.refractoryS, 0.0, 60.0, "after a whistle ends, the next starts no sooner, s");
-  s.addInt("stage.WhistleDetector.budget_us", 1000, 10, 1000000, "budget of the whistle detector stage");
-}
+void declareAudioConfig(ConfigSchema& s) { param::declare<WhistleParams>(s); }
 
-WhistleParams whistleParamsFrom(const Config& c) {
-  WhistleParams p;
-  p.minHz = c.getDouble("whistle.min_hz");
-  p.maxHz = c.getDouble("whistle.max_hz");
-  p.minTonality = c.getDouble("whistle.min_tonality");
-  p.minLevel = c.getDouble("whistle.min_level");
-  p.minDurationS = c.getDouble("whistle.min_duration_s");
-  p.refractoryS = c.getDouble("whistle.refractory_s");
-  return p;
-}
+WhistleParams whistleParamsFrom(const Config& config) { return param::load<WhistleParams>(config); }
 
 std::unique_ptr<Module> makeWhistleDetector(const WhistleParams& params) { return std::make_unique<WhistleModule>(params); }
 

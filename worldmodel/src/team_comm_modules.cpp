@@ -1,14 +1,16 @@
 // TeamReceiver (NetworkInbox -> TeammateStates) and TeamSender (own state -> NetworkOutbox).
+#include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "module_parameters.hpp"
 #include "trot/representations/behavior.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/network.hpp"
 #include "trot/representations/world.hpp"
-#include "trot/worldmodel/team_message.hpp"
 #include "trot/worldmodel/message_pacer.hpp"
+#include "trot/worldmodel/team_message.hpp"
 #include "trot/worldmodel/world_modules.hpp"
 
 namespace trot::worldmodel {
@@ -17,7 +19,7 @@ class TeamReceiver final : public Module {
  public:
   explicit TeamReceiver(const ModuleEnvironment& env)
       : portBase_(static_cast<int>(env.config.getInt("network.team_port_base"))),
-        timeoutNs_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.teammate_timeout_s") * 1e9)) {}
+        timeoutNs_(param::load<TeamCommParams>(env.config).mateTimeout) {}
   std::string_view name() const override { return "TeamReceiver"; }
   void declare(Declarations& d) const override {
     d.reads<NetworkInbox>().reads<FrameInfo>().reads<RobotIdentity>().writes<TeammateStates>();
@@ -80,8 +82,8 @@ class TeamSender final : public Module {
  public:
   explicit TeamSender(const ModuleEnvironment& env)
       : portBase_(static_cast<int>(env.config.getInt("network.team_port_base"))),
-        pacer_(pacerSettingsFrom(env.config)),
-        ballLostNs_(static_cast<hal::TimeNs>(env.config.getDouble("worldmodel.message_ball_lost_s") * 1e9)),
+        params_(param::load<TeamCommParams>(env.config)),
+        pacer_(pacerSettings(params_, env.config.getDouble("gamecontroller.half_s"))),
         periodFrames_(static_cast<float>(env.config.getInt("cognition.period_ms")) / 1000.0F) {}
   std::string_view name() const override { return "TeamSender"; }
   void declare(Declarations& d) const override {
@@ -99,7 +101,7 @@ class TeamSender final : public Module {
     static const TeamMessageFields kNone{};
     const TeamMessageFields* written = context.readIfPresent<TeamMessageFields>();
     const auto& fields = written != nullptr ? *written : kNone;
-    if (!pacer_.due(now, pacerInput(context.read<GameState>(), event(fields, ball)))) return;
+    if (!pacer_.due(now, pacerInput(context.read<GameState>(), isNews(fields, ball)))) return;
     const auto& identity = context.read<RobotIdentity>();
     const auto& pose = context.read<RobotPose>();
     TeamMessage m;
@@ -131,26 +133,26 @@ class TeamSender final : public Module {
       lastRole_ = fields.role;
       lastIntention_ = fields.intention;
       lastChasing_ = fields.chasing;
-      ballFreshWhenSent_ = ball.age < ballLostNs_ && ball.confidence > 0.0F;
+      ballFreshWhenSent_ = fresh(ball);
       ++sent_;
     }
   }
 
   std::string_view statsKey() const override { return "team_sender"; }
-  std::string statsJson() const override { return "{\"sent\":" + std::to_string(sent_) + "}"; }
+  std::string statsJson() const override { return "{\"sent\": " + std::to_string(sent_) + "}"; }
 
  private:
-  static PacerSettings pacerSettingsFrom(const Config& c) {
-    PacerSettings p;
-    p.halfSeconds = c.getDouble("gamecontroller.half_s");
-    p.stoppageFactor = c.getDouble("worldmodel.message_stoppage_factor");
-    p.reserve = static_cast<int>(c.getInt("worldmodel.message_reserve"));
-    p.minIntervalS = c.getDouble("worldmodel.message_min_interval_s");
-    p.withoutBudgetIntervalS = static_cast<double>(c.getInt("worldmodel.team_send_period_ms")) / 1000.0;
-    return p;
+  static PacerSettings pacerSettings(const TeamCommParams& p, double halfSeconds) {
+    PacerSettings s;
+    s.halfSeconds = halfSeconds;
+    s.stoppageFactor = p.messageStoppageFactor;
+    s.reserve = p.messageReserve;
+    s.minIntervalS = p.messageMinInterval;
+    s.withoutBudgetIntervalS = static_cast<double>(p.sendPeriod) * 1e-9;
+    return s;
   }
 
-  static PacerInput pacerInput(const GameState& game, bool event) {
+  static PacerInput pacerInput(const GameState& game, bool news) {
     PacerInput in;
     in.fromGameController = game.fromGameController;
     in.countedState = game.state == GamePhaseState::Ready || game.state == GamePhaseState::Set ||
@@ -160,20 +162,20 @@ class TeamSender final : public Module {
     in.secsRemaining = game.secsRemaining;
     in.budgetLeft = game.messageBudget;
     in.robots = std::max<int>(1, game.playersOnTeam);
-    in.event = event;
+    in.event = news;
     return in;
   }
 
+  bool fresh(const BallModel& ball) const { return ball.confidence > 0.0F && ball.age < params_.messageBallLost; }
   // What the team should hear at once: a new role, intention or chaser, or the ball found again.
-  bool event(const TeamMessageFields& fields, const BallModel& ball) const {
-    const bool ballFresh = ball.age < ballLostNs_ && ball.confidence > 0.0F;
+  bool isNews(const TeamMessageFields& fields, const BallModel& ball) const {
     return fields.role != lastRole_ || fields.intention != lastIntention_ || fields.chasing != lastChasing_ ||
-           (ballFresh && !ballFreshWhenSent_);
+           (fresh(ball) && !ballFreshWhenSent_);
   }
 
   int portBase_;
+  TeamCommParams params_;
   MessagePacer pacer_;
-  hal::TimeNs ballLostNs_;
   float periodFrames_;  // seconds per frame
   std::uint16_t sequence_ = 0;
   std::uint64_t sent_ = 0;

@@ -10,17 +10,25 @@
 #include <cstdint>
 #include <memory>
 
+#include "trot/framework/parameters.hpp"
 #include "trot/hal/types.hpp"
 
 namespace trot::audio {
 
+#define TROT_WHISTLE_PARAMETERS(P)                                                                           \
+  P(param::Double, minHz, "whistle.min_hz", 2000.0, (500.0, 7900.0), "Hz", "lower edge of the whistle band")     \
+  P(param::Double, maxHz, "whistle.max_hz", 5000.0, (500.0, 7900.0), "Hz", "upper edge of the whistle band")     \
+  P(param::Double, minTonality, "whistle.min_tonality", 20.0, (1.0, 1e6), "",                                  \
+    "a window counts when the band's strongest bin has this many times the spectrum's median power")            \
+  P(param::Double, minLevel, "whistle.min_level", 0.04, (0.0, 1.0), "",                                        \
+    "and when that peak's amplitude reaches this share of the microphones' full scale")                         \
+  P(param::Double, minDurationS, "whistle.min_duration_s", 0.15, (0.032, 5.0), "s",                            \
+    "counting windows in a row for this long make a whistle")                                                   \
+  P(param::Double, refractoryS, "whistle.refractory_s", 1.0, (0.0, 60.0), "s",                                 \
+    "after a whistle ends, the next one begins no sooner than this")
+
 struct WhistleParams {
-  double minHz = 2000.0;          // the whistle band
-  double maxHz = 5000.0;
-  double minTonality = 20.0;      // the band's peak power over the median power of the spectrum
-  double minLevel = 0.04;         // the peak's amplitude, share of full scale
-  double minDurationS = 0.15;     // counting windows in a row that make a whistle
-  double refractoryS = 1.0;       // after a whistle, the next one starts no sooner than this
+  TROT_PARAMETERS(WhistleParams, TROT_WHISTLE_PARAMETERS)
 };
 
 struct WhistleWindow {

@@ -8,7 +8,7 @@
 
 namespace trot::audio {
 
-// The whistle.* keys and the stage budget.
+// The whistle.* keys (docs/parameters.md#whistle).
 void declareAudioConfig(ConfigSchema& schema);
 WhistleParams whistleParamsFrom(const Config& config);
 std::unique_ptr<Module> makeWhistleDetector(const WhistleParams& params);
