@@ -43,3 +43,9 @@ endif()
 if(TROT_HOST_TOOLS)
   trot_script_test(integration.log_show log_show.sh 120 integration $<TARGET_FILE:trot-firmware>)
 endif()
+# The robot on a robot network (two network namespaces): broadcasts heard, return data by unicast.
+if(TROT_HOST_TOOLS)
+  trot_script_test(integration.robot_network robot_network.sh 120 "integration;network" $<TARGET_FILE:trot-firmware>
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(integration.robot_network PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL ON)
+endif()

@@ -35,7 +35,10 @@ struct Level {
   double crowdRms;
   double motorRms;
 };
-const std::vector<Level> kLevels = {{"quiet", 0.01, 0.005}, {"match", 0.02, 0.01}, {"loud", 0.06, 0.03}};
+// "match" is the simulator's default sound; quiet and loud a third and three times it.
+const std::vector<Level> kLevels = {{"quiet", sim::SoundOptions{}.crowdRms / 3.0, sim::SoundOptions{}.motorRms / 3.0},
+                                    {"match", sim::SoundOptions{}.crowdRms, sim::SoundOptions{}.motorRms},
+                                    {"loud", sim::SoundOptions{}.crowdRms * 3.0, sim::SoundOptions{}.motorRms * 3.0}};
 
 struct Result {
   std::string level;

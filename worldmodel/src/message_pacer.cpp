@@ -20,7 +20,8 @@ bool MessagePacer::due(hal::TimeNs now, const PacerInput& in) {
   if (lastUpdate_ >= 0 && interval < std::numeric_limits<double>::infinity())
     credit_ = std::min(settings_.burst, credit_ + static_cast<double>(now - lastUpdate_) * 1e-9 / interval);
   lastUpdate_ = now;
-  if (!allowed || credit_ < 1.0) return false;
+  const bool budgetLeft = interval < std::numeric_limits<double>::infinity();
+  if (!allowed || !budgetLeft || credit_ < 1.0) return false;
   const double since = lastSent_ < 0 ? std::numeric_limits<double>::infinity() : static_cast<double>(now - lastSent_) * 1e-9;
   if (since < std::min(settings_.minIntervalS, interval)) return false;
   return in.event || since >= interval;

@@ -61,16 +61,27 @@ TEST(Pcap, TheRealGameCaptureGivesEveryGameControllerPacket) {
   EXPECT_EQ(c.linkType, 1U);
   ASSERT_EQ(c.datagrams.size(), 1828U);
   EXPECT_EQ(c.skipped, 0U);
+  // The game itself comes from 127.0.0.1 as version-15 data; after it the capture holds the
+  // GameController's "RGTD" packets from the robot network, which are not for robots: refused.
   double previous = 0.0;
+  std::size_t game = 0, refused = 0;
   for (const auto& d : c.datagrams) {
     EXPECT_EQ(d.destinationPort, gc::kDataPort);
     EXPECT_GE(d.time, previous);
     previous = d.time;
     gc::Data data;
-    ASSERT_TRUE(gc::parse(bytes.data() + d.offset, d.size, data).ok());
+    const gc::ParseResult result = gc::parse(bytes.data() + d.offset, d.size, data);
+    if (d.source == 0x7F000001U) {
+      EXPECT_TRUE(result.ok()) << result.message();
+      ++game;
+    } else {
+      EXPECT_EQ(d.source, 0x0A000001U);  // 10.0.0.1
+      EXPECT_EQ(result.error, gc::Error::WrongHeader);
+      ++refused;
+    }
   }
-  EXPECT_EQ(c.datagrams.back().source, 0x0A000001U);  // 10.0.0.1: the GameController on the robot network
-  EXPECT_NEAR(c.datagrams.back().time - c.datagrams.front().time, 353.0, 5.0);
+  EXPECT_EQ(game, 705U);
+  EXPECT_EQ(refused, 1123U);
 }
 
 TEST(Pcap, BigEndianNanosecondLinuxCookedAndMicrosecondEthernetWithVlanAreRead) {

@@ -28,8 +28,9 @@ struct Game {
       referee->step(kDt);
     }
   }
+  // Until the ball is in play: the referee's whistle (the packets say Set for 15 s more).
   void untilPlaying() {
-    for (int i = 0; i < 10000 && referee->state() != gc::State::Playing; ++i) run(kDt);
+    for (int i = 0; i < 10000 && !referee->inPlay(); ++i) run(kDt);
   }
 };
 }  // namespace
@@ -122,7 +123,7 @@ TEST(Referee, GoalScoresAndRestartsWithKickOffForTheOtherTeam) {
   g.run(0.6);
   ASSERT_TRUE(gc::parse(g.referee->packet().data(), g.referee->packet().size(), data).ok());
   EXPECT_EQ(data.kickingTeam, g.referee->teamNumber(Uniform::Blue));
-  EXPECT_EQ(data.teams[0].score, 1);
+  EXPECT_EQ(data.teams[g.referee->indexOf(Uniform::Red)].score, 1);
 }
 
 TEST(Referee, BallOutIsPlacedBackOnTheField) {
@@ -132,7 +133,7 @@ TEST(Referee, BallOutIsPlacedBackOnTheField) {
   g.run(kDt);
   EXPECT_EQ(g.referee->ballOuts(), 1);
   EXPECT_LT(std::abs(g.world.ballY()), 1800.0 - 300.0);
-  EXPECT_EQ(g.referee->state(), gc::State::Playing);
+  EXPECT_TRUE(g.referee->inPlay());
 }
 
 TEST(Referee, IllegalDefenderAndLeavingTheFieldArePenalisedForPenaltyTime) {
@@ -147,8 +148,9 @@ TEST(Referee, IllegalDefenderAndLeavingTheFieldArePenalisedForPenaltyTime) {
   gc::Data data;
   g.run(0.5);
   ASSERT_TRUE(gc::parse(g.referee->packet().data(), g.referee->packet().size(), data).ok());
-  EXPECT_EQ(data.teams[0].players[1].penalty, static_cast<int>(gc::Penalty::IllegalPosition));
-  EXPECT_GT(data.teams[0].players[1].secsTillUnpenalised, 25);
+  const auto& red = data.teams[g.referee->indexOf(Uniform::Red)];
+  EXPECT_EQ(red.players[1].penalty, static_cast<int>(gc::Penalty::IllegalPosition));
+  EXPECT_GT(red.players[1].secsTillUnpenalised, 25);
   // The goalie may stand there.
   g.world.placeRobot(0, 2500.0, 100.0, 0.0);
   g.world.placeRobot(5, 1000.0, 2000.0, 0.0);  // blue 2 walks off the field
@@ -158,4 +160,82 @@ TEST(Referee, IllegalDefenderAndLeavingTheFieldArePenalisedForPenaltyTime) {
   g.run(29.0);
   EXPECT_FALSE(g.world.robot(1).removed);
   EXPECT_GT(g.world.robot(1).x, 0.0);  // back in its own half
+}
+
+TEST(Referee, TheWhistleEndsSetWhileThePacketsSaySetFor15SecondsMore) {
+  Game g(100.0);
+  for (int i = 0; i < 10000 && g.referee->state() != gc::State::Set; ++i) g.run(kDt);
+  g.untilPlaying();
+  ASSERT_EQ(g.referee->whistles().size(), 1U);
+  ASSERT_EQ(g.world.sound().whistles().size() >= 1, true);
+  EXPECT_DOUBLE_EQ(g.world.sound().whistles().back().start, g.referee->whistles().back());
+  gc::Data data;
+  g.run(14.0);
+  ASSERT_TRUE(gc::parse(g.referee->packet().data(), g.referee->packet().size(), data).ok());
+  EXPECT_EQ(data.state, gc::State::Set);
+  EXPECT_EQ(data.secondaryTime, 0);
+  EXPECT_LE(data.secsRemaining, 87);  // the clock runs from the whistle, as the real GameController's
+  g.run(1.5);
+  ASSERT_TRUE(gc::parse(g.referee->packet().data(), g.referee->packet().size(), data).ok());
+  EXPECT_EQ(data.state, gc::State::Playing);
+}
+
+TEST(Referee, AtHalfTimeTheTeamsChangeEndsAndThePacketListsThemTheOtherWayRound) {
+  Game g(3.0);
+  gc::Data first, second;
+  g.run(1.5);
+  ASSERT_TRUE(gc::parse(g.referee->packet().data(), g.referee->packet().size(), first).ok());
+  EXPECT_EQ(g.referee->ownGoalSign(Uniform::Blue), -1.0);
+  g.untilPlaying();
+  g.run(3.5);  // the half ends
+  ASSERT_FALSE(g.referee->firstHalf());
+  g.run(0.6);
+  ASSERT_TRUE(gc::parse(g.referee->packet().data(), g.referee->packet().size(), second).ok());
+  EXPECT_EQ(second.teams[0].teamNumber, first.teams[1].teamNumber);
+  EXPECT_EQ(second.teams[1].teamNumber, first.teams[0].teamNumber);
+  EXPECT_EQ(second.teams[0].fieldPlayerColour, first.teams[1].fieldPlayerColour);  // colours kept
+  EXPECT_EQ(g.referee->ownGoalSign(Uniform::Blue), 1.0);
+  EXPECT_EQ(g.referee->ownGoalSign(Uniform::Red), -1.0);
+  // The team listed first defends the same goal in both halves.
+  EXPECT_EQ(g.referee->ownGoalSign(g.referee->indexOf(Uniform::Red) == 0 ? Uniform::Red : Uniform::Blue),
+            Referee::kFirstListedOwnGoalSign);
+  for (int i = 0; i < 10000 && g.referee->state() != gc::State::Set; ++i) g.run(kDt);
+  for (int i = 0; i < g.world.robotCount(); ++i) {
+    const auto& r = g.world.robot(i);
+    if (r.team == Uniform::Red)
+      EXPECT_LT(r.x, 0.0) << i;  // red now at the -x end
+    else
+      EXPECT_GT(r.x, 0.0) << i;
+  }
+}
+
+TEST(Referee, MovingInSetBeforeTheWhistleIsPenalisedAsIllegalMotion) {
+  Game g(100.0);
+  for (int i = 0; i < 10000 && g.referee->state() != gc::State::Set; ++i) g.run(kDt);
+  g.run(0.7);
+  ASSERT_FALSE(g.referee->inPlay());
+  const SimRobot& blue3 = g.world.robot(6);
+  g.world.placeRobot(6, blue3.x + 300.0, blue3.y, blue3.theta);  // a false start
+  g.run(kDt);
+  ASSERT_EQ(g.referee->penalties().size(), 1U);
+  EXPECT_EQ(g.referee->penalties()[0].penalty, gc::Penalty::IllegalMotionInSet);
+  EXPECT_EQ(g.referee->penalties()[0].team, Uniform::Blue);
+  EXPECT_TRUE(g.world.robot(6).removed);
+}
+
+TEST(Referee, TeamMessagesCountAgainstTheBudgetAndOverspendingTakesTheGoalsAway) {
+  Game g(100.0);
+  for (int i = 0; i < 10; ++i) g.referee->countTeamMessage(Uniform::Red);  // initial: not counted
+  EXPECT_EQ(g.referee->teamMessages(Uniform::Red), 0U);
+  g.untilPlaying();
+  g.world.placeBall(-2800.0, 0.0);  // red scores
+  g.run(kDt);
+  ASSERT_EQ(g.referee->score(Uniform::Red), 1);
+  for (int i = 0; i < 1200; ++i) g.referee->countTeamMessage(Uniform::Red);
+  EXPECT_EQ(g.referee->messageBudget(Uniform::Red), 0);
+  EXPECT_EQ(g.referee->score(Uniform::Red), 1);  // the budget spent, not exceeded
+  g.referee->countTeamMessage(Uniform::Red);
+  EXPECT_TRUE(g.referee->overBudget(Uniform::Red));
+  EXPECT_EQ(g.referee->score(Uniform::Red), 0);
+  EXPECT_EQ(g.referee->messageBudget(Uniform::Blue), 1200);
 }

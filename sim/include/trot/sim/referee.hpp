@@ -61,6 +61,8 @@ class Referee {
 
   protocol::gc::State state() const { return data_.state; }
   bool finished() const { return data_.state == protocol::gc::State::Finished; }
+  // The ball is in play: Playing, or Set after the whistle (the packets still say Set).
+  bool inPlay() const { return data_.state == protocol::gc::State::Playing || (data_.state == protocol::gc::State::Set && whistled_); }
   bool firstHalf() const { return data_.firstHalf != 0; }
   int score(Uniform team) const { return data_.teams[indexOf(team)].score; }
   // The side a team defends now: -1 the goal at -x (sky-blue), +1 the goal at +x (yellow).

@@ -15,8 +15,8 @@
 namespace trot::sim {
 
 struct SoundOptions {
-  double crowdRms = 0.02;               // hall and crowd noise at every robot (rms); 0: silent hall
-  double motorRms = 0.01;               // a robot's own servos while its legs move at full speed (rms)
+  double crowdRms = 0.03;               // hall and crowd noise at every robot (rms); 0: silent hall
+  double motorRms = 0.015;              // a robot's own servos while its legs move at full speed (rms)
   double whistleAmplitude = 0.3;        // the referee's whistle heard from 1 m (peak)
   double neighbourWhistlesPerMinute = 2.0;  // whistles from the next field, at random
   double neighbourAmplitude = 0.03;     // a neighbouring field's whistle as heard on this one (peak, median;
