@@ -17,8 +17,8 @@ template <class Message>
 void roundTrip(const std::uint8_t* data, std::size_t size) {
   Message message;
   if (!pb::decode(data, size, message).ok()) return;
-  static std::array<std::uint8_t, 512> once{};
-  static std::array<std::uint8_t, 512> twice{};
+  static std::array<std::uint8_t, 2048> once{};
+  static std::array<std::uint8_t, 2048> twice{};
   const std::size_t n = pb::encode(message, once.data());
   Message again;
   if (!pb::decode(once.data(), n, again).ok()) std::abort();
@@ -32,6 +32,7 @@ void payload(pb::Kind kind, const std::uint8_t* data, std::size_t size) {
     case pb::Kind::Sensors: roundTrip<pb::Sensors>(data, size); break;
     case pb::Kind::Actuators: roundTrip<pb::Actuators>(data, size); break;
     case pb::Kind::Bye: roundTrip<pb::Bye>(data, size); break;
+    case pb::Kind::Audio: roundTrip<pb::Audio>(data, size); break;
     case pb::Kind::Camera: {
       pb::CameraHeader camera;
       if (pb::decode(data, size, camera).ok() && size != pb::kCameraHeaderSize + camera.pixelBytes()) std::abort();

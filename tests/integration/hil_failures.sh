@@ -4,11 +4,12 @@
 # stuck knee, a fall, total team-message loss and GameController silence. It must report each
 # one (health and gamecontroller stats, warnings in its log) and keep running to full time.
 source "$(dirname "$0")/hil_common.sh" "$@" 10340
-start_match --external 1 --players 2 --minutes 0.7 --seed 7 \
+# Team silence is reported after health.team_silence_s (15 s) without a teammate: the loss lasts 20 s.
+start_match --external 1 --players 2 --minutes 0.9 --seed 7 \
   --failure camera-off:red2@10-13 --failure camera-stuck:red2@14-17 --failure camera-noisy:red2@18-21 \
-  --failure joint-stuck=head_pan:red2@22-27 --failure fall:red2@28-31 --failure team-loss=1@32-38 --failure gc-silence@40
+  --failure joint-stuck=lf_knee:red2@22-27 --failure fall:red2@28-31 --failure team-loss=1@32-52 --failure gc-silence@55
 sleep 0.2
-start_firmware 1 2; robot=$last_pid
+start_firmware 1 2 --set gamecontroller.half_s=27; robot=$last_pid
 wait "$match_pid" || fail "trot match exited with $?"
 wait "$robot" || fail "the firmware exited with $?"
 fw="$work/fw-1-2.json"

@@ -5,7 +5,7 @@
 source "$(dirname "$0")/hil_common.sh" "$@" 10360
 start_match --external 1 --players 2 --minutes 0.1 --seed 8 --bridge-timeout-ms 10000
 sleep 0.2
-start_firmware 1 2 --silence-timeout-ms 20000; robot=$last_pid
+start_firmware 1 2 --silence-timeout-ms 20000 --set gamecontroller.half_s=3; robot=$last_pid
 # Peak resident memory of the firmware process (under qemu-user this includes qemu itself).
 peak_kb=0
 while kill -0 "$match_pid" 2>/dev/null; do
@@ -21,6 +21,6 @@ grep -q "final score: red" "$work/match.out" || fail "no score"
 [[ "$(json "$summary" "len(j['removed'])")" == 0 ]] || fail "the target robot was removed"
 [[ "$(json "$fw" "j['loops']['cognition']['cycles']")" -ge 540 ]] || fail "too few cognition cycles"
 [[ "$(json "$fw" "j['gamecontroller']['accepted']")" -ge 20 ]] || fail "no GameController data over UDP"
-[[ "$(json "$fw" "j['team_receiver']['accepted']")" -ge 20 ]] || fail "no team messages from the teammate"
+[[ "$(json "$fw" "j['team_receiver']['accepted']")" -ge 1 ]] || fail "no team messages from the teammate"
 [[ "$(json "$fw" "j['backend_failure']")" == "" ]] || fail "bridge failure"
 echo "ok: target firmware cognition p50 $(json "$fw" "j['loops']['cognition']['cycle_us_p50']") us, p99 $(json "$fw" "j['loops']['cognition']['cycle_us_p99']") us, motion p50 $(json "$fw" "j['loops']['motion']['cycle_us_p50']") us under qemu; peak RSS $peak_kb kB; match $(grep -o '[0-9.]*x real time' "$work/match.out")"

@@ -10,7 +10,7 @@ threads_a=1
 threads_b=2
 for run in a b; do
   threads="threads_$run"
-  "$trot" match --seed 7 --minutes 0.1 --threads "${!threads}" --set behavior.lua.hot_reload=false --out "$work/$run" > "$work/$run.stdout"
+  "$trot" match --seed 7 --minutes 0.4 --threads "${!threads}" --set behavior.lua.hot_reload=false --out "$work/$run" > "$work/$run.stdout"
   for f in summary.json field.png heatmap.png track.csv red1.log timing.json; do
     [[ -s "$work/$run/$f" ]] || { echo "missing $run/$f"; exit 1; }
   done

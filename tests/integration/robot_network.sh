@@ -33,10 +33,10 @@ done
 ip -n "$ns_gc" link set gc0 up
 ip -n "$ns_robot" link set robot0 up
 
-# The GameController: the real Ready packet of teams 4 and 0, twice a second for 8 s, and a
-# listener for what comes back.
-ip netns exec "$ns_gc" python3 - "$source_dir/tests/data/gamecontroller/v15_half1_ready.bin" "$work/gc.json" <<'PY' &
-import json, socket, sys, time
+# The GameController: the real Ready packet of teams 4 and 0, twice a second until the robot is
+# done (at most 60 s), and a listener for what comes back.
+ip netns exec "$ns_gc" python3 - "$source_dir/tests/data/gamecontroller/v15_half1_ready.bin" "$work/gc.json" "$work/done" <<'PY' &
+import json, os, socket, sys, time
 packet = open(sys.argv[1], "rb").read()
 send = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
 send.setsockopt(socket.SOL_SOCKET, socket.SO_BROADCAST, 1)
@@ -49,9 +49,9 @@ team.bind(("10.0.255.255", 10004))
 for s in (returns, team):
     s.setblocking(False)
 seen = {"returns": [], "team": []}
-end = time.time() + 8.0
+end = time.time() + 60.0
 next_send = 0.0
-while time.time() < end:
+while time.time() < end and not os.path.exists(sys.argv[3]):
     if time.time() >= next_send:
         send.sendto(packet, ("10.0.255.255", 3838))
         next_send = time.time() + 0.5
@@ -69,8 +69,9 @@ ip netns exec "$ns_robot" "$trot" sim-daemon --listen "unix:$work/robot.sock" --
 daemon_pid=$!
 sleep 0.5
 ip netns exec "$ns_robot" "$firmware" --backend bridge --connect "unix:$work/robot.sock" --team 4 --player 2 \
-  --cycles 175 --robot-config "$source_dir/toolchain/packaging/robot.yaml" --stats > "$work/robot.out" 2>&1 || {
+  --cycles 250 --robot-config "$source_dir/toolchain/packaging/robot.yaml" --stats > "$work/robot.out" 2>&1 || {
   cat "$work/robot.out" "$work/daemon.out"; exit 1; }
+touch "$work/done"
 wait "$gc_pid"
 wait "$daemon_pid" || true
 python3 - "$work/gc.json" "$work/robot.out" <<'PY'

@@ -119,7 +119,7 @@ void MatchLoop::stepWorld() {
 // The heat map every step of play; the localisation and the track every 100 ms.
 void MatchLoop::record() {
   const sim::World& world = match_.world;
-  if (match_.referee.state() == protocol::gc::State::Playing)
+  if (match_.referee.inPlay())
     track_.addHeat(match_.field, world.ballX(), world.ballY());
   if (step_ % 20 == 0) {
     recordLocalization();
@@ -130,7 +130,7 @@ void MatchLoop::record() {
 
 void MatchLoop::recordLocalization() {
   const sim::World& world = match_.world;
-  const bool playing = match_.referee.state() == protocol::gc::State::Playing;
+  const bool playing = match_.referee.inPlay();
   for (int i = 0; i < world.robotCount(); ++i) {
     const Player& p = match_.players[static_cast<std::size_t>(i)];
     const sim::SimRobot& r = world.robot(i);

@@ -5,9 +5,10 @@
 
 namespace trot::worldmodel {
 
-double MessagePacer::plannedInterval(const PacerInput& in) const {
+double MessagePacer::plannedInterval(const PacerInput& in) {
   if (!in.fromGameController) return settings_.withoutBudgetIntervalS;
-  const double usable = static_cast<double>(in.budgetLeft - settings_.reserve);
+  gameBudget_ = std::max(gameBudget_, in.budgetLeft);
+  const double usable = static_cast<double>(in.budgetLeft) - settings_.reserveShare * gameBudget_;
   if (usable <= 0.0) return std::numeric_limits<double>::infinity();
   const double playLeft = std::max(0.0, in.secsRemaining) + (in.firstHalf ? settings_.halfSeconds : 0.0);
   const double countedLeft = std::max(1.0, playLeft * settings_.stoppageFactor);

@@ -81,8 +81,8 @@ struct BallLocatorParams {
     "a teammate silent for longer is dropped (the message budget allows a message per robot every 4-5 s)")      \
   P(param::MsAsNs, sendPeriod, "worldmodel.team_send_period_ms", 200, (40, 10000), "ms",                        \
     "how often the team message is sent without a GameController (and so without a budget)")                   \
-  P(param::Int, messageReserve, "worldmodel.message_reserve", 60, (0, 1200), "",                                \
-    "team messages the team keeps back from the GameController's budget")                                       \
+  P(param::Double, messageReserveShare, "worldmodel.message_reserve_share", 0.05, (0.0, 0.9), "",             \
+    "share of the GameController's message budget the team keeps back for the end of the game")                 \
   P(param::Double, messageMinInterval, "worldmodel.message_min_interval_s", 1.0, (0.04, 60.0), "s",             \
     "no robot sends team messages more often than this, events included")                                       \
   P(param::Double, messageStoppageFactor, "worldmodel.message_stoppage_factor", 1.3, (1.0, 5.0), "",            \

@@ -146,7 +146,7 @@ class TeamSender final : public Module {
     PacerSettings s;
     s.halfSeconds = halfSeconds;
     s.stoppageFactor = p.messageStoppageFactor;
-    s.reserve = p.messageReserve;
+    s.reserveShare = p.messageReserveShare;
     s.minIntervalS = p.messageMinInterval;
     s.withoutBudgetIntervalS = static_cast<double>(p.sendPeriod) * 1e-9;
     return s;
@@ -154,7 +154,8 @@ class TeamSender final : public Module {
 
   static PacerInput pacerInput(const GameState& game, bool news) {
     PacerInput in;
-    in.fromGameController = game.fromGameController;
+    // A GameController that went silent still counts: keep to the budget it last gave.
+    in.fromGameController = game.fromGameController || game.packetsAccepted > 0;
     in.countedState = game.state == GamePhaseState::Ready || game.state == GamePhaseState::Set ||
                       game.state == GamePhaseState::Playing;
     in.penalized = game.penalized;

@@ -16,8 +16,9 @@ namespace trot::firmware {
   P(param::Float, jointError, "health.joint_error_rad", 0.15, (0.01, 3.0), "rad",                          \
     "a stiff joint whose error to its target, averaged over about a second, stays above this is stuck (a " \
     "walking robot's is about 0.06)")                                                                      \
-  P(param::SecondsAsNs, teamSilence, "health.team_silence_s", 3.0, (0.2, 600.0), "s",                      \
-    "no teammate heard for this long, after one was, is team silence")
+  P(param::SecondsAsNs, teamSilence, "health.team_silence_s", 15.0, (0.2, 600.0), "s",                     \
+    "no teammate heard for this long, after one was, is team silence (teammates send every 4-5 s under the " \
+    "message budget)")
 
 struct HealthParameters {
   TROT_PARAMETERS(HealthParameters, TROT_HEALTH_PARAMETERS)

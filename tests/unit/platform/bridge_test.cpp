@@ -62,6 +62,20 @@ TEST(BridgeProtocol, EveryKindRoundTrips) {
   EXPECT_EQ(a2.motionStep, 17);
   EXPECT_FLOAT_EQ(a2.leds[2], 0.5F);
 
+  pb::Audio audio;
+  audio.timestamp = 123'456'789;
+  audio.sequence = 42;
+  for (std::size_t i = 0; i < audio.samples.size(); ++i) audio.samples[i] = static_cast<std::int16_t>(i * 97 - 30000);
+  ASSERT_EQ(pb::encode(audio, buffer.data()), pb::kAudioSize);
+  pb::Audio audio2;
+  ASSERT_TRUE(pb::decode(buffer.data(), pb::kAudioSize, audio2).ok());
+  EXPECT_EQ(audio2.timestamp, audio.timestamp);
+  EXPECT_EQ(audio2.sequence, 42U);
+  EXPECT_EQ(audio2.samples, audio.samples);
+  buffer[8] = buffer[9] = buffer[10] = buffer[11] = 0;  // block number 0 does not exist
+  EXPECT_NE(pb::decode(buffer.data(), pb::kAudioSize, audio2).message().find("sequence"), std::string::npos);
+  EXPECT_FALSE(pb::decode(buffer.data(), pb::kAudioSize - 2, audio2).ok());
+
   pb::Welcome w;
   w.accepted = true;
   w.cameraWidth = 208;
@@ -114,7 +128,7 @@ TEST(BridgeProtocol, HeaderAndCrcRefusalsNameTheField) {
   bad[4] = 9;
   const auto version = pb::decodeHeader(bad.data(), bad.size(), header);
   EXPECT_EQ(version.error, pb::Error::WrongVersion);
-  EXPECT_NE(version.message().find("field version: 9, expected 1"), std::string::npos) << version.message();
+  EXPECT_NE(version.message().find("field version: 9, expected 2"), std::string::npos) << version.message();
   bad = frame;
   bad[5] = 42;
   EXPECT_EQ(pb::decodeHeader(bad.data(), bad.size(), header).error, pb::Error::WrongKind);

@@ -164,7 +164,7 @@ TEST(RealGame, TheShrinkingBudgetSlowsTheMessagesAndASpentOneStopsThem) {
   const double fullGame = pacer.plannedInterval(a);
   EXPECT_GT(fullGame, 4.0);
   EXPECT_LT(fullGame, 5.5);
-  EXPECT_GT(pacer.plannedInterval(b), pacer.plannedInterval(a) * (1200.0 - 60) / (950.0 - 60) * 0.99);
+  EXPECT_GT(pacer.plannedInterval(b), fullGame * (1200.0 - 60) / (950.0 - 60) * 0.99);  // 5 % of 1,200 kept back
   EXPECT_TRUE(std::isinf(pacer.plannedInterval(c)));
   worldmodel::MessagePacer stopped(settings);
   auto urgent = c;

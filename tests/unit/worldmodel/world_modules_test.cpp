@@ -149,9 +149,9 @@ TEST(TeamReceiver, KeepsMatesAndDropsTheSilentOnes) {
   EXPECT_EQ(states.mates[0].player, 4);
   EXPECT_FLOAT_EQ(states.mates[0].ball.x, 500.0F);
   h.blackboard.get<NetworkInbox>().pool.clear();
-  h.run(kFrame + 1900 * hal::kNsPerMs);  // silent for 1.9 s < 2 s: kept
+  h.run(kFrame + 11900 * hal::kNsPerMs);  // silent for 11.9 s < worldmodel.teammate_timeout_s: kept
   EXPECT_EQ(h.blackboard.get<TeammateStates>().mates.size(), 1U);
-  h.run(kFrame + 2100 * hal::kNsPerMs);  // past the timeout: dropped
+  h.run(kFrame + 12100 * hal::kNsPerMs);  // past the timeout: dropped
   EXPECT_EQ(h.blackboard.get<TeammateStates>().mates.size(), 0U);
 }
 

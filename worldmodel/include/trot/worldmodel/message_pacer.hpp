@@ -16,7 +16,7 @@ namespace trot::worldmodel {
 struct PacerSettings {
   double halfSeconds = 600.0;        // a half's playing time (the GameController's secsRemaining counts it down)
   double stoppageFactor = 1.3;       // counted time per playing second: Ready and Set count too
-  int reserve = 60;                  // messages the team keeps back for the end
+  double reserveShare = 0.05;        // share of the game's budget the team keeps back for the end
   double minIntervalS = 1.0;         // no robot sends more often than this, events included
   double burst = 2.0;                // the most credit a robot may save up, in messages
   double withoutBudgetIntervalS = 0.2;  // the heartbeat without a GameController
@@ -40,12 +40,13 @@ class MessagePacer {
   bool due(hal::TimeNs now, const PacerInput& input);
   void sent(hal::TimeNs now);
   // The heartbeat interval the budget allows now (s); infinite when nothing may be sent.
-  double plannedInterval(const PacerInput& input) const;
+  double plannedInterval(const PacerInput& input);
   double credit() const { return credit_; }
 
  private:
   PacerSettings settings_;
   double credit_ = 1.0;
+  int gameBudget_ = 0;  // the largest budget seen: the game's whole budget
   hal::TimeNs lastUpdate_ = -1;
   hal::TimeNs lastSent_ = -1;
 };
