@@ -11,6 +11,7 @@ if(TROT_HOST_TOOLS)
   trot_test_suite(firmware DEPS trot_firmware trot_sim)
   trot_test_suite(sim DEPS trot_sim trot_firmware)
   trot_test_suite(tools DEPS trot_firmware trot_sim)
+  trot_test_suite(evaluation DEPS trot_evaluation)
 endif()
 if(TARGET trot_tests_firmware)
   add_dependencies(trot_tests_firmware trot-firmware)  # the CLI and SIGKILL tests run the binary

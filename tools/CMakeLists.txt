@@ -7,6 +7,10 @@ trot_library(NAME trot_experiments LAYER tools DIR ${CMAKE_CURRENT_SOURCE_DIR}/e
 # job array (host only: the robot never runs a series).
 if(TROT_HOST_TOOLS)
   trot_library(NAME trot_series LAYER tools DIR ${CMAKE_CURRENT_SOURCE_DIR}/series)
+  # trot_evaluation: what a match measures (metrics per team, the recorder that watches the World
+  # and the Referee), series of matches summed up, the teams that play them, and their pictures.
+  trot_library(NAME trot_evaluation LAYER tools DIR ${CMAKE_CURRENT_SOURCE_DIR}/evaluation
+               DEPS trot_sim nlohmann_json::nlohmann_json PRIVATE_DEPS ${OpenCV_LIBS})
 endif()
 
 if(TROT_HOST_TOOLS)
@@ -16,7 +20,7 @@ if(TROT_HOST_TOOLS)
   add_executable(trot main.cpp command_registry.cpp ${command_sources})
   target_include_directories(trot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(trot PRIVATE trot_firmware trot_hal trot_sim trot_vision trot_worldmodel
-    trot_motion trot_behaviors trot_experiments trot_build_info CLI11::CLI11 nlohmann_json::nlohmann_json
+    trot_motion trot_behaviors trot_experiments trot_evaluation trot_series trot_build_info CLI11::CLI11 nlohmann_json::nlohmann_json
     ${OpenCV_LIBS} box2d::box2d)
   trot_apply_warnings(trot)
 endif()

@@ -19,6 +19,7 @@ set(owner_firmware firmware)
 set(owner_sim sim)
 set(owner_experiments tools)
 set(owner_series tools)
+set(owner_evaluation tools)
 
 # Folder -> layer rank; folders of one rank may not include each other.
 set(rank_toolchain 0)
