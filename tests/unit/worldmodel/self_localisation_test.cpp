@@ -336,6 +336,22 @@ LinePointPercepts linePointsSeen(const Pose2& truth) {
   return out;
 }
 
+// `updates` cycles standing at `truth`, seeing the landmarks in front (perceive) and the lines.
+void standSeeing(SelfLocalisation& loc, const Pose2& truth, Rng& rng, int updates) {
+  for (int i = 0; i < updates; ++i) {
+    loc.predict({0, 0, 0});
+    loc.update(perceive(truth, rng), linePointsSeen(truth));
+  }
+}
+
+// The goal percepts of `seen`, without its beacons: a view with only a goal in it.
+LandmarkPercepts goalsOf(const LandmarkPercepts& seen) {
+  LandmarkPercepts out;
+  for (const auto& l : seen.landmarks)
+    if (l.type != LandmarkType::Beacon) out.landmarks.push_back(l);
+  return out;
+}
+
 // A penalty's return (or any placement the game announces) puts the particles at the given
 // poses, evenly; the landmarks then pick the one the robot is at.
 TEST(SelfLocalisation, PlacementResetSplitsTheSetAndTheLandmarksPickThePose) {
@@ -422,13 +438,6 @@ TEST(SelfLocalisation, ResetPosesFromAFarBeaconStayOnTheCarpetNotAtItsEdge) {
 // back where it was.
 TEST(SelfLocalisation, LocalResetsRepairABlockedTurnInPlace) {
   const Pose2 truth{-600.0F, 400.0F, 0.4F};
-  auto goalOnly = [&](Rng& rng) {
-    LandmarkPercepts all = perceive(truth, rng);
-    LandmarkPercepts out;
-    for (const auto& l : all.landmarks)
-      if (l.type != LandmarkType::Beacon) out.landmarks.push_back(l);
-    return out;
-  };
   int stayedNear[2] = {0, 0};
   double worstSum[2] = {0.0, 0.0};
   for (int local = 0; local < 2; ++local) {
@@ -438,19 +447,16 @@ TEST(SelfLocalisation, LocalResetsRepairABlockedTurnInPlace) {
       SelfLocalisation loc(field(), params, seed);
       Rng rng(seed + 10);
       loc.resetTo(truth, 50.0F, 0.05F);
-      for (int i = 0; i < 10; ++i) {
-        loc.predict({0, 0, 0});
-        loc.update(perceive(truth, rng), linePointsSeen(truth));
-      }
+      standSeeing(loc, truth, rng, 10);
       double worst = 0.0;
       for (int i = 0; i < 12; ++i) {
         loc.predict({0.0F, 0.0F, 0.1F});  // the robot does not turn
-        loc.update(goalOnly(rng), linePointsSeen(truth));
+        loc.update(goalsOf(perceive(truth, rng)), linePointsSeen(truth));
         worst = std::max(worst, positionError(loc.estimate(), truth));
       }
       for (int i = 0; i < 25; ++i) {
         loc.predict({0, 0, 0});
-        loc.update(goalOnly(rng), linePointsSeen(truth));
+        loc.update(goalsOf(perceive(truth, rng)), linePointsSeen(truth));
         worst = std::max(worst, positionError(loc.estimate(), truth));
       }
       stayedNear[local] += worst < 1000.0 ? 1 : 0;
@@ -500,17 +506,12 @@ TEST(SelfLocalisation, ResetsOfATrustedEstimateStayNearIt) {
     SelfLocalisation loc(field(), params, seed);
     Rng rng(seed + 30);
     loc.resetTo(truth, 50.0F, 0.05F);
-    for (int i = 0; i < 40; ++i) {
-      loc.predict({0, 0, 0});
-      loc.update(perceive(truth, rng), linePointsSeen(truth));
-    }
+    standSeeing(loc, truth, rng, 40);
     EXPECT_GE(loc.estimate().confidence, params.trustedConfidence);
     const std::uint64_t resetsBefore = loc.resetParticles();
     int far = 0;
     for (int i = 0; i < 12; ++i) {
-      LandmarkPercepts goalOnly;
-      for (const auto& l : perceive(truth, rng).landmarks)
-        if (l.type != LandmarkType::Beacon) goalOnly.landmarks.push_back(l);
+      const LandmarkPercepts goalOnly = goalsOf(perceive(truth, rng));
       loc.predict({0.0F, 0.0F, 0.1F});  // blocked: the legs turn, the robot does not
       loc.update(goalOnly, linePointsSeen(truth));
       for (const auto& p : loc.particles())
@@ -716,7 +717,7 @@ TEST(SelfLocalisation, BallReferenceIsIgnoredWhenInvalidAndLastsOneUpdate) {
 }
 
 // One frame with a single landmark and a false line point (a white robot body) halves the fit
-// of a right estimate; averaged over updates it no longer resets particles away from it.
+// of a right estimate; averaged over updates it does not reset particles away from it.
 TEST(SelfLocalisation, OneFrameWithAFalseLinePointDoesNotReset) {
   const Pose2 truth{-1300.0F, 300.0F, 0.4F};
   auto run = [&](float smoothing) {
@@ -725,10 +726,7 @@ TEST(SelfLocalisation, OneFrameWithAFalseLinePointDoesNotReset) {
     SelfLocalisation loc(field(), params, 13);
     loc.resetTo(truth, 50.0F, 0.05F);
     Rng rng(17);
-    for (int i = 0; i < 15; ++i) {
-      loc.predict({0, 0, 0});
-      loc.update(perceive(truth, rng), linePointsSeen(truth));
-    }
+    standSeeing(loc, truth, rng, 15);
     const std::uint64_t before = loc.resetParticles();
     const LandmarkPercepts all = perceive(truth, rng);
     LandmarkPercepts one;
@@ -744,7 +742,7 @@ TEST(SelfLocalisation, OneFrameWithAFalseLinePointDoesNotReset) {
   const auto [averaged, averagedError] = run(0.3F);
   const auto [frame, frameError] = run(1.0F);
   EXPECT_EQ(averaged, 0U);
-  EXPECT_GT(frame, 0U);  // the frame's own fit, as before: a reset
+  EXPECT_GT(frame, 0U);  // the frame's own fit (smoothing 1): a reset
   EXPECT_LT(averagedError, 100.0);
 }
 
@@ -923,13 +921,12 @@ TEST(SelfLocalisation, BearingsWeighedAtVisionsAccuracyFindAKidnapSooner) {
 // bearings alone place them within localResetMm of the old pose, 2.4 m away, and the estimate
 // creeps over at most that far per update (in the experiment, with the goal in view only now and
 // then, it never got there and later settled on a mirror pose). A near post's distance puts reset
-// poses on its circle, where the other post's bearing picks the truth: after 4 updates the
-// estimate was within 700 mm on every seed at the old floors (it then settles 100-250 mm off, where the centre's biased bearing
-// pulls it), while the bearing-only estimate is still more than a metre away. With the floors for
-// vision's bearings of beacons and posts (0.03 rad, against 0.08) the set before the kidnap is
-// tighter, and three of the six seeds need more updates (two, two and six): measured after 4
-// updates 205-1380 mm (3 of 6 within 700), bearings only 1153-2478 mm, at least 876 mm farther
-// on every seed.
+// poses on its circle, where the other post's bearing picks the truth, while the bearing-only
+// estimate is still more than a metre away (it then settles 100-250 mm off, where the centre's
+// biased bearing pulls it). With bearing floors of 0.03 rad for beacons and posts the set before
+// the kidnap is tight, and three of the six seeds need a few more updates: after 4 updates the
+// estimates are 205-1380 mm off (3 of 6 within 700), bearings only 1153-2478 mm, at least 876 mm
+// farther on every seed.
 TEST(SelfLocalisation, NearGoalPostsPlaceResetPoses) {
   const GoalModel& goal = field().goals[1];
   const Pose2 truth{2009.0F, 1232.0F, 0.17F};
