@@ -10,7 +10,9 @@ if(TROT_HOST_TOOLS)
   # trot_evaluation: what a match measures (metrics per team, the recorder that watches the World
   # and the Referee), series of matches summed up, the teams that play them, and their pictures.
   trot_library(NAME trot_evaluation LAYER tools DIR ${CMAKE_CURRENT_SOURCE_DIR}/evaluation
-               DEPS trot_sim nlohmann_json::nlohmann_json PRIVATE_DEPS ${OpenCV_LIBS})
+               DEPS trot_sim nlohmann_json::nlohmann_json PRIVATE_DEPS ${OpenCV_LIBS} yaml-cpp)
+  # rev:REV teams come out of this repository (git archive).
+  target_compile_definitions(trot_evaluation PRIVATE TROT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
 if(TROT_HOST_TOOLS)

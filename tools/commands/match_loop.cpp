@@ -57,7 +57,8 @@ MatchLoop::MatchLoop(Match& match, const Config& config, const std::vector<Failu
       stepsPerFrame_(static_cast<std::uint64_t>(
           std::max<std::int64_t>(1, config.getInt("cognition.period_ms") / config.getInt("motion.period_ms")))),
       maxTime_(maxTimeOf(o, match.refereeOptions)),
-      backends_(backendsOf(match.players)) {
+      backends_(backendsOf(match.players)),
+      recorder_(match.world, match.referee, sim::WorldOptions{}.ballDamping) {
   track_.init(match.field);
 }
 
@@ -68,12 +69,14 @@ void MatchLoop::run() {
     stepRobots();
     collectDepartures();
     stepWorld();
+    recorder_.step(match_.world, match_.referee, dt_);
     simTime_ += dt_;
     ++step_;
     record();
     pace();
   }
   wallS_ = seconds(wallStart_, Clock::now());
+  metrics_ = recorder_.finish(match_.referee);
   showProgress(1.0);
   if (isatty(STDERR_FILENO) != 0) std::cerr << "\n";
 }

@@ -12,6 +12,7 @@
 #include "match_report.hpp"
 #include "match_setup.hpp"
 #include "match_stepper.hpp"
+#include "trot/evaluation/recorder.hpp"
 #include "trot/hal/bridge_server.hpp"
 
 namespace trot::tools {
@@ -36,6 +37,8 @@ class MatchLoop {
   const LocalizationTally& localization() const { return localization_; }
   const RobotStepper& stepper() const { return stepper_; }
   const StageClock& stages() const { return stages_; }
+  // The match's metrics per team (summary.json "metrics"), once run() returned.
+  const nlohmann::json& metrics() const { return metrics_; }
 
  private:
   void injectFailures();
@@ -66,6 +69,8 @@ class MatchLoop {
   std::uint64_t step_ = 0;
   std::chrono::steady_clock::time_point wallStart_;
   double wallS_ = 0.0;
+  evaluation::MatchRecorder recorder_;
+  nlohmann::json metrics_;
 };
 
 }  // namespace trot::tools

@@ -31,6 +31,13 @@ struct MatchOptions {
   double waitSeconds = 60.0;
   std::string redStrategy = "lua";  // lua: the Lua behaviours; chaser: the built-in trivial chaser
   std::string blueStrategy = "lua";
+  // A Lua team's behaviour folder, or rev:REV (that revision's behaviors/lua, extracted under
+  // `out`); empty: this checkout's.
+  std::string redBehaviors;
+  std::string blueBehaviors;
+  // Player 1 stands still in its goal (NUbots' experiments: more goals, the same for both teams).
+  bool redStationaryKeeper = false;
+  bool blueStationaryKeeper = false;
   int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));  // for the per-robot phase
 };
 

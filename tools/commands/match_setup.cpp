@@ -47,11 +47,13 @@ hal::BackendOptions backendOptions(const Match& match, const Config& config, con
 
 // The whole firmware over the robot's backend; the first robot (red 1) keeps a cycle log.
 std::unique_ptr<firmware::Runtime> inProcessFirmware(const Config& teamConfig, sim::SimBackend& backend,
-                                                     const hal::BackendOptions& b, int index, const MatchOptions& o) {
+                                                     const hal::BackendOptions& b, int index, const MatchOptions& o,
+                                                     const std::string& behaviors) {
   firmware::RuntimeOptions ro;
   ro.seed = b.seed;
   ro.team = b.team;
   ro.player = b.player;
+  ro.behaviorsDir = behaviors;
   if (index == 0) ro.logPath = (std::filesystem::path(o.out) / "red1.log").string();
   ro.configDump = teamConfig.dump();
   return std::make_unique<firmware::Runtime>(teamConfig, backend, ro);
@@ -72,9 +74,10 @@ MatchConfigs matchConfigs(const ConfigSchema& schema, const MatchOptions& o) {
   config.applyOverride("network.gamecontroller_port=" + std::to_string(o.gameControllerPort));
   config.applyOverride("network.return_port=" + std::to_string(o.returnPort));
   config.applyOverride("network.team_port_base=" + std::to_string(o.teamPortBase));
-  MatchConfigs configs{config, config, config};
+  MatchConfigs configs{config, config, config, config};
   configs.red.applyOverride("behavior.engine=" + o.redStrategy);
   configs.blue.applyOverride("behavior.engine=" + o.blueStrategy);
+  configs.stationaryKeeper.applyOverride("behavior.engine=builtin");
   return configs;
 }
 
@@ -97,8 +100,11 @@ Match::Match(const FieldModel& f, const Config& config, const MatchOptions& o)
 
 void addPlayers(Match& match, const MatchConfigs& configs, const MatchOptions& o) {
   for (sim::Uniform team : {sim::Uniform::Red, sim::Uniform::Blue}) {
-    const Config& teamConfig = team == sim::Uniform::Red ? configs.red : configs.blue;
+    const bool red = team == sim::Uniform::Red;
+    const std::string& behaviors = red ? o.redBehaviors : o.blueBehaviors;
     for (int p = 1; p <= o.players; ++p) {
+      const bool stationary = p == 1 && (red ? o.redStationaryKeeper : o.blueStationaryKeeper);
+      const Config& teamConfig = stationary ? configs.stationaryKeeper : red ? configs.red : configs.blue;
       double x = 0, y = 0, theta = 0;
       sim::Referee::kickoffPose(match.referee.kickoffPlan(), team, p, team == sim::Uniform::Red, x, y, theta);
       const int index = match.world.addRobot(team, p, x, y, theta);
@@ -110,7 +116,7 @@ void addPlayers(Match& match, const MatchConfigs& configs, const MatchOptions& o
         match.bridge.attach(index, *player.backend);
       } else {
         match.network.addInProcess(b.team, player.backend.get());
-        player.runtime = inProcessFirmware(teamConfig, *player.backend, b, index, o);
+        player.runtime = inProcessFirmware(teamConfig, *player.backend, b, index, o, behaviors);
       }
       match.players.push_back(std::move(player));
     }

@@ -18,12 +18,14 @@
 
 namespace trot::tools {
 
-// The config every robot starts from, and each team's copy with its behaviour engine
-// (--red-strategy / --blue-strategy).
+// The config every robot starts from, each team's copy with its behaviour engine
+// (--red-strategy / --blue-strategy), and a stationary goalkeeper's (the built-in behaviour that
+// stands and scans).
 struct MatchConfigs {
   Config base;
   Config red;
   Config blue;
+  Config stationaryKeeper;
 };
 MatchConfigs matchConfigs(const ConfigSchema& schema, const MatchOptions& o);
 
