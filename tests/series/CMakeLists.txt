@@ -37,3 +37,10 @@ set_tests_properties(series.slurm_cluster_start PROPERTIES FIXTURES_SETUP trot_s
 set_tests_properties(series.slurm_cluster_stop PROPERTIES FIXTURES_CLEANUP trot_slurm LABELS slurm TIMEOUT 60)
 gtest_discover_tests(trot_tests_series_slurm DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slurm FIXTURES_REQUIRED trot_slurm
                      ENVIRONMENT SLURM_CONF=${TROT_SLURM_DIR}/slurm.conf TIMEOUT 300)
+
+# `trot series` through the cluster and on the process pool: identical series.json.
+add_test(NAME series.trot_series_engines_identical
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/series_engines_test.sh $<TARGET_FILE:trot>
+                 ${CMAKE_CURRENT_BINARY_DIR}/trot-series-engines)
+set_tests_properties(series.trot_series_engines_identical PROPERTIES LABELS slurm FIXTURES_REQUIRED trot_slurm
+                     ENVIRONMENT SLURM_CONF=${TROT_SLURM_DIR}/slurm.conf TIMEOUT 900)
