@@ -44,3 +44,9 @@ add_test(NAME series.trot_series_engines_identical
                  ${CMAKE_CURRENT_BINARY_DIR}/trot-series-engines)
 set_tests_properties(series.trot_series_engines_identical PROPERTIES LABELS slurm FIXTURES_REQUIRED trot_slurm
                      ENVIRONMENT SLURM_CONF=${TROT_SLURM_DIR}/slurm.conf TIMEOUT 900)
+
+# The papers' experiments (trot experiment positioning, trot experiment strategies), small.
+add_test(NAME series.experiments_small
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments_test.sh $<TARGET_FILE:trot>
+                 ${CMAKE_CURRENT_BINARY_DIR}/trot-experiments)
+set_tests_properties(series.experiments_small PROPERTIES LABELS "unit" TIMEOUT 600)

@@ -58,7 +58,7 @@ TEST(SeriesSummary, MatchesFromEachTeamsSideAndTheirMeansAndDeviations) {
   EXPECT_DOUBLE_EQ(s["aggregates"]["A"]["goals"]["mean"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(s["aggregates"]["A"]["goals"]["sd"].get<double>(), 1.0);
   EXPECT_EQ(s["aggregates"]["A"]["goals"]["n"], 3);
-  // Margins 2, 0, 1: mean 1, sd 1.
+  // The margins 2, 0, 1: mean 1, sd 1.
   EXPECT_DOUBLE_EQ(s["margin"]["mean"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(s["margin"]["sd"].get<double>(), 1.0);
   // Penalties and ball-outs as totals; null metrics have no values.
