@@ -64,19 +64,19 @@ std::unique_ptr<series::Engine> makeEngine(const EngineChoice& c, const fs::path
 SeriesPlan planSeries(evaluation::SeriesSetup setup, const fs::path& out, int threads) {
   SeriesPlan plan;
   plan.out = fs::absolute(out).lexically_normal();
-  const evaluation::Team a = evaluation::parseTeam(setup.teamA), b = evaluation::parseTeam(setup.teamB);
+  evaluation::Team a = evaluation::parseTeam(setup.teamA), b = evaluation::parseTeam(setup.teamB);
   setup.revisionA = revisionOf(a);
   setup.revisionB = revisionOf(b);
-  fs::create_directories(plan.out / "teams");
+  // A revision is extracted once, into OUT/teams, and plays as that folder in every match.
   const fs::path teams = plan.out / "teams";
+  fs::create_directories(teams);
+  const std::string aGiven = a.behaviors, bGiven = b.behaviors;
+  a.behaviors = evaluation::behaviorsFolder(aGiven, teams);
+  b.behaviors = bGiven == aGiven ? a.behaviors : evaluation::behaviorsFolder(bGiven, teams);
   const std::vector<std::string> aRed = evaluation::matchArguments(a, "red", teams);
   const std::vector<std::string> bBlue = evaluation::matchArguments(b, "blue", teams);
-  // The other colours only when they are played: a revision is extracted once per team and colour.
-  std::vector<std::string> aBlue, bRed;
-  if (setup.alternateColours && setup.matches > 1) {
-    aBlue = evaluation::matchArguments(a, "blue", teams);
-    bRed = evaluation::matchArguments(b, "red", teams);
-  }
+  const std::vector<std::string> aBlue = evaluation::matchArguments(a, "blue", teams);
+  const std::vector<std::string> bRed = evaluation::matchArguments(b, "red", teams);
   const std::string self = selfPath();
   for (int i = 0; i < setup.matches; ++i) {
     const fs::path dir = plan.out / "matches" / matchFolder(i);
