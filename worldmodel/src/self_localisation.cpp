@@ -67,11 +67,25 @@ float SelfLocalisation::lineDistance(Vec2 p) const {
   return weighting::lineMapDistance({lineMap_.data(), mapWidth_, mapHeight_, mapMinX_, mapMinY_, mapCell_}, p.x, p.y);
 }
 
+Pose2 SelfLocalisation::uniformPose() {
+  return {rng_.uniformf(-field_.halfLength(), field_.halfLength()),
+          rng_.uniformf(-field_.halfWidth(), field_.halfWidth()), rng_.uniformf(-kPi, kPi)};
+}
+
+Pose2 SelfLocalisation::poseNear(const Pose2& centre, float spreadMm, float spreadRad) {
+  return {centre.x + spreadMm * detail::quickNormal(rng_), centre.y + spreadMm * detail::quickNormal(rng_),
+          wrapAngle(centre.theta + spreadRad * detail::quickNormal(rng_))};
+}
+
+void SelfLocalisation::clampToCarpet(Pose2& pose) const {
+  pose.x = std::clamp(pose.x, -field_.halfLength() - field_.fringeEnd, field_.halfLength() + field_.fringeEnd);
+  pose.y = std::clamp(pose.y, -field_.halfWidth() - field_.fringeSide, field_.halfWidth() + field_.fringeSide);
+}
+
 void SelfLocalisation::resetUniform() {
   trigValid_ = false;
   for (auto& p : particles_) {
-    p.pose = {rng_.uniformf(-field_.halfLength(), field_.halfLength()),
-              rng_.uniformf(-field_.halfWidth(), field_.halfWidth()), rng_.uniformf(-kPi, kPi)};
+    p.pose = uniformPose();
     p.weight = 1.0F / static_cast<float>(particles_.size());
   }
   wSlow_ = wFast_ = 0.0F;
@@ -100,8 +114,7 @@ void SelfLocalisation::resetToPlacements(const Pose2* poses, int count, float sp
   const std::size_t n = particles_.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Pose2& q = poses[i * static_cast<std::size_t>(count) / n];
-    particles_[i].pose = {q.x + spreadMm * detail::quickNormal(rng_), q.y + spreadMm * detail::quickNormal(rng_),
-                          wrapAngle(q.theta + spreadRad * detail::quickNormal(rng_))};
+    particles_[i].pose = poseNear(q, spreadMm, spreadRad);
     particles_[i].weight = 1.0F / static_cast<float>(n);
   }
   // What was remembered and averaged belongs to the place the robot was taken from.
@@ -120,15 +133,13 @@ void SelfLocalisation::seedAround(const Pose2& pose, float share, float spreadMm
   if (!finitePose(pose)) return;
   trigValid_ = false;
   const std::size_t n = particles_.size();
-  const auto seeded = std::min(n, static_cast<std::size_t>(std::clamp(share, 0.0F, 1.0F) * static_cast<float>(n) + 0.5F));
+  const auto seeded =
+      std::min(n, static_cast<std::size_t>(std::clamp(share, 0.0F, 1.0F) * static_cast<float>(n) + 0.5F));
   const std::size_t kept = n - seeded;
   // An even stride through the set keeps a fair sample of it (after resampling its order is the
   // order of the sources, not random).
   for (std::size_t i = 0; i < kept; ++i) scratch_[i] = {particles_[i * n / kept].pose, 1.0F};
-  for (std::size_t i = kept; i < n; ++i)
-    scratch_[i] = {{pose.x + spreadMm * detail::quickNormal(rng_), pose.y + spreadMm * detail::quickNormal(rng_),
-                    wrapAngle(pose.theta + spreadRad * detail::quickNormal(rng_))},
-                   1.0F};
+  for (std::size_t i = kept; i < n; ++i) scratch_[i] = {poseNear(pose, spreadMm, spreadRad), 1.0F};
   particles_.swap(scratch_);
   for (auto& p : particles_) p.weight = 1.0F / static_cast<float>(n);
   for (auto& r : recent_) r.key = -1;
@@ -147,10 +158,13 @@ void SelfLocalisation::predict(const Pose2& d) {
   }
   const float travelled = std::hypot(d.x, d.y);
   const float turned = std::fabs(d.theta);
-  const float transBase = contact_ ? std::max(params_.transNoiseBase, params_.contactTransNoiseBase) : params_.transNoiseBase;
-  const float transGain = contact_ ? std::max(params_.transNoisePerMm, params_.contactTransNoisePerMm) : params_.transNoisePerMm;
+  const float transBase =
+      contact_ ? std::max(params_.transNoiseBase, params_.contactTransNoiseBase) : params_.transNoiseBase;
+  const float transGain =
+      contact_ ? std::max(params_.transNoisePerMm, params_.contactTransNoisePerMm) : params_.transNoisePerMm;
   const float rotBase = contact_ ? std::max(params_.rotNoiseBase, params_.contactRotNoiseBase) : params_.rotNoiseBase;
-  const float rotGain = contact_ ? std::max(params_.rotNoisePerRad, params_.contactRotNoisePerRad) : params_.rotNoisePerRad;
+  const float rotGain =
+      contact_ ? std::max(params_.rotNoisePerRad, params_.contactRotNoisePerRad) : params_.rotNoisePerRad;
   const float sigmaT = transBase + transGain * travelled + params_.transNoisePerRad * turned;
   const float sigmaR = rotBase + rotGain * turned + params_.rotNoisePerMm * travelled;
   const float limitX = field_.halfLength() + field_.fringeEnd;
@@ -289,8 +303,7 @@ Pose2 SelfLocalisation::poseFromObservation(const Observation& o) {
   }
   pose.theta =
       wrapAngle(std::atan2(o.target.y - pose.y, o.target.x - pose.x) - o.bearing + rng_.normalf(0.0F, o.bearingSigma));
-  pose.x = std::clamp(pose.x, -field_.halfLength() - field_.fringeEnd, field_.halfLength() + field_.fringeEnd);
-  pose.y = std::clamp(pose.y, -field_.halfWidth() - field_.fringeSide, field_.halfWidth() + field_.fringeSide);
+  clampToCarpet(pose);
   return pose;
 }
 
@@ -310,8 +323,7 @@ Pose2 SelfLocalisation::poseFromObservationNear(const Observation& o, const Pose
     pose.x = near.x + spread * detail::quickNormal(rng_);
     pose.y = near.y + spread * detail::quickNormal(rng_);
   }
-  pose.x = std::clamp(pose.x, -field_.halfLength() - field_.fringeEnd, field_.halfLength() + field_.fringeEnd);
-  pose.y = std::clamp(pose.y, -field_.halfWidth() - field_.fringeSide, field_.halfWidth() + field_.fringeSide);
+  clampToCarpet(pose);
   pose.theta = wrapAngle(detail::fastAtan2(o.target.y - pose.y, o.target.x - pose.x) - o.bearing +
                          o.bearingSigma * detail::quickNormal(rng_));
   return pose;
@@ -350,8 +362,8 @@ void SelfLocalisation::computePairPoses() {
       if (std::hypot(ta.x - tb.x, ta.y - tb.y) < 300.0F) continue;
       ++solves;
       std::array<Pose2, 2> candidates{};
-      const int n = posesFromTwoLandmarks(ta, a.observation.bearing, a.observation.distance, tb,
-                                          b.observation.bearing, candidates.data(), 2);
+      const int n = posesFromTwoLandmarks(ta, a.observation.bearing, a.observation.distance, tb, b.observation.bearing,
+                                          candidates.data(), 2);
       for (int i = 0; i < n; ++i) {
         const Pose2 c = candidates[static_cast<std::size_t>(i)];
         if (std::fabs(c.x) > limitX || std::fabs(c.y) > limitY) continue;
@@ -413,17 +425,16 @@ Pose2 SelfLocalisation::poseFromBall() {
   Pose2 pose{o.target.x - d * std::cos(phi) + ballFieldSigma_ * detail::quickNormal(rng_),
              o.target.y - d * std::sin(phi) + ballFieldSigma_ * detail::quickNormal(rng_),
              wrapAngle(phi - o.bearing + params_.bearingSigma * detail::quickNormal(rng_))};
-  pose.x = std::clamp(pose.x, -field_.halfLength() - field_.fringeEnd, field_.halfLength() + field_.fringeEnd);
-  pose.y = std::clamp(pose.y, -field_.halfWidth() - field_.fringeSide, field_.halfWidth() + field_.fringeSide);
+  clampToCarpet(pose);
   return pose;
 }
 
 void SelfLocalisation::setBallReference(Vec2 fieldBall, float fieldSigmaMm, float bearing, float distanceMm,
                                         float distanceSigmaMm) {
   ballReferenceSet_ = false;
-  if (!std::isfinite(fieldBall.x) || !std::isfinite(fieldBall.y) || !std::isfinite(bearing) || std::fabs(bearing) > kPi ||
-      !std::isfinite(distanceMm) || !(distanceMm > 0.0F) || distanceMm > params_.maxDistanceMm ||
-      !std::isfinite(fieldSigmaMm) || !(fieldSigmaMm > 0.0F))
+  if (!std::isfinite(fieldBall.x) || !std::isfinite(fieldBall.y) || !std::isfinite(bearing) ||
+      std::fabs(bearing) > kPi || !std::isfinite(distanceMm) || !(distanceMm > 0.0F) ||
+      distanceMm > params_.maxDistanceMm || !std::isfinite(fieldSigmaMm) || !(fieldSigmaMm > 0.0F))
     return;
   const float given = std::isfinite(distanceSigmaMm) ? std::max(0.0F, distanceSigmaMm) : 0.0F;
   const float seen = std::max({given, params_.distanceSigmaFraction * distanceMm, 20.0F});
@@ -445,225 +456,6 @@ void SelfLocalisation::setBallReference(Vec2 fieldBall, float fieldSigmaMm, floa
 void SelfLocalisation::noteTrust() {
   goodUpdates_ = estimate_.confidence >= params_.trustedConfidence ? std::min(goodUpdates_ + 1, 1 << 20) : 0;
   lostUpdates_ = goodUpdates_ > params_.trustUpdates ? 0 : std::min(lostUpdates_ + 1, 1 << 20);
-}
-
-void SelfLocalisation::update(const LandmarkPercepts& landmarks, const LinePointPercepts& linePoints) {
-  observations_.clear();
-  for (auto& r : recent_)
-    if (r.key >= 0 && ++r.age > params_.pairMemory) r.key = -1;
-  int bad = 0;
-  int total = 0;
-  const std::uint32_t postPairs = goalsWithPostPair(landmarks);
-  for (const Landmark& l : landmarks.landmarks) {
-    ++total;
-    Observation o;
-    if (toObservation(l, postPairs, o)) {
-      observations_.push_back(o);
-      remember(l, o);
-    } else {
-      ++bad;
-    }
-  }
-  // The landmarks are the reset's sources; the ball set against the team's ball (setBallReference)
-  // is weighed with them, and drawn from only with ballResetShare > 0 (below).
-  const std::size_t landmarkCount = observations_.size();
-  if (ballReferenceSet_ && observations_.size() < LandmarkPercepts{}.landmarks.capacity())
-    observations_.push_back(ballReference_);
-  ballReferenceSet_ = false;
-  // Line points: a spread of at most maxLinePoints valid ones.
-  const std::size_t lineCount = linePoints.points.size();
-  // Points beyond linePointMaxRange are not bad, only too uncertain to use: skip them first,
-  // then take a spread of at most maxLinePoints of the rest.
-  std::array<Vec2, 48> near{};
-  std::size_t nearCount = 0;
-  for (std::size_t i = 0; i < lineCount; ++i) {
-    const Vec2 p = linePoints.points[i];
-    const float range = std::sqrt(p.x * p.x + p.y * p.y);
-    if (!std::isfinite(range) || range > params_.maxDistanceMm) {
-      ++total;
-      ++bad;
-      continue;
-    }
-    if (range <= params_.linePointMaxRange) near[nearCount++] = p;
-  }
-  const std::size_t lineStride =
-      std::max<std::size_t>(1, (nearCount + static_cast<std::size_t>(std::max(1, params_.maxLinePoints)) - 1) /
-                                   static_cast<std::size_t>(std::max(1, params_.maxLinePoints)));
-  std::array<Vec2, 48> lines{};
-  std::array<float, 48> lineScales{};
-  int usedLines = 0;
-  for (std::size_t i = 0; i < nearCount; i += lineStride) {
-    const Vec2 p = near[i];
-    ++total;
-    const float sigma = params_.linePointSigma + params_.linePointSigmaPerMm * std::sqrt(p.x * p.x + p.y * p.y);
-    lineScales[static_cast<std::size_t>(usedLines)] = 0.5F / (sigma * sigma);
-    lines[static_cast<std::size_t>(usedLines++)] = p;
-  }
-  rejected_ += static_cast<std::uint64_t>(bad);
-  const float badFraction = total > 0 ? static_cast<float>(bad) / static_cast<float>(total) : 0.0F;
-  const int count = static_cast<int>(observations_.size()) + usedLines;
-  if (count == 0) {
-    // Nothing to weigh by: the belief only spreads with the motion; confidence fades slowly.
-    smoothedFit_ *= badFraction > 0.0F ? 0.9F : 0.99F;
-    computeEstimate(smoothedFit_, badFraction, false);
-    noteTrust();
-    return;
-  }
-
-  const float lineExponent =
-      usedLines > 0 ? std::min(1.0F, params_.linePointsWorth / static_cast<float>(usedLines)) : 1.0F;
-  const float exponent =
-      1.0F / (static_cast<float>(observations_.size()) + lineExponent * static_cast<float>(usedLines));
-  const weighting::Mixture mixture{params_.outlierFloor, 1.0F - params_.outlierFloor};
-  const std::size_t size = particles_.size();
-  // The particles as separate arrays, for the weighting loops (four or more particles per
-  // instruction). Each particle's weight is the product of its observations' factors.
-  for (std::size_t pi = 0; pi < size; ++pi) {
-    const Pose2& pose = particles_[pi].pose;
-    cos_[pi] = std::cos(pose.theta);  // also for the next predict (resampling carries them)
-    sin_[pi] = std::sin(pose.theta);
-    laneX_[pi] = pose.x;
-    laneY_[pi] = pose.y;
-    weights_[pi] = 1.0;
-  }
-  const weighting::ParticleLanes lanes{laneX_.data(), laneY_.data(), cos_.data(), sin_.data(), size};
-  for (const Observation& o : observations_) {
-    weighting::LandmarkTerm term;
-    term.targetX = o.target.x;
-    term.targetY = o.target.y;
-    term.cosBearing = std::cos(o.bearing);
-    term.sinBearing = std::sin(o.bearing);
-    term.bearingVariance = o.bearingSigma * o.bearingSigma;
-    term.widthSigma = params_.goalWidthSigma * o.halfWidth;
-    term.minDistance = std::max(1.0F, 2.0F * o.halfWidth);
-    term.distance = o.distance;
-    term.distanceScale = o.distance > 0.0F ? 0.5F / (o.distanceSigma * o.distanceSigma) : 0.0F;
-    term.distanceSlack = o.distanceSlack;
-    weighting::weighLandmark(lanes, term, mixture, weights_.data());
-  }
-  if (usedLines > 0) {
-    // At most 10 factors >= the floor each: no underflow in float.
-    std::fill(lineWeights_.begin(), lineWeights_.end(), 1.0F);
-    const weighting::LineMapView map{lineMap_.data(), mapWidth_, mapHeight_, mapMinX_, mapMinY_, mapCell_};
-    for (int i = 0; i < usedLines; ++i) {
-      const Vec2 p = lines[static_cast<std::size_t>(i)];
-      weighting::weighLinePoint(lanes, p.x, p.y, lineScales[static_cast<std::size_t>(i)], mixture, map,
-                                lineWeights_.data());
-    }
-    weighting::applyLineWeights(lineWeights_.data(), lineExponent, size, weights_.data());
-  }
-  if (halfSign_ != 0.0F)
-    for (std::size_t pi = 0; pi < size; ++pi)
-      if (particles_[pi].pose.x * halfSign_ < -halfMargin_) weights_[pi] *= static_cast<double>(mixture.floor);
-  double sum = 0.0;
-  for (std::size_t pi = 0; pi < size; ++pi) {
-    particles_[pi].weight = static_cast<float>(weights_[pi]);
-    sum += weights_[pi];
-  }
-  const double perObservation = weighting::sumOfPowers(weights_.data(), exponent, size);
-  const auto n = static_cast<double>(particles_.size());
-  const auto fit = static_cast<float>(perObservation / n);
-  ++updates_;
-  fitSum_ += static_cast<double>(fit);
-  if (!(sum > 0.0) || !std::isfinite(sum)) {
-    for (auto& particle : particles_) particle.weight = 1.0F;
-    sum = n;
-  }
-  for (auto& particle : particles_) particle.weight = static_cast<float>(particle.weight / sum);
-
-  // Augmented MCL: when the short-term fit drops well below the long-term one, the robot has
-  // probably been moved, and part of the set is drawn from the observations instead.
-  wSlow_ = wSlow_ == 0.0F ? fit : wSlow_ + params_.alphaSlow * (fit - wSlow_);
-  wFast_ = wFast_ == 0.0F ? fit : wFast_ + params_.alphaFast * (fit - wFast_);
-  float resetFraction = wSlow_ > 0.0F ? std::clamp(1.0F - wFast_ / (std::max(1e-3F, params_.resetRatio) * wSlow_), 0.0F,
-                                                   params_.maxResetFraction)
-                                      : 0.0F;
-  // The ratio alone misses a collapse that was there from the start (uniform prior, or a long
-  // time lost): a poor absolute fit resets too.
-  // Averaged over a few updates: one frame with a false line point or a goal seen in part halves
-  // the fit of a right estimate, and a reset then only scatters particles to where that frame's
-  // few observations fit too.
-  resetFit_ = resetFit_ < 0.0F ? fit : resetFit_ + std::clamp(params_.resetFitSmoothing, 0.0F, 1.0F) * (fit - resetFit_);
-  if (params_.resetFitThreshold > 0.0F && resetFit_ < params_.resetFitThreshold)
-    resetFraction =
-        std::max(resetFraction, params_.maxResetFraction * (1.0F - resetFit_ / params_.resetFitThreshold));
-  smoothedFit_ += 0.2F * (fit - smoothedFit_);
-  computeEstimate(smoothedFit_, badFraction);
-  noteTrust();
-  // A recently trusted estimate is off by a push at most: its resets stay near it (see
-  // LocalisationParams::globalResetDelay).
-  const bool localOnly = params_.globalResetDelay > 0 && estimateValid_ && lostUpdates_ < params_.globalResetDelay;
-
-  // Landmark pairs: when resetting, and every pairEvery updates to catch a wrong cluster that
-  // fits this frame's few observations well.
-  if (landmarkCount > 0 && params_.pairMemory > 0 &&
-      (resetFraction > 0.0F ||
-       (params_.pairInject > 0.0F && updates_ % static_cast<std::uint64_t>(std::max(1, params_.pairEvery)) == 0))) {
-    computePairPoses();
-    if (localOnly && params_.delayPairResets) keepPairPosesNear(estimate_.pose, 2.0F * params_.localResetMm);
-    bool agrees = pairCount_ == 0;
-    for (int i = 0; i < pairCount_ && !agrees; ++i) {
-      const Pose2& q = pairPoses_[static_cast<std::size_t>(i)];
-      agrees = std::hypot(q.x - estimate_.pose.x, q.y - estimate_.pose.y) <= params_.pairAgreeMm &&
-               std::fabs(wrapAngle(q.theta - estimate_.pose.theta)) <= params_.pairAgreeRad;
-    }
-    if (!agrees) resetFraction = std::max(resetFraction, std::min(params_.pairInject, params_.maxResetFraction));
-  } else {
-    pairCount_ = 0;
-  }
-
-  // Low-variance resampling into the scratch set, with the reset share drawn from observations.
-  // Line points alone never reset: the field is full of lines, and poses drawn uniformly that
-  // happen to fit one frame's points would only scatter the set.
-  // The team's ball (setBallReference) is a source too when ballResetShare > 0: its poses lie within
-  // the seen distance of a ball the team places, so they do not scatter the set.
-  const bool ballSource = observations_.size() > landmarkCount && params_.ballResetShare > 0.0F;
-  const auto resets = landmarkCount == 0 && !ballSource
-                          ? std::size_t{0}
-                          : static_cast<std::size_t>(resetFraction * static_cast<float>(size) + 0.5F);
-  const std::size_t kept = size - resets;
-  const double step = 1.0 / static_cast<double>(std::max<std::size_t>(1, kept));
-  double target = rng_.uniform() * step;
-  double cumulative = particles_[0].weight;
-  std::size_t source = 0;
-  for (std::size_t i = 0; i < kept; ++i) {
-    while (target > cumulative && source + 1 < size) cumulative += particles_[++source].weight;
-    scratch_[i] = {particles_[source].pose, 1.0F};
-    scratchCos_[i] = cos_[source];
-    scratchSin_[i] = sin_[source];
-    target += step;
-  }
-  for (std::size_t i = kept; i < size; ++i) {
-    if (pairCount_ > 0 && rng_.uniform() < static_cast<double>(params_.pairShare)) {
-      const Pose2& q = pairPoses_[rng_.below(static_cast<std::size_t>(pairCount_))];
-      scratch_[i] = {{q.x + params_.pairSpreadMm * detail::quickNormal(rng_),
-                      q.y + params_.pairSpreadMm * detail::quickNormal(rng_),
-                      wrapAngle(q.theta + params_.pairSpreadRad * detail::quickNormal(rng_))},
-                     1.0F};
-    } else if (ballSource &&
-               (landmarkCount == 0 || rng_.uniform() < static_cast<double>(params_.ballResetShare))) {
-      scratch_[i] = {poseFromBall(), 1.0F};
-    } else if (landmarkCount > 0) {
-      const Observation& o = observations_[rng_.below(landmarkCount)];
-      const bool local = localOnly || (estimateValid_ && params_.localResetShare > 0.0F &&
-                                       rng_.uniform() < static_cast<double>(params_.localResetShare));
-      scratch_[i] = {local ? poseFromObservationNear(o, estimate_.pose) : poseFromObservation(o), 1.0F};
-    }
-    else
-      scratch_[i] = {{rng_.uniformf(-field_.halfLength(), field_.halfLength()),
-                      rng_.uniformf(-field_.halfWidth(), field_.halfWidth()), rng_.uniformf(-kPi, kPi)},
-                     1.0F};
-  }
-  for (std::size_t i = kept; i < size; ++i) {
-    scratchCos_[i] = std::cos(scratch_[i].pose.theta);
-    scratchSin_[i] = std::sin(scratch_[i].pose.theta);
-  }
-  resetCount_ += resets;
-  particles_.swap(scratch_);
-  cos_.swap(scratchCos_);
-  sin_.swap(scratchSin_);
-  trigValid_ = true;
-  for (auto& particle : particles_) particle.weight = 1.0F / static_cast<float>(size);
 }
 
 // The estimate is the weighted mean of the cluster around the best particle, not of the whole

@@ -200,6 +200,25 @@ class SelfLocalisation {
   Pose2 poseFromObservation(const Observation& observation);
   Pose2 poseFromObservationNear(const Observation& observation, const Pose2& near);
   Pose2 poseFromBall();
+  Pose2 uniformPose();  // anywhere on the field, any heading
+  Pose2 poseNear(const Pose2& centre, float spreadMm, float spreadRad);
+  void clampToCarpet(Pose2& pose) const;
+  // update()'s steps (self_localisation_update.cpp).
+  struct Tally;
+  struct LinePoints;
+  std::size_t collectObservations(const LandmarkPercepts& landmarks, Tally& tally);
+  void selectLinePoints(const LinePointPercepts& linePoints, Tally& tally, LinePoints& out) const;
+  float weigh(const LinePoints& lines);
+  void loadLanes();
+  void weighLandmarks();
+  void weighLinePoints(const LinePoints& lines, float exponent);
+  void weighHalfConstraint();
+  float normaliseWeights(float exponent);
+  float resetShare(float fit);
+  float checkPairPoses(std::size_t landmarkCount, bool localOnly, float resetFraction);
+  void resample(std::size_t landmarkCount, float resetFraction, bool localOnly);
+  void keepByWeight(std::size_t kept);
+  Pose2 resetPose(std::size_t landmarkCount, bool ballSource, bool localOnly);
   void computeEstimate(float fit, float badFraction, bool aroundBest = true);
   void buildLineMap();
 
