@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <span>
 
-#include "goal_outline.hpp"
+#include "recognition_frame.hpp"
 
 namespace trot::vision {
 
@@ -49,54 +48,6 @@ int skyLineRow(const CameraModel& camera, const RecognitionParameters& parameter
   if (!std::isfinite(row) || row <= 0.0F) return 0;
   return row >= static_cast<float>(height) ? height : static_cast<int>(row);
 }
-
-namespace {
-struct GoalModelSide {
-  int from;
-  int to;
-  ObjectKind kind;
-};
-}  // namespace
-
-struct Recognizer::Frame {
-  const Segmenter& segments;
-  const std::uint8_t* yuyv;
-  const ColorTable& table;
-  const CameraModel& camera;
-  int width;
-  int height;
-  float scale;  // image width over the reference width
-  float scale2;
-
-  ColorMask at(int x, int y) const {
-    if (x < 0 || y < 0 || x >= width || y >= height) return 0;
-    const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
-    const std::uint8_t* p = yuyv + (row + static_cast<std::size_t>(x)) * 2;
-    const std::uint8_t* pair = yuyv + (row + static_cast<std::size_t>(x & ~1)) * 2;
-    return table.lookup(p[0], pair[1], pair[3]);
-  }
-  // Whether `color` occurs on column x between rows from and to (inclusive, either order).
-  bool vertical(int x, int from, int to, SymbolicColor color) const {
-    const int step = to >= from ? 1 : -1;
-    from = std::clamp(from, 0, height - 1);
-    to = std::clamp(to, 0, height - 1);
-    if (x < 0 || x >= width) return false;
-    for (int y = from;; y += step) {
-      if (hasColor(at(x, y), color)) return true;
-      if (y == to) return false;
-    }
-  }
-  bool horizontal(int y, int from, int to, SymbolicColor color) const {
-    const int step = to >= from ? 1 : -1;
-    from = std::clamp(from, 0, width - 1);
-    to = std::clamp(to, 0, width - 1);
-    if (y < 0 || y >= height) return false;
-    for (int x = from;; x += step) {
-      if (hasColor(at(x, y), color)) return true;
-      if (x == to) return false;
-    }
-  }
-};
 
 Recognizer::Recognizer(const RecognitionParameters& parameters, std::size_t maxBlobs)
     : parameters_(parameters), usedBlob_(maxBlobs, 0), bottomOnBorder_(640, 0), bottomRow_(640, -1) {}
@@ -286,12 +237,7 @@ void Recognizer::findBall(const Frame& f, VisionResult& out) {
     ball.distanceSigmaMm = distance * (threePoint ? 2.0F : 1.0F) / std::max(diameterPx, 1.0F) + 0.02F * distance;
     DetectedObject* o = out.objects.emplace();
     if (o != nullptr) {
-      o->kind = ObjectKind::Ball;
-      o->colors = {SymbolicColor::Orange, SymbolicColor::None};
-      o->x = b.x0;
-      o->y = b.y0;
-      o->w = b.width();
-      o->h = b.height();
+      *o = blobObject(ObjectKind::Ball, SymbolicColor::Orange, SymbolicColor::None, b);
       o->bearing = ball.bearing;
       o->distanceMm = ball.distanceMm;
       o->distanceSigmaMm = ball.distanceSigmaMm;
@@ -420,15 +366,7 @@ void Recognizer::findBeacons(const Frame& f, VisionResult& out) {
     usedBlob_[static_cast<std::size_t>(found[i].bottom)] = 1;
     const DetectedObject& o = found[i].object;
     out.objects.push_back(o);
-    Landmark l;
-    l.type = LandmarkType::Beacon;
-    l.id = o.id;
-    l.bearing = o.bearing;
-    l.distanceMm = o.distanceMm;
-    l.bearingSigma = 1.0F / f.camera.fx() * 2.0F;
-    l.distanceSigmaMm = o.distanceSigmaMm;
-    l.confidence = o.confidence;
-    out.landmarks.landmarks.push_back(l);
+    out.landmarks.landmarks.push_back(landmarkOf(o, LandmarkType::Beacon, 1.0F / f.camera.fx() * 2.0F));
   }
 }
 
@@ -455,14 +393,8 @@ void Recognizer::findGoals(const Frame& f, VisionResult& out) {
       if (!greenBelow || greenAbove) continue;
       const float cx = g.cx;
       Vec2 foot;
-      DetectedObject o;
-      o.kind = ObjectKind::Goal;
+      DetectedObject o = blobObject(ObjectKind::Goal, color, SymbolicColor::None, g);
       o.id = static_cast<std::uint8_t>(gi);
-      o.colors = {color, SymbolicColor::None};
-      o.x = g.x0;
-      o.y = g.y0;
-      o.w = g.width();
-      o.h = g.height();
       if (f.camera.intersectPlane(cx, static_cast<float>(g.y1) + 0.5F, 0.0F, foot)) {
         o.distanceMm = std::hypot(foot.x, foot.y);
         o.bearing = std::atan2(foot.y, foot.x);
@@ -479,262 +411,11 @@ void Recognizer::findGoals(const Frame& f, VisionResult& out) {
       o.confidence = g.touchesTop || g.touchesLeft || g.touchesRight ? 0.6F : 0.8F;
       o.centerPx = {g.cx, g.cy};
       out.objects.push_back(o);
-      Landmark l;
-      l.type = LandmarkType::GoalCenter;
-      l.id = o.id;
-      l.bearing = o.bearing;
-      l.distanceMm = o.distanceMm;
-      l.bearingSigma = static_cast<float>(g.width()) / f.camera.fx() / 2.0F;
-      l.distanceSigmaMm = o.distanceSigmaMm;
-      l.confidence = o.confidence;
-      out.landmarks.landmarks.push_back(l);
+      out.landmarks.landmarks.push_back(
+          landmarkOf(o, LandmarkType::GoalCenter, static_cast<float>(g.width()) / f.camera.fx() / 2.0F));
       findGoalPosts(f, gi, index, g, out);
       break;
     }
-  }
-}
-
-void Recognizer::findGoalPosts(const Frame& f, std::size_t goal, std::int32_t blobIndex, const Blob& g,
-                               VisionResult& out) {
-  const RecognitionParameters& p = parameters_;
-  if (g.width() < 3) return;
-  // The outline is taken in the image turned by the camera's roll (head panned while the neck is
-  // tilted), in which the horizon is level and a post's vertical edge upright: per column u, the
-  // lowest row v of the blob. Unrolled, u and v are the image's column and row (plus offsets).
-  const float horizonLeft = f.camera.horizonRow(0.0F);
-  const float horizonRight = f.camera.horizonRow(static_cast<float>(f.width - 1));
-  const float roll = std::isfinite(horizonLeft) && std::isfinite(horizonRight)
-                         ? std::atan2(horizonRight - horizonLeft, static_cast<float>(f.width - 1))
-                         : 0.0F;
-  const float cosRoll = std::cos(roll);
-  const float sinRoll = std::sin(roll);
-  const auto turnedU = [&](float x, float y) { return x * cosRoll + y * sinRoll; };
-  const auto turnedV = [&](float x, float y) { return y * cosRoll - x * sinRoll; };
-  float uLow = 1e9F, uHigh = -1e9F, vLow = 1e9F;
-  for (const float x : {static_cast<float>(g.x0), static_cast<float>(g.x1)})
-    for (const float y : {static_cast<float>(g.y0), static_cast<float>(g.y1)}) {
-      uLow = std::min(uLow, turnedU(x, y));
-      uHigh = std::max(uHigh, turnedU(x, y));
-      vLow = std::min(vLow, turnedV(x, y));
-    }
-  const float uBase = std::floor(uLow);
-  const float vBase = std::floor(vLow);
-  const float uSpan = std::ceil(uHigh) - uBase;
-  if (!(uSpan >= 2.0F) || uSpan >= static_cast<float>(bottomRow_.size())) return;
-  const int columns = static_cast<int>(uSpan) + 1;
-  std::fill(bottomRow_.begin(), bottomRow_.begin() + columns, -1);
-  std::fill(bottomOnBorder_.begin(), bottomOnBorder_.begin() + columns, 0);
-  const auto& runs = f.segments.runs();
-  for (std::size_t i = static_cast<std::size_t>(g.firstRun); i < f.segments.runCount(); ++i) {
-    const Run& r = runs[i];
-    if (static_cast<std::int32_t>(r.y) > g.y1) break;
-    if (r.blob != blobIndex) continue;
-    const int y = static_cast<int>(r.y);
-    if (roll == 0.0F) {  // the image's own columns and rows (uBase = x0, vBase = y0)
-      for (int x = r.x0; x <= r.x1; ++x) {
-        std::int32_t& lowest = bottomRow_[static_cast<std::size_t>(x - g.x0)];
-        lowest = std::max(lowest, y - g.y0);
-      }
-      continue;
-    }
-    // Rounded half away from zero, as std::lround, without its call (per pixel, it made the
-    // pipeline benchmark 1.4-2x slower): a float plus 0.5 is exact in double, and only values
-    // above -0.5 come here, so truncating floors.
-    const auto rounded = [](float value) {
-      return static_cast<int>(static_cast<double>(value) + 0.5);  // NOLINT(bugprone-incorrect-roundings)
-    };
-    for (int x = r.x0; x <= r.x1; ++x) {
-      const float u = turnedU(static_cast<float>(x), static_cast<float>(y)) - uBase;
-      const float v = turnedV(static_cast<float>(x), static_cast<float>(y)) - vBase;
-      if (u <= -0.5F || v <= -0.5F) continue;
-      const int column = rounded(u);
-      if (column >= columns) continue;
-      const auto c = static_cast<std::size_t>(column);
-      const int row = rounded(v);
-      if (row <= bottomRow_[c]) continue;
-      bottomRow_[c] = row;
-      bottomOnBorder_[c] = x == 0 || x == f.width - 1 || y + 1 >= f.height ? 1 : 0;
-    }
-  }
-  // Columns whose lowest pixel lies on the image border show no ground contact: the blob runs on
-  // beyond the border there (rolled, a side border cuts several columns at the outline's end).
-  if (roll == 0.0F)
-    for (int u = 0; u < columns; ++u) {
-      const int x = u + g.x0;
-      const std::int32_t row = bottomRow_[static_cast<std::size_t>(u)];
-      const int y = row + g.y0;
-      bottomOnBorder_[static_cast<std::size_t>(u)] =
-          row >= 0 && (x == 0 || x == f.width - 1 || y + 1 >= f.height) ? 1 : 0;
-    }
-  int x0 = 0;
-  int x1 = columns - 1;
-  while (x0 < x1 && bottomRow_[static_cast<std::size_t>(x0)] < 0) ++x0;
-  while (x1 > x0 && bottomRow_[static_cast<std::size_t>(x1)] < 0) --x1;
-  bool leftCut = false;
-  bool rightCut = false;
-  while (x0 < x1 &&
-         (bottomOnBorder_[static_cast<std::size_t>(x0)] != 0 || bottomRow_[static_cast<std::size_t>(x0)] < 0)) {
-    leftCut = true;
-    ++x0;
-  }
-  while (x1 > x0 &&
-         (bottomOnBorder_[static_cast<std::size_t>(x1)] != 0 || bottomRow_[static_cast<std::size_t>(x1)] < 0)) {
-    rightCut = true;
-    --x1;
-  }
-  if (x1 - x0 < 2) return;
-  const std::span<const std::int32_t> outline(bottomRow_);
-  const auto rowAt = [&](int column) { return bottomRow_[static_cast<std::size_t>(column)]; };
-  // A point of the turned outline (column edge `u`, row edge `v`) in the image.
-  const auto toImage = [&](float u, float v) {
-    const float tu = u + uBase;
-    const float tv = v + vBase;
-    return Vec2{tu * cosRoll - tv * sinRoll, tu * sinRoll + tv * cosRoll};
-  };
-  const float drop = std::max(1.0F, p.goalPostMinDropPx * f.scale);
-  const int reach = std::max(3, static_cast<int>(std::lround(4.0F * f.scale)));
-  // Whether the outline's end at `column` lies on the image border: the blob may run on beyond
-  // it. Rolled, the top and bottom borders cut the outline's ends as well as the sides.
-  const auto onImageBorder = [&](int column, bool touchesSide) {
-    if (touchesSide) return true;
-    const Vec2 end = toImage(static_cast<float>(column), static_cast<float>(rowAt(column)));
-    return std::min(end.x, end.y) < 1.5F || end.x > static_cast<float>(f.width) - 2.5F ||
-           end.y > static_cast<float>(f.height) - 2.5F;
-  };
-  const bool leftEndOnBorder = onImageBorder(x0, leftCut);
-  const bool rightEndOnBorder = onImageBorder(x1, rightCut);
-
-  // Reports a post whose foot meets the ground at (`u`, `footRow`) of the turned outline, if green
-  // lies below it; `column` is the outline's column holding the foot.
-  const auto report = [&](ObjectKind kind, int column, std::int32_t footRow, float u, bool atImageEdge) {
-    const Vec2 image = toImage(u, static_cast<float>(footRow) + 0.5F);
-    const Vec2 centre = toImage(static_cast<float>(column), static_cast<float>(footRow));
-    const int imageColumn = static_cast<int>(std::lround(centre.x));
-    const int imageRow = static_cast<int>(std::lround(centre.y));
-    if (imageColumn < 0 || imageColumn >= f.width || imageRow < 0 || imageRow >= f.height - 1) return;
-    if (!f.vertical(imageColumn, imageRow + 1, imageRow + reach, SymbolicColor::Green)) return;
-    Vec2 foot;
-    if (!f.camera.intersectPlane(image.x, image.y, 0.0F, foot)) return;
-    DetectedObject o;
-    o.kind = kind;
-    o.id = static_cast<std::uint8_t>(goal);
-    o.colors = {g.color, SymbolicColor::None};
-    o.x = imageColumn;
-    o.y = g.y0;
-    o.w = 1;
-    o.h = std::max(1, imageRow - g.y0 + 1);
-    o.distanceMm = std::hypot(foot.x, foot.y);
-    o.bearing = std::atan2(foot.y, foot.x);
-    // One row of foot error at this range (ground projection), at least 5 %.
-    Vec2 nearer;
-    const float rowError = f.camera.intersectPlane(image.x, image.y + 1.0F, 0.0F, nearer)
-                               ? std::abs(o.distanceMm - std::hypot(nearer.x, nearer.y))
-                               : 0.2F * o.distanceMm;
-    o.distanceSigmaMm = std::max(rowError, 0.05F * o.distanceMm);
-    // Lower than a goal's: about one post in twenty is something else (a robot's edge before it).
-    o.confidence = atImageEdge ? 0.4F : 0.5F;
-    o.centerPx = {image.x, image.y};
-    out.objects.push_back(o);
-    Landmark l;
-    l.type = kind == ObjectKind::GoalPostLeft ? LandmarkType::GoalPostLeft : LandmarkType::GoalPostRight;
-    l.id = o.id;
-    l.bearing = o.bearing;
-    l.distanceMm = o.distanceMm;
-    l.bearingSigma = 1.5F / f.camera.fx();
-    l.distanceSigmaMm = o.distanceSigmaMm;
-    l.confidence = o.confidence;
-    out.landmarks.landmarks.push_back(l);
-  };
-
-  // The front posts are the goal's nearest points, so the outline is lowest at their feet: the
-  // left post is the lowest point of the left half, the right post of the right half. The outline
-  // must rise again towards the blob's end (else the post may lie beyond the image edge or behind
-  // something), and green must lie below the foot.
-  const int split = std::clamp(static_cast<int>(std::lround(turnedU(g.cx, g.cy) - uBase)), x0, x1);
-  GoalModelSide sides[2] = {{x0, split, ObjectKind::GoalPostLeft}, {split, x1, ObjectKind::GoalPostRight}};
-  // Seen from outside a side wall, the nearest point is the post on that wall's side, wherever the
-  // centroid falls (the wall's outer face can outweigh the mouth); the post is the plateau's side
-  // towards the mouth, and the other post lies beyond the mouth.
-  const goal_outline::Plateau nearest = goal_outline::lowestPlateau(outline, x0, x1);
-  const goal_outline::OuterFace candidate =
-      goal_outline::outerFace(outline, x0, x1, leftEndOnBorder, rightEndOnBorder, nearest, drop, reach);
-  int face = 0;
-  if (candidate.side != 0) {
-    // The face is a side wall: from the post to the back corner it spans the goal's depth on the
-    // ground (a post's inner face and the back wall beyond it would span more).
-    const float side = static_cast<float>(candidate.side);
-    const int postColumn = candidate.side > 0 ? nearest.first : nearest.last;
-    const Vec2 postImage =
-        toImage(static_cast<float>(postColumn) - 0.5F * side, static_cast<float>(nearest.row) + 0.5F);
-    const Vec2 cornerImage =
-        toImage(static_cast<float>(candidate.endColumn) + 0.5F * side, static_cast<float>(candidate.endRow) + 0.5F);
-    Vec2 post;
-    Vec2 corner;
-    if (f.camera.intersectPlane(postImage.x, postImage.y, 0.0F, post) &&
-        f.camera.intersectPlane(cornerImage.x, cornerImage.y, 0.0F, corner) &&
-        std::abs(std::hypot(corner.x - post.x, corner.y - post.y) - p.goalDepthMm) <= 0.5F * p.goalDepthMm)
-      face = candidate.side;
-  }
-  if (face > 0) {
-    report(ObjectKind::GoalPostRight, nearest.first, nearest.row, static_cast<float>(nearest.first) - 0.5F, false);
-    sides[0].to = nearest.first - reach;  // the step to the mouth belongs to neither post
-    sides[1].from = sides[1].to + 1;
-  } else if (face < 0) {
-    report(ObjectKind::GoalPostLeft, nearest.last, nearest.row, static_cast<float>(nearest.last) + 0.5F, false);
-    sides[1].from = nearest.last + reach;
-    sides[0].to = sides[0].from - 1;
-  }
-  for (const GoalModelSide& side : sides) {
-    if (side.from > side.to) continue;
-    const bool left = side.kind == ObjectKind::GoalPostLeft;
-    const goal_outline::Plateau lowest = goal_outline::lowestPlateau(outline, side.from, side.to);
-    if (lowest.row < 0) continue;
-    // Where the blob ends on this side: the outline there must be higher than the foot, and the
-    // blob must not run into the image edge (the post could be beyond it).
-    const int endColumn = left ? x0 : x1;
-    const bool atImageEdge = left ? leftEndOnBorder : rightEndOnBorder;
-    int footColumn = left ? lowest.first : lowest.last;
-    int footRowColumn = footColumn;  // where the foot's row is read: the post's column but at a ragged end
-    // Lowest where the half meets the other half: the goal is seen at a slant with its nearer
-    // post out of view, and the outline falls all the way from the far end, whose column is the
-    // far post if the outline rises from it towards the back corner.
-    const int innerColumn = left ? side.to : side.from;
-    if ((left ? lowest.last : lowest.first) == innerColumn && footColumn != endColumn) {
-      if (atImageEdge) continue;
-      footColumn = endColumn;
-      footRowColumn = goal_outline::farPostFootAtEnd(outline, endColumn, innerColumn, reach);
-      if (footRowColumn < 0) continue;
-    }
-    // A low point with the blob running on beyond it is a post when the blob beyond is the post's
-    // own edge (off the image centre, a pitched camera leans vertical edges: it climbs at least a
-    // row per column to the blob's end), or with the mouth a step farther on its inner side (the
-    // post's outer face beyond it, cut by the image edge); else it is the back wall's nearest point,
-    // its post out of view or hidden. Ragged end columns do not count as the blob running on.
-    const int outwardRun = left ? lowest.first - x0 : x1 - lowest.last;
-    const bool postEdgeBeyond = lowest.row - rowAt(endColumn) >= outwardRun;
-    if (footColumn != endColumn && outwardRun >= reach && !postEdgeBeyond &&
-        !goal_outline::stepBeyond(outline, left ? lowest.last : lowest.first, left ? 1 : -1, x0, x1, lowest.row, drop,
-                                  reach))
-      continue;
-    const std::int32_t best = rowAt(footRowColumn);
-    if (best < 0) continue;
-    // Cut by the image edge, the post may lie beyond it: the outline must rise again from the
-    // foot to the edge (the side wall behind the post) by `drop` rows.
-    if (atImageEdge && (footColumn == endColumn || static_cast<float>(best - rowAt(endColumn)) < drop)) continue;
-    // Where the blob ends beside the post, a robot standing in front of the goal may end it:
-    // above the foot no uniform colour may lie just outside (white would catch field lines).
-    const Vec2 footImage = toImage(static_cast<float>(footColumn), static_cast<float>(best));
-    const int footImageRow = static_cast<int>(std::lround(footImage.y));
-    const int probeRow = footImageRow - std::max(2, (footImageRow - g.y0) / 3);
-    const int blobEnd = left ? g.x0 : g.x1;
-    const int outward = left ? -1 : 1;
-    bool occluded = false;
-    for (const SymbolicColor c : {SymbolicColor::Red, SymbolicColor::DarkBlue})
-      occluded = occluded || f.horizontal(probeRow, blobEnd + outward, blobEnd + outward * reach, c);
-    if (occluded) continue;
-    // The post is the outer side of the plateau at the foot; its foot meets the ground there.
-    const float u = left ? static_cast<float>(footColumn) - 0.5F : static_cast<float>(footColumn) + 0.5F;
-    report(side.kind, footRowColumn, best, u, atImageEdge);
   }
 }
 
@@ -767,12 +448,7 @@ void Recognizer::findPlayers(const Frame& f, VisionResult& out) {
       out.players.players.push_back(player);
       DetectedObject* o = out.objects.emplace();
       if (o == nullptr) continue;
-      o->kind = ObjectKind::Player;
-      o->colors = {color, SymbolicColor::White};
-      o->x = u.x0;
-      o->y = u.y0;
-      o->w = u.width();
-      o->h = u.height();
+      *o = blobObject(ObjectKind::Player, color, SymbolicColor::White, u);
       o->bearing = player.bearing;
       o->distanceMm = player.distanceMm;
       o->distanceSigmaMm = 0.5F * player.distanceMm;

@@ -133,6 +133,7 @@ class Recognizer {
 
  private:
   struct Frame;
+  class GoalPostFinder;  // findGoalPosts' steps
   void findBall(const Frame& f, VisionResult& out);
   void findBeacons(const Frame& f, VisionResult& out);
   void findGoals(const Frame& f, VisionResult& out);
