@@ -30,6 +30,8 @@ Byte blendByte(bool take, Byte value, Byte old) {
   return static_cast<Byte>((old & ~mask) | (value & mask));
 }
 
+constexpr double kNearMm = 1.0;  // the near plane, in front of the camera
+
 }  // namespace
 
 SymbolicColor carpetColour(const FieldModel& field, const std::vector<LineSegment>& lines, double x, double y) {
@@ -258,105 +260,131 @@ void Renderer::shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w) {
 void Renderer::buildSolids(const Scene& scene, const CameraView& camera, VisibleObjects& visible) {
   solidCount_ = 0;
   visible.count = 0;
-  auto candidate = [&](ObjectKind kind, int index, V3 position) {
-    if (visible.count >= static_cast<int>(visible.objects.size())) return -1;
-    auto& o = visible.objects[static_cast<std::size_t>(visible.count)];
-    o = VisibleObject{kind, index, position, 0.0, 0.0, 0};
-    if (!project(camera, position, o.u, o.v)) o.u = o.v = -1.0;
-    return visible.count++;
-  };
-  auto add = [&](Solid s) {
-    if (solidCount_ >= static_cast<int>(solids_.size())) return;
-    // Screen rectangle from the eight corners of the solid's bounding box.
-    // A box's own corners (turned by its yaw); a cylinder's or a sphere's axis-aligned bounding box.
-    const bool box = s.shape == Solid::Shape::Box;
-    const double ax = s.half[0], ay = box ? s.half[1] : s.half[0];
-    const double cs = box ? s.cosYaw : 1.0, sn = box ? s.sinYaw : 0.0;
-    const double z0 = s.shape == Solid::Shape::Cylinder
-                          ? s.center[2]
-                          : s.center[2] - (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
-    const double z1 = s.shape == Solid::Shape::Cylinder
-                          ? s.center[2] + s.half[2]
-                          : s.center[2] + (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
-    // The corners in the camera frame (x forward). The part in front of the near plane is the
-    // hull of the corners in front and of the points where edges cross the plane, so a solid
-    // beside the camera gets the screen strip it can reach, not the whole image.
-    constexpr double kNear = 1.0;  // mm
-    std::array<V3, 8> pc{};
-    bool anyInFront = false;
-    for (int c = 0; c < 8; ++c) {
-      const double lx = (c & 1) ? ax : -ax, ly = (c & 2) ? ay : -ay;
-      const V3 p{s.center[0] + cs * lx - sn * ly, s.center[1] + sn * lx + cs * ly, (c & 4) ? z1 : z0};
-      pc[static_cast<std::size_t>(c)] = rotateBack(
-          camera.rotation, {p[0] - camera.position[0], p[1] - camera.position[1], p[2] - camera.position[2]});
-      anyInFront |= pc[static_cast<std::size_t>(c)][0] > kNear;
-    }
-    if (!anyInFront) return;
-    const double fx = focal(camera.width, camera.fovX), fy = focal(camera.height, camera.fovY);
-    double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
-    auto include = [&](const V3& q) {
-      const double u = camera.width / 2.0 - fx * q[1] / q[0], v = camera.height / 2.0 - fy * q[2] / q[0];
-      umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
-    };
-    for (int c = 0; c < 8; ++c) {
-      const V3& q = pc[static_cast<std::size_t>(c)];
-      if (q[0] > kNear) include(q);
-      for (int bit = 1; bit < 8; bit <<= 1) {  // the three edges to corners with one more bit set
-        if ((c & bit) != 0) continue;
-        const V3& r = pc[static_cast<std::size_t>(c | bit)];
-        if ((q[0] > kNear) == (r[0] > kNear)) continue;
-        const double f = (kNear - q[0]) / (r[0] - q[0]);
-        include({kNear, q[1] + f * (r[1] - q[1]), q[2] + f * (r[2] - q[2])});
-      }
-    }
-    // Compared in double before converting: near the plane the projections are huge.
-    const double maxU = camera.width - 1, maxV = camera.height - 1;
-    s.u0 = static_cast<int>(std::clamp(std::floor(umin) - 1.0, 0.0, maxU + 1.0));
-    s.u1 = static_cast<int>(std::clamp(std::ceil(umax) + 1.0, -1.0, maxU));
-    s.v0 = static_cast<int>(std::clamp(std::floor(vmin) - 1.0, 0.0, maxV + 1.0));
-    s.v1 = static_cast<int>(std::clamp(std::ceil(vmax) + 1.0, -1.0, maxV));
-    if (s.u0 > s.u1 || s.v0 > s.v1) return;
-    solids_[static_cast<std::size_t>(solidCount_++)] = s;
-  };
+  addBall(scene, camera, visible);
+  addGoals(camera, visible);
+  addBeacons(camera, visible);
+  addRobots(scene, camera, visible);
+}
 
+int Renderer::candidate(const CameraView& camera, VisibleObjects& visible, ObjectKind kind, int index,
+                        const V3& position) {
+  if (visible.count >= static_cast<int>(visible.objects.size())) return -1;
+  auto& o = visible.objects[static_cast<std::size_t>(visible.count)];
+  o = VisibleObject{kind, index, position, 0.0, 0.0, 0};
+  if (!project(camera, position, o.u, o.v)) o.u = o.v = -1.0;
+  return visible.count++;
+}
+
+void Renderer::addSolid(const CameraView& camera, Solid s) {
+  if (solidCount_ >= static_cast<int>(solids_.size())) return;
+  if (!placeOnScreen(camera, s)) return;
+  solids_[static_cast<std::size_t>(solidCount_++)] = s;
+}
+
+// The corners of the solid's bounding box in the camera frame (x forward): a box's own corners
+// (turned by its yaw); a cylinder's or a sphere's axis-aligned bounding box. False when none is
+// in front of the near plane.
+bool Renderer::cornersInCamera(const CameraView& camera, const Solid& s, std::array<V3, 8>& pc) {
+  const bool box = s.shape == Solid::Shape::Box;
+  const double ax = s.half[0], ay = box ? s.half[1] : s.half[0];
+  const double cs = box ? s.cosYaw : 1.0, sn = box ? s.sinYaw : 0.0;
+  const double z0 = s.shape == Solid::Shape::Cylinder
+                        ? s.center[2]
+                        : s.center[2] - (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
+  const double z1 = s.shape == Solid::Shape::Cylinder
+                        ? s.center[2] + s.half[2]
+                        : s.center[2] + (s.shape == Solid::Shape::Box ? s.half[2] : s.half[0]);
+  bool anyInFront = false;
+  for (int c = 0; c < 8; ++c) {
+    const double lx = (c & 1) ? ax : -ax, ly = (c & 2) ? ay : -ay;
+    const V3 p{s.center[0] + cs * lx - sn * ly, s.center[1] + sn * lx + cs * ly, (c & 4) ? z1 : z0};
+    pc[static_cast<std::size_t>(c)] =
+        rotateBack(camera.rotation, {p[0] - camera.position[0], p[1] - camera.position[1], p[2] - camera.position[2]});
+    anyInFront |= pc[static_cast<std::size_t>(c)][0] > kNearMm;
+  }
+  return anyInFront;
+}
+
+// The screen rectangle that may contain the solid, from its bounding box's corners. The part in
+// front of the near plane is the hull of the corners in front and of the points where edges
+// cross the plane, so a solid beside the camera gets the screen strip it can reach, not the whole
+// image. False when it covers no pixel.
+bool Renderer::placeOnScreen(const CameraView& camera, Solid& s) {
+  std::array<V3, 8> pc{};
+  if (!cornersInCamera(camera, s, pc)) return false;
+  const double fx = focal(camera.width, camera.fovX), fy = focal(camera.height, camera.fovY);
+  double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
+  auto include = [&](const V3& q) {
+    const double u = camera.width / 2.0 - fx * q[1] / q[0], v = camera.height / 2.0 - fy * q[2] / q[0];
+    umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+  };
+  for (int c = 0; c < 8; ++c) {
+    const V3& q = pc[static_cast<std::size_t>(c)];
+    if (q[0] > kNearMm) include(q);
+    for (int bit = 1; bit < 8; bit <<= 1) {  // the three edges to corners with one more bit set
+      if ((c & bit) != 0) continue;
+      const V3& r = pc[static_cast<std::size_t>(c | bit)];
+      if ((q[0] > kNearMm) == (r[0] > kNearMm)) continue;
+      const double f = (kNearMm - q[0]) / (r[0] - q[0]);
+      include({kNearMm, q[1] + f * (r[1] - q[1]), q[2] + f * (r[2] - q[2])});
+    }
+  }
+  // Compared in double before converting: near the plane the projections are huge.
+  const double maxU = camera.width - 1, maxV = camera.height - 1;
+  s.u0 = static_cast<int>(std::clamp(std::floor(umin) - 1.0, 0.0, maxU + 1.0));
+  s.u1 = static_cast<int>(std::clamp(std::ceil(umax) + 1.0, -1.0, maxU));
+  s.v0 = static_cast<int>(std::clamp(std::floor(vmin) - 1.0, 0.0, maxV + 1.0));
+  s.v1 = static_cast<int>(std::clamp(std::ceil(vmax) + 1.0, -1.0, maxV));
+  return s.u0 <= s.u1 && s.v0 <= s.v1;
+}
+
+void Renderer::addBall(const Scene& scene, const CameraView& camera, VisibleObjects& visible) {
   const double ballR = field_.ballDiameter / 2.0;
-  const int ball = candidate(ObjectKind::Ball, 0, {scene.ballX, scene.ballY, ballR});
-  add(Solid{Solid::Shape::Sphere, {scene.ballX, scene.ballY, ballR}, {ballR, 0, 0}, 1, 0, SymbolicColor::Orange, ball});
+  const int ball = candidate(camera, visible, ObjectKind::Ball, 0, {scene.ballX, scene.ballY, ballR});
+  addSolid(
+      camera,
+      Solid{Solid::Shape::Sphere, {scene.ballX, scene.ballY, ballR}, {ballR, 0, 0}, 1, 0, SymbolicColor::Orange, ball});
+}
 
+// Each goal: its back wall, two side walls and its top, boxes 10 mm thick.
+void Renderer::addGoals(const CameraView& camera, VisibleObjects& visible) {
   for (int g = 0; g < 2; ++g) {
     const GoalModel& goal = field_.goals[static_cast<std::size_t>(g)];
     const double out = goal.x > 0 ? 1.0 : -1.0;  // the goal lies beyond its goal line
-    const int id = candidate(ObjectKind::Goal, g, {goal.x, 0.0, goal.height / 2.0});
+    const int id = candidate(camera, visible, ObjectKind::Goal, g, {goal.x, 0.0, goal.height / 2.0});
     const double wall = 10.0;
     const double backX = goal.x + out * (goal.depth - wall / 2.0);
     const double midX = goal.x + out * goal.depth / 2.0;
-    add(Solid{Solid::Shape::Box,
-              {backX, 0, goal.height / 2.0},
-              {wall / 2.0, goal.width / 2.0, goal.height / 2.0},
-              1,
-              0,
-              goal.colour,
-              id});
+    addSolid(camera, Solid{Solid::Shape::Box,
+                           {backX, 0, goal.height / 2.0},
+                           {wall / 2.0, goal.width / 2.0, goal.height / 2.0},
+                           1,
+                           0,
+                           goal.colour,
+                           id});
     for (double side : {-1.0, 1.0})
-      add(Solid{Solid::Shape::Box,
-                {midX, side * (goal.width / 2.0 + wall / 2.0), goal.height / 2.0},
-                {goal.depth / 2.0, wall / 2.0, goal.height / 2.0},
-                1,
-                0,
-                goal.colour,
-                id});
-    add(Solid{Solid::Shape::Box,
-              {midX, 0, goal.height - wall / 2.0},
-              {goal.depth / 2.0, goal.width / 2.0, wall / 2.0},
-              1,
-              0,
-              goal.colour,
-              id});
+      addSolid(camera, Solid{Solid::Shape::Box,
+                             {midX, side * (goal.width / 2.0 + wall / 2.0), goal.height / 2.0},
+                             {goal.depth / 2.0, wall / 2.0, goal.height / 2.0},
+                             1,
+                             0,
+                             goal.colour,
+                             id});
+    addSolid(camera, Solid{Solid::Shape::Box,
+                           {midX, 0, goal.height - wall / 2.0},
+                           {goal.depth / 2.0, goal.width / 2.0, wall / 2.0},
+                           1,
+                           0,
+                           goal.colour,
+                           id});
   }
+}
 
+void Renderer::addBeacons(const CameraView& camera, VisibleObjects& visible) {
   for (std::size_t b = 0; b < field_.beacons.size(); ++b) {
     const auto& beacon = field_.beacons[b];
-    const int id = candidate(ObjectKind::Beacon, static_cast<int>(b), {beacon.position.x, beacon.position.y, 0.0});
+    const int id = candidate(camera, visible, ObjectKind::Beacon, static_cast<int>(b),
+                             {beacon.position.x, beacon.position.y, 0.0});
     Solid s{Solid::Shape::Cylinder,
             {beacon.position.x, beacon.position.y, 0.0},
             {field_.beaconRadius, 0.0, field_.beaconWhiteHeight + 2.0 * field_.beaconBandHeight},
@@ -365,31 +393,63 @@ void Renderer::buildSolids(const Scene& scene, const CameraView& camera, Visible
             SymbolicColor::White,
             id};
     s.beacon = static_cast<int>(b);
-    add(s);
+    addSolid(camera, s);
   }
+}
 
+// Each robot: a box in its uniform's colour, a white box below it and a white head in front.
+void Renderer::addRobots(const Scene& scene, const CameraView& camera, VisibleObjects& visible) {
   for (std::size_t r = 0; r < scene.robots.size(); ++r) {
     const SceneRobot& robot = scene.robots[r];
     if (!robot.present || static_cast<int>(r) == scene.skipRobot) continue;
-    const int id = candidate(ObjectKind::Robot, static_cast<int>(r), {robot.x, robot.y, 0.0});
+    const int id = candidate(camera, visible, ObjectKind::Robot, static_cast<int>(r), {robot.x, robot.y, 0.0});
     const double c = std::cos(robot.theta), s = std::sin(robot.theta);
     const SymbolicColor uniform = robot.uniform == Uniform::Red ? SymbolicColor::Red : SymbolicColor::DarkBlue;
-    add(Solid{Solid::Shape::Box, {robot.x, robot.y, 150.0}, {150.0, 90.0, 45.0}, c, s, uniform, id});
-    add(Solid{Solid::Shape::Box, {robot.x, robot.y, 55.0}, {120.0, 70.0, 50.0}, c, s, SymbolicColor::White, id});
-    add(Solid{Solid::Shape::Box,
-              {robot.x + 185.0 * c, robot.y + 185.0 * s, 235.0},
-              {40.0, 40.0, 40.0},
-              c,
-              s,
-              SymbolicColor::White,
-              id});
+    addSolid(camera, Solid{Solid::Shape::Box, {robot.x, robot.y, 150.0}, {150.0, 90.0, 45.0}, c, s, uniform, id});
+    addSolid(camera,
+             Solid{Solid::Shape::Box, {robot.x, robot.y, 55.0}, {120.0, 70.0, 50.0}, c, s, SymbolicColor::White, id});
+    addSolid(camera, Solid{Solid::Shape::Box,
+                           {robot.x + 185.0 * c, robot.y + 185.0 * s, 235.0},
+                           {40.0, 40.0, 40.0},
+                           c,
+                           s,
+                           SymbolicColor::White,
+                           id});
   }
 }
 
 void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int w) {
-  // The ground. A pixel's ray is base + column_[u] * step; it meets the carpet plane at
-  // t = -o.z / d.z when it points down. Cell coordinates are affine in d / d.z, so one division
-  // per pixel; this first pass has no branches and no lookups, so the compiler vectorises it.
+  groundCells(o, base, step, w);
+  colourGround(base, step, w);
+  rowObjectsFrom_ = w;
+  rowObjectsTo_ = 0;
+  // The solids over this row, in order; a hit replaces what is there only when strictly nearer.
+  for (int s = 0; s < solidCount_; ++s) {
+    const Solid& solid = solids_[static_cast<std::size_t>(s)];
+    if (v < solid.v0 || v > solid.v1) continue;
+    const int u1 = std::min(solid.u1, w - 1);
+    if (solid.u0 > u1) continue;
+    if (rowObjectsFrom_ > rowObjectsTo_) std::fill(rowObject_.begin(), rowObject_.begin() + w, std::int8_t{-1});
+    rowObjectsFrom_ = std::min(rowObjectsFrom_, solid.u0);
+    rowObjectsTo_ = std::max(rowObjectsTo_, u1 + 1);
+    switch (solid.shape) {
+      case Solid::Shape::Sphere:
+        traceSphere(solid, base, step, u1);
+        break;
+      case Solid::Shape::Cylinder:
+        traceCylinder(solid, base, step, u1);
+        break;
+      case Solid::Shape::Box:
+        traceBox(solid, base, step, u1);
+        break;
+    }
+  }
+}
+
+void Renderer::groundCells(const V3& o, const V3& base, const V3& step, int w) {
+  // A pixel's ray is base + column_[u] * step; it meets the carpet plane at t = -o.z / d.z when
+  // it points down. Cell coordinates are affine in d / d.z, so one division per pixel; this pass
+  // has no branches and no lookups, so the compiler vectorises it.
   // In float: cell coordinates stay below 1000, and a ray grazing the horizon gives a huge or
   // infinite coordinate, which the carpet test sends to the hall.
   const GroundMap& g = *ground_;
@@ -403,31 +463,34 @@ void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int 
   const auto bitsPerRow = static_cast<float>(64 * g.wordsPerRow);
   const auto lightCellsX = static_cast<float>(g.lightCellsX);
   const float lightScale = 1.0F / GroundMap::kLightCells;
-  {
-    const float* __restrict column = columnF_.data();
-    float* __restrict rowT = rowT_.data();
-    std::int32_t* __restrict cells = rowCell_.data();
-    std::int32_t* __restrict lightCells = rowLightCell_.data();
-    for (int u = 0; u < w; ++u) {
-      const float a = column[u];
-      // At or above the horizon the ray is taken to meet the ground 1e20 ray lengths away:
-      // beyond the carpet, and behind every solid.
-      const float q = 1.0F / std::min(bz + a * sz, -kHorizon);
-      const float ci = gx + gz * (bx + a * sx) * q, cj = gy + gz * (by + a * sy) * q;
-      rowT[u] = -oz * q;
-      const bool onCarpet = (ci >= 0.0F) & (cj >= 0.0F) & (ci < maxI) & (cj < maxJ);
-      // Clamped before converting: a ray near the horizon gives a coordinate no int can hold
-      // (std::max(0, NaN) is 0).
-      const float fi = std::min(std::max(0.0F, ci), maxI - 1.0F), fj = std::min(std::max(0.0F, cj), maxJ - 1.0F);
-      // The indices are products; formed in float (exact below 2^24) because SSE2 has no
-      // vector multiply of 32-bit integers.
-      const auto whole = [](float x) { return static_cast<float>(static_cast<std::int32_t>(x)); };
-      const float cell = whole(fj) * bitsPerRow + whole(fi);
-      const float lightCell = whole(fj * lightScale) * lightCellsX + whole(fi * lightScale);
-      cells[u] = onCarpet ? static_cast<std::int32_t>(cell) : -1;
-      lightCells[u] = static_cast<std::int32_t>(lightCell);
-    }
+  const float* __restrict column = columnF_.data();
+  float* __restrict rowT = rowT_.data();
+  std::int32_t* __restrict cells = rowCell_.data();
+  std::int32_t* __restrict lightCells = rowLightCell_.data();
+  for (int u = 0; u < w; ++u) {
+    const float a = column[u];
+    // At or above the horizon the ray is taken to meet the ground 1e20 ray lengths away:
+    // beyond the carpet, and behind every solid.
+    const float q = 1.0F / std::min(bz + a * sz, -kHorizon);
+    const float ci = gx + gz * (bx + a * sx) * q, cj = gy + gz * (by + a * sy) * q;
+    rowT[u] = -oz * q;
+    const bool onCarpet = (ci >= 0.0F) & (cj >= 0.0F) & (ci < maxI) & (cj < maxJ);
+    // Clamped before converting: a ray near the horizon gives a coordinate no int can hold
+    // (std::max(0, NaN) is 0).
+    const float fi = std::min(std::max(0.0F, ci), maxI - 1.0F), fj = std::min(std::max(0.0F, cj), maxJ - 1.0F);
+    // The indices are products; formed in float (exact below 2^24) because SSE2 has no
+    // vector multiply of 32-bit integers.
+    const auto whole = [](float x) { return static_cast<float>(static_cast<std::int32_t>(x)); };
+    const float cell = whole(fj) * bitsPerRow + whole(fi);
+    const float lightCell = whole(fj * lightScale) * lightCellsX + whole(fi * lightScale);
+    cells[u] = onCarpet ? static_cast<std::int32_t>(cell) : -1;
+    lightCells[u] = static_cast<std::int32_t>(lightCell);
   }
+}
+
+void Renderer::colourGround(const V3& base, const V3& step, int w) {
+  const GroundMap& g = *ground_;
+  const auto bz = static_cast<float>(base[2]), sz = static_cast<float>(step[2]);
   const std::uint64_t* const lineBits = g.white.data();
   const std::uint8_t* const lightQ = g.lightQ.data();
   const std::uint8_t hallLight = quantiseLight(g.hallLight), skyLight = quantiseLight(1.0F);
@@ -446,112 +509,103 @@ void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int 
       rowLight_[k] = bz + columnF_[k] * sz >= 0.0F ? skyLight : hallLight;
     }
   }
-  rowObjectsFrom_ = w;
-  rowObjectsTo_ = 0;
+}
 
-  // The solids over this row, in order; a hit replaces what is there only when strictly nearer.
-  for (int s = 0; s < solidCount_; ++s) {
-    const Solid& solid = solids_[static_cast<std::size_t>(s)];
-    if (v < solid.v0 || v > solid.v1) continue;
-    const int u1 = std::min(solid.u1, w - 1);
-    if (solid.u0 > u1) continue;
-    if (rowObjectsFrom_ > rowObjectsTo_) std::fill(rowObject_.begin(), rowObject_.begin() + w, std::int8_t{-1});
-    rowObjectsFrom_ = std::min(rowObjectsFrom_, solid.u0);
-    rowObjectsTo_ = std::max(rowObjectsTo_, u1 + 1);
-    const auto object = static_cast<std::int8_t>(solid.object);
-    const auto colour = static_cast<std::uint8_t>(solid.colour);
-    const std::uint8_t light = quantiseLight(solid.shape == Solid::Shape::Box ? 0.95F * solid.light : solid.light);
-    const V3& e = solid.eye;
-    switch (solid.shape) {
-      case Solid::Shape::Sphere: {
-        const double r = solid.half[0], invR = 1.0 / r;
-        for (int u = solid.u0; u <= u1; ++u) {
-          const auto k = static_cast<std::size_t>(u);
-          const double a = column_[k];
-          const V3 d{base[0] + a * step[0], base[1] + a * step[1], base[2] + a * step[2]};
-          const double b = e[0] * d[0] + e[1] * d[1] + e[2] * d[2];
-          const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-          const double disc = b * b - dd * solid.c;
-          if (disc < 0.0) continue;
-          const double t = (-b - std::sqrt(disc)) / dd;
-          if (t <= 0.0 || t >= rowT_[k]) continue;
-          const double nx = (e[0] + t * d[0]) * invR, ny = (e[1] + t * d[1]) * invR, nz = (e[2] + t * d[2]) * invR;
-          // Light from above and a little behind the camera: the ball's top is bright, its base dark.
-          const double lambert = std::max(0.0, 0.25 * nx + 0.15 * ny + 0.95 * nz);
-          rowT_[k] = static_cast<float>(t);
-          rowColour_[k] = colour;
-          rowObject_[k] = object;
-          rowLight_[k] = quantiseLight(static_cast<float>(0.55 + 0.5 * lambert) * solid.light);
-        }
-        break;
-      }
-      case Solid::Shape::Cylinder: {
-        const auto* beacon = solid.beacon >= 0 ? &field_.beacons[static_cast<std::size_t>(solid.beacon)] : nullptr;
-        const double white = field_.beaconWhiteHeight, band = field_.beaconBandHeight;
-        for (int u = solid.u0; u <= u1; ++u) {
-          const auto k = static_cast<std::size_t>(u);
-          const double a = column_[k];
-          const double dx = base[0] + a * step[0], dy = base[1] + a * step[1], dz = base[2] + a * step[2];
-          const double qa = dx * dx + dy * dy;
-          if (qa < 1e-12) continue;
-          const double b = e[0] * dx + e[1] * dy;
-          const double disc = b * b - qa * solid.c;
-          if (disc < 0.0) continue;
-          const double t = (-b - std::sqrt(disc)) / qa;
-          if (t <= 0.0 || t >= rowT_[k]) continue;
-          const double z = e[2] + t * dz;
-          if (z < 0.0 || z > solid.half[2]) continue;
-          SymbolicColor c = SymbolicColor::White;
-          if (beacon != nullptr) {
-            if (z >= white + band)
-              c = beacon->top;
-            else if (z >= white)
-              c = beacon->bottom;
-          }
-          rowT_[k] = static_cast<float>(t);
-          rowColour_[k] = static_cast<std::uint8_t>(c);
-          rowObject_[k] = object;
-          rowLight_[k] = light;
-        }
-        break;
-      }
-      case Solid::Shape::Box: {
-        // The row's rays in the box's frame (turned by -yaw about z): still base + a * step.
-        // A slab test with no branches, in float, so that it vectorises: a ray parallel to a
-        // slab gets an infinite reciprocal, which spans the slab's whole line when the eye is
-        // between its faces and nothing otherwise.
-        const double cs = solid.cosYaw, sn = solid.sinYaw;
-        const auto lbx = static_cast<float>(cs * base[0] + sn * base[1]);
-        const auto lby = static_cast<float>(-sn * base[0] + cs * base[1]);
-        const auto lbz = static_cast<float>(base[2]);
-        const auto lsx = static_cast<float>(cs * step[0] + sn * step[1]);
-        const auto lsy = static_cast<float>(-sn * step[0] + cs * step[1]);
-        const auto lsz = static_cast<float>(step[2]);
-        const auto ex = static_cast<float>(e[0]), ey = static_cast<float>(e[1]), ez = static_cast<float>(e[2]);
-        const auto hx = static_cast<float>(solid.half[0]), hy = static_cast<float>(solid.half[1]);
-        const auto hz = static_cast<float>(solid.half[2]);
-        const float* __restrict column = columnF_.data();
-        float* __restrict depth = rowT_.data();
-        std::uint8_t* __restrict colours = rowColour_.data();
-        std::int8_t* __restrict objects = rowObject_.data();
-        std::uint8_t* __restrict lights = rowLight_.data();
-        for (int u = solid.u0; u <= u1; ++u) {
-          const float a = column[u];
-          const float ix = 1.0F / (lbx + a * lsx), iy = 1.0F / (lby + a * lsy), iz = 1.0F / (lbz + a * lsz);
-          const float x0 = (-hx - ex) * ix, x1 = (hx - ex) * ix;
-          const float y0 = (-hy - ey) * iy, y1 = (hy - ey) * iy;
-          const float z0 = (-hz - ez) * iz, z1 = (hz - ez) * iz;
-          const float enter = std::max(std::max(std::min(x0, x1), std::min(y0, y1)), std::min(z0, z1));
-          const float leave = std::min(std::min(std::max(x0, x1), std::max(y0, y1)), std::max(z0, z1));
-          const bool hit = (enter <= leave) & (enter > 0.0F) & (enter < depth[u]);
-          depth[u] = hit ? enter : depth[u];
-          colours[u] = blendByte(hit, colour, colours[u]);
-          objects[u] = blendByte(hit, object, objects[u]);
-          lights[u] = blendByte(hit, light, lights[u]);
-        }
-        break;
-      }
+void Renderer::traceSphere(const Solid& solid, const V3& base, const V3& step, int u1) {
+  const auto object = static_cast<std::int8_t>(solid.object);
+  const auto colour = static_cast<std::uint8_t>(solid.colour);
+  const V3& e = solid.eye;
+  const double r = solid.half[0], invR = 1.0 / r;
+  for (int u = solid.u0; u <= u1; ++u) {
+    const auto k = static_cast<std::size_t>(u);
+    const double a = column_[k];
+    const V3 d{base[0] + a * step[0], base[1] + a * step[1], base[2] + a * step[2]};
+    const double b = e[0] * d[0] + e[1] * d[1] + e[2] * d[2];
+    const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    const double disc = b * b - dd * solid.c;
+    if (disc < 0.0) continue;
+    const double t = (-b - std::sqrt(disc)) / dd;
+    if (t <= 0.0 || t >= rowT_[k]) continue;
+    const double nx = (e[0] + t * d[0]) * invR, ny = (e[1] + t * d[1]) * invR, nz = (e[2] + t * d[2]) * invR;
+    // Light from above and a little behind the camera: the ball's top is bright, its base dark.
+    const double lambert = std::max(0.0, 0.25 * nx + 0.15 * ny + 0.95 * nz);
+    rowT_[k] = static_cast<float>(t);
+    rowColour_[k] = colour;
+    rowObject_[k] = object;
+    rowLight_[k] = quantiseLight(static_cast<float>(0.55 + 0.5 * lambert) * solid.light);
+  }
+}
+
+void Renderer::traceCylinder(const Solid& solid, const V3& base, const V3& step, int u1) {
+  const auto object = static_cast<std::int8_t>(solid.object);
+  const std::uint8_t light = quantiseLight(solid.light);
+  const V3& e = solid.eye;
+  const auto* beacon = solid.beacon >= 0 ? &field_.beacons[static_cast<std::size_t>(solid.beacon)] : nullptr;
+  const double white = field_.beaconWhiteHeight, band = field_.beaconBandHeight;
+  for (int u = solid.u0; u <= u1; ++u) {
+    const auto k = static_cast<std::size_t>(u);
+    const double a = column_[k];
+    const double dx = base[0] + a * step[0], dy = base[1] + a * step[1], dz = base[2] + a * step[2];
+    const double qa = dx * dx + dy * dy;
+    if (qa < 1e-12) continue;
+    const double b = e[0] * dx + e[1] * dy;
+    const double disc = b * b - qa * solid.c;
+    if (disc < 0.0) continue;
+    const double t = (-b - std::sqrt(disc)) / qa;
+    if (t <= 0.0 || t >= rowT_[k]) continue;
+    const double z = e[2] + t * dz;
+    if (z < 0.0 || z > solid.half[2]) continue;
+    SymbolicColor c = SymbolicColor::White;
+    if (beacon != nullptr) {
+      if (z >= white + band)
+        c = beacon->top;
+      else if (z >= white)
+        c = beacon->bottom;
     }
+    rowT_[k] = static_cast<float>(t);
+    rowColour_[k] = static_cast<std::uint8_t>(c);
+    rowObject_[k] = object;
+    rowLight_[k] = light;
+  }
+}
+
+void Renderer::traceBox(const Solid& solid, const V3& base, const V3& step, int u1) {
+  // The row's rays in the box's frame (turned by -yaw about z): still base + a * step.
+  // A slab test with no branches, in float, so that it vectorises: a ray parallel to a
+  // slab gets an infinite reciprocal, which spans the slab's whole line when the eye is
+  // between its faces and nothing otherwise.
+  const auto object = static_cast<std::int8_t>(solid.object);
+  const auto colour = static_cast<std::uint8_t>(solid.colour);
+  const std::uint8_t light = quantiseLight(0.95F * solid.light);
+  const V3& e = solid.eye;
+  const double cs = solid.cosYaw, sn = solid.sinYaw;
+  const auto lbx = static_cast<float>(cs * base[0] + sn * base[1]);
+  const auto lby = static_cast<float>(-sn * base[0] + cs * base[1]);
+  const auto lbz = static_cast<float>(base[2]);
+  const auto lsx = static_cast<float>(cs * step[0] + sn * step[1]);
+  const auto lsy = static_cast<float>(-sn * step[0] + cs * step[1]);
+  const auto lsz = static_cast<float>(step[2]);
+  const auto ex = static_cast<float>(e[0]), ey = static_cast<float>(e[1]), ez = static_cast<float>(e[2]);
+  const auto hx = static_cast<float>(solid.half[0]), hy = static_cast<float>(solid.half[1]);
+  const auto hz = static_cast<float>(solid.half[2]);
+  const float* __restrict column = columnF_.data();
+  float* __restrict depth = rowT_.data();
+  std::uint8_t* __restrict colours = rowColour_.data();
+  std::int8_t* __restrict objects = rowObject_.data();
+  std::uint8_t* __restrict lights = rowLight_.data();
+  for (int u = solid.u0; u <= u1; ++u) {
+    const float a = column[u];
+    const float ix = 1.0F / (lbx + a * lsx), iy = 1.0F / (lby + a * lsy), iz = 1.0F / (lbz + a * lsz);
+    const float x0 = (-hx - ex) * ix, x1 = (hx - ex) * ix;
+    const float y0 = (-hy - ey) * iy, y1 = (hy - ey) * iy;
+    const float z0 = (-hz - ez) * iz, z1 = (hz - ez) * iz;
+    const float enter = std::max(std::max(std::min(x0, x1), std::min(y0, y1)), std::min(z0, z1));
+    const float leave = std::min(std::min(std::max(x0, x1), std::max(y0, y1)), std::max(z0, z1));
+    const bool hit = (enter <= leave) & (enter > 0.0F) & (enter < depth[u]);
+    depth[u] = hit ? enter : depth[u];
+    colours[u] = blendByte(hit, colour, colours[u]);
+    objects[u] = blendByte(hit, object, objects[u]);
+    lights[u] = blendByte(hit, light, lights[u]);
   }
 }
 
@@ -565,11 +619,29 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
     return;
   }
   const auto rowPixels = static_cast<std::size_t>(w);
-  const double fx = focal(camera.width, camera.fovX), fy = focal(camera.height, camera.fovY);
-  const double cx = camera.width / 2.0, cy = camera.height / 2.0;
-  const V3& o = camera.position;
+  const double fy = focal(camera.height, camera.fovY), cy = camera.height / 2.0;
   const auto& R = camera.rotation;
-  // The camera in each solid's frame, once per frame.
+  placeCamera(camera.position);
+  setColumns(camera, w);
+  // Camera ray of pixel (u, v): R * (1, column_[u], row) with row = -(v + 0.5 - cy) / fy, so
+  // along a row it is base + column_[u] * step.
+  const V3 step{R[1], R[4], R[7]};
+  for (int v = 0; v < h; ++v) {
+    const double b = -(v + 0.5 - cy) / fy;
+    const V3 base{R[0] + b * R[2], R[3] + b * R[5], R[6] + b * R[8]};
+    traceRow(camera.position, base, step, v, w);
+
+    std::uint8_t* row = yuyv + static_cast<std::size_t>(v) * rowPixels * 2;
+    const std::size_t n = static_cast<std::size_t>(rng_.next() % kNoisePairs);
+    shadeRow(row, n, w);
+    if (labels != nullptr) std::memcpy(labels + static_cast<std::size_t>(v) * rowPixels, rowColour_.data(), rowPixels);
+    countObjectPixels(visible);
+  }
+  keepInView(visible);
+}
+
+// The camera in each solid's frame, and the light on each solid, once per frame.
+void Renderer::placeCamera(const V3& o) {
   for (int k = 0; k < solidCount_; ++k) {
     Solid& s = solids_[static_cast<std::size_t>(k)];
     const V3 rel{o[0] - s.center[0], o[1] - s.center[1], o[2] - s.center[2]};
@@ -588,33 +660,31 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
         break;
     }
   }
-  // Camera ray of pixel (u, v): R * (1, column_[u], row) with column_[u] = -(u + 0.5 - cx) / fx,
-  // row = -(v + 0.5 - cy) / fy, so along a row it is base + column_[u] * step.
+}
+
+// The ray slope of each column: column_[u] = -(u + 0.5 - cx) / fx.
+void Renderer::setColumns(const CameraView& camera, int w) {
+  const double fx = focal(camera.width, camera.fovX), cx = camera.width / 2.0;
   for (int u = 0; u < w; ++u) {
     column_[static_cast<std::size_t>(u)] = -(u + 0.5 - cx) / fx;
     columnF_[static_cast<std::size_t>(u)] = static_cast<float>(column_[static_cast<std::size_t>(u)]);
   }
-  const V3 step{R[1], R[4], R[7]};
-  for (int v = 0; v < h; ++v) {
-    const double b = -(v + 0.5 - cy) / fy;
-    const V3 base{R[0] + b * R[2], R[3] + b * R[5], R[6] + b * R[8]};
-    traceRow(o, base, step, v, w);
+}
 
-    std::uint8_t* row = yuyv + static_cast<std::size_t>(v) * rowPixels * 2;
-    const std::size_t n = static_cast<std::size_t>(rng_.next() % kNoisePairs);
-    shadeRow(row, n, w);
-    if (labels != nullptr) std::memcpy(labels + static_cast<std::size_t>(v) * rowPixels, rowColour_.data(), rowPixels);
-    // Pixels per object, counted by runs (an object covers neighbouring pixels), over the part
-    // of the row that solids covered.
-    for (int u = rowObjectsFrom_; u < rowObjectsTo_;) {
-      const int object = rowObject_[static_cast<std::size_t>(u)];
-      int end = u + 1;
-      while (end < rowObjectsTo_ && rowObject_[static_cast<std::size_t>(end)] == object) ++end;
-      if (object >= 0) visible.objects[static_cast<std::size_t>(object)].pixels += end - u;
-      u = end;
-    }
+// Pixels per object, counted by runs (an object covers neighbouring pixels), over the part of
+// the row that solids covered.
+void Renderer::countObjectPixels(VisibleObjects& visible) const {
+  for (int u = rowObjectsFrom_; u < rowObjectsTo_;) {
+    const int object = rowObject_[static_cast<std::size_t>(u)];
+    int end = u + 1;
+    while (end < rowObjectsTo_ && rowObject_[static_cast<std::size_t>(end)] == object) ++end;
+    if (object >= 0) visible.objects[static_cast<std::size_t>(object)].pixels += end - u;
+    u = end;
   }
-  // Keep only what is in view, in candidate order.
+}
+
+// Keeps only what is in view, in candidate order.
+void Renderer::keepInView(VisibleObjects& visible) {
   int kept = 0;
   for (int i = 0; i < visible.count; ++i)
     if (visible.objects[static_cast<std::size_t>(i)].pixels > 0)

@@ -107,11 +107,36 @@ class Renderer {
     double c = 0.0;
     float light = 1.0F;  // the hall lighting at the solid's centre (its base for beacons, robots)
   };
+  using V3 = std::array<double, 3>;
+  // The frame's solids (ball, goals, beacons, robots) on the screen, and their visible-object
+  // candidates.
   void buildSolids(const Scene& scene, const CameraView& camera, VisibleObjects& visible);
+  void addBall(const Scene& scene, const CameraView& camera, VisibleObjects& visible);
+  void addGoals(const CameraView& camera, VisibleObjects& visible);
+  void addBeacons(const CameraView& camera, VisibleObjects& visible);
+  void addRobots(const Scene& scene, const CameraView& camera, VisibleObjects& visible);
+  // A visible-object candidate; its index, or -1 when there is no room.
+  static int candidate(const CameraView& camera, VisibleObjects& visible, ObjectKind kind, int index,
+                       const V3& position);
+  void addSolid(const CameraView& camera, Solid solid);
+  static bool cornersInCamera(const CameraView& camera, const Solid& solid, std::array<V3, 8>& corners);
+  static bool placeOnScreen(const CameraView& camera, Solid& solid);
+  void placeCamera(const V3& origin);
+  void setColumns(const CameraView& camera, int w);
   // One image row: the ground (or the hall or the sky) under every pixel, then each solid whose
   // screen rectangle covers the row, nearest hit wins (a depth test per pixel).
-  void traceRow(const std::array<double, 3>& origin, const std::array<double, 3>& base,
-                const std::array<double, 3>& step, int v, int w);
+  void traceRow(const V3& origin, const V3& base, const V3& step, int v, int w);
+  // The row's ground cells (rowCell_, rowLightCell_) and ray lengths to the ground (rowT_), then
+  // their colours and light.
+  void groundCells(const V3& origin, const V3& base, const V3& step, int w);
+  void colourGround(const V3& base, const V3& step, int w);
+  // One solid's hits on the row, columns solid.u0 to u1.
+  void traceSphere(const Solid& solid, const V3& base, const V3& step, int u1);
+  void traceCylinder(const Solid& solid, const V3& base, const V3& step, int u1);
+  void traceBox(const Solid& solid, const V3& base, const V3& step, int u1);
+  // The row's pixels per object into `visible`, and at the end of the frame the objects in view.
+  void countObjectPixels(VisibleObjects& visible) const;
+  static void keepInView(VisibleObjects& visible);
   // The hall lighting at a field point, clamped to the carpet's edge (objects take the lighting
   // of the carpet below them).
   float lightAt(double x, double y) const;
