@@ -1,9 +1,12 @@
 // Simulator speed: one camera frame (208x160 YUYV + labels), one physics step of the 4-vs-4
 // world, and one lockstep step of a robot's whole firmware over the sim backend.
-// BM_RenderFrameReference is the renderer as it was before the per-row rewrite
-// (tests/support/reference_renderer.hpp), measured in the same run as the baseline.
+// BM_RenderCarpetAndBall and BM_RenderCarpetAndBallReference draw the same view (the carpet and
+// the ball, without noise) with the renderer and with the per-pixel reference of its maths
+// (tests/support/reference_renderer.hpp): measured in the same run, their ratio is the per-row
+// renderer's speed-up over one ray per pixel.
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <vector>
 
 #include "../../tests/support/reference_renderer.hpp"
@@ -28,13 +31,12 @@ void fillTeams(World& world) {
 }
 
 // A camera at a forward's kick-off place looking over the opponents' half: goal, beacons, robots.
-template <class R>
-void renderFrame(benchmark::State& state) {
+void BM_RenderFrame(benchmark::State& state) {
   const FieldModel field = loadField(defaultFieldPath());
   World world(field, WorldOptions{}, 1);
   fillTeams(world);
   world.placeBall(600.0, 100.0);
-  R renderer(field, RenderOptions{}, 1);
+  Renderer renderer(field, RenderOptions{}, 1);
   std::vector<std::uint8_t> yuyv(208 * 160 * 2), labels(208 * 160);
   VisibleObjects visible;
   const CameraView camera = cameraLookingAt(-300.0, 0.0, 250.0, 0.0, 0.2);
@@ -45,10 +47,41 @@ void renderFrame(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-void BM_RenderFrame(benchmark::State& state) { renderFrame<Renderer>(state); }
 BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMicrosecond);
-void BM_RenderFrameReference(benchmark::State& state) { renderFrame<reference::ReferenceRenderer>(state); }
-BENCHMARK(BM_RenderFrameReference)->Unit(benchmark::kMicrosecond);
+
+// Looking down at the ball before the centre circle: nothing else in view.
+const CameraView kCarpetView = cameraLookingAt(-300.0, 100.0, 250.0, 0.3, 0.6);
+constexpr std::array<double, 3> kBall{100.0, 150.0, 40.0};
+
+void BM_RenderCarpetAndBall(benchmark::State& state) {
+  const FieldModel field = loadField(defaultFieldPath());
+  RenderOptions options;
+  options.noiseY = options.noiseUV = 0.0;
+  Renderer renderer(field, options, 1);
+  Scene scene;
+  scene.ballX = kBall[0];
+  scene.ballY = kBall[1];
+  reference::Image image(kCarpetView);
+  for (auto _ : state) {
+    reference::render(renderer, scene, kCarpetView, image);
+    benchmark::DoNotOptimize(image.yuyv.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RenderCarpetAndBall)->Unit(benchmark::kMicrosecond);
+
+void BM_RenderCarpetAndBallReference(benchmark::State& state) {
+  const FieldModel field = loadField(defaultFieldPath());
+  const reference::PixelReference maths(field, RenderOptions{}.lightingVariation);
+  reference::Image image(kCarpetView);
+  std::vector<std::uint8_t> ambiguous;
+  for (auto _ : state) {
+    reference::renderCarpetAndBall(maths, kCarpetView, kBall, true, image, ambiguous);
+    benchmark::DoNotOptimize(image.yuyv.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RenderCarpetAndBallReference)->Unit(benchmark::kMicrosecond);
 
 void BM_WorldStep8Robots(benchmark::State& state) {
   World world(loadField(defaultFieldPath()), WorldOptions{}, 1);

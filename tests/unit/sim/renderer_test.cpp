@@ -1,21 +1,16 @@
 // The renderer puts the ball where projection says, labels what it draws, and is deterministic.
+#include "trot/sim/renderer.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "trot/sim/renderer.hpp"
+#include "reference_renderer.hpp"
 
 using namespace trot;
 using namespace trot::sim;
-
-namespace {
-struct Frame {
-  std::vector<std::uint8_t> yuyv = std::vector<std::uint8_t>(208 * 160 * 2);
-  std::vector<std::uint8_t> labels = std::vector<std::uint8_t>(208 * 160);
-  VisibleObjects visible;
-};
-}  // namespace
+using reference::Image;
 
 TEST(Renderer, BallAppearsAtProjectedPixel) {
   const FieldModel field = loadField(defaultFieldPath());
@@ -24,8 +19,8 @@ TEST(Renderer, BallAppearsAtProjectedPixel) {
   scene.ballX = 600.0;
   scene.ballY = 100.0;
   const CameraView camera = cameraLookingAt(0.0, 0.0, 250.0, 0.0, 0.35);
-  Frame f;
-  renderer.render(scene, camera, f.yuyv.data(), f.labels.data(), f.visible);
+  Image f(camera);
+  reference::render(renderer, scene, camera, f);
   double u = 0.0, v = 0.0;
   ASSERT_TRUE(project(camera, {600.0, 100.0, 40.0}, u, v));
   // Centroid of the orange labels.
@@ -56,8 +51,8 @@ TEST(Renderer, SeesGoalAndCarpetAndLines) {
   Scene scene;
   scene.ballX = -2000.0;  // behind the camera
   const CameraView camera = cameraLookingAt(1500.0, 0.0, 250.0, 0.0, 0.1);
-  Frame f;
-  renderer.render(scene, camera, f.yuyv.data(), f.labels.data(), f.visible);
+  Image f(camera);
+  reference::render(renderer, scene, camera, f);
   std::array<int, 10> counts{};
   for (auto l : f.labels) ++counts[l];
   EXPECT_GT(counts[static_cast<std::size_t>(SymbolicColor::Yellow)], 200);
@@ -65,7 +60,8 @@ TEST(Renderer, SeesGoalAndCarpetAndLines) {
   EXPECT_GT(counts[static_cast<std::size_t>(SymbolicColor::White)], 50);
   EXPECT_EQ(counts[static_cast<std::size_t>(SymbolicColor::Orange)], 0);
   bool goal = false;
-  for (int i = 0; i < f.visible.count; ++i) goal |= f.visible.objects[static_cast<std::size_t>(i)].kind == ObjectKind::Goal;
+  for (int i = 0; i < f.visible.count; ++i)
+    goal |= f.visible.objects[static_cast<std::size_t>(i)].kind == ObjectKind::Goal;
   EXPECT_TRUE(goal);
 }
 
@@ -74,10 +70,10 @@ TEST(Renderer, RobotsWearTheirUniformAndSameSeedSameImage) {
   Scene scene;
   scene.robots[0] = SceneRobot{800.0, 0.0, 0.0, Uniform::Blue, true};
   const CameraView camera = cameraLookingAt(0.0, 0.0, 250.0, 0.0, 0.2);
-  Frame a, b;
+  Image a(camera), b(camera);
   Renderer ra(field, RenderOptions{}, 3), rb(field, RenderOptions{}, 3);
-  ra.render(scene, camera, a.yuyv.data(), a.labels.data(), a.visible);
-  rb.render(scene, camera, b.yuyv.data(), b.labels.data(), b.visible);
+  reference::render(ra, scene, camera, a);
+  reference::render(rb, scene, camera, b);
   EXPECT_EQ(a.yuyv, b.yuyv);
   int blue = 0;
   for (auto l : a.labels) blue += l == static_cast<std::uint8_t>(SymbolicColor::DarkBlue);
