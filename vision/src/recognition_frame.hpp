@@ -8,7 +8,8 @@
 
 namespace trot::vision {
 
-struct Recognizer::Frame {
+namespace detail {
+struct RecognitionFrame {
   const Segmenter& segments;
   const std::uint8_t* yuyv;
   const ColorTable& table;
@@ -46,6 +47,7 @@ struct Recognizer::Frame {
     }
   }
 };
+}  // namespace detail
 
 // An object seen as blob `b`: its kind, colours and bounding box.
 inline DetectedObject blobObject(ObjectKind kind, SymbolicColor first, SymbolicColor second, const Blob& b) {

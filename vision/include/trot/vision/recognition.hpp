@@ -122,6 +122,10 @@ bool circleThroughPoints(float x0, float y0, float x1, float y1, float x2, float
 // The first row worth segmenting: below the sky line at both image ends.
 int skyLineRow(const CameraModel& camera, const RecognitionParameters& parameters);
 
+namespace detail {
+struct RecognitionFrame;  // one frame as the recogniser's steps read it (src/recognition_frame.hpp)
+}
+
 class Recognizer {
  public:
   explicit Recognizer(const RecognitionParameters& parameters = {}, std::size_t maxBlobs = 8192);
@@ -132,7 +136,7 @@ class Recognizer {
                  const CameraModel& camera, VisionResult& out);
 
  private:
-  struct Frame;
+  using Frame = detail::RecognitionFrame;
   class GoalPostFinder;  // findGoalPosts' steps
   void findBall(const Frame& f, VisionResult& out);
   void findBeacons(const Frame& f, VisionResult& out);
@@ -140,7 +144,6 @@ class Recognizer {
   void findGoalPosts(const Frame& f, std::size_t goal, std::int32_t blobIndex, const Blob& g, VisionResult& out);
   void findPlayers(const Frame& f, VisionResult& out);
   void findLinePoints(const Frame& f, VisionResult& out);
-  bool ballDiameterFromEdgePoints(const Frame& f, std::int32_t blobIndex, const Blob& blob, Circle& circle) const;
 
   RecognitionParameters parameters_;
   std::vector<std::uint8_t> usedBlob_;   // blobs taken by a beacon, so goals skip them

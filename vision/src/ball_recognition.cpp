@@ -1,0 +1,205 @@
+// Recognizer::findBall (3.2): the largest orange blobs in turn, until one passes the report's
+// restrictions; its distance from the angle its circle spans.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "recognition_frame.hpp"
+
+namespace trot::vision {
+namespace {
+using Frame = detail::RecognitionFrame;
+
+bool circleFromEdgePoints(const detail::RecognitionFrame& f, std::int32_t blobIndex, const Blob& blob, Circle& circle) {
+  // Boundary points of the ball that are not on the image border: run ends away from the left
+  // and right edges (a run cut by the top or bottom edge still ends on the circle).
+  const auto& runs = f.segments.runs();
+  float ax = 0.0F;
+  float ay = 0.0F;
+  bool haveA = false;
+  // A: the first boundary point; B: the one farthest from A; C: the farthest from line AB.
+  // That is the widest inscribed triangle the report's Figure 3.1 draws.
+  const auto forEachPoint = [&](auto&& visit) {
+    for (std::size_t i = static_cast<std::size_t>(blob.firstRun); i < f.segments.runCount(); ++i) {
+      const Run& r = runs[i];
+      if (r.blob != blobIndex) continue;
+      if (r.x0 > 0) visit(static_cast<float>(r.x0) - 0.5F, static_cast<float>(r.y));
+      if (r.x1 < f.width - 1) visit(static_cast<float>(r.x1) + 0.5F, static_cast<float>(r.y));
+      if (static_cast<std::int32_t>(r.y) > blob.y1) break;
+    }
+  };
+  forEachPoint([&](float x, float y) {
+    if (!haveA) {
+      ax = x;
+      ay = y;
+      haveA = true;
+    }
+  });
+  if (!haveA) return false;
+  float bx = ax;
+  float by = ay;
+  float best = -1.0F;
+  forEachPoint([&](float x, float y) {
+    const float d = (x - ax) * (x - ax) + (y - ay) * (y - ay);
+    if (d > best) {
+      best = d;
+      bx = x;
+      by = y;
+    }
+  });
+  float cx = ax;
+  float cy = ay;
+  best = -1.0F;
+  forEachPoint([&](float x, float y) {
+    const float d = std::abs((bx - ax) * (y - ay) - (by - ay) * (x - ax));
+    if (d > best) {
+      best = d;
+      cx = x;
+      cy = y;
+    }
+  });
+  return circleThroughPoints(ax, ay, bx, by, cx, cy, circle);
+}
+
+// Centre and diameter: the bounding box when the whole ball is in view, else the circle through
+// three edge points (3.2, Figure 3.1), when that fits the blob's size. `threePoint`: the latter.
+Circle ballCircle(const Frame& f, std::int32_t blobIndex, const Blob& b, bool& threePoint) {
+  const auto longer = static_cast<float>(b.longerSide());
+  Circle circle{static_cast<float>(b.x0 + b.x1) / 2.0F, static_cast<float>(b.y0 + b.y1) / 2.0F, longer / 2.0F};
+  threePoint = false;
+  if (b.touchesEdge()) {
+    Circle fitted;
+    if (circleFromEdgePoints(f, blobIndex, b, fitted) && fitted.radius * 2.0F >= longer * 0.9F &&
+        fitted.radius * 2.0F <= longer * 6.0F) {
+      circle = fitted;
+      threePoint = true;
+    }
+  }
+  return circle;
+}
+
+// A ball cut by the image edge whose side is short: taken only when its fitted circle shows most
+// of it in view (RecognitionParameters::ballEdgeMinCircleShare).
+bool edgeBallInView(const RecognitionParameters& p, const Frame& f, const Blob& b, const Circle& circle,
+                    bool threePoint) {
+  const float circleArea = std::numbers::pi_v<float> * circle.radius * circle.radius;
+  return p.ballEdgeMinCircleShare > 0.0F && threePoint &&
+         static_cast<float>(b.area) >= p.ballEdgeMinCircleShare * circleArea &&
+         circle.radius * 2.0F > p.ballMinLongerSidePx * f.scale;
+}
+
+// A yellow-pink beacon boundary: one of the two colours above the blob, the other below.
+bool onBeaconBoundary(const Frame& f, const Blob& b) {
+  const std::int32_t reach = b.height();
+  const int columns[3] = {static_cast<int>(b.cx), b.x0 + b.width() / 4, b.x1 - b.width() / 4};
+  bool yellowAbove = false;
+  bool pinkAbove = false;
+  bool yellowBelow = false;
+  bool pinkBelow = false;
+  for (const int x : columns) {
+    yellowAbove = yellowAbove || f.vertical(x, b.y0 - 1, b.y0 - reach, SymbolicColor::Yellow);
+    pinkAbove = pinkAbove || f.vertical(x, b.y0 - 1, b.y0 - reach, SymbolicColor::Pink);
+    yellowBelow = yellowBelow || f.vertical(x, b.y1 + 1, b.y1 + reach, SymbolicColor::Yellow);
+    pinkBelow = pinkBelow || f.vertical(x, b.y1 + 1, b.y1 + reach, SymbolicColor::Pink);
+  }
+  return (b.y0 > 0 && b.y1 < f.height - 1) && ((yellowAbove && pinkBelow) || (pinkAbove && yellowBelow));
+}
+
+// Around the ball: red or white (not orange) more than three times means a uniform; no green at
+// all means a ball off the field. None when neither.
+BallRejection checkSurroundings(const RecognitionParameters& p, const Frame& f, const Circle& circle) {
+  constexpr int kRingSamples = 12;
+  int uniformHits = 0;
+  int inside = 0;
+  bool green = false;
+  for (int ring = 0; ring < 2; ++ring) {
+    const float radius = ring == 0 ? circle.radius * 1.3F + 2.0F : circle.radius * 2.0F + 3.0F;
+    for (int k = 0; k < kRingSamples; ++k) {
+      const float angle = 2.0F * std::numbers::pi_v<float> * static_cast<float>(k) / kRingSamples;
+      const int x = static_cast<int>(std::lround(circle.cx + radius * std::cos(angle)));
+      const int y = static_cast<int>(std::lround(circle.cy + radius * std::sin(angle)));
+      if (x < 0 || y < 0 || x >= f.width || y >= f.height) continue;
+      const ColorMask m = f.at(x, y);
+      ++inside;
+      green = green || hasColor(m, SymbolicColor::Green);
+      if (ring == 0 && !hasColor(m, SymbolicColor::Orange) &&
+          (hasColor(m, SymbolicColor::Red) || hasColor(m, SymbolicColor::White)))
+        ++uniformHits;
+    }
+  }
+  if (uniformHits > p.ballMaxUniformHits) return BallRejection::Uniform;
+  if (inside > 0 && !green) return BallRejection::NoGreen;
+  return BallRejection::None;
+}
+
+// Why orange blob `b` is not the ball, None when it is; then `circle` is its circle.
+BallRejection checkBall(const RecognitionParameters& p, const Frame& f, std::int32_t blobIndex, const Blob& b,
+                        Circle& circle, bool& threePoint) {
+  const auto longer = static_cast<float>(b.longerSide());
+  if (longer <= p.ballMinLongerSidePx * f.scale) return BallRejection::TooSmall;
+  if (b.fill() <= p.ballMinFill) return BallRejection::LowFill;
+  circle = ballCircle(f, blobIndex, b, threePoint);
+  if (b.touchesEdge() && longer <= p.ballMinLongerSideAtEdgePx * f.scale &&
+      !edgeBallInView(p, f, b, circle, threePoint))
+    return BallRejection::EdgeTooSmall;
+  if (onBeaconBoundary(f, b)) return BallRejection::BeaconBoundary;
+  return checkSurroundings(p, f, circle);
+}
+
+// The ball percept and its object from the blob and its circle.
+void reportBall(const RecognitionParameters& p, const Frame& f, const Blob& b, const Circle& circle, bool threePoint,
+                VisionResult& out) {
+  const float diameterPx = circle.radius * 2.0F;
+  // The angle the ball spans, between the rays through the two ends of a diameter (on a line
+  // through the centre, so the plane of the two rays holds the ball's centre): away from the
+  // optical axis a ball's image is stretched (up to 1/cos^2 of the angle off the axis, 28 % at
+  // the image edge), which diameter / focal length would read as a nearer ball.
+  const bool wide = threePoint || b.width() >= b.height();
+  const float rx = wide ? circle.radius : 0.0F;
+  const float ry = wide ? 0.0F : circle.radius;
+  const float theta =
+      std::max(f.camera.angleBetween(circle.cx - rx, circle.cy - ry, circle.cx + rx, circle.cy + ry), 1e-4F);
+  const float toCentre = p.ballDiameterMm / 2.0F / std::sin(theta / 2.0F);
+  const Eigen::Vector3f centre = f.camera.position() + toCentre * f.camera.ray(circle.cx, circle.cy);
+  const float distance = std::hypot(centre.x(), centre.y());
+  BallPercept& ball = out.ball;
+  ball.seen = true;
+  ball.position = {centre.x(), centre.y()};
+  ball.distanceMm = distance;
+  ball.bearing = std::atan2(centre.y(), centre.x());
+  ball.centerPx = {circle.cx, circle.cy};
+  ball.diameterPx = diameterPx;
+  ball.confidence = std::clamp(b.fill() / (std::numbers::pi_v<float> / 4.0F), 0.0F, 1.0F) * (threePoint ? 0.8F : 1.0F);
+  // One pixel of diameter error, doubled for a fitted circle.
+  ball.distanceSigmaMm = distance * (threePoint ? 2.0F : 1.0F) / std::max(diameterPx, 1.0F) + 0.02F * distance;
+  DetectedObject* o = out.objects.emplace();
+  if (o == nullptr) return;
+  *o = blobObject(ObjectKind::Ball, SymbolicColor::Orange, SymbolicColor::None, b);
+  o->bearing = ball.bearing;
+  o->distanceMm = ball.distanceMm;
+  o->distanceSigmaMm = ball.distanceSigmaMm;
+  o->confidence = ball.confidence;
+  o->centerPx = ball.centerPx;
+  o->diameterPx = diameterPx;
+  o->threePointCircle = threePoint;
+}
+}  // namespace
+
+void Recognizer::findBall(const Frame& f, VisionResult& out) {
+  const RecognitionParameters& p = parameters_;
+  const std::size_t candidates = std::min<std::size_t>(f.segments.colorBlobCount(SymbolicColor::Orange),
+                                                       static_cast<std::size_t>(p.ballCandidates));
+  for (std::size_t rank = 0; rank < candidates; ++rank) {
+    const Blob& b = f.segments.colorBlob(SymbolicColor::Orange, rank);
+    Circle circle;
+    bool threePoint = false;
+    const BallRejection why =
+        checkBall(p, f, f.segments.colorBlobIndex(SymbolicColor::Orange, rank), b, circle, threePoint);
+    out.ballRejections.push_back(why);
+    if (why != BallRejection::None) continue;
+    reportBall(p, f, b, circle, threePoint, out);
+    return;
+  }
+}
+
+}  // namespace trot::vision
