@@ -446,7 +446,7 @@ void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int 
   }
 }
 
-void Renderer::groundCells(const V3& o, const V3& base, const V3& step, int w) {
+inline void Renderer::groundCells(const V3& o, const V3& base, const V3& step, int w) {
   // A pixel's ray is base + column_[u] * step; it meets the carpet plane at t = -o.z / d.z when
   // it points down. Cell coordinates are affine in d / d.z, so one division per pixel; this pass
   // has no branches and no lookups, so the compiler vectorises it.
@@ -488,7 +488,7 @@ void Renderer::groundCells(const V3& o, const V3& base, const V3& step, int w) {
   }
 }
 
-void Renderer::colourGround(const V3& base, const V3& step, int w) {
+inline void Renderer::colourGround(const V3& base, const V3& step, int w) {
   const GroundMap& g = *ground_;
   const auto bz = static_cast<float>(base[2]), sz = static_cast<float>(step[2]);
   const std::uint64_t* const lineBits = g.white.data();
@@ -511,7 +511,7 @@ void Renderer::colourGround(const V3& base, const V3& step, int w) {
   }
 }
 
-void Renderer::traceSphere(const Solid& solid, const V3& base, const V3& step, int u1) {
+inline void Renderer::traceSphere(const Solid& solid, const V3& base, const V3& step, int u1) {
   const auto object = static_cast<std::int8_t>(solid.object);
   const auto colour = static_cast<std::uint8_t>(solid.colour);
   const V3& e = solid.eye;
@@ -536,7 +536,7 @@ void Renderer::traceSphere(const Solid& solid, const V3& base, const V3& step, i
   }
 }
 
-void Renderer::traceCylinder(const Solid& solid, const V3& base, const V3& step, int u1) {
+inline void Renderer::traceCylinder(const Solid& solid, const V3& base, const V3& step, int u1) {
   const auto object = static_cast<std::int8_t>(solid.object);
   const std::uint8_t light = quantiseLight(solid.light);
   const V3& e = solid.eye;
@@ -569,7 +569,7 @@ void Renderer::traceCylinder(const Solid& solid, const V3& base, const V3& step,
   }
 }
 
-void Renderer::traceBox(const Solid& solid, const V3& base, const V3& step, int u1) {
+inline void Renderer::traceBox(const Solid& solid, const V3& base, const V3& step, int u1) {
   // The row's rays in the box's frame (turned by -yaw about z): still base + a * step.
   // A slab test with no branches, in float, so that it vectorises: a ray parallel to a
   // slab gets an infinite reciprocal, which spans the slab's whole line when the eye is

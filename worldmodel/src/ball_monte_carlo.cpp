@@ -27,19 +27,4 @@ void MonteCarloTracker::transformEstimate(const Pose2& motion) {
   estimate_.velocity = rotateToNewFrame(estimate_.velocity, motion);
 }
 
-Vec2 MonteCarloTracker::randomPosition(const Vec2* observation) {
-  if (params_.injectNearObservation && observation != nullptr)
-    return {observation->x + params_.injectSigma * quickNormal(rng_),
-            observation->y + params_.injectSigma * quickNormal(rng_)};
-  return {rng_.uniformf(params_.region.minX, params_.region.maxX),
-          rng_.uniformf(params_.region.minY, params_.region.maxY)};
-}
-
-Vec2 MonteCarloTracker::randomVelocity(const Vec2* observedVelocity) {
-  if (params_.injectNearObservation && observedVelocity != nullptr)
-    return {observedVelocity->x + params_.injectSigmaV * quickNormal(rng_),
-            observedVelocity->y + params_.injectSigmaV * quickNormal(rng_)};
-  return {rng_.uniformf(-params_.maxSpeed, params_.maxSpeed), rng_.uniformf(-params_.maxSpeed, params_.maxSpeed)};
-}
-
 }  // namespace trot::worldmodel::detail

@@ -30,9 +30,21 @@ class MonteCarloTracker : public BallTracker {
   // Applies the frame's motion to the observed velocity's history and to the estimate.
   void transformEstimate(const Pose2& motion);
 
-  // A new sample: near the observation when told to inject there, else anywhere allowed.
-  Vec2 randomPosition(const Vec2* observation);
-  Vec2 randomVelocity(const Vec2* observedVelocity);
+  // A new sample: near the observation when told to inject there, else anywhere allowed. Here, so
+  // that the trackers' per-sample loops inline them.
+  Vec2 randomPosition(const Vec2* observation) {
+    if (params_.injectNearObservation && observation != nullptr)
+      return {observation->x + params_.injectSigma * quickNormal(rng_),
+              observation->y + params_.injectSigma * quickNormal(rng_)};
+    return {rng_.uniformf(params_.region.minX, params_.region.maxX),
+            rng_.uniformf(params_.region.minY, params_.region.maxY)};
+  }
+  Vec2 randomVelocity(const Vec2* observedVelocity) {
+    if (params_.injectNearObservation && observedVelocity != nullptr)
+      return {observedVelocity->x + params_.injectSigmaV * quickNormal(rng_),
+              observedVelocity->y + params_.injectSigmaV * quickNormal(rng_)};
+    return {rng_.uniformf(-params_.maxSpeed, params_.maxSpeed), rng_.uniformf(-params_.maxSpeed, params_.maxSpeed)};
+  }
 
   // Steps 11-22 of Fig. 3.2: a sample scoring below the mean score times a uniform draw is drawn
   // anew (`redraw`); of the others, those scoring above `threshold` are handed to `add`, which

@@ -176,11 +176,11 @@ bool readGolden(std::istream& in, std::string& name, std::optional<Image>& image
   return static_cast<bool>(in);
 }
 
-// The tolerance: a pixel may differ from the golden image only where an edge of it moved by a
-// pixel, that is where the pixel now shows what one of its four neighbours showed there (label, Y,
-// and its pair's U and V), and at most this many pixels per image. Anything else, one wrong pixel
-// included, fails. An edge moves with the last bit of a ray (libm's cosine, a reordered sum): its
-// pixels' rays graze a cell's border or a solid's silhouette.
+// The tolerance: a rendered pixel may differ from the golden image only where one of the golden
+// image's edges moved by a pixel, that is where it shows what one of its four neighbours shows in
+// the golden image (label, Y, and its pair's U and V), and at most this many pixels per image.
+// Anything else, one wrong pixel included, fails. An edge moves with the last bit of a ray (libm's
+// cosine, a reordered sum): its pixels' rays graze a cell's border or a solid's silhouette.
 constexpr int kMovedEdgePixels = 40;
 
 struct Comparison {
