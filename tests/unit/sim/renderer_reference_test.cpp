@@ -1,8 +1,6 @@
 // The renderer against its references: every pixel of the carpet and the ball against the per-pixel
 // reference of the ray and shading maths (tests/support/reference_renderer.hpp), and whole match
-// views against golden images (tests/data/renderer/golden.txt), whose tolerance is checked too;
-// then the image properties the vision relies on (lighting over the field, ball shading, noise,
-// blur).
+// views against golden images (tests/data/renderer/golden.txt), whose tolerance is checked too.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,14 +33,6 @@ Scene matchScene(const FieldModel& field, int viewer) {
     }
   world.placeBall(600.0, 100.0);
   return world.scene(viewer);
-}
-
-double meanY(const Image& f, int x0, int y0, int x1, int y1) {
-  double sum = 0.0;
-  int n = 0;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x, ++n) sum += f.luma(x, y);
-  return sum / n;
 }
 
 RenderOptions noiseless(bool blur) {
@@ -351,56 +341,4 @@ TEST(RendererReference, CarpetAndBallPixelByPixel) {
       }
     }
   }
-}
-
-TEST(RendererReference, LightingNoiseBlurAndBallShading) {
-  const FieldModel field = loadField(defaultFieldPath());
-  Scene empty;
-  empty.ballX = -5000.0;
-  const CameraView down = cameraLookingAt(500.0, 1000.0, 250.0, 0.0, 1.5);
-  Image centre(down), corner(down);
-  Renderer r(field, RenderOptions{}, 9);
-  // Straight down at the carpet (away from lines): in the middle of a half, and near a corner.
-  reference::render(r, empty, down, centre);
-  reference::render(r, empty, cameraLookingAt(2600.0, 1650.0, 250.0, 0.0, 1.5), corner);
-  EXPECT_GT(meanY(centre, 80, 60, 128, 100),
-            meanY(corner, 80, 60, 128, 100) + 4.0);  // the hall is darker at the corner
-
-  // Noise on a flat patch, and blur: Y[u] is (Y[u-1] + 2 Y[u] + Y[u+1] + 2) / 4 of the raw values,
-  // so without blur neighbouring pixels differ more.
-  RenderOptions sharp;
-  sharp.blur = false;
-  Renderer rs(field, sharp, 9);
-  Image raw(down);
-  reference::render(rs, empty, cameraLookingAt(1300.0, 900.0, 250.0, 0.0, 1.5), raw);
-  auto roughness = [](const Image& f) {
-    double s = 0.0;
-    for (int y = 60; y < 100; ++y)
-      for (int x = 80; x < 128; ++x) s += std::abs(f.luma(x, y) - f.luma(x + 1, y));
-    return s / (40 * 48);
-  };
-  EXPECT_GT(roughness(raw), 1.0);  // noise: Y +-4
-  EXPECT_LT(roughness(centre), roughness(raw));
-
-  // The ball is lit from above: its upper half is brighter than its lower half.
-  Scene scene;
-  scene.ballX = 500.0;
-  scene.ballY = 0.0;
-  const CameraView camera = cameraLookingAt(0.0, 0.0, 250.0, 0.0, 0.45);
-  Image ball(camera);
-  reference::render(r, scene, camera, ball);
-  double u = 0.0, v = 0.0;
-  ASSERT_TRUE(project(camera, {500.0, 0.0, field.ballDiameter / 2.0}, u, v));
-  double top = 0.0, bottom = 0.0;
-  int nt = 0, nb = 0;
-  for (int y = 0; y < 160; ++y)
-    for (int x = 0; x < 208; ++x) {
-      if (ball.label(x, y) != static_cast<std::uint8_t>(SymbolicColor::Orange)) continue;
-      const double value = ball.luma(x, y);
-      if (y + 0.5 < v - 3) top += value, ++nt;
-      if (y + 0.5 > v + 3) bottom += value, ++nb;
-    }
-  ASSERT_GT(nt, 10);
-  ASSERT_GT(nb, 10);
-  EXPECT_GT(top / nt, bottom / nb + 10.0);
 }

@@ -1,4 +1,6 @@
-// The renderer puts the ball where projection says, labels what it draws, and is deterministic.
+// The renderer puts the ball where projection says, labels what it draws, and is deterministic;
+// and the image properties the vision relies on (lighting over the field, ball shading, noise,
+// blur).
 #include "trot/sim/renderer.hpp"
 
 #include <gtest/gtest.h>
@@ -12,17 +14,41 @@ using namespace trot;
 using namespace trot::sim;
 using reference::Image;
 
+namespace {
+// The ball alone at (x, y) on the field, seen by `camera`, and the pixel its centre projects to.
+struct BallView {
+  Image image;
+  double u = 0.0;
+  double v = 0.0;
+  bool projected = false;
+};
+BallView renderBall(Renderer& renderer, const FieldModel& field, double x, double y, const CameraView& camera) {
+  Scene scene;
+  scene.ballX = x;
+  scene.ballY = y;
+  BallView view{Image(camera)};
+  reference::render(renderer, scene, camera, view.image);
+  view.projected = project(camera, {x, y, field.ballDiameter / 2.0}, view.u, view.v);
+  return view;
+}
+
+double meanY(const Image& f, int x0, int y0, int x1, int y1) {
+  double sum = 0.0;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x, ++n) sum += f.luma(x, y);
+  return sum / n;
+}
+
+}  // namespace
+
 TEST(Renderer, BallAppearsAtProjectedPixel) {
   const FieldModel field = loadField(defaultFieldPath());
   Renderer renderer(field, RenderOptions{}, 7);
-  Scene scene;
-  scene.ballX = 600.0;
-  scene.ballY = 100.0;
-  const CameraView camera = cameraLookingAt(0.0, 0.0, 250.0, 0.0, 0.35);
-  Image f(camera);
-  reference::render(renderer, scene, camera, f);
-  double u = 0.0, v = 0.0;
-  ASSERT_TRUE(project(camera, {600.0, 100.0, 40.0}, u, v));
+  const BallView view = renderBall(renderer, field, 600.0, 100.0, cameraLookingAt(0.0, 0.0, 250.0, 0.0, 0.35));
+  ASSERT_TRUE(view.projected);
+  const Image& f = view.image;
+  const double u = view.u, v = view.v;
   // Centroid of the orange labels.
   double su = 0.0, sv = 0.0;
   int n = 0;
@@ -78,4 +104,52 @@ TEST(Renderer, RobotsWearTheirUniformAndSameSeedSameImage) {
   int blue = 0;
   for (auto l : a.labels) blue += l == static_cast<std::uint8_t>(SymbolicColor::DarkBlue);
   EXPECT_GT(blue, 100);
+}
+
+TEST(Renderer, LightingNoiseBlurAndBallShading) {
+  const FieldModel field = loadField(defaultFieldPath());
+  Scene empty;
+  empty.ballX = -5000.0;
+  const CameraView down = cameraLookingAt(500.0, 1000.0, 250.0, 0.0, 1.5);
+  Image centre(down), corner(down);
+  Renderer r(field, RenderOptions{}, 9);
+  // Straight down at the carpet (away from lines): in the middle of a half, and near a corner.
+  reference::render(r, empty, down, centre);
+  reference::render(r, empty, cameraLookingAt(2600.0, 1650.0, 250.0, 0.0, 1.5), corner);
+  EXPECT_GT(meanY(centre, 80, 60, 128, 100),
+            meanY(corner, 80, 60, 128, 100) + 4.0);  // the hall is darker at the corner
+
+  // Noise on a flat patch, and blur: Y[u] is (Y[u-1] + 2 Y[u] + Y[u+1] + 2) / 4 of the raw values,
+  // so without blur neighbouring pixels differ more.
+  RenderOptions sharp;
+  sharp.blur = false;
+  Renderer rs(field, sharp, 9);
+  Image raw(down);
+  reference::render(rs, empty, cameraLookingAt(1300.0, 900.0, 250.0, 0.0, 1.5), raw);
+  auto roughness = [](const Image& f) {
+    double s = 0.0;
+    for (int y = 60; y < 100; ++y)
+      for (int x = 80; x < 128; ++x) s += std::abs(f.luma(x, y) - f.luma(x + 1, y));
+    return s / (40 * 48);
+  };
+  EXPECT_GT(roughness(raw), 1.0);  // noise: Y +-4
+  EXPECT_LT(roughness(centre), roughness(raw));
+
+  // The ball is lit from above: its upper half is brighter than its lower half.
+  const BallView view = renderBall(r, field, 500.0, 0.0, cameraLookingAt(0.0, 0.0, 250.0, 0.0, 0.45));
+  ASSERT_TRUE(view.projected);
+  const Image& ball = view.image;
+  const double v = view.v;
+  double top = 0.0, bottom = 0.0;
+  int nt = 0, nb = 0;
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 208; ++x) {
+      if (ball.label(x, y) != static_cast<std::uint8_t>(SymbolicColor::Orange)) continue;
+      const double value = ball.luma(x, y);
+      if (y + 0.5 < v - 3) top += value, ++nt;
+      if (y + 0.5 > v + 3) bottom += value, ++nb;
+    }
+  ASSERT_GT(nt, 10);
+  ASSERT_GT(nb, 10);
+  EXPECT_GT(top / nt, bottom / nb + 10.0);
 }
