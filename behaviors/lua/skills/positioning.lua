@@ -62,7 +62,7 @@ function K.localize.init() K.localize.setState("look") end
 function K.localize.look()
   trot.stand()
   trot.headScan(2)
-  -- Non-stop, so keep it short: in a match the pose is often poor, and 3 s per look lost the ball.
+  -- Non-stop, so keep it short: in a match the pose is often poor, and a longer look loses the ball.
   if K.localize.timeInState() > 1.5 or world.self.confidence > 0.6 or world.ball.seen then K.localize.setState("finish") end
 end
 

@@ -20,7 +20,7 @@ struct Box {
 };
 
 enum class BallMethod : std::uint8_t {
-  TwoSets,           // Fig. 3.6 with the improvements described in README.md (firmware default)
+  TwoSets,           // Fig. 3.6 with the improvements of docs/results/ball-tracking.md (firmware default)
   TwoSetsLiteral,    // Fig. 3.6 exactly as printed
   PositionOnly,      // Fig. 3.2
   PositionVelocity,  // Fig. 3.2 with Fig. 3.5 inserted after step 10
@@ -45,7 +45,7 @@ struct BallTrackerParams {
   // "Out of the field": samples leaving this box are randomised inside it.
   Box region{};
   float maxSpeed = 150.0F;  // mm/frame; randomised velocities are uniform in +-maxSpeed
-  // Improvements over the printed procedure (see README.md). The literal variants switch them off.
+  // Improvements over the printed procedure (docs/results/ball-tracking.md). The literal variants switch them off.
   bool injectNearObservation = true;  // randomise around the observation, not over the whole box
   float injectSigma = 60.0F;          // mm
   float injectSigmaV = 8.0F;          // mm/frame, around the observed velocity
