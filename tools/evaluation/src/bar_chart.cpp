@@ -31,7 +31,7 @@ double chartMax(const BarChart& chart) {
 
 std::string tick(double v) {
   char text[32];
-  std::snprintf(text, sizeof text, v >= 10.0 || v == std::floor(v) ? "%.0f" : "%.2g", v);
+  std::snprintf(text, sizeof text, v >= 10.0 || v == std::floor(v) ? "%.0f" : "%.3g", v);
   return text;
 }
 
