@@ -16,6 +16,7 @@
 #include "match_report.hpp"
 #include "match_setup.hpp"
 #include "match_summary.hpp"
+#include "trot/evaluation/teams.hpp"
 #include "trot/firmware/config_schema.hpp"
 
 namespace {
@@ -51,14 +52,30 @@ void printScore(const tools::Match& match, const tools::MatchLoop& loop, const M
             << simTime / wall << "x real time; " << o.out << "/summary.json)" << std::endl;
 }
 
-int runMatch(const MatchOptions& o) {
+// rev:REV teams extracted under the output folder; a folder made absolute, as the firmware
+// is given it.
+MatchOptions withBehaviorFolders(MatchOptions o) {
+  for (auto [strategy, behaviors] :
+       {std::pair{&o.redStrategy, &o.redBehaviors}, std::pair{&o.blueStrategy, &o.blueBehaviors}}) {
+    if (behaviors->empty()) continue;
+    if (*strategy != "lua")
+      throw std::invalid_argument("a behaviour folder is for a Lua team, not '" + *strategy + "'");
+    *behaviors = evaluation::behaviorsFolder(*behaviors, o.out);
+    if (!std::filesystem::is_directory(*behaviors)) throw std::invalid_argument("no behaviour folder " + *behaviors);
+    *behaviors = std::filesystem::absolute(*behaviors).string();
+  }
+  return o;
+}
+
+int runMatch(const MatchOptions& given) {
+  std::filesystem::create_directories(given.out);
+  const MatchOptions o = withBehaviorFolders(given);
   const FieldModel field = loadField(defaultFieldPath());
   const ConfigSchema schema = firmware::makeConfigSchema();
   spdlog::set_level(spdlog::level::warn);  // eight robots' start-up and exit lines would drown the score
   const tools::MatchConfigs configs = tools::matchConfigs(schema, o);
   const std::vector<tools::FailureSpec> failures = tools::matchFailures(o);
   checkExternalCount(o);
-  std::filesystem::create_directories(o.out);
 
   tools::Match match(field, configs.base, o);
   std::string error;
@@ -105,6 +122,12 @@ void setup(CLI::App& root) {
   cmd->add_option("--red-strategy", o->redStrategy, "red team's behaviour: lua or chaser (the built-in trivial chaser)")
       ->check(CLI::IsMember({"lua", "chaser"}));
   cmd->add_option("--blue-strategy", o->blueStrategy, "blue team's behaviour: lua or chaser")->check(CLI::IsMember({"lua", "chaser"}));
+  cmd->add_option("--red-behaviors", o->redBehaviors,
+                  "red Lua team's behaviour folder, or rev:REV for behaviors/lua of a git revision of this repository "
+                  "(extracted under --out; default: this checkout's behaviors/lua)");
+  cmd->add_option("--blue-behaviors", o->blueBehaviors, "blue Lua team's behaviour folder or rev:REV");
+  cmd->add_flag("--red-stationary-keeper", o->redStationaryKeeper, "red player 1 stands still in its goal");
+  cmd->add_flag("--blue-stationary-keeper", o->blueStationaryKeeper, "blue player 1 stands still in its goal");
   cmd->callback([o] {
     try {
       trot::tools::exitCode() = runMatch(*o);

@@ -13,6 +13,7 @@
 #include "match_setup.hpp"
 #include "match_stepper.hpp"
 #include "match_whistle.hpp"
+#include "trot/evaluation/recorder.hpp"
 #include "trot/hal/bridge_server.hpp"
 
 namespace trot::tools {
@@ -38,6 +39,8 @@ class MatchLoop {
   const RobotStepper& stepper() const { return stepper_; }
   const WhistleReaction& whistleReaction() const { return whistleReaction_; }
   const StageClock& stages() const { return stages_; }
+  // The match's metrics per team (summary.json "metrics"), once run() returned.
+  const nlohmann::json& metrics() const { return metrics_; }
 
  private:
   void injectFailures();
@@ -69,6 +72,8 @@ class MatchLoop {
   std::uint64_t step_ = 0;
   std::chrono::steady_clock::time_point wallStart_;
   double wallS_ = 0.0;
+  evaluation::MatchRecorder recorder_;
+  nlohmann::json metrics_;
 };
 
 }  // namespace trot::tools
