@@ -117,7 +117,7 @@ class Trial {
       t->ballDistanceMm = static_cast<float>(std::hypot(ball_.x - m.pose.x, ball_.y - m.pose.y));
     }
     game_.state = GamePhaseState::Playing;
-    game_.ourColour = protocol::gc::kColourBlue;  // defends -x: the team frame is the field frame
+    game_.ownGoalSign = -1.0F;  // defends -x: the team frame is the field frame
     game_.secsRemaining = 300;
     identity_.team = 2;
     identity_.player = static_cast<std::uint8_t>(r.player);

@@ -54,14 +54,14 @@ TEST(MatchRecorder, SeesTheRefereesBallOutsAndWhoPutTheBallOut) {
   MatchRecorder recorder(world, referee, sim::WorldOptions{}.ballDamping);
   const double dt = 0.005;
   int steps = 0;
-  // Up to Playing: initial, ready and set take 8 s.
-  while (referee.state() != protocol::gc::State::Playing && steps < 4000) {
+  // Up to the kick-off whistle: initial, ready and set take 8 s.
+  while (!referee.inPlay() && steps < 4000) {
     world.step(dt);
     referee.step(dt);
     recorder.step(world, referee, dt);
     ++steps;
   }
-  ASSERT_EQ(referee.state(), protocol::gc::State::Playing);
+  ASSERT_TRUE(referee.inPlay());
   world.placeBall(0, 1700);
   world.setBallVelocity(0, 1500);  // nobody touched it: out over the +y side line
   for (int n = 0; n < 400 && referee.ballOuts() == 0; ++n) {
