@@ -53,7 +53,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100));
   app.add_option("--player", backendOptions.player, "player number")->check(CLI::Range(1, 20));
   app.add_option("--behaviors", behaviorsDir, "folder of Lua behaviours");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a bad command line is a configuration error (status 2).
+    const int status = app.exit(e);
+    return status == 0 ? 0 : 2;
+  }
 
   std::vector<spdlog::sink_ptr> sinks{std::make_shared<spdlog::sinks::stderr_color_sink_mt>()};
   if (!humanLog.empty()) sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(humanLog, true));

@@ -29,4 +29,12 @@ for team in ("red", "blue"):
     assert loc["mean_mm"] < 400 and loc["heading_mean_deg"] < 15, (team, loc)
 assert all("localization" in r for r in s["robots"])
 print("localization during play:", s["localization"])
+# The rules of a real game: the whistle starts play at both kick-offs well before the 15 s of Set
+# after it end, and both teams keep within their message budget.
+w = s["whistle"]
+assert w["kickoff_whistles"] == 2 and 0.0 < w["median_first_step_s"] < 1.5, w
+for team in ("red", "blue"):
+    b = s["message_budget"][team]
+    assert not b["over_budget"] and b["sent"] > 0, (team, b)
+print("whistle to first step:", w["median_first_step_s"], "s; messages:", s["message_budget"])
 PY

@@ -35,10 +35,10 @@ struct Level {
   double crowdRms;
   double motorRms;
 };
-// "match" is the simulator's default sound; quiet and loud a third and three times it.
+// "match" is the simulator's default sound; quiet a third of it, loud five times.
 const std::vector<Level> kLevels = {{"quiet", sim::SoundOptions{}.crowdRms / 3.0, sim::SoundOptions{}.motorRms / 3.0},
                                     {"match", sim::SoundOptions{}.crowdRms, sim::SoundOptions{}.motorRms},
-                                    {"loud", sim::SoundOptions{}.crowdRms * 3.0, sim::SoundOptions{}.motorRms * 3.0}};
+                                    {"loud", sim::SoundOptions{}.crowdRms * 5.0, sim::SoundOptions{}.motorRms * 5.0}};
 
 struct Result {
   std::string level;

@@ -39,6 +39,14 @@ TEST(FirmwareCli, StatsPrintsJsonWithStages) {
   EXPECT_EQ(json["loops"]["cognition"]["cycles"], 20);
 }
 
+TEST(FirmwareCli, ATeamTheGameControllerCannotHandleIsRefusedAtStartUp) {
+  // The GameController and its TeamCommunicationMonitor know teams 1-100 only.
+  const auto r = run("--backend null --lockstep --cycles 1 --team 101");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("--team: Value 101 not in range 1 to 100"), std::string::npos) << r.out;
+  EXPECT_EQ(run("--backend null --lockstep --cycles 1 --team 100 --set log.level=off").status, 0);
+}
+
 TEST(FirmwareCli, ConfigTypoStopsStartUpWithFileLineAndSuggestion) {
   const std::string path = trot::testing::tempPath("typo.yaml");
   std::ofstream(path) << "motion:\n  watchdog_ms: 250\n  watchdgo_ms: 300\n";
