@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev libopencv-dev liblua5.4-dev lua5.4 lua-check
   libgtest-dev libgmock-dev libbenchmark-dev
-  libbox2d-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  libbox2d-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libfftw3-dev
   xvfb xauth
   slurm-wlm munge
 )

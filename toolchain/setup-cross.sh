@@ -26,14 +26,16 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 sysroot_base="${TROT_SYSROOT_DIR:-$root/build}"
 
-# Target packages: the robot build's libraries (yaml-cpp, spdlog, fmt, Lua 5.4, GoogleTest and
-# GoogleMock for the target's unit tests) with their runtime libraries, and the arch-all
+# Target packages: the robot build's libraries (yaml-cpp, spdlog, fmt, Lua 5.4, FFTW's
+# single-precision library for the whistle detector, GoogleTest and GoogleMock for the target's
+# unit tests) with their runtime libraries, and the arch-all
 # header-only ones (Eigen, CLI11, nlohmann-json) so the sysroot is complete on its own.
 target_packages=(
   libyaml-cpp-dev libyaml-cpp0.7
   libspdlog-dev libspdlog1.10
   libfmt-dev libfmt9
   liblua5.4-dev liblua5.4-0
+  libfftw3-dev libfftw3-single3
   libgtest-dev libgmock-dev
 )
 all_packages=(libeigen3-dev libcli11-dev nlohmann-json3-dev)

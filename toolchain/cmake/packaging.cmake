@@ -35,7 +35,7 @@ set(CPACK_STRIP_FILES ON)  # the robot gets a stripped binary (CMAKE_STRIP is th
 # dpkg-shlibdeps cannot be used: the target's libraries are not installed in the host's dpkg
 # database (toolchain/setup-cross.sh unpacks them into a sysroot folder).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libc6 (>= 2.35), libstdc++6 (>= 12), libgcc-s1 (>= 3.0), libyaml-cpp0.7, libspdlog1.10, libfmt9, liblua5.4-0")
+    "libc6 (>= 2.35), libstdc++6 (>= 12), libgcc-s1 (>= 3.0), libyaml-cpp0.7, libspdlog1.10, libfmt9, liblua5.4-0, libfftw3-single3")
 set(conffiles ${CMAKE_BINARY_DIR}/packaging/conffiles)
 file(WRITE ${conffiles} "/etc/trot/robot.yaml\n/etc/default/trot\n")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${conffiles} ${packaging_dir}/postinst ${packaging_dir}/prerm
