@@ -1,6 +1,7 @@
 #include "trot/firmware/config_schema.hpp"
 
 #include "health/health_monitor.hpp"
+#include "trot/audio/whistle_module.hpp"
 #include "trot/behaviors/lua_behavior.hpp"
 #include "trot/framework/parameters.hpp"
 #include "trot/motion/motion_control.hpp"
@@ -13,7 +14,7 @@ namespace {
 // The keys that belong to no module's parameter struct: the loops, the log, the network, the
 // GameController link and the built-in behaviour. They are read by name where they are used.
 void declareRuntimeConfig(ConfigSchema& s) {
-  using param::Double, param::Int, param::Text, param::range;
+  using param::Bool, param::Double, param::Int, param::Text, param::range;
   param::declare<Int>(s, "cognition.period_ms", 40, range(5, 1000), "ms",
                       "camera frame period, which paces the cognition loop");
   param::declare<Int>(s, "cognition.budget_us", 30000, range(100, 1000000), "us", "time budget of one cognition cycle");
@@ -40,13 +41,30 @@ void declareRuntimeConfig(ConfigSchema& s) {
                       "UDP port that return data goes to, at the GameController's address");
   param::declare<Int>(s, "network.team_port_base", 10000, range(1, 65000), "",
                       "team messages use this UDP port plus the team number");
-  param::declare<Text>(s, "network.bind_address", "127.0.0.1", range(), "", "address the debug and game ports bind to");
-  param::declare<Text>(s, "network.send_address", "127.0.0.1", range(), "",
-                       "where datagrams go (on a robot's LAN, a broadcast address)");
+  param::declare<Text>(s, "network.bind_address", "127.0.0.1", range(), "",
+                       "address the GameController and team ports bind to: 0.0.0.0 on a robot network, to hear "
+                       "their broadcasts");
+  param::declare<Text>(s, "network.team_address", "127.0.0.1", range(), "",
+                       "where team messages go: the robot network's broadcast address (SPL: 10.0.255.255); return "
+                       "data goes to the GameController's own address");
   param::declare<Double>(s, "gamecontroller.timeout_s", 5.0, range(0.1, 600.0), "s",
                          "after this long without GameController data the robot falls back to its buttons");
   param::declare<Int>(s, "gamecontroller.return_period_ms", 1000, range(40, 60000), "ms",
                       "how often return data goes to the GameController");
+  param::declare<Double>(s, "gamecontroller.half_s", 600.0, range(1.0, 3600.0), "s",
+                         "playing time of a half, over which the team plans its message budget");
+  param::declare<Text>(s, "gamecontroller.side_rule", "packet", range("packet", "colour"), "",
+                       "which goal the team defends: packet (its place in the GameController's teams[], which the SPL "
+                       "GameController swaps at half time with the ends) or colour (the Four-Legged League's rule: red "
+                       "defends the yellow goal, other colours the sky-blue one)");
+  param::declare<Text>(s, "gamecontroller.first_listed_goal", "sky-blue", range("sky-blue", "yellow"), "",
+                       "the venue: the goal that the team the GameController lists first defends (sky-blue at -x, "
+                       "yellow at +x)");
+  param::declare<Bool>(s, "gamecontroller.start_on_whistle", true, range(), "",
+                       "in SET, play on the referee's whistle before the GameController says PLAYING");
+  param::declare<Double>(s, "gamecontroller.whistle_confirm_s", 18.0, range(1.0, 120.0), "s",
+                         "a whistle the GameController has not confirmed with PLAYING this long after it was not ours: "
+                         "back to SET");
 }
 
 // Every stage's budget, cognition's stages and then motion's: side by side they show how the
@@ -60,6 +78,7 @@ constexpr StageBudget kStageBudgets[] = {
     {"ImageStatistics", 2000, "image statistics"},
     {"CameraPoseProvider", 200, "camera pose"},
     {"Vision", 8000, "vision"},
+    {"WhistleDetector", 1000, "whistle detector"},
     {"GameControllerReceiver", 500, "GameController receiver"},
     {"SelfLocator", 2000, "self-localisation"},
     {"BallLocator", 500, "ball tracking"},
@@ -84,6 +103,7 @@ ConfigSchema makeConfigSchema() {
   worldmodel::declareWorldModelConfig(s);
   declareHealthConfig(s);
   vision::declareVisionConfig(s);
+  audio::declareAudioConfig(s);
   return s;
 }
 

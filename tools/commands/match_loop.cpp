@@ -115,13 +115,14 @@ void MatchLoop::stepWorld() {
   sim::Referee& referee = match_.referee;
   if (referee.step(dt_) && !gameControllerSilent_)
     match_.network.broadcastGameController(referee.packet().data(), referee.packet().size());
+  whistleReaction_.observe(match_.world, referee);
   stages_.refereeS += seconds(t1, Clock::now());
 }
 
 // The heat map every step of play; the localisation and the track every 100 ms.
 void MatchLoop::record() {
   const sim::World& world = match_.world;
-  if (match_.referee.state() == protocol::gc::State::Playing)
+  if (match_.referee.inPlay())
     track_.addHeat(match_.field, world.ballX(), world.ballY());
   if (step_ % 20 == 0) {
     recordLocalization();
@@ -132,7 +133,7 @@ void MatchLoop::record() {
 
 void MatchLoop::recordLocalization() {
   const sim::World& world = match_.world;
-  const bool playing = match_.referee.state() == protocol::gc::State::Playing;
+  const bool playing = match_.referee.inPlay();
   for (int i = 0; i < world.robotCount(); ++i) {
     const Player& p = match_.players[static_cast<std::size_t>(i)];
     const sim::SimRobot& r = world.robot(i);

@@ -12,6 +12,7 @@
 #include "match_report.hpp"
 #include "match_setup.hpp"
 #include "match_stepper.hpp"
+#include "match_whistle.hpp"
 #include "trot/evaluation/recorder.hpp"
 #include "trot/hal/bridge_server.hpp"
 
@@ -36,6 +37,7 @@ class MatchLoop {
   const MatchTrack& track() const { return track_; }
   const LocalizationTally& localization() const { return localization_; }
   const RobotStepper& stepper() const { return stepper_; }
+  const WhistleReaction& whistleReaction() const { return whistleReaction_; }
   const StageClock& stages() const { return stages_; }
   // The match's metrics per team (summary.json "metrics"), once run() returned.
   const nlohmann::json& metrics() const { return metrics_; }
@@ -60,6 +62,7 @@ class MatchLoop {
   RobotStepper stepper_;
   LocalizationTally localization_;
   LocalizationSeries localizationSeries_;
+  WhistleReaction whistleReaction_;
   const std::uint64_t stepsPerFrame_;
   const double maxTime_;
   std::vector<sim::SimBackend*> backends_;

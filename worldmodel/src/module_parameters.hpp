@@ -18,8 +18,8 @@ namespace trot::worldmodel {
   P(param::Float, penaltyReturnInset, "worldmodel.penalty_return_inset_mm", 100.0, (-500.0, 2000.0), "mm",       \
     "return pose: distance inside the touchline (the robot faces across the field)")                             \
   P(param::Bool, ownHalfPrior, "worldmodel.own_half_prior", true, (), "",                                        \
-    "in INITIAL and SET (robots at their kick-off positions) particles outside the own half (by the "            \
-    "GameController's colour) weigh as an outlier")                                                              \
+    "in INITIAL and SET (robots at their kick-off positions) particles outside the own half (the side the "       \
+    "GameController's packet gives) weigh as an outlier")                                                              \
   P(param::Bool, kickoffReset, "worldmodel.kickoff_reset", true, (), "",                                         \
     "in SET, seed the particles around the player's kick-off slot (data/kickoff/fll2006.yaml, the file the "     \
     "simulator's referee places the robots by)")                                                                 \
@@ -74,12 +74,21 @@ struct BallLocatorParams {
   TROT_PARAMETERS(BallLocatorParams, TROT_BALL_LOCATOR_PARAMETERS)
 };
 
-// TeamReceiver and TeamSender (the port is network.team_port_base).
-#define TROT_TEAM_COMM_PARAMETERS(P)                                                         \
-  P(param::SecondsAsNs, mateTimeout, "worldmodel.teammate_timeout_s", 2.0, (0.1, 60.0), "s", \
-    "a teammate silent for longer is dropped")                                               \
-  P(param::MsAsNs, sendPeriod, "worldmodel.team_send_period_ms", 200, (40, 10000), "ms",     \
-    "how often the team message is sent")
+// TeamReceiver and TeamSender (the port is network.team_port_base). The sender spends the
+// GameController's message budget (MessagePacer); the GameController's half length plans it.
+#define TROT_TEAM_COMM_PARAMETERS(P)                                                                            \
+  P(param::SecondsAsNs, mateTimeout, "worldmodel.teammate_timeout_s", 12.0, (0.1, 60.0), "s",                   \
+    "a teammate silent for longer is dropped (the message budget allows a message per robot every 4-5 s)")      \
+  P(param::MsAsNs, sendPeriod, "worldmodel.team_send_period_ms", 200, (40, 10000), "ms",                        \
+    "how often the team message is sent without a GameController (and so without a budget)")                   \
+  P(param::Double, messageReserveShare, "worldmodel.message_reserve_share", 0.05, (0.0, 0.9), "",             \
+    "share of the GameController's message budget the team keeps back for the end of the game")                 \
+  P(param::Double, messageMinInterval, "worldmodel.message_min_interval_s", 1.0, (0.04, 60.0), "s",             \
+    "no robot sends team messages more often than this, events included")                                       \
+  P(param::Double, messageStoppageFactor, "worldmodel.message_stoppage_factor", 1.3, (1.0, 5.0), "",            \
+    "game time counted against the budget per second of playing time (READY and SET count too)")                \
+  P(param::SecondsAsNs, messageBallLost, "worldmodel.message_ball_lost_s", 3.0, (0.1, 60.0), "s",               \
+    "a ball unseen this long and then seen again is news for the team: a message goes out at once")
 
 struct TeamCommParams {
   TROT_PARAMETERS(TeamCommParams, TROT_TEAM_COMM_PARAMETERS)

@@ -6,7 +6,6 @@
 
 #include "module_parameters.hpp"
 #include "trot/framework/kickoff_plan.hpp"
-#include "trot/protocol/gamecontroller.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/motion.hpp"
@@ -49,7 +48,7 @@ class SelfLocator final : public Module {
     wasPenalized_ = game.penalized;
     const bool standing = game.state == GamePhaseState::Initial || game.state == GamePhaseState::Set;
     filter_.setHalfConstraint(params_.ownHalfPrior && game.fromGameController && standing && !game.penalized
-                                  ? static_cast<float>(protocol::gc::ownGoalSign(game.ourColour))
+                                  ? game.ownGoalSign
                                   : 0.0F,
                               200.0F);
     if (params_.kickoffReset) seedAtKickoffSlot(game, context.read<RobotIdentity>(), context.read<FrameInfo>().time);
@@ -88,11 +87,11 @@ class SelfLocator final : public Module {
   }
 
  private:
-  // The return poses: both touchlines of the own half (the GameController's colour gives the
+  // The return poses: both touchlines of the own half (the GameController's packet gives the
   // half; without a GameController, both halves).
   void resetToPenaltyReturn(const GameState& game) {
     const float y = field_.halfWidth() - params_.penaltyReturnInset;
-    const float ownSign = static_cast<float>(protocol::gc::ownGoalSign(game.ourColour));
+    const float ownSign = game.ownGoalSign;
     std::array<Pose2, 4> poses{};
     int count = 0;
     for (float sign : {ownSign, -ownSign}) {

@@ -1,4 +1,5 @@
 // TeamReceiver (NetworkInbox -> TeammateStates) and TeamSender (own state -> NetworkOutbox).
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -8,6 +9,7 @@
 #include "trot/representations/game.hpp"
 #include "trot/representations/network.hpp"
 #include "trot/representations/world.hpp"
+#include "trot/worldmodel/message_pacer.hpp"
 #include "trot/worldmodel/team_message.hpp"
 #include "trot/worldmodel/world_modules.hpp"
 
@@ -80,11 +82,13 @@ class TeamSender final : public Module {
  public:
   explicit TeamSender(const ModuleEnvironment& env)
       : portBase_(static_cast<int>(env.config.getInt("network.team_port_base"))),
-        periodNs_(param::load<TeamCommParams>(env.config).sendPeriod),
+        params_(param::load<TeamCommParams>(env.config)),
+        pacer_(pacerSettings(params_, env.config.getDouble("gamecontroller.half_s"))),
         periodFrames_(static_cast<float>(env.config.getInt("cognition.period_ms")) / 1000.0F) {}
   std::string_view name() const override { return "TeamSender"; }
   void declare(Declarations& d) const override {
-    d.reads<RobotPose>().reads<BallModel>().reads<FrameInfo>().reads<RobotIdentity>().writes<NetworkOutbox>();
+    d.reads<RobotPose>().reads<BallModel>().reads<FrameInfo>().reads<RobotIdentity>().reads<GameState>();
+    d.writes<NetworkOutbox>();
     // Role, intention and the rest come from the behaviour; a behaviour that writes none of
     // them (the built-in ones) has them sent as "none".
     d.readsIfWritten<TeamMessageFields>();
@@ -93,13 +97,13 @@ class TeamSender final : public Module {
     auto& outbox = context.write<NetworkOutbox>();
     outbox.pool.clear();
     const hal::TimeNs now = context.read<FrameInfo>().time;
-    if (sentOnce_ && now - lastSent_ < periodNs_) return;
-    const auto& identity = context.read<RobotIdentity>();
-    const auto& pose = context.read<RobotPose>();
     const auto& ball = context.read<BallModel>();
     static const TeamMessageFields kNone{};
     const TeamMessageFields* written = context.readIfPresent<TeamMessageFields>();
     const auto& fields = written != nullptr ? *written : kNone;
+    if (!pacer_.due(now, pacerInput(context.read<GameState>(), isNews(fields, ball)))) return;
+    const auto& identity = context.read<RobotIdentity>();
+    const auto& pose = context.read<RobotPose>();
     TeamMessage m;
     m.team = identity.team;
     m.player = identity.player;
@@ -125,18 +129,61 @@ class TeamSender final : public Module {
     std::array<std::uint8_t, kTeamMessageSize> bytes{};
     const std::size_t size = encodeTeamMessage(m, bytes.data(), bytes.size());
     if (size > 0 && outbox.pool.add(static_cast<std::uint16_t>(portBase_ + identity.team), bytes.data(), size)) {
-      lastSent_ = now;
-      sentOnce_ = true;
+      pacer_.sent(now);
+      lastRole_ = fields.role;
+      lastIntention_ = fields.intention;
+      lastChasing_ = fields.chasing;
+      ballFreshWhenSent_ = fresh(ball);
+      ++sent_;
     }
   }
 
+  std::string_view statsKey() const override { return "team_sender"; }
+  std::string statsJson() const override { return "{\"sent\": " + std::to_string(sent_) + "}"; }
+
  private:
+  static PacerSettings pacerSettings(const TeamCommParams& p, double halfSeconds) {
+    PacerSettings s;
+    s.halfSeconds = halfSeconds;
+    s.stoppageFactor = p.messageStoppageFactor;
+    s.reserveShare = p.messageReserveShare;
+    s.minIntervalS = p.messageMinInterval;
+    s.withoutBudgetIntervalS = static_cast<double>(p.sendPeriod) * 1e-9;
+    return s;
+  }
+
+  static PacerInput pacerInput(const GameState& game, bool news) {
+    PacerInput in;
+    // A GameController that went silent still counts: keep to the budget it last gave.
+    in.fromGameController = game.fromGameController || game.packetsAccepted > 0;
+    in.countedState = game.state == GamePhaseState::Ready || game.state == GamePhaseState::Set ||
+                      game.state == GamePhaseState::Playing;
+    in.penalized = game.penalized;
+    in.firstHalf = game.firstHalf;
+    in.secsRemaining = game.secsRemaining;
+    in.budgetLeft = game.messageBudget;
+    in.robots = std::max<int>(1, game.playersOnTeam);
+    in.event = news;
+    return in;
+  }
+
+  bool fresh(const BallModel& ball) const { return ball.confidence > 0.0F && ball.age < params_.messageBallLost; }
+  // What the team should hear at once: a new role, intention or chaser, or the ball found again.
+  bool isNews(const TeamMessageFields& fields, const BallModel& ball) const {
+    return fields.role != lastRole_ || fields.intention != lastIntention_ || fields.chasing != lastChasing_ ||
+           (fresh(ball) && !ballFreshWhenSent_);
+  }
+
   int portBase_;
-  hal::TimeNs periodNs_;
+  TeamCommParams params_;
+  MessagePacer pacer_;
   float periodFrames_;  // seconds per frame
-  hal::TimeNs lastSent_ = 0;
-  bool sentOnce_ = false;
   std::uint16_t sequence_ = 0;
+  std::uint64_t sent_ = 0;
+  PlayerRole lastRole_ = PlayerRole::None;
+  std::uint8_t lastIntention_ = 0;
+  bool lastChasing_ = false;
+  bool ballFreshWhenSent_ = false;
 };
 }  // namespace
 

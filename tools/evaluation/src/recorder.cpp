@@ -26,7 +26,7 @@ void MatchRecorder::step(const sim::World& world, const sim::Referee& referee, d
   f.t = world.time();
   f.dt = dt;
   f.matchTime = referee.matchTime();
-  f.playing = referee.state() == protocol::gc::State::Playing;
+  f.playing = referee.inPlay();
   f.ballX = world.ballX();
   f.ballY = world.ballY();
   f.lastTouch = world.lastTouch();

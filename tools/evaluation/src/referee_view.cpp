@@ -2,13 +2,10 @@
 
 namespace trot::evaluation {
 
-double ownGoalSign(const sim::Referee&, sim::Uniform team) {
-  // The league's rule as the referee applies it: red defends +x, blue -x, for the whole match.
-  return protocol::gc::ownGoalSign(team == sim::Uniform::Red ? protocol::gc::kColourRed : protocol::gc::kColourBlue);
-}
+double ownGoalSign(const sim::Referee& referee, sim::Uniform team) { return referee.ownGoalSign(team); }
 
-std::optional<std::uint64_t> teamMessages(const sim::Referee&, sim::Uniform) {
-  return std::nullopt;  // this referee does not count them
+std::optional<std::uint64_t> teamMessages(const sim::Referee& referee, sim::Uniform team) {
+  return referee.teamMessages(team);
 }
 
 }  // namespace trot::evaluation
