@@ -87,11 +87,17 @@ std::string typeName(ConfigSchema::Type type) {
 
 std::string rangeText(const ConfigSchema::Key& key) {
   switch (key.type) {
-    case ConfigSchema::Type::Int:
-      return "[" + std::to_string(static_cast<long long>(key.min)) + ", " +
-             std::to_string(static_cast<long long>(key.max)) + "]";
-    case ConfigSchema::Type::Double:
-      return "[" + formatNumber(key.min) + ", " + formatNumber(key.max) + "]";
+    // Appended piece by piece: GCC 12 warns wrongly (-Wrestrict) on "literal" + std::string&&.
+    case ConfigSchema::Type::Int: {
+      std::string out = "[";
+      out.append(std::to_string(static_cast<long long>(key.min))).append(", ");
+      return out.append(std::to_string(static_cast<long long>(key.max))).append("]");
+    }
+    case ConfigSchema::Type::Double: {
+      std::string out = "[";
+      out.append(formatNumber(key.min)).append(", ");
+      return out.append(formatNumber(key.max)).append("]");
+    }
     case ConfigSchema::Type::Bool: return "true or false";
     case ConfigSchema::Type::String: {
       if (key.choices.empty()) return "any string";
