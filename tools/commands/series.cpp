@@ -33,6 +33,7 @@ std::string describe(const SeriesOptions& o) {
                                  "--seed",    std::to_string(o.setup.seed)};
   if (o.setup.alternateColours) words.push_back("--alternate-colours");
   if (o.setup.stationaryKeepers) words.push_back("--stationary-keepers");
+  if (o.setup.teamLoss > 0.0) words.insert(words.end(), {"--team-loss", number(o.setup.teamLoss)});
   for (const std::string& s : o.setup.sets) words.insert(words.end(), {"--set", s});
   words.insert(words.end(), {"--out", o.out});
   return tools::commandLine(words);
@@ -72,6 +73,8 @@ void setup(CLI::App& root) {
   cmd->add_flag("--alternate-colours", o->setup.alternateColours, "A plays blue in every second match");
   cmd->add_flag("--stationary-keepers", o->setup.stationaryKeepers,
                 "both goalkeepers stand still (NUbots' experiments)");
+  cmd->add_option("--team-loss", o->setup.teamLoss, "fraction of team messages the simulator drops in every match")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--set", o->setup.sets, "firmware config override KEY=VALUE for every robot (repeatable)");
   cmd->add_option("--threads", o->threads, "threads of each match (its results do not depend on them)")
       ->check(CLI::Range(1, 64));

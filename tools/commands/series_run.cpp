@@ -93,6 +93,7 @@ SeriesPlan planSeries(evaluation::SeriesSetup setup, const fs::path& out, int th
     for (const auto* part : {aIsRed ? &aRed : &bRed, aIsRed ? &bBlue : &aBlue})
       argv.insert(argv.end(), part->begin(), part->end());
     if (setup.stationaryKeepers) argv.insert(argv.end(), {"--red-stationary-keeper", "--blue-stationary-keeper"});
+    if (setup.teamLoss > 0.0) argv.insert(argv.end(), {"--team-loss", number(setup.teamLoss)});
     plan.tasks.push_back({argv, dir});
   }
   plan.setup = std::move(setup);

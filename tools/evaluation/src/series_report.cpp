@@ -86,7 +86,9 @@ std::string seriesMarkdown(const json& s, const std::string& command) {
   md << "# Series: A " << teamLabel(s["teams"]["A"]) << " against B " << teamLabel(s["teams"]["B"]) << "\n\n"
      << s["played"] << " of " << s["matches"] << " matches of " << s["minutes"] << " minutes, seeds " << s["seed"]
      << " on; A plays " << (s["alternate_colours"].get<bool>() ? "red and blue in turn" : "red")
-     << (s["stationary_keepers"].get<bool>() ? "; stationary goalkeepers" : "") << ".\n\n"
+     << (s["stationary_keepers"].get<bool>() ? "; stationary goalkeepers" : "")
+     << (s.value("team_loss", 0.0) > 0.0 ? "; team messages lost: " + fixed(s["team_loss"].get<double>() * 100.0, 0) + " %" : "")
+     << ".\n\n"
      << "    " << command << "\n\n";
   resultsSection(md, s);
   metricsSection(md, s);

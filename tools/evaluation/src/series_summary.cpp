@@ -150,6 +150,7 @@ json seriesJson(const SeriesSetup& setup, const std::vector<MatchOutcome>& outco
           {"seed", setup.seed},
           {"alternate_colours", setup.alternateColours},
           {"stationary_keepers", setup.stationaryKeepers},
+          {"team_loss", setup.teamLoss},
           {"set", setup.sets},
           {"played", entries.size()},
           {"failed", failed},

@@ -19,6 +19,7 @@ struct SeriesSetup {
   std::uint64_t seed = 1;  // match i has seed + i
   bool alternateColours = false;
   bool stationaryKeepers = false;
+  double teamLoss = 0.0;          // fraction of team messages the simulator drops
   std::vector<std::string> sets;  // --set KEY=VALUE
   bool aIsRed(int match) const { return !alternateColours || match % 2 == 0; }
   std::uint64_t seedOf(int match) const { return seed + static_cast<std::uint64_t>(match); }
