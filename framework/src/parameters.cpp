@@ -31,11 +31,27 @@ void declareKey(ConfigSchema& schema, const char* key, Config::Value defaultValu
   schema.add(std::move(k));
 }
 
+void declareEntry(ConfigSchema& schema, const char* key, Config::Value defaultValue, const RangeSpec& range,
+                  const char* unit, const char* help) {
+  declareKey(schema, key, std::move(defaultValue), toRange(range), unit, help);
+}
+
+long long getInt(const Config& config, const char* key) { return config.getInt(key); }
+double getDouble(const Config& config, const char* key) { return config.getDouble(key); }
+bool getBool(const Config& config, const char* key) { return config.getBool(key); }
+const std::string& getString(const Config& config, const char* key) { return config.getString(key); }
+
 void checkChoice(const char* key, const std::string& name, bool accepted) {
   if (!accepted) throw std::logic_error(std::string("config key ") + key + ": '" + name + "' names no choice");
 }
 
 }  // namespace detail
+
+Range toRange(const RangeSpec& spec) {
+  Range r{spec.min, spec.max, {}};
+  r.choices.assign(spec.choices.begin(), spec.choices.begin() + static_cast<std::ptrdiff_t>(spec.choiceCount));
+  return r;
+}
 
 std::string dataFileOr(const std::string& path, const char* relative) {
   return path.empty() ? dataPath(relative) : path;

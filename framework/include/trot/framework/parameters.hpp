@@ -19,6 +19,8 @@
 // range is parenthesised: (min, max) for numbers, ("a", "b") for a string's choices, () for
 // booleans and free strings. Keys that belong to no struct are declared with
 // param::declare<Kind>(schema, key, default, range(...), unit, help).
+#include <array>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -107,21 +109,48 @@ Range range(const First& first, const Rest&... rest) {
   return {0.0, 0.0, {std::string(first), std::string(rest)...}};
 }
 
+// The range as a TROT_PARAMETERS list writes it: plain data, so the walk over a struct's
+// parameters builds no vectors or strings inline for each one; it becomes a Range out of line.
+struct RangeSpec {
+  static constexpr std::size_t kMaxChoices = 8;
+  double min = 0.0;
+  double max = 0.0;
+  std::array<const char*, kMaxChoices> choices{};
+  std::size_t choiceCount = 0;
+};
+constexpr RangeSpec rangeSpec() { return {}; }
+constexpr RangeSpec rangeSpec(double min, double max) { return {min, max, {}, 0}; }
+template <std::convertible_to<const char*>... Names>
+constexpr RangeSpec rangeSpec(const char* first, Names... rest) {
+  static_assert(sizeof...(rest) < RangeSpec::kMaxChoices, "a parameter has at most RangeSpec::kMaxChoices choices");
+  return {0.0, 0.0, {first, rest...}, 1 + sizeof...(rest)};
+}
+Range toRange(const RangeSpec& spec);
+
 namespace detail {
 void declareKey(ConfigSchema& schema, const char* key, Config::Value defaultValue, Range range, const char* unit,
                 const char* help);
+// The same for an entry of a TROT_PARAMETERS list, out of line so that each entry is one call.
+void declareEntry(ConfigSchema& schema, const char* key, Config::Value defaultValue, const RangeSpec& range,
+                  const char* unit, const char* help);
 void checkChoice(const char* key, const std::string& name, bool accepted);
 
+// Out of line, so that loading a struct is one call per parameter.
+long long getInt(const Config& config, const char* key);
+double getDouble(const Config& config, const char* key);
+bool getBool(const Config& config, const char* key);
+const std::string& getString(const Config& config, const char* key);
+
 template <class Value>
-Value get(const Config& config, const std::string& key) {
+decltype(auto) get(const Config& config, const char* key) {
   if constexpr (std::is_same_v<Value, long long>)
-    return config.getInt(key);
+    return getInt(config, key);
   else if constexpr (std::is_same_v<Value, double>)
-    return config.getDouble(key);
+    return getDouble(config, key);
   else if constexpr (std::is_same_v<Value, bool>)
-    return config.getBool(key);
+    return getBool(config, key);
   else
-    return config.getString(key);
+    return getString(config, key);
 }
 }  // namespace detail
 
@@ -142,9 +171,17 @@ struct Declaration {
   typename K::Field Struct::*member;
   const char* key;
   typename K::Value defaultValue;
-  Range range;
+  RangeSpec range;
   const char* unit;
   const char* help;
+  using Kind = K;
+};
+
+// The part of an entry that loading needs.
+template <class Struct, class K>
+struct KeyOf {
+  typename K::Field Struct::*member;
+  const char* key;
   using Kind = K;
 };
 
@@ -152,17 +189,22 @@ struct Declaration {
 template <class Struct>
 void declare(ConfigSchema& schema) {
   Struct::forEachParameter([&](auto&& d) {
-    declare<typename std::decay_t<decltype(d)>::Kind>(schema, d.key, std::move(d.defaultValue), std::move(d.range),
-                                                      d.unit, d.help);
+    using K = typename std::decay_t<decltype(d)>::Kind;
+    if constexpr (requires { K::accepts(d.defaultValue); }) {
+      detail::checkChoice(d.key, d.defaultValue, K::accepts(d.defaultValue));
+      for (std::size_t i = 0; i < d.range.choiceCount; ++i)
+        detail::checkChoice(d.key, d.range.choices[i], K::accepts(d.range.choices[i]));
+    }
+    detail::declareEntry(schema, d.key, Config::Value(std::move(d.defaultValue)), d.range, d.unit, d.help);
   });
 }
 
 // Reads the struct's keys from `config` into `out`; members that are not parameters keep their value.
 template <class Struct>
 void load(const Config& config, Struct& out) {
-  Struct::forEachParameter([&](auto&& d) {
-    using K = typename std::decay_t<decltype(d)>::Kind;
-    out.*d.member = K::field(detail::get<typename K::Value>(config, d.key));
+  Struct::forEachKey([&](const auto& k) {
+    using K = typename std::decay_t<decltype(k)>::Kind;
+    out.*k.member = K::field(detail::get<typename K::Value>(config, k.key));
   });
 }
 
@@ -187,14 +229,20 @@ std::string parameterTable(const ConfigSchema& schema);
 #define TROT_PARAMETER_MEMBER_(Kind, member, key, def, allowed, unit, help) Kind::Field member = Kind::field(def);
 #define TROT_PARAMETER_VISIT_(Kind, member, key, def, allowed, unit, help)                            \
   visit(::trot::param::Declaration<TrotParameterStruct, Kind>{&TrotParameterStruct::member, key, def, \
-                                                              ::trot::param::range allowed, unit, help});
+                                                              ::trot::param::rangeSpec allowed, unit, help});
+#define TROT_PARAMETER_KEY_(Kind, member, key, def, allowed, unit, help) \
+  visit(::trot::param::KeyOf<TrotParameterStruct, Kind>{&TrotParameterStruct::member, key});
 
-// The members of a parameter struct from its X-macro list, and the walk over them that
-// param::declare and param::load use.
+// The members of a parameter struct from its X-macro list, and the walks over them that
+// param::declare (every field of each entry) and param::load (member and key) use.
 #define TROT_PARAMETERS(Struct, LIST)           \
   LIST(TROT_PARAMETER_MEMBER_)                  \
   using TrotParameterStruct = Struct;           \
   template <class Visit>                        \
   static void forEachParameter(Visit&& visit) { \
     LIST(TROT_PARAMETER_VISIT_)                 \
+  }                                             \
+  template <class Visit>                        \
+  static void forEachKey(Visit&& visit) {       \
+    LIST(TROT_PARAMETER_KEY_)                   \
   }
