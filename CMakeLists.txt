@@ -35,6 +35,8 @@ pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 if(TROT_HOST_TOOLS)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs highgui)
   find_package(box2d REQUIRED)
+  # The live view's web server (tools/view).
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 endif()
 
 # One library per folder, lowest layer first (see the root README's layering).

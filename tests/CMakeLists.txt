@@ -13,6 +13,7 @@ if(TROT_HOST_TOOLS)
   trot_test_suite(sim DEPS trot_sim trot_firmware)
   trot_test_suite(tools DEPS trot_firmware trot_sim)
   trot_test_suite(evaluation DEPS trot_evaluation)
+  trot_test_suite(view DEPS trot_view trot_firmware trot_sim PkgConfig::HTTPLIB)
 endif()
 if(TARGET trot_tests_firmware)
   add_dependencies(trot_tests_firmware trot-firmware)  # the CLI and SIGKILL tests run the binary

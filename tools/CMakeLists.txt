@@ -13,6 +13,18 @@ if(TROT_HOST_TOOLS)
                DEPS trot_sim nlohmann_json::nlohmann_json PRIVATE_DEPS ${OpenCV_LIBS} yaml-cpp)
   # rev:REV teams come out of this repository (git archive).
   target_compile_definitions(trot_evaluation PRIVATE TROT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # trot_view: the live view and the replay of a match in the browser (web server, the snapshots'
+  # JSON, the controls); the page itself is plain files in view/web, installed beside the CLI.
+  trot_library(NAME trot_view LAYER tools DIR ${CMAKE_CURRENT_SOURCE_DIR}/view
+               DEPS trot_firmware trot_vision nlohmann_json::nlohmann_json PRIVATE_DEPS PkgConfig::HTTPLIB)
+  target_compile_definitions(trot_view PRIVATE TROT_VIEW_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/view/web"
+                             TROT_VIEW_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/share/trot/view")
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/view/web/ DESTINATION share/trot/view)
+  # trot-firmware --view: an object file (kept by the linker) that registers the view's factory.
+  add_library(trot_view_firmware OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/view/registration/firmware_view.cpp)
+  target_link_libraries(trot_view_firmware PUBLIC trot_view)
+  trot_apply_warnings(trot_view_firmware)
+  target_link_libraries(trot-firmware PRIVATE trot_view_firmware)
 endif()
 
 if(TROT_HOST_TOOLS)
@@ -22,7 +34,7 @@ if(TROT_HOST_TOOLS)
   add_executable(trot main.cpp command_registry.cpp ${command_sources})
   target_include_directories(trot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(trot PRIVATE trot_firmware trot_hal trot_sim trot_vision trot_worldmodel
-    trot_motion trot_behaviors trot_audio trot_experiments trot_evaluation trot_series trot_build_info CLI11::CLI11
+    trot_motion trot_behaviors trot_audio trot_experiments trot_evaluation trot_series trot_view trot_build_info CLI11::CLI11
     nlohmann_json::nlohmann_json
     ${OpenCV_LIBS} box2d::box2d)
   trot_apply_warnings(trot)

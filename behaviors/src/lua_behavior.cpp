@@ -55,7 +55,8 @@ class LuaBehavior final : public Module {
         .writes<MotionRequest>()
         .writes<TeamMessageFields>()
         .writes<LedRequest>()
-        .writes<BehaviorStatus>();
+        .writes<BehaviorStatus>()
+        .writes<BehaviorReport>();
     // Without a world model (tests, a bare loop) the script sees defaults.
     d.readsIfWritten<MotionInfo>()
         .readsIfWritten<RobotIdentity>()
@@ -118,7 +119,8 @@ class LuaBehavior final : public Module {
     }
     if (!ticked) {
       ok = active().tick(world_, requests_);
-      tickTime_.add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count());
+      lastTickNs_ = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
+      tickTime_.add(lastTickNs_);
       tickCpu_.add(threadCpuNs() - cpu0);
       if (!ok && active().loaded()) {
         ++errors_;
@@ -133,6 +135,7 @@ class LuaBehavior final : public Module {
     gcTime_.add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - g0).count());
     gcCpu_.add(threadCpuNs() - gcCpu0);
     write(context, ok);
+    writeReport(context.write<BehaviorReport>());
   }
 
   std::string_view statsKey() const override { return "lua"; }
@@ -204,7 +207,23 @@ class LuaBehavior final : public Module {
     status.errors = errors_ + reloadFailures_;
   }
 
+  // Copies the error texts only when a new error came, so a quiet tick costs a few stores.
+  void writeReport(BehaviorReport& out) const {
+    copyName(out.path, active().running());
+    copyName(out.state, active().state());
+    out.reloads = reloads_;
+    out.reloadFailures = reloadFailures_;
+    out.tickErrors = errors_;
+    out.tickUs = static_cast<float>(lastTickNs_) / 1000.0F;
+    if (out.errorCount == reported_) return;
+    out.errorCount = reported_;
+    copyName(out.errorFile, lastErrorFile_);
+    out.errorLine = lastErrorLine_;
+    copyName(out.errorText, lastError_);
+  }
+
   void report(const ScriptError& error, hal::TimeNs now, const char* what) {
+    ++reported_;
     lastError_ = error.text();
     lastErrorFile_ = error.file;
     lastErrorLine_ = error.line;
@@ -237,6 +256,8 @@ class LuaBehavior final : public Module {
   std::uint64_t errors_ = 0;
   std::uint64_t budgetAborts_ = 0;
   std::uint64_t suppressed_ = 0;
+  std::uint64_t reported_ = 0;
+  std::int64_t lastTickNs_ = 0;
   std::string lastError_;
   std::string lastErrorFile_;
   int lastErrorLine_ = 0;

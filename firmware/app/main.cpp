@@ -2,6 +2,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/basic_file_sink.h>
@@ -11,6 +12,7 @@
 #include "trot/build/version.hpp"
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/runtime.hpp"
+#include "trot/firmware/view_hook.hpp"
 #include "trot/hal/backends.hpp"
 
 namespace {
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
   std::string scenario;
   std::vector<std::string> overrides;
   std::string behaviorsDir;
+  std::string viewAddress;
   app.add_option("--backend", backendOptions.kind, "HAL backend")->check(CLI::IsMember(trot::hal::backendNames()));
   app.add_flag("--lockstep", backendOptions.lockstep, "let the backend own time (deterministic)");
   app.add_option("--seed", backendOptions.seed, "seed of every random generator");
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100));
   app.add_option("--player", backendOptions.player, "player number")->check(CLI::Range(1, 20));
   app.add_option("--behaviors", behaviorsDir, "folder of Lua behaviours");
+  app.add_option("--view", viewAddress, "serve the live view of this robot on HOST:PORT (host builds)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -113,6 +117,20 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   try {
     trot::firmware::Runtime runtime(config, *backend, options);
+    std::unique_ptr<trot::firmware::ViewService> view;
+    if (!viewAddress.empty()) {
+      const auto factory = trot::firmware::viewFactory();
+      if (factory == nullptr) {
+        std::cerr << "trot-firmware: --view: this build has no view\n";
+        return 2;
+      }
+      view = factory({runtime, config, options.team, options.player, viewAddress}, error);
+      if (!view) {
+        std::cerr << "trot-firmware: " << error << "\n";
+        return 2;
+      }
+      std::cerr << "trot-firmware: view on " << view->url() << std::endl;
+    }
     spdlog::info("trot-firmware {} (git {}) backend={} lockstep={} seed={}", trot::build::version(),
                  trot::build::gitCommit(), backend->name(), backend->ownsTime(), options.seed);
     nlohmann::json realtime;

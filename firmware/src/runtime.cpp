@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "trot/build/version.hpp"
+#include "trot/firmware/view_probe.hpp"
 #include "trot/framework/serialize.hpp"
 #include "trot/representations/audio.hpp"
 #include "trot/representations/game.hpp"
@@ -220,6 +221,7 @@ bool Runtime::cognitionCycle() {
   loop.cycleTime.add(elapsed);
   if (elapsed > cognitionPeriod_) ++loop.overruns;
   ++loop.cycles;
+  if (view_ != nullptr) view_->publish(bb, elapsed);
   cognitionCycleCount_.fetch_add(1, std::memory_order_relaxed);
   return true;
 }

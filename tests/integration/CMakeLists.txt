@@ -49,3 +49,23 @@ if(TROT_HOST_TOOLS)
                    ${CMAKE_SOURCE_DIR})
   set_tests_properties(integration.robot_network PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL ON)
 endif()
+# The live view and the replay in the browser's place (their HTTP API): hot edits reported within
+# 1 s, a rejected edit with file:line; a finished match served from its folder.
+if(TROT_HOST_TOOLS)
+  find_program(TROT_PYTHON3 python3 REQUIRED)
+  add_test(NAME integration.view_live
+           COMMAND ${TROT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view_live.py $<TARGET_FILE:trot> ${CMAKE_SOURCE_DIR})
+  add_test(NAME integration.view_replay COMMAND ${TROT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view_replay.py $<TARGET_FILE:trot>)
+  add_test(NAME integration.view_firmware
+           COMMAND ${TROT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view_firmware.py $<TARGET_FILE:trot-firmware>)
+  set_tests_properties(integration.view_live integration.view_replay integration.view_firmware PROPERTIES
+                       LABELS "integration;view" TIMEOUT 300)
+endif()
+# The same page in headless Chromium (chromium and chromium-driver from toolchain/install-deps.sh;
+# skipped without them); the screenshot stays in the build folder.
+if(TROT_HOST_TOOLS)
+  add_test(NAME integration.view_browser
+           COMMAND ${TROT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view_browser.py $<TARGET_FILE:trot> ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/view_browser.png)
+  set_tests_properties(integration.view_browser PROPERTIES LABELS "integration;view" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()

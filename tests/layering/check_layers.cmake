@@ -21,6 +21,7 @@ set(owner_sim sim)
 set(owner_experiments tools)
 set(owner_series tools)
 set(owner_evaluation tools)
+set(owner_view tools)
 
 # Folder -> layer rank; folders of one rank may not include each other.
 set(rank_toolchain 0)

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "command_registry.hpp"
@@ -16,6 +17,7 @@
 #include "match_report.hpp"
 #include "match_setup.hpp"
 #include "match_summary.hpp"
+#include "match_view.hpp"
 #include "trot/evaluation/teams.hpp"
 #include "trot/firmware/config_schema.hpp"
 
@@ -35,12 +37,26 @@ void writeFirmwareStats(const tools::Match& match) {
     if (p.runtime) p.runtime->writeStatsToLog();
 }
 
-void writeOutputs(const tools::Match& match, const tools::MatchLoop& loop, const MatchOptions& o) {
+// "red lua  2 : 1  blue chaser  |  seed 7  |  2 min, 4 a side": the pictures' title; a team
+// from another behaviour folder is named by it ("lua:FOLDER").
+std::string pictureTitle(const tools::Match& match, const MatchOptions& o) {
+  auto team = [](const std::string& strategy, const std::string& behaviors) {
+    return behaviors.empty() ? strategy : strategy + ":" + std::filesystem::path(behaviors).filename().string();
+  };
+  std::ostringstream title;
+  title << "red " << team(o.redStrategy, o.redBehaviors) << "  " << match.referee.score(sim::Uniform::Red) << " : "
+        << match.referee.score(sim::Uniform::Blue) << "  blue " << team(o.blueStrategy, o.blueBehaviors) << "  |  seed "
+        << o.seed << "  |  " << o.minutes << " min, " << o.players << " a side";
+  return title.str();
+}
+
+void writeOutputs(const tools::Match& match, const tools::MatchLoop& loop, const MatchOptions& o, double stepS) {
   const std::filesystem::path out(o.out);
+  const std::string title = pictureTitle(match, o);
   std::ofstream(out / "summary.json") << tools::summaryJson(match, loop, o).dump(2) << "\n";
   std::ofstream(out / "timing.json") << tools::timingJson(match, loop).dump(2) << "\n";
-  tools::writeFieldPng((out / "field.png").string(), match.field, loop.track(), match.world);
-  tools::writeHeatmapPng((out / "heatmap.png").string(), match.field, loop.track());
+  tools::writeFieldPng((out / "field.png").string(), match.field, loop.track(), match.world, title);
+  tools::writeHeatmapPng((out / "heatmap.png").string(), match.field, loop.track(), title, stepS);
   tools::writeTrackCsv((out / "track.csv").string(), loop.track(), match.world.robotCount());
 }
 
@@ -87,10 +103,13 @@ int runMatch(const MatchOptions& given) {
   match.referee.step(0.0);  // everybody where the referee wants them before the first step
 
   tools::MatchLoop loop(match, configs.base, failures, o);
+  tools::MatchView view(match, configs.base, o);
+  loop.observe(&view);
   loop.run();
+  view.finish(o.viewHoldS);
   if (o.external > 0) match.bridge.finish(protocol::bridge::ByeReason::Finished, "full time");
   writeFirmwareStats(match);
-  writeOutputs(match, loop, o);
+  writeOutputs(match, loop, o, static_cast<double>(configs.base.getInt("motion.period_ms")) / 1000.0);
   printScore(match, loop, o);
   return 0;
 }
@@ -117,6 +136,11 @@ void setup(CLI::App& root) {
   cmd->add_option("--gc-port", o->gameControllerPort, "UDP port of GameController data")->check(CLI::Range(1, 65535));
   cmd->add_option("--return-port", o->returnPort, "UDP port of GameController return data")->check(CLI::Range(1, 65535));
   cmd->add_option("--team-port-base", o->teamPortBase, "team messages use this plus the team number")->check(CLI::Range(1, 65000));
+  cmd->add_option("--view", o->view,
+                  "serve the live view on HOST:PORT (e.g. 127.0.0.1:8080; port 0: any free one, printed on stderr); "
+                  "the page's controls then pace the match");
+  cmd->add_option("--view-hold", o->viewHoldS, "keep serving the view this many seconds after full time")
+      ->check(CLI::Range(0.0, 86400.0));
   cmd->add_option("--threads", o->threads, "threads for the per-robot phase of each step (default: the machine's cores)")->check(CLI::Range(1, 64));
   cmd->add_option("--set", o->overrides, "firmware config override key=value (repeatable)");
   cmd->add_option("--red-strategy", o->redStrategy, "red team's behaviour: lua or chaser (the built-in trivial chaser)")

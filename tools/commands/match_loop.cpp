@@ -73,7 +73,7 @@ void MatchLoop::run() {
     simTime_ += dt_;
     ++step_;
     record();
-    pace();
+    if (observer_ == nullptr || !observer_->stepped(simTime_, step_)) pace();
   }
   wallS_ = seconds(wallStart_, Clock::now());
   metrics_ = recorder_.finish(match_.referee);
@@ -179,6 +179,9 @@ void MatchLoop::recordTrack() {
   s.t = simTime_;
   s.ballX = world.ballX();
   s.ballY = world.ballY();
+  s.matchTime = match_.referee.matchTime();
+  s.redScore = match_.referee.score(sim::Uniform::Red);
+  s.blueScore = match_.referee.score(sim::Uniform::Blue);
   for (int i = 0; i < world.robotCount(); ++i)
     s.robots[static_cast<std::size_t>(i)] = {world.robot(i).x, world.robot(i).y, world.robot(i).theta};
   track_.samples.push_back(s);

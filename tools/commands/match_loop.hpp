@@ -8,6 +8,7 @@
 
 #include "match_failures.hpp"
 #include "match_localization.hpp"
+#include "match_observer.hpp"
 #include "match_options.hpp"
 #include "match_report.hpp"
 #include "match_setup.hpp"
@@ -31,6 +32,8 @@ class MatchLoop {
 
   // Steps until the referee ends the match (or far past the time it should take).
   void run();
+  // Called after every step (null: none); set before run().
+  void observe(StepObserver* observer) { observer_ = observer; }
 
   double simTime() const { return simTime_; }
   double wallS() const { return wallS_; }
@@ -74,6 +77,7 @@ class MatchLoop {
   double wallS_ = 0.0;
   evaluation::MatchRecorder recorder_;
   nlohmann::json metrics_;
+  StepObserver* observer_ = nullptr;
 };
 
 }  // namespace trot::tools

@@ -38,6 +38,9 @@ struct MatchOptions {
   // Player 1 stands still in its goal (NUbots' experiments: more goals, the same for both teams).
   bool redStationaryKeeper = false;
   bool blueStationaryKeeper = false;
+  // The live view's address (HOST:PORT; empty: none) and how long it stays up after full time.
+  std::string view;
+  double viewHoldS = 0.0;
   int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));  // for the per-robot phase
 };
 

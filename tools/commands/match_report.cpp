@@ -7,10 +7,19 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "match_picture.hpp"
+
 namespace trot::tools {
 namespace {
 constexpr double kPxPerMm = 0.15;
 constexpr double kCellMm = 100.0;
+const cv::Scalar kRedTeam(40, 40, 220);
+const cv::Scalar kBlueTeam(200, 60, 20);
+const cv::Scalar kBall(0, 120, 255);
+
+// The heat map's colours stand for the square root of the time (so that the rarely visited cells
+// still show): the scale's labels undo it.
+double heatSeconds(double fraction, double peakS) { return peakS * fraction * fraction; }
 
 struct Canvas {
   const FieldModel& field;
@@ -51,25 +60,32 @@ void MatchTrack::addHeat(const FieldModel& field, double x, double y) {
   if (cx >= 0 && cx < cellsX && cy >= 0 && cy < cellsY) ++heat[static_cast<std::size_t>(cy * cellsX + cx)];
 }
 
-void writeFieldPng(const std::string& path, const FieldModel& field, const MatchTrack& track, const sim::World& world) {
+void writeFieldPng(const std::string& path, const FieldModel& field, const MatchTrack& track, const sim::World& world,
+                   const std::string& title) {
   Canvas c(field);
   c.drawField();
   for (std::size_t i = 1; i < track.samples.size(); ++i)
     cv::line(c.image, c.px(track.samples[i - 1].ballX, track.samples[i - 1].ballY),
-             c.px(track.samples[i].ballX, track.samples[i].ballY), cv::Scalar(0, 120, 255), 1, cv::LINE_AA);
+             c.px(track.samples[i].ballX, track.samples[i].ballY), kBall, 1, cv::LINE_AA);
   for (int i = 0; i < world.robotCount(); ++i) {
     const auto& r = world.robot(i);
-    const cv::Scalar colour = r.team == sim::Uniform::Red ? cv::Scalar(40, 40, 220) : cv::Scalar(200, 60, 20);
+    const cv::Scalar colour = r.team == sim::Uniform::Red ? kRedTeam : kBlueTeam;
     const cv::Point p = c.px(r.x, r.y);
     cv::circle(c.image, p, 12, r.removed ? cv::Scalar(120, 120, 120) : colour, cv::FILLED);
     cv::line(c.image, p, c.px(r.x + 150 * std::cos(r.theta), r.y + 150 * std::sin(r.theta)), cv::Scalar(0, 0, 0), 2);
     cv::putText(c.image, std::to_string(r.player), p + cv::Point(-5, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1);
   }
   cv::circle(c.image, c.px(world.ballX(), world.ballY()), 6, cv::Scalar(0, 120, 255), cv::FILLED);
-  cv::imwrite(path, c.image);
+  cv::imwrite(path, withLegend(c.image, title,
+                               {{kRedTeam, "red team"},
+                                {kBlueTeam, "blue team"},
+                                {cv::Scalar(120, 120, 120), "off the field"},
+                                {kBall, "ball's path", true},
+                                {kBall, "ball at the end"}}));
 }
 
-void writeHeatmapPng(const std::string& path, const FieldModel& field, const MatchTrack& track) {
+void writeHeatmapPng(const std::string& path, const FieldModel& field, const MatchTrack& track,
+                     const std::string& title, double stepS) {
   Canvas c(field);
   const int peak = std::max(1, *std::max_element(track.heat.begin(), track.heat.end()));
   cv::Mat cells(track.cellsY, track.cellsX, CV_8UC1);
@@ -82,19 +98,21 @@ void writeHeatmapPng(const std::string& path, const FieldModel& field, const Mat
   cv::applyColorMap(big, c.image, cv::COLORMAP_JET);
   const cv::Scalar white(255, 255, 255);
   for (const auto& l : field.lines()) cv::line(c.image, c.px(l.from.x, l.from.y), c.px(l.to.x, l.to.y), white, 1);
-  cv::imwrite(path, c.image);
+  const std::string cell = std::to_string(static_cast<int>(kCellMm));
+  cv::imwrite(path, withColourScale(c.image, title, cv::COLORMAP_JET, peak * stepS,
+                                    "s of play with the ball in a " + cell + " mm cell", heatSeconds));
 }
 
 void writeTrackCsv(const std::string& path, const MatchTrack& track, int robots) {
   std::ofstream out(path);
   out << "t_s,ball_x,ball_y";
   for (int i = 0; i < robots; ++i) out << ",r" << i << "_x,r" << i << "_y,r" << i << "_theta";
-  out << "\n";
+  out << ",match_time_s,red_score,blue_score\n";
   for (const auto& s : track.samples) {
     out << s.t << "," << s.ballX << "," << s.ballY;
     for (int i = 0; i < robots; ++i)
       for (double v : s.robots[static_cast<std::size_t>(i)]) out << "," << v;
-    out << "\n";
+    out << "," << s.matchTime << "," << s.redScore << "," << s.blueScore << "\n";
   }
 }
 

@@ -16,6 +16,8 @@ struct TrackSample {
   double t = 0.0;
   double ballX = 0.0, ballY = 0.0;
   std::array<std::array<double, 3>, sim::kMaxSceneRobots> robots{};
+  double matchTime = 0.0;  // s of play (the referee's clock)
+  int redScore = 0, blueScore = 0;
 };
 
 struct MatchTrack {
@@ -26,8 +28,12 @@ struct MatchTrack {
   void addHeat(const FieldModel& field, double x, double y);
 };
 
-void writeFieldPng(const std::string& path, const FieldModel& field, const MatchTrack& track, const sim::World& world);
-void writeHeatmapPng(const std::string& path, const FieldModel& field, const MatchTrack& track);
+// `title`: the teams, score, seed and length (the pictures' first line).
+void writeFieldPng(const std::string& path, const FieldModel& field, const MatchTrack& track, const sim::World& world,
+                   const std::string& title);
+// `stepS`: the time one heat count stands for (a motion step).
+void writeHeatmapPng(const std::string& path, const FieldModel& field, const MatchTrack& track,
+                     const std::string& title, double stepS);
 void writeTrackCsv(const std::string& path, const MatchTrack& track, int robots);
 
 }  // namespace trot::tools

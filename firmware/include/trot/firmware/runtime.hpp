@@ -19,6 +19,8 @@
 
 namespace trot::firmware {
 
+class ViewProbe;
+
 struct RuntimeOptions {
   std::uint64_t seed = 1;
   int team = 1;
@@ -60,6 +62,9 @@ class Runtime {
   Cognition& cognition() { return *cognition_; }
   Pipeline& motionPipeline() { return *motion_; }
   void writeStatsToLog();
+  // A live view: the probe gets a snapshot after every cognition cycle (null: none). Set it
+  // before the loops start.
+  void attachView(ViewProbe* probe) { view_ = probe; }
 
  private:
   // Moves the microphones' waiting blocks onto the blackboard, counting the lost ones.
@@ -99,6 +104,7 @@ class Runtime {
   hal::AudioBlock audioBlock_{};
   std::uint64_t lastAudioSequence_ = 0;
   hal::JointSensorFrame jointFrame_{};
+  ViewProbe* view_ = nullptr;
 };
 
 }  // namespace trot::firmware

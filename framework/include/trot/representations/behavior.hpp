@@ -53,4 +53,22 @@ struct BehaviorStatus {
   TROT_FIELDS(behavior, state, safeMode, errors)
 };
 
+// What a coach watching the robot wants to know of its behaviour engine: the whole path through
+// the combos, the hot-reload counts and the last error with its place and traceback. Fixed
+// arrays, so that the loop can hand it on without touching the heap; texts are cut to fit.
+struct BehaviorReport {
+  TROT_REPRESENTATION(BehaviorReport);
+  std::array<char, 96> path{};  // e.g. "attacker/shoot_combo/approach", zero-terminated
+  std::array<char, 32> state{};
+  std::uint64_t reloads = 0;         // edits swapped in
+  std::uint64_t reloadFailures = 0;  // edits (or the first load) rejected
+  std::uint64_t tickErrors = 0;      // ticks that failed
+  std::uint64_t errorCount = 0;      // every error reported: changes whenever the last error does
+  std::array<char, 128> errorFile{};
+  std::int32_t errorLine = 0;
+  std::array<char, 1024> errorText{};  // message and traceback
+  float tickUs = 0.0F;                 // the last tick's wall time
+  TROT_FIELDS(path, state, reloads, reloadFailures, tickErrors, errorCount, errorFile, errorLine, errorText, tickUs)
+};
+
 }  // namespace trot
