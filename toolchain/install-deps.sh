@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libopencv-dev liblua5.4-dev lua5.4 lua-check
   libgtest-dev libgmock-dev libbenchmark-dev
   libbox2d-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libfftw3-dev
-  libcpp-httplib-dev
+  libcpp-httplib-dev chromium chromium-driver
   xvfb xauth
   slurm-wlm munge
 )

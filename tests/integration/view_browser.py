@@ -152,6 +152,8 @@ def main():
                         " [p.textContent, document.getElementById('panel-path').textContent,"
                         " document.getElementById('panel-reloads').textContent]")
         assert panel[0] == "red1" and panel[1] and panel[2].isdigit(), panel
+        time.sleep(2)
+        rate_plain = driver.js("return window.trotView.rate")
         driver.js("document.getElementById('show-camera').click()")
         wait_js(driver, "the camera image", 10,
                 "const c = document.getElementById('camera'); const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;"
@@ -187,7 +189,7 @@ def main():
         with urllib.request.urlopen(url + "api/state", timeout=5) as r:
             assert json.loads(r.read())["robots"], "the server did not outlive the browser"
         print(f"view_browser: page shows score '{' '.join(score.split())}', 8 robots, the panel of red1, the camera; "
-              f"{rate} updates/s; {len(times)} reloads shown after {statistics.median(times) * 1000:.0f} ms median "
+              f"{rate_plain} updates/s ({rate} with the camera shown); {len(times)} reloads shown after {statistics.median(times) * 1000:.0f} ms median "
               f"(min {min(times) * 1000:.0f}, max {max(times) * 1000:.0f}); the broken edit shown as main.lua:{broken_line}; "
               f"screenshot {a.screenshot}")
     finally:

@@ -69,27 +69,13 @@ json messagesJson(const firmware::RobotSnapshot& s) {
   return {{"sent", s.messagesSent}, {"heard", s.messagesHeard}, {"mates", mates}};
 }
 
+// What the robot saw this frame, counted; the camera frame (camera_frame.hpp) places each percept.
 json perceptsJson(const firmware::RobotSnapshot& s) {
-  json landmarks = json::array();
-  for (const Landmark& l : s.landmarks.landmarks)
-    landmarks.push_back(
-        {{"type", static_cast<int>(l.type)}, {"id", l.id}, {"bearing", l.bearing}, {"distance_mm", l.distanceMm}});
-  json players = json::array();
-  for (const PlayerPercept& p : s.players.players)
-    players.push_back({{"red", p.redTeam}, {"bearing", p.bearing}, {"distance_mm", p.distanceMm}});
-  json lines = json::array();
-  for (const Vec2& p : s.linePoints.points) lines.push_back({p.x, p.y});
   const BallPercept& ball = s.ballPercept;
-  return {{"ball",
-           {{"seen", ball.seen},
-            {"px", ball.centerPx.x},
-            {"py", ball.centerPx.y},
-            {"diameter_px", ball.diameterPx},
-            {"distance_mm", ball.distanceMm},
-            {"bearing", ball.bearing}}},
-          {"landmarks", landmarks},
-          {"players", players},
-          {"line_points", lines}};
+  return {{"ball", {{"seen", ball.seen}, {"distance_mm", ball.distanceMm}, {"bearing", ball.bearing}}},
+          {"landmarks", s.landmarks.landmarks.size()},
+          {"players", s.players.players.size()},
+          {"line_points", s.linePoints.points.size()}};
 }
 
 }  // namespace

@@ -39,6 +39,8 @@ function panelHtml(robot) {
     row("tick", fixed(b.tick_us, 0) + " µs (cycle " + fixed(robot.cycle_us, 0) + " µs)") +
     row("believed pose", fixed(p.x, 0) + ", " + fixed(p.y, 0) + " mm, " + fixed(p.theta * 180 / Math.PI, 0) + "°, confidence " + fixed(p.confidence, 2)) +
     row("believed ball", fixed(robot.believed.ball.x, 0) + ", " + fixed(robot.believed.ball.y, 0) + " mm, seen " + fixed(robot.believed.ball.age_s, 1) + " s ago") +
+    row("sees", (robot.percepts.ball.seen ? "the ball, " : "") + robot.percepts.landmarks + " landmarks, " + robot.percepts.players +
+      " players, " + robot.percepts.line_points + " line points") +
     row("motion", escapeHtml(robot.motion.kind) + (robot.motion.name ? " " + escapeHtml(robot.motion.name) : "")) +
     row("game", escapeHtml(robot.game.state) + (robot.game.penalized ? ", penalised" : "") + ", budget " + robot.game.message_budget) +
     row("messages", "sent " + m.sent + ", heard " + m.heard) + "</table>";
@@ -141,10 +143,10 @@ class CameraView {
     const cls = new Uint8Array(view.buffer, 8 + n + w * h * 4, w * h);
     const image = new ImageData(new Uint8ClampedArray(rgba), w, h);
     if (classes) {
-      const names = Object.keys(COLOURS);
+      const table = Object.values(COLOURS).map(rgbOf);  // indexed by SymbolicColor code
       for (let i = 0; i < w * h; i++) {
         if (!cls[i]) continue;
-        const [r, g, b] = rgbOf(COLOURS[names[cls[i]]] || "#000");
+        const [r, g, b] = table[cls[i]] || [0, 0, 0];
         image.data[i * 4] = (image.data[i * 4] + r) >> 1;
         image.data[i * 4 + 1] = (image.data[i * 4 + 1] + g) >> 1;
         image.data[i * 4 + 2] = (image.data[i * 4 + 2] + b) >> 1;
