@@ -154,6 +154,9 @@ def main():
         assert panel[0] == "red1" and panel[1] and panel[2].isdigit(), panel
         time.sleep(2)
         rate_plain = driver.js("return window.trotView.rate")
+        costs = [driver.js("return [window.trotView.fetchMs, window.trotView.drawMs]") for _ in range(10)]
+        fetch_ms = sorted(c[0] for c in costs)[5]
+        draw_ms = sorted(c[1] for c in costs)[5]
         driver.js("document.getElementById('show-camera').click()")
         wait_js(driver, "the camera image", 10,
                 "const c = document.getElementById('camera'); const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;"
@@ -189,7 +192,7 @@ def main():
         with urllib.request.urlopen(url + "api/state", timeout=5) as r:
             assert json.loads(r.read())["robots"], "the server did not outlive the browser"
         print(f"view_browser: page shows score '{' '.join(score.split())}', 8 robots, the panel of red1, the camera; "
-              f"{rate_plain} updates/s ({rate} with the camera shown); {len(times)} reloads shown after {statistics.median(times) * 1000:.0f} ms median "
+              f"{rate_plain} updates/s ({rate} with the camera shown; request {fetch_ms:.0f} ms, drawing {draw_ms:.0f} ms); {len(times)} reloads shown after {statistics.median(times) * 1000:.0f} ms median "
               f"(min {min(times) * 1000:.0f}, max {max(times) * 1000:.0f}); the broken edit shown as main.lua:{broken_line}; "
               f"screenshot {a.screenshot}")
     finally:

@@ -1,6 +1,8 @@
 #include "trot/view/server.hpp"
 
 #include <httplib.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <sys/socket.h>
 
 #include <chrono>
@@ -65,9 +67,13 @@ ViewServer::ViewServer(ViewSource& source, std::string webDir)
   http_->set_payload_max_length(kMaxRequestBody);
   // httplib's default adds SO_REUSEPORT, with which a second view on a taken port would bind too
   // and share the first one's clients. SO_REUSEADDR alone lets a restart take its port back.
+  // TCP_NODELAY (inherited by the accepted sockets): httplib writes a response's header and body
+  // apart, and on a kept-alive connection Nagle's algorithm would hold the body back until the
+  // page's delayed acknowledgement.
   http_->set_socket_options([](socket_t sock) {
     int yes = 1;
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+    ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof(yes));
   });
   routes();
 }

@@ -92,10 +92,13 @@ async function poll() {
   const started = performance.now();
   try {
     const s = await getJson("api/state");
+    const fetched = performance.now();
     view.state = s;
     view.panel.watch(s.robots, s.time_s);
     draw(s);
     countUpdate();
+    view.fetchMs = fetched - started;  // the last update's request and its drawing (tests read them)
+    view.drawMs = performance.now() - fetched;
   } catch (e) {
     document.getElementById("state").textContent = "no connection (" + e.message + ")";
   }
