@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """End to end: a `trot match --realtime --view` with the red team's behaviours in a copy; a good
 edit of a Lua file must show as a reload in the view within 1 s and in the match's log; a broken
-edit as a rejected reload with its file:line; the robots keep playing and the match ends normally.
+edit as a rejected reload with its file:line; pause, step and speed hold the match; the robots
+keep playing and the match ends normally.
 With --reloads N it also prints the figure: the median time from saving the file to the view
 reporting the reload, over N edits (the page polls /api/state at most every 50 ms on top of it).
 
@@ -64,6 +65,37 @@ def start_match(trot, behaviors, out, minutes):
     sys.exit("view_live: no view address on stderr")
 
 
+def control(url, cmd, value=None):
+    query = f"api/control?cmd={cmd}" + (f"&value={value}" if value is not None else "")
+    req = urllib.request.Request(url + query, method="POST")
+    with urllib.request.urlopen(req, timeout=5) as r:
+        return json.loads(r.read())
+
+
+# The page's controls hold the match: paused it stands, a step is one cognition frame (40 ms of
+# simulated time), at 4x it runs four times the wall clock, then back to 1x.
+def check_controls(url):
+    control(url, "pause")
+    time.sleep(0.2)
+    held = state(url)["time_s"]
+    time.sleep(0.5)
+    assert state(url)["time_s"] == held, "a paused match went on"
+    control(url, "step", 1)
+    s, _ = wait_for(url, "one step", 5, lambda s: s["time_s"] > held)
+    time.sleep(0.3)
+    stepped = state(url)["time_s"]
+    assert abs(stepped - held - 0.04) < 1e-6, f"a step ran {stepped - held:.3f} s"
+    control(url, "speed", 4)
+    control(url, "resume")
+    t0, w0 = state(url)["time_s"], time.monotonic()
+    time.sleep(1.0)
+    t1, w1 = state(url)["time_s"], time.monotonic()
+    control(url, "speed", 1)
+    factor = (t1 - t0) / (w1 - w0)
+    assert 2.5 < factor < 4.5, f"at 4x the match ran {factor:.2f}x real time"
+    return factor
+
+
 def reloads(s):
     return min(r["behavior"]["reloads"] for r in red_live(s))
 
@@ -99,6 +131,8 @@ def main():
         times = [edit_and_time(url, main_lua, original, k) for k in range(a.reloads)]
         assert max(times) < 1.0, f"a reload took {max(times):.3f} s to show"
 
+        factor = check_controls(url)
+
         # A broken edit: the old code keeps running, the view names the file and line.
         broken_line = original.count("\n") + 2
         failures = min(r["behavior"]["reload_failures"] for r in red_live(state(url)))
@@ -125,7 +159,8 @@ def main():
             assert re.search(rf"lua {robot}: reload rejected.*main\.lua:{broken_line}", err), err
         assert "lua blue1" not in err, "the blue team's files were not edited"
         print(f"view_live: {len(times)} reloads shown after {statistics.median(times) * 1000:.0f} ms median "
-              f"(min {min(times) * 1000:.0f}, max {max(times) * 1000:.0f}); the rejected edit named main.lua:{broken_line}")
+              f"(min {min(times) * 1000:.0f}, max {max(times) * 1000:.0f}); pause held, a step ran 40 ms, 4x ran {factor:.2f}x; "
+              f"the rejected edit named main.lua:{broken_line}")
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
