@@ -13,7 +13,7 @@ if(TROT_HOST_TOOLS)
 endif()
 # Hardware in the loop: the real trot-firmware binary over the bridge against `trot match`.
 if(TROT_HOST_TOOLS)
-  foreach(hil match robot_lost failures)
+  foreach(hil match robot_lost failures view)
     trot_script_test(hil.${hil} hil_${hil}.sh 300 "integration;hil" $<TARGET_FILE:trot-firmware>)
   endforeach()
 endif()
