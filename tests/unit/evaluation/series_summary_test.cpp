@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "trot/evaluation/series_report.hpp"
+
 namespace trot::evaluation {
 namespace {
 using json = nlohmann::json;
@@ -72,6 +74,22 @@ TEST(SeriesSummary, MatchesFromEachTeamsSideAndTheirMeansAndDeviations) {
   // Pooled attack for A: shots 3 + 2 + 1 = 6 against 1 + 2 + 4 = 7.
   EXPECT_DOUBLE_EQ(s["pooled"]["A"]["attack_ratio"].get<double>(), 0.857);
   EXPECT_DOUBLE_EQ(s["aggregates"]["A"]["ball_bins"]["mean"][9].get<double>(), 0.5);
+}
+
+TEST(SeriesSummary, TheShareOfTeamMessagesLostIsRecordedAndNamed) {
+  SeriesSetup setup;
+  setup.teamA = "lua";
+  setup.teamB = "chaser";
+  setup.matches = 1;
+  setup.minutes = 5;
+  const std::vector<MatchOutcome> outcomes{{0, true, summary(1, 0, 2, 1)}};
+  const json plain = seriesJson(setup, outcomes);
+  EXPECT_EQ(plain["team_loss"].get<double>(), 0.0);
+  EXPECT_EQ(seriesMarkdown(plain, "trot series").find("messages lost"), std::string::npos);
+  setup.teamLoss = 1.0;
+  const json lossy = seriesJson(setup, outcomes);
+  EXPECT_EQ(lossy["team_loss"].get<double>(), 1.0);
+  EXPECT_NE(seriesMarkdown(lossy, "trot series").find("team messages lost: 100 %"), std::string::npos);
 }
 
 TEST(SeriesSummary, OneValueHasNoSpreadAndNoneHasNoMean) {
