@@ -74,6 +74,12 @@ void matchesSection(std::ostringstream& md, const json& s) {
        << m["A"]["possession"] << ":" << m["B"]["possession"] << " | " << m["dead_ball_s"] << " |\n";
   md << "\n![goals per match](goals.png)\n";
 }
+
+// The share of team messages the simulator dropped, when a series dropped any.
+std::string lossNote(const json& s) {
+  const double loss = s.value("team_loss", 0.0);
+  return loss > 0.0 ? "; team messages lost: " + fixed(loss * 100.0, 0) + " %" : "";
+}
 }  // namespace
 
 std::string meanSd(const json& stats, int digits) {
@@ -86,9 +92,7 @@ std::string seriesMarkdown(const json& s, const std::string& command) {
   md << "# Series: A " << teamLabel(s["teams"]["A"]) << " against B " << teamLabel(s["teams"]["B"]) << "\n\n"
      << s["played"] << " of " << s["matches"] << " matches of " << s["minutes"] << " minutes, seeds " << s["seed"]
      << " on; A plays " << (s["alternate_colours"].get<bool>() ? "red and blue in turn" : "red")
-     << (s["stationary_keepers"].get<bool>() ? "; stationary goalkeepers" : "")
-     << (s.value("team_loss", 0.0) > 0.0 ? "; team messages lost: " + fixed(s["team_loss"].get<double>() * 100.0, 0) + " %" : "")
-     << ".\n\n"
+     << (s["stationary_keepers"].get<bool>() ? "; stationary goalkeepers" : "") << lossNote(s) << ".\n\n"
      << "    " << command << "\n\n";
   resultsSection(md, s);
   metricsSection(md, s);
