@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -154,14 +155,22 @@ decltype(auto) get(const Config& config, const char* key) {
 }
 }  // namespace detail
 
+namespace detail {
+// A Choice kind's default and each allowed name must parse; other kinds have nothing to check.
+template <class K, class Names>
+void checkChoices(const char* key, const typename K::Value& defaultValue, const Names& names) {
+  if constexpr (requires { K::accepts(defaultValue); }) {
+    checkChoice(key, defaultValue, K::accepts(defaultValue));
+    for (const auto& name : names) checkChoice(key, name, K::accepts(name));
+  }
+}
+}  // namespace detail
+
 // Declares one key of kind K.
 template <class K>
 void declare(ConfigSchema& schema, const char* key, typename K::Value defaultValue, Range range, const char* unit,
              const char* help) {
-  if constexpr (requires { K::accepts(defaultValue); }) {
-    detail::checkChoice(key, defaultValue, K::accepts(defaultValue));
-    for (const std::string& name : range.choices) detail::checkChoice(key, name, K::accepts(name));
-  }
+  detail::checkChoices<K>(key, defaultValue, range.choices);
   detail::declareKey(schema, key, Config::Value(std::move(defaultValue)), std::move(range), unit, help);
 }
 
@@ -190,11 +199,7 @@ template <class Struct>
 void declare(ConfigSchema& schema) {
   Struct::forEachParameter([&](auto&& d) {
     using K = typename std::decay_t<decltype(d)>::Kind;
-    if constexpr (requires { K::accepts(d.defaultValue); }) {
-      detail::checkChoice(d.key, d.defaultValue, K::accepts(d.defaultValue));
-      for (std::size_t i = 0; i < d.range.choiceCount; ++i)
-        detail::checkChoice(d.key, d.range.choices[i], K::accepts(d.range.choices[i]));
-    }
+    detail::checkChoices<K>(d.key, d.defaultValue, std::span(d.range.choices.data(), d.range.choiceCount));
     detail::declareEntry(schema, d.key, Config::Value(std::move(d.defaultValue)), d.range, d.unit, d.help);
   });
 }
