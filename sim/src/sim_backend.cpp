@@ -5,9 +5,6 @@
 
 namespace trot::sim {
 namespace {
-constexpr double kPsdMaxMm = 900.0;
-constexpr double kPsdHalfConeRad = 0.15;
-
 // The scene as robot `viewer` sees it. Built per thread rather than in the shared World
 // (World::scene), so that the robots of a match can render on parallel threads.
 const Scene& sceneFor(const World& world, int viewer) {
@@ -81,19 +78,10 @@ void SimBackend::simulateStep(hal::TimeNs now, const hal::JointTargets& targets,
   imu.timestamp = now;
   imu_.set(imu);
 
-  // Chest PSD: the ball or a robot straight ahead, else nothing within range.
-  double nearest = kPsdMaxMm;
-  auto consider = [&](double x, double y, double radius) {
-    const double dx = x - r.x, dy = y - r.y;
-    const double bearing = std::remainder(std::atan2(dy, dx) - r.theta, 2.0 * 3.14159265358979);
-    if (std::abs(bearing) < kPsdHalfConeRad) nearest = std::min(nearest, std::hypot(dx, dy) - radius - 150.0);
-  };
-  consider(world_->ballX(), world_->ballY(), world_->field().ballDiameter / 2.0);
-  for (int i = 0; i < world_->robotCount(); ++i)
-    if (i != robot_ && !world_->robot(i).removed) consider(world_->robot(i).x, world_->robot(i).y, 90.0);
+  const double nearest = world_->chestRangeMm(robot_);  // the ball or a robot straight ahead
   hal::PsdSample psd;
   psd.chestMm = static_cast<float>(std::max(50.0, nearest) + rng_.normal(0.0, 5.0));
-  psd.chestValid = nearest < kPsdMaxMm;
+  psd.chestValid = nearest < World::kChestPsdMaxMm;
   psd.headMm = psd.chestMm;
   psd.headValid = psd.chestValid;
   psd.timestamp = now;

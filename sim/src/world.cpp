@@ -16,7 +16,6 @@ namespace {
 constexpr double kM = 0.001;  // Box2D works in metres; the world in millimetres
 constexpr double kStanceToleranceMm = 2.0;
 constexpr double kBallMinSpeedMmS = 10.0;
-constexpr double kBallLevelFrontMm = 90.0;  // body frame: the front paws (x ~ 72 mm standing) stop a ball
 // Collision categories: goal walls, robot trunks, robots at ball height, the ball.
 constexpr std::uint16_t kWallBits = 0x1, kTrunkBits = 0x2, kBallLevelBits = 0x4, kBallBits = 0x8;
 
@@ -99,7 +98,7 @@ int World::addRobot(Uniform team, int player, double x, double y, double theta) 
   fixture.filter.maskBits = kWallBits | kTrunkBits;
   r.body->CreateFixture(&fixture);
   b2PolygonShape low;
-  const double lowFront = kBallLevelFrontMm, lowBack = -halfLength;
+  const double lowFront = World::kBallLevelFrontMm, lowBack = -halfLength;
   low.SetAsBox(static_cast<float>((lowFront - lowBack) / 2.0 * kM), static_cast<float>(halfWidth * kM),
                b2Vec2(static_cast<float>((lowFront + lowBack) / 2.0 * kM), 0.0F), 0.0F);
   b2FixtureDef lowFixture;
@@ -119,6 +118,8 @@ int World::addRobot(Uniform team, int player, double x, double y, double theta) 
 double World::ballX() const { return ball_->GetPosition().x / kM; }
 double World::ballY() const { return ball_->GetPosition().y / kM; }
 double World::ballSpeed() const { return ball_->GetLinearVelocity().Length() / kM; }
+double World::ballVx() const { return ball_->GetLinearVelocity().x / kM; }
+double World::ballVy() const { return ball_->GetLinearVelocity().y / kM; }
 
 void World::placeBall(double x, double y) {
   ball_->SetTransform(b2Vec2(static_cast<float>(x * kM), static_cast<float>(y * kM)), 0.0F);
@@ -221,6 +222,12 @@ void World::legOdometry(SimRobot& r, double dt) {
   r.body->SetAngularVelocity(static_cast<float>(dtheta / dt));
 }
 
+bool World::tooFastToHold(const SimRobot& r) const {
+  if (options_.holdMaxSpeedMmS <= 0.0) return false;
+  const b2Vec2 relative = ball_->GetLinearVelocity() - r.body->GetLinearVelocity();
+  return relative.Length() / kM > options_.holdMaxSpeedMmS;
+}
+
 void World::applyBallEffect(SimRobot& r, int index) {
   const std::string_view name = motionName(r.targets.motion);
   const std::uint16_t stepNo = r.targets.motionStep;
@@ -248,7 +255,11 @@ void World::applyBallEffect(SimRobot& r, int index) {
   const bool inReach = std::hypot(ballX() - px, ballY() - py) <= e.reachMm;
   if (e.speedMmPerS <= 0.0F) {
     // Held (trap, catch, saves): the ball stops and stays while the contact phase lasts.
-    if (!r.holding && !inReach) return;
+    if (!r.holding && (!inReach || r.kickDone)) return;
+    if (!r.holding && tooFastToHold(r)) {
+      r.kickDone = true;  // it bounces off: this motion has missed it
+      return;
+    }
     if (!r.holding) {
       if (lastTouch_ != index) ++r.touches;
       lastTouch_ = index;
@@ -311,6 +322,21 @@ void World::step(double dt) {
   }
   time_ += dt;
   sound_.advance(time_);
+}
+
+double World::chestRangeMm(int i) const {
+  constexpr double kHalfConeRad = 0.15;
+  const SimRobot& r = robot(i);
+  double nearest = kChestPsdMaxMm;
+  auto consider = [&](double x, double y, double radius) {
+    const double dx = x - r.x, dy = y - r.y;
+    const double bearing = std::remainder(std::atan2(dy, dx) - r.theta, 2.0 * 3.14159265358979);
+    if (std::abs(bearing) < kHalfConeRad) nearest = std::min(nearest, std::hypot(dx, dy) - radius - 150.0);
+  };
+  consider(ballX(), ballY(), field_.ballDiameter / 2.0);
+  for (int j = 0; j < robotCount_; ++j)
+    if (j != i && !robot(j).removed) consider(robot(j).x, robot(j).y, 90.0);
+  return nearest;
 }
 
 CameraView World::camera(int i) const {

@@ -33,6 +33,9 @@ struct WorldOptions {
   double ballRestitution = 0.6;      // rebound off robots and goal walls
   double kickDirectionSigmaRad = 0.05;  // s.d. of a shot's direction around its effect's
   double kickSpeedSigma = 0.1;          // relative s.d. of a shot's speed
+  // A hold (trap, catch, save) takes a ball that enters its reach slower than this, relative to
+  // the robot; a faster one bounces off and that motion cannot hold it any more. 0: any speed.
+  double holdMaxSpeedMmS = 0.0;
   SoundOptions sound;                   // what the microphones hear
   std::string robotFile;  // robot model; empty: motion::defaultRobotModelPath()
   std::string motionDir;  // motion files; empty: motion::defaultMotionDir()
@@ -84,12 +87,21 @@ class World {
   double ballX() const;
   double ballY() const;
   double ballSpeed() const;  // mm/s
+  double ballVx() const;     // mm/s
+  double ballVy() const;     // mm/s
   void placeBall(double x, double y);
   void setBallVelocity(double vx, double vy);  // mm/s
   void placeRobot(int i, double x, double y, double theta);
   void setRemoved(int i, bool removed);
   // The robot that touched the ball last (-1: none yet).
   int lastTouch() const { return lastTouch_; }
+
+  // What robot i's chest PSD measures before its noise: the distance from the chest (150 mm ahead
+  // of the body centre) to the ball or a robot straight ahead, kChestPsdMaxMm when none is in range.
+  static constexpr double kChestPsdMaxMm = 900.0;
+  // Body frame: at ball height the robot's outline starts here (the front paws stop a ball).
+  static constexpr double kBallLevelFrontMm = 90.0;
+  double chestRangeMm(int i) const;
 
   CameraView camera(int i) const;
   // The scene as robot `viewer` sees it (its own body left out).
@@ -104,6 +116,7 @@ class World {
  private:
   void legOdometry(SimRobot& r, double dt);
   void applyBallEffect(SimRobot& r, int index);
+  bool tooFastToHold(const SimRobot& r) const;
 
   FieldModel field_;
   WorldOptions options_;
