@@ -107,6 +107,7 @@ void TrapRail::physicsStep(int active, bool trapping) {
     world_->setTargets(i, t);
   }
   world_->step(kStepS);
+  if (kickAtS_ >= 0.0 && world_->time() >= kickAtS_) launch();
   double vx = world_->ballVx(), vy = options_.rails ? 0.0 : world_->ballVy();
   if (options_.robots == 1 && world_->ballX() > options_.slopeX) {
     const double pull = kGravityMmS2 * std::sin(options_.slopeAngleDeg * std::numbers::pi / 180.0) * kRollingFactor;
@@ -124,16 +125,21 @@ void TrapRail::kick(int kicker) {
   const int receiver = partner(kicker);
   placeRobots(world_->robot(0).x);
   giveBall(kicker);
-  const SimRobot& k = world_->robot(kicker);
+  kicker_ = kicker;
+  restS_ = 0.0;
+  kickAtS_ = world_->time() + (receiver == kicker ? 0.0 : options_.holdBeforeKickS);
+  if (receiver == kicker) launch();
+  lastX_[static_cast<std::size_t>(receiver)] = view(receiver).x;
+  standAll(kStepsPerView);
+}
+
+void TrapRail::launch() {
+  kickAtS_ = -1.0;
+  const SimRobot& k = world_->robot(kicker_);
   double heading = k.theta;
   if (!options_.rails) heading += options_.kickDirectionSigmaDeg * std::numbers::pi / 180.0 * rng_.normal();
   const double speed = rng_.uniform(options_.kickMinMmS, options_.kickMaxMmS);
   world_->setBallVelocity(std::cos(heading) * speed, std::sin(heading) * speed);
-  // The partner held the ball before its kick: half hidden, it looks further than it is (Fig. 4.7).
-  hiddenFactor_ = receiver == kicker ? 1.0 : rng_.uniform(options_.hiddenFactorMin, options_.hiddenFactorMax);
-  restS_ = 0.0;
-  lastX_[static_cast<std::size_t>(receiver)] = view(receiver).x;
-  standAll(kStepsPerView);
 }
 
 double TrapRail::distance(int robot) const {
@@ -166,7 +172,10 @@ TrapView TrapRail::view(int receiver) {
   double factor = 1.0;
   if (receiver != partner(receiver)) {
     const SimRobot& p = world_->robot(partner(receiver));
-    if (std::hypot(world_->ballX() - p.x, world_->ballY() - p.y) < options_.hiddenWithinMm) factor = hiddenFactor_;
+    // The partner holds the ball: half hidden, it looks further than it is, by a different amount
+    // from frame to frame (Fig. 4.7).
+    if (std::hypot(world_->ballX() - p.x, world_->ballY() - p.y) < options_.hiddenWithinMm)
+      factor = rng_.uniform(options_.hiddenFactorMin, options_.hiddenFactorMax);
   }
   const double sigma = options_.visionSigmaMm + options_.visionRelativeSigma * v.trueX;
   v.x = std::clamp(v.trueX * factor + sigma * rng_.normal(), 0.0, 2000.0);
@@ -182,7 +191,8 @@ TrapOutcome TrapRail::ready(int receiver) {
     physicsStep(-1, false);
     if (touching(receiver)) return TrapOutcome::Collision;
   }
-  restS_ = world_->ballSpeed() > 0.0 ? 0.0 : restS_ + kStepsPerView * kStepS;
+  const bool waiting = kickAtS_ >= 0.0 || world_->ballSpeed() > 0.0;
+  restS_ = waiting ? 0.0 : restS_ + kStepsPerView * kStepS;
   const bool passed = distance(receiver) < -kChestMm;  // behind the robot (no rails only)
   return restS_ >= options_.restTimeoutS || passed ? TrapOutcome::Stopped : TrapOutcome::None;
 }

@@ -33,8 +33,10 @@ struct Options {
   int jobs = 1;
   std::string share = "off";
   std::string prelearn = "none";
+  std::string rails = "on";
   std::string out;
   std::string label;  // figure titles
+  bool saveWeights = false;
 };
 
 constexpr int kBlock = 10;   // the paper's success rate per 10 episodes
@@ -223,6 +225,7 @@ nlohmann::json summary(const Options& o, const std::vector<TrainingResult>& resu
 
 void run(Options o) {
   o.training.share = o.share == "on";
+  o.training.rail.rails = o.rails == "on";
   o.training.prelearn = o.prelearn == "solo" ? Prelearn::Solo : o.prelearn == "pair" ? Prelearn::Pair : Prelearn::None;
   if (o.training.lateral) {
     o.training.coding.dims = 3;
@@ -231,7 +234,7 @@ void run(Options o) {
   checkOptions(o.training);
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
-    o.training.weightsDir = o.out;
+    if (o.saveWeights) o.training.weightsDir = o.out;
   }
   const auto wall0 = std::chrono::steady_clock::now();
   const std::vector<TrainingResult> results = runSeeds(o);
@@ -269,7 +272,9 @@ void setup(CLI::App& root) {
       ->check(CLI::IsMember({"none", "solo", "pair"}));
   cmd->add_option("--prelearn-minutes", t.prelearnMinutes, "robot minutes of pre-learning")
       ->check(CLI::Range(0.1, 10000.0));
-  cmd->add_flag("--lateral", t.lateral, "no rails, the lateral offset in the state (ch. 4.7's 2-D case)");
+  cmd->add_option("--rails", o->rails, "off: the ball may arrive off the line (ch. 4.7)")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_flag("--lateral", t.lateral, "no rails, and the lateral offset in the state (3-D tile coding)");
   cmd->add_option("--kick-min", t.rail.kickMinMmS, "slowest kick, mm/s")->check(CLI::Range(50.0, 5000.0));
   cmd->add_option("--kick-max", t.rail.kickMaxMmS, "fastest kick, mm/s")->check(CLI::Range(50.0, 5000.0));
   cmd->add_option("--near", t.rail.nearMm, "nearest start to the slope or partner, mm")
@@ -289,6 +294,8 @@ void setup(CLI::App& root) {
   cmd->add_option("--seeds", o->seeds, "seeds seed, seed+1, ...")->check(CLI::Range(1, 10000));
   cmd->add_option("--jobs", o->jobs, "seeds run at once (threads)")->check(CLI::Range(1, 256));
   cmd->add_option("--label", o->label, "the figures' title");
+  cmd->add_flag("--save-weights", o->saveWeights,
+                "write each learner's weights files to --out (pre-learnt ones are loaded back from them)");
   cmd->add_option("--out", o->out, "folder for episodes.csv, summary.json, the PNGs and the weights files");
   cmd->callback([o] {
     try {

@@ -42,6 +42,7 @@ struct TrapRailOptions {
   double visionRelativeSigma = 0.02;
   double hiddenFactorMin = 1.3, hiddenFactorMax = 2.0;  // a ball the partner holds looks further
   double hiddenWithinMm = 300.0;                        // ... while it is this near the partner's centre
+  double holdBeforeKickS = 1.0;                         // the partner holds the ball this long before its kick
   double holdMaxSpeedMmS = 1300.0;                      // the trap cannot hold a faster ball (WorldOptions)
   double walkMmS = 200.0;                               // fetching: walking speed
   double fetchOverheadS = 3.0;                          // fetching: find, grab, turn, aim and kick
@@ -70,8 +71,9 @@ class TrapRail {
 
   int robots() const { return options_.robots; }
   int partner(int robot) const { return options_.robots == 1 ? robot : 1 - robot; }
-  // `kicker` kicks the ball (lying in front of it) towards the slope or its partner; the
-  // receiver's first view comes 40 ms later. A random speed in [kickMinMmS, kickMaxMmS].
+  // `kicker` kicks the ball (lying in front of it) towards the slope or its partner at a random
+  // speed in [kickMinMmS, kickMaxMmS]. The partner first holds it for holdBeforeKickS, which the
+  // receiver watches (ready) with the ball half hidden (Fig. 4.7); its first view comes 40 ms on.
   void kick(int kicker);
   // Puts the ball in front of `robot` at rest (the start, or the end of a fetch).
   void giveBall(int robot);
@@ -90,6 +92,7 @@ class TrapRail {
  private:
   void placeRobots(double learnerX);
   void physicsStep(int active, bool trapping);
+  void launch();
   void standAll(int steps);
   double distance(int robot) const;  // ball centre from the robot's chest along its heading
   double lateral(int robot) const;
@@ -103,7 +106,8 @@ class TrapRail {
   std::vector<double> lastX_;
   double fetchS_ = 0.0;
   double restS_ = 0.0;
-  double hiddenFactor_ = 1.0;
+  int kicker_ = 0;
+  double kickAtS_ = -1.0;  // world time of a pending kick (the partner holds the ball until then)
   MotionRequest pending_{};
   motion::MotionOutput lastOut_{};
 };
