@@ -1,5 +1,6 @@
 #include "trap_training.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <stdexcept>
@@ -122,8 +123,9 @@ std::string weightsPath(const TrainingOptions& o, const std::string& what, std::
          std::to_string(r) + ".weights";
 }
 
-// Pre-learning alone: each robot trains on a slope of its own; its weights go through the file.
-void prelearnSolo(Run& run, std::uint64_t seed) {
+// Pre-learning alone: each robot trains on a slope of its own. Returns the longest robot time.
+double prelearnSolo(Run& run, std::uint64_t seed) {
+  double longest = 0.0;
   for (int s = 0; s < static_cast<int>(run.setups.size()); ++s)
     for (int r = 0; r < run.o.robots; ++r) {
       sim::TrapRailOptions solo = run.o.rail;
@@ -143,7 +145,9 @@ void prelearnSolo(Run& run, std::uint64_t seed) {
         run.records.push_back(rec);
       }
       run.learners[static_cast<std::size_t>(s * run.o.robots + r)] = std::move(alone.learners.front());
+      longest = std::max(longest, alone.setups.front().rail->robotTimeS());
     }
+  return longest;
 }
 
 void roundTrip(Run& run, std::uint64_t seed, const std::string& what) {

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include "trot/framework/field_model.hpp"
+
 namespace trot::learning {
 namespace {
 constexpr const char* kMagic = "trot-trap-weights";
@@ -84,6 +86,8 @@ void writeRow(std::ostream& out, const char* key, const TileCoding& c, const std
   out << '\n';
 }
 }  // namespace
+
+std::string defaultTrapWeightsPath() { return dataPath("trap/trained.weights"); }
 
 std::uint64_t weightsChecksum(std::span<const float> weights) {
   std::uint64_t h = 0xcbf29ce484222325ULL;

@@ -289,5 +289,13 @@ TEST_F(WeightsFile, RefusesAMissingFile) {
   expectRefused(": cannot open");
 }
 
+TEST(ShippedTrapWeights, LoadAndTrapOnlyAnApproachingBallNearTheChest) {
+  TrapLearner l(TileCoding{}, SarsaParameters{}, 1);
+  ASSERT_NO_THROW(l.loadWeights(defaultTrapWeightsPath()));
+  EXPECT_EQ(l.greedy({80.0, -50.0, 0.0}), TrapAction::Trap);
+  EXPECT_EQ(l.greedy({1200.0, -45.0, 0.0}), TrapAction::Ready);  // far away
+  EXPECT_EQ(l.greedy({75.0, 50.0, 0.0}), TrapAction::Ready);  // rolling away (just kicked)
+}
+
 }  // namespace
 }  // namespace trot::learning

@@ -32,6 +32,9 @@ class WeightsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The trained trap shipped with the team (data/trap/trained.weights, found as dataPath finds data).
+std::string defaultTrapWeightsPath();
+
 std::uint64_t weightsChecksum(std::span<const float> weights);
 // Throws WeightsError when the file cannot be written.
 void saveTrapWeights(const std::string& path, const TileCoding& coding, std::span<const float> weights);
