@@ -109,8 +109,8 @@ const std::array<int, 3> kAlColour{200, 90, 40}, kPlColour{40, 120, 220};
 
 void successFigure(const Options& o, const std::vector<TrainingResult>& results) {
   LinePanel p;
-  p.title = "success rate per 10 episodes" + (o.label.empty() ? std::string() : ": " + o.label) + " (" +
-            std::to_string(results.size()) + " seeds, band 10-90 %)";
+  p.title = (o.label.empty() ? std::string("success rate per 10 episodes") : o.label) + " (" +
+            std::to_string(results.size()) + " seeds, 10-90 %)";
   p.xLabel = "episodes";
   p.yLabel = "success rate";
   double xMax = 0.0;
@@ -172,7 +172,8 @@ void cumulativeFigure(const Options& o, const std::vector<TrainingResult>& resul
   for (const auto& r : results) series.push_back(cumulative(r, shortest));
   const Spread s = spread(series, 1.0, 0.0);
   LinePanel p;
-  p.title = "total successful traps" + (o.label.empty() ? std::string() : ": " + o.label);
+  p.title = (o.label.empty() ? std::string("total successful traps") : o.label) + " (" +
+            std::to_string(results.size()) + " seeds, 10-90 %)";
   p.xLabel = "robot time (min)";
   p.yLabel = "successes";
   p.xMax = std::max(1.0, shortest);

@@ -56,7 +56,7 @@ void drawAxes(cv::Mat& image, const LinePanel& panel, const Frame& f) {
   }
   cv::rectangle(image, {f.x0, f.y0}, {f.x0 + f.w, f.y0 + f.h}, kInk, 1);
   text(image, panel.xLabel, {f.x0 + f.w / 2 - 40, f.y0 + f.h + 34});
-  text(image, panel.yLabel, {4, f.y0 - 4});
+  text(image, panel.yLabel, {f.x0 + 6, f.y0 + 16});
 }
 
 void drawCurve(cv::Mat& image, const Curve& c, const Frame& f) {
