@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "counting_new.hpp"
+#include "trot/behaviors/trap_learner.hpp"
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/runtime.hpp"
 #include "trot/firmware/view_probe.hpp"
@@ -69,6 +70,35 @@ void expectNoAllocations(const std::string& backendKind, bool view = false) {
 TEST(Allocations, NoneInLoopsWithSimBackend) { expectNoAllocations("sim"); }
 TEST(Allocations, NoneInLoopsWithNullBackend) { expectNoAllocations("null"); }
 TEST(Allocations, NoneInLoopsWithALiveViewReading) { expectNoAllocations("sim", true); }
+
+// The trap learner decides every 40 ms in the cognition loop: its episodes, the partner's replayed
+// episodes and greedy play must not allocate either.
+TEST(Allocations, NoneInTrapLearnerDecisions) {
+  using namespace trot::learning;
+  TrapLearner own(TileCoding{}, SarsaParameters{}, 1), partner(TileCoding{}, SarsaParameters{}, 2);
+  trot::Rng rng(9);
+  std::uint64_t allocations = 0;
+  int traps = 0;
+  {
+    const trot::testing::AllocationCounter counter;
+    for (int episode = 0; episode < 200; ++episode) {
+      double x = 1500.0;
+      const double dx = -rng.uniform(20.0, 120.0);
+      TrapAction a = own.start({x, dx, 0.0});
+      for (int step = 0; step < 60 && a == TrapAction::Ready && x > 0.0; ++step) {
+        x += dx;
+        a = own.step({x, dx, 0.0});
+      }
+      traps += a == TrapAction::Trap ? 1 : 0;
+      own.finish(a == TrapAction::Trap && x < 300.0 ? 1.0 : -1.0);
+      partner.replay(own.episode());
+      traps += partner.greedy({x, dx, 0.0}) == TrapAction::Trap ? 1 : 0;
+    }
+    allocations = counter.count();
+  }
+  EXPECT_GT(traps, 0);
+  EXPECT_EQ(allocations, 0U) << "heap allocations in the trap learner's decisions";
+}
 
 int main(int argc, char** argv) {
   trot::sim::registerBackends();
