@@ -130,7 +130,10 @@ double prelearnSolo(Run& run, std::uint64_t seed) {
     for (int r = 0; r < run.o.robots; ++r) {
       sim::TrapRailOptions solo = run.o.rail;
       solo.robots = 1;
-      Run alone{run.o, {}, {}, {}};
+      TrainingOptions soloOptions = run.o;  // one robot and its slope: it fetches after every episode
+      soloOptions.robots = 1;
+      soloOptions.group = 1;
+      Run alone{soloOptions, {}, {}, {}};
       alone.setups.push_back(
           Setup{std::make_unique<TrapRail>(solo, seed * 1000 + 100 + static_cast<std::uint64_t>(s * 2 + r)),
                 0,
@@ -188,13 +191,13 @@ TrainingResult train(const TrainingOptions& o, std::uint64_t seed) {
   }
   TrainingResult result;
   result.seed = seed;
-  if (o.prelearn == Prelearn::Solo) prelearnSolo(run, seed);
-  if (o.prelearn == Prelearn::Pair) phase(run, 0, 0, o.prelearnMinutes, false);
-  if (o.prelearn != Prelearn::None) {
+  if (o.prelearn == Prelearn::Solo) result.prelearnRobotTimeS = prelearnSolo(run, seed);
+  if (o.prelearn == Prelearn::Pair) {
+    phase(run, 0, 0, o.prelearnMinutes, false);
     for (const Setup& s : run.setups)
       result.prelearnRobotTimeS = std::max(result.prelearnRobotTimeS, s.rail->robotTimeS());
-    roundTrip(run, seed, "prelearnt");
   }
+  if (o.prelearn != Prelearn::None) roundTrip(run, seed, "prelearnt");
   resetClocks(run);
   phase(run, 1, o.episodes, o.minutes, o.share);
   roundTrip(run, seed, "final");
