@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "yaml_reader.hpp"
+#include "trot/framework/yaml_reader.hpp"
 
 #ifndef TROT_SOURCE_DATA_DIR
 #define TROT_SOURCE_DATA_DIR ""

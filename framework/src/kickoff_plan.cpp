@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "yaml_reader.hpp"
+#include "trot/framework/yaml_reader.hpp"
 
 namespace trot {
 namespace {

@@ -151,32 +151,41 @@ std::uint8_t Renderer::quantiseLight(float light) {
   return static_cast<std::uint8_t>(std::clamp(light * kLightSteps + 0.5F, 0.0F, 255.0F));
 }
 
+Palette defaultPalette() {
+  Palette p{};
+  const auto set = [&](std::size_t code, double r, double g, double b) { p[code] = Rgb{r, g, b}; };
+  set(static_cast<std::size_t>(SymbolicColor::None), 150, 150, 155);  // the hall beyond the carpet
+  set(static_cast<std::size_t>(SymbolicColor::White), 235, 235, 235);
+  set(static_cast<std::size_t>(SymbolicColor::Green), 40, 140, 60);
+  set(static_cast<std::size_t>(SymbolicColor::DarkBlue), 25, 40, 150);
+  set(static_cast<std::size_t>(SymbolicColor::LightBlue), 80, 170, 230);
+  set(static_cast<std::size_t>(SymbolicColor::Orange), 255, 120, 10);
+  set(static_cast<std::size_t>(SymbolicColor::Yellow), 230, 210, 40);
+  set(static_cast<std::size_t>(SymbolicColor::Red), 205, 30, 40);
+  set(static_cast<std::size_t>(SymbolicColor::Pink), 240, 100, 175);
+  set(static_cast<std::size_t>(SymbolicColor::Black), 25, 25, 25);
+  set(kRobotBodyMaterial, 120, 120, 125);  // grey plastic
+  return p;
+}
+
 Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t seed)
     : ground_(sharedGround(field, options.lightingVariation)),
       field_(field),
       options_(options),
       rng_(Rng::stream(seed, 0x52454E44)) {
-  auto set = [&](SymbolicColor c, double r, double g, double b) {
-    const auto yuv = yuvFromRgb(r, g, b);
-    const auto code = static_cast<std::size_t>(c);
+  // A material's shade at each quantised light: the light's colour and level scale its RGB.
+  const auto& tint = options_.lightColour;
+  for (std::size_t code = 0; code < kMaterialCount; ++code) {
+    const Rgb& c = options_.palette[code];
+    const auto yuv = yuvFromRgb(c.r * tint[0], c.g * tint[1], c.b * tint[2]);
     for (int q = 0; q < 256; ++q) {
-      const double light = static_cast<double>(q) / kLightSteps, chroma = std::min(light, 1.0);
+      const double light = static_cast<double>(q) / kLightSteps * options_.lightLevel, chroma = std::min(light, 1.0);
       shade_[code][static_cast<std::size_t>(q)] =
           Shade{static_cast<std::int16_t>(std::floor(yuv[0] * light)),
                 static_cast<std::int16_t>(std::floor((yuv[1] - 128.0) * chroma)),
                 static_cast<std::int16_t>(std::floor((yuv[2] - 128.0) * chroma)), 0};
     }
-  };
-  set(SymbolicColor::None, 150, 150, 155);  // the hall beyond the carpet
-  set(SymbolicColor::White, 235, 235, 235);
-  set(SymbolicColor::Green, 40, 140, 60);
-  set(SymbolicColor::DarkBlue, 25, 40, 150);
-  set(SymbolicColor::LightBlue, 80, 170, 230);
-  set(SymbolicColor::Orange, 255, 120, 10);
-  set(SymbolicColor::Yellow, 230, 210, 40);
-  set(SymbolicColor::Red, 205, 30, 40);
-  set(SymbolicColor::Pink, 240, 100, 175);
-  set(SymbolicColor::Black, 25, 25, 25);
+  }
   // Uniform integer noise in [-a, a], 16 random bits per value.
   auto uniform = [](std::uint64_t bits, double amplitude) {
     return static_cast<std::int16_t>(std::lround((static_cast<double>(bits & 0xFFFF) / 32767.5 - 1.0) * amplitude));
@@ -406,15 +415,12 @@ void Renderer::addRobots(const Scene& scene, const CameraView& camera, VisibleOb
     const double c = std::cos(robot.theta), s = std::sin(robot.theta);
     const SymbolicColor uniform = robot.uniform == Uniform::Red ? SymbolicColor::Red : SymbolicColor::DarkBlue;
     addSolid(camera, Solid{Solid::Shape::Box, {robot.x, robot.y, 150.0}, {150.0, 90.0, 45.0}, c, s, uniform, id});
-    addSolid(camera,
-             Solid{Solid::Shape::Box, {robot.x, robot.y, 55.0}, {120.0, 70.0, 50.0}, c, s, SymbolicColor::White, id});
-    addSolid(camera, Solid{Solid::Shape::Box,
-                           {robot.x + 185.0 * c, robot.y + 185.0 * s, 235.0},
-                           {40.0, 40.0, 40.0},
-                           c,
-                           s,
-                           SymbolicColor::White,
-                           id});
+    const auto body = static_cast<SymbolicColor>(options_.robotBody);
+    addSolid(camera, Solid{Solid::Shape::Box, {robot.x, robot.y, 55.0}, {120.0, 70.0, 50.0}, c, s, body, id});
+    addSolid(
+        camera,
+        Solid{
+            Solid::Shape::Box, {robot.x + 185.0 * c, robot.y + 185.0 * s, 235.0}, {40.0, 40.0, 40.0}, c, s, body, id});
   }
 }
 
@@ -634,10 +640,18 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
     std::uint8_t* row = yuyv + static_cast<std::size_t>(v) * rowPixels * 2;
     const std::size_t n = static_cast<std::size_t>(rng_.next() % kNoisePairs);
     shadeRow(row, n, w);
-    if (labels != nullptr) std::memcpy(labels + static_cast<std::size_t>(v) * rowPixels, rowColour_.data(), rowPixels);
+    if (labels != nullptr) writeLabels(labels + static_cast<std::size_t>(v) * rowPixels, w);
     countObjectPixels(visible);
   }
   keepInView(visible);
+}
+
+// The row's materials as labels: the colour classes as they are, other materials unlabelled.
+void Renderer::writeLabels(std::uint8_t* labels, int w) const {
+  std::memcpy(labels, rowColour_.data(), static_cast<std::size_t>(w));
+  if (options_.robotBody <= kSymbolicColorCount) return;
+  for (int u = 0; u < w; ++u)
+    if (labels[u] > kSymbolicColorCount) labels[u] = 0;
 }
 
 // The camera in each solid's frame, and the light on each solid, once per frame.

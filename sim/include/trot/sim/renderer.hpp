@@ -75,11 +75,31 @@ struct VisibleObjects {
   int count = 0;
 };
 
+// A material's colour under white light of level 1 (RGB, 0-255).
+struct Rgb {
+  double r = 0.0;
+  double g = 0.0;
+  double b = 0.0;
+};
+// Materials are the label codes (SymbolicColor; None is the hall) and, beyond them, surfaces
+// that belong to no colour class: those render in their own colour and are labelled 0.
+constexpr std::uint8_t kRobotBodyMaterial = 10;
+constexpr std::size_t kMaterialCount = 11;
+using Palette = std::array<Rgb, kMaterialCount>;
+// The colours of the simulator's own venue (the one the shipped colour table is learnt on).
+Palette defaultPalette();
+
 struct RenderOptions {
   double noiseY = 4.0;  // amplitude of the per-pixel luma noise (uniform, +-)
   double noiseUV = 2.0;
   double lightingVariation = 0.15;  // fraction of brightness that varies across the field
   bool blur = true;                 // 3-tap horizontal blur, as from a cheap lens
+  Palette palette = defaultPalette();
+  std::array<double, 3> lightColour{1.0, 1.0, 1.0};  // RGB gain of the hall's light
+  double lightLevel = 1.0;                           // its brightness
+  // What the robots' bodies (below the uniform, and the head) are made of: white plastic, or
+  // kRobotBodyMaterial for bodies of no colour class.
+  std::uint8_t robotBody = static_cast<std::uint8_t>(SymbolicColor::White);
 };
 
 class Renderer {
@@ -165,6 +185,7 @@ class Renderer {
   };
   std::array<std::array<Shade, 256>, 16> shade_{};  // by colour code and quantised light
   void shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w);
+  void writeLabels(std::uint8_t* labels, int w) const;
 
   FieldModel field_;
   RenderOptions options_;

@@ -1,6 +1,7 @@
 #pragma once
 // Checked reading of the framework's YAML data files (fields, kick-off plans): every refusal is
-// an `Error` naming file:line, the key's path and what is allowed. Private to trot_framework.
+// an `Error` naming file:line, the key's path and what is allowed. Also read by the simulator's
+// venue files.
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
