@@ -17,6 +17,7 @@
 
 #include "colortable_images.hpp"
 #include "command_registry.hpp"
+#include "sim_frames.hpp"
 #include "trot/framework/field_model.hpp"
 #include "trot/sim/renderer.hpp"
 #include "trot/util/rng.hpp"
@@ -43,70 +44,9 @@ struct AutoOptions {
   float margin = 0.75F;
 };
 
-struct Frame {
-  std::vector<std::uint8_t> yuyv;
-  std::vector<std::uint8_t> labels;
-  trot::sim::VisibleObjects visible;
-  trot::sim::CameraView view;
-  double yaw = 0.0;
-  double pitch = 0.0;
-  trot::sim::Scene scene;
-};
-
-// A random scene seen by a robot somewhere on the field; most of the time the ball lies in
-// front of it, so that near and far, whole and cut balls all occur.
-void randomFrame(trot::Rng& rng, const trot::FieldModel& field, trot::sim::Renderer& renderer, double light, Frame& f) {
-  const double hx = field.halfLength() - 200.0;
-  const double hy = field.halfWidth() - 200.0;
-  const double x = rng.uniform(-hx, hx);
-  const double y = rng.uniform(-hy, hy);
-  f.yaw = rng.uniform(-kPi, kPi);
-  f.pitch = rng.uniform(0.0, 30.0) * kPi / 180.0;
-  const double z = rng.uniform(160.0, 260.0);
-  f.view = trot::sim::cameraLookingAt(x, y, z, f.yaw, f.pitch);
-  f.scene = trot::sim::Scene{};
-  if (rng.chance(0.75)) {
-    const double d = rng.uniform(150.0, 3500.0);
-    const double a = f.yaw + rng.uniform(-0.6, 0.6);
-    const double fx = field.halfLength();
-    const double fy = field.halfWidth();
-    f.scene.ballX = std::clamp(x + d * std::cos(a), -fx, fx);
-    f.scene.ballY = std::clamp(y + d * std::sin(a), -fy, fy);
-  } else {
-    f.scene.ballX = rng.uniform(-hx, hx);
-    f.scene.ballY = rng.uniform(-hy, hy);
-  }
-  const int robots = static_cast<int>(rng.below(4));
-  for (int i = 0; i < robots; ++i) {
-    auto& r = f.scene.robots[static_cast<std::size_t>(i)];
-    r.present = true;
-    r.x = rng.uniform(-hx, hx);
-    r.y = rng.uniform(-hy, hy);
-    r.theta = rng.uniform(-kPi, kPi);
-    r.uniform = rng.chance(0.5) ? trot::sim::Uniform::Red : trot::sim::Uniform::Blue;
-  }
-  f.yuyv.resize(static_cast<std::size_t>(f.view.width * f.view.height * 2));
-  f.labels.resize(static_cast<std::size_t>(f.view.width * f.view.height));
-  renderer.render(f.scene, f.view, f.yuyv.data(), f.labels.data(), f.visible);
-  // Less light scales luma and chroma alike.
-  if (light != 1.0)
-    for (std::size_t i = 0; i < f.yuyv.size(); ++i) {
-      const double v = i % 2 == 0 ? f.yuyv[i] * light : 128.0 + (f.yuyv[i] - 128.0) * light;
-      f.yuyv[i] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
-    }
-}
-
-// Y, U, V per pixel from YUYV.
-std::vector<std::uint8_t> toYuv(const Frame& f) {
-  std::vector<std::uint8_t> yuv(f.labels.size() * 3);
-  for (std::size_t p = 0; p < f.labels.size(); ++p) {
-    const std::size_t pair = p & ~std::size_t{1};
-    yuv[p * 3] = f.yuyv[p * 2];
-    yuv[p * 3 + 1] = f.yuyv[pair * 2 + 1];
-    yuv[p * 3 + 2] = f.yuyv[pair * 2 + 3];
-  }
-  return yuv;
-}
+using Frame = trot::tools::SimFrame;
+using trot::tools::randomFrame;
+using trot::tools::toYuv;
 
 double median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
@@ -119,44 +59,8 @@ std::vector<double> absolute(std::vector<double> v) {
   return v;
 }
 
-// BGR display colour of a symbolic colour (first of a mask), for the diagnostic overlays.
-cv::Vec3b displayColor(trot::SymbolicColor c) {
-  switch (c) {
-    case trot::SymbolicColor::White:
-      return {235, 235, 235};
-    case trot::SymbolicColor::Green:
-      return {60, 140, 40};
-    case trot::SymbolicColor::DarkBlue:
-      return {150, 40, 25};
-    case trot::SymbolicColor::LightBlue:
-      return {230, 170, 80};
-    case trot::SymbolicColor::Orange:
-      return {10, 120, 255};
-    case trot::SymbolicColor::Yellow:
-      return {40, 210, 230};
-    case trot::SymbolicColor::Red:
-      return {40, 30, 205};
-    case trot::SymbolicColor::Pink:
-      return {175, 100, 240};
-    case trot::SymbolicColor::Black:
-      return {25, 25, 25};
-    default:
-      return {90, 90, 90};
-  }
-}
-cv::Vec3b displayMask(trot::vision::ColorMask m) {
-  if (m == 0) return {90, 90, 90};
-  // Several colours: the first, tinted magenta so multi-label cells stand out.
-  for (std::size_t c = 1; c <= trot::kSymbolicColorCount; ++c)
-    if (trot::vision::hasColor(m, static_cast<trot::SymbolicColor>(c))) {
-      cv::Vec3b v = displayColor(static_cast<trot::SymbolicColor>(c));
-      if ((m & (m - 1)) != 0)
-        v = {static_cast<std::uint8_t>(v[0] / 2 + 127), static_cast<std::uint8_t>(v[1] / 2),
-             static_cast<std::uint8_t>(v[2] / 2 + 127)};
-      return v;
-    }
-  return {90, 90, 90};
-}
+using trot::tools::displayColor;
+using trot::tools::displayMask;
 
 const char* rejectionName(trot::vision::BallRejection r) {
   using R = trot::vision::BallRejection;
@@ -175,6 +79,10 @@ const char* rejectionName(trot::vision::BallRejection r) {
       return "uniform";
     case R::NoGreen:
       return "no_green";
+    case R::TooThin:
+      return "too_thin";
+    case R::NotRound:
+      return "not_round";
   }
   return "?";
 }
@@ -263,38 +171,13 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
                                      trot::vision::cameraPoseFromAngles(height, static_cast<float>(f.pitch), 0.0F));
     segmenter.segment(f.yuyv.data(), f.view.width, f.view.height, table, trot::vision::skyLineRow(camera, parameters));
     recognizer.recognize(segmenter, f.yuyv.data(), table, camera, result);
-    // Truth in the robot frame: on the ground under the camera, x along its heading.
-    const double dx = f.scene.ballX - f.view.position[0];
-    const double dy = f.scene.ballY - f.view.position[1];
-    const double bx = std::cos(-f.yaw) * dx - std::sin(-f.yaw) * dy;
-    const double by = std::sin(-f.yaw) * dx + std::cos(-f.yaw) * dy;
-    const double trueDistance = std::hypot(bx, by);
-    const trot::sim::VisibleObject* ball = nullptr;
-    bool beaconVisible[8] = {};
-    bool goalVisible[2] = {};
-    for (int k = 0; k < f.visible.count; ++k) {
-      const auto& v = f.visible.objects[static_cast<std::size_t>(k)];
-      if (v.kind == trot::sim::ObjectKind::Ball) ball = &v;
-      if (v.kind == trot::sim::ObjectKind::Beacon && v.index >= 0 && v.index < 8) {
-        // Eligible: base and top of the bands in view, and not mostly hidden.
-        double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
-        const auto& b = field.beacons[static_cast<std::size_t>(v.index)];
-        const bool base = trot::sim::project(f.view, {b.position.x, b.position.y, 0.0}, u0, v0);
-        const bool top = trot::sim::project(
-            f.view, {b.position.x, b.position.y, field.beaconWhiteHeight + 2.0 * field.beaconBandHeight}, u1, v1);
-        beaconVisible[v.index] =
-            base && top && u0 >= 2 && u0 < f.view.width - 2 && v1 >= 0 && v0 < f.view.height && v.pixels >= 40;
-      }
-      if (v.kind == trot::sim::ObjectKind::Goal && v.index >= 0 && v.index < 2)
-        goalVisible[v.index] = v.pixels >= 150 && v.u >= 0 && v.u < f.view.width && v.v < f.view.height;
-    }
-    const double radiusPx = trot::vision::CameraIntrinsics{f.view.width, f.view.height}.fx() * field.ballDiameter /
-                            2.0 / std::max(1.0, std::hypot(trueDistance, height - field.ballDiameter / 2.0));
-    const bool ballInView = ball != nullptr && ball->pixels > 0;
-    const bool eligible = ballInView && ball->pixels >= 0.5 * kPi * radiusPx * radiusPx && trueDistance <= 3000.0;
-    const bool matches = result.ball.seen && ballInView &&
-                         std::hypot(result.ball.centerPx.x + 0.5 - ball->u, result.ball.centerPx.y + 0.5 - ball->v) <=
-                             std::max(3.0, 1.5 * radiusPx);
+    const trot::tools::FrameTruth truth = trot::tools::frameTruth(f, field);
+    const double trueDistance = truth.ballDistanceMm;
+    const trot::sim::VisibleObject* ball = truth.ball;
+    const double radiusPx = truth.ballRadiusPx;
+    const bool eligible = truth.ballEligible;
+    const bool matches =
+        result.ball.seen && trot::tools::ballMatches(truth, result.ball.centerPx.x + 0.5, result.ball.centerPx.y + 0.5);
     if (eligible) {
       ++ballEligible;
       if (matches) ++ballFound;
@@ -328,21 +211,9 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
     }
     if (result.ball.seen && !matches) ++falseBallFrames;
     for (const auto& l : result.landmarks.landmarks) {
-      if (l.type == trot::LandmarkType::Beacon && !beaconVisible[l.id]) {
-        bool anywhere = false;  // seen while only partly in view is no false positive
-        for (int k = 0; k < f.visible.count; ++k)
-          anywhere =
-              anywhere || (f.visible.objects[static_cast<std::size_t>(k)].kind == trot::sim::ObjectKind::Beacon &&
-                           f.visible.objects[static_cast<std::size_t>(k)].index == l.id);
-        if (!anywhere) ++falseBeacons;
-      }
-      if (l.type == trot::LandmarkType::GoalCenter) {
-        bool anywhere = false;
-        for (int k = 0; k < f.visible.count; ++k)
-          anywhere = anywhere || (f.visible.objects[static_cast<std::size_t>(k)].kind == trot::sim::ObjectKind::Goal &&
-                                  f.visible.objects[static_cast<std::size_t>(k)].index == l.id);
-        if (!anywhere) ++falseGoals;
-      }
+      // Seen while only partly in view is no false positive.
+      if (l.type == trot::LandmarkType::Beacon && !truth.beaconAnywhere[static_cast<std::size_t>(l.id)]) ++falseBeacons;
+      if (l.type == trot::LandmarkType::GoalCenter && !truth.goalAnywhere[static_cast<std::size_t>(l.id)]) ++falseGoals;
     }
     // Goal posts: eligible when the goal is in view and the post from its foot to its top lies
     // inside the image; found when a post landmark of that goal and side is reported.
@@ -357,7 +228,8 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
         const trot::Vec2 post = side == 0 ? goal.leftPost() : goal.rightPost();
         const auto type = side == 0 ? trot::LandmarkType::GoalPostLeft : trot::LandmarkType::GoalPostRight;
         double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
-        const bool postEligibleHere = goalVisible[g] && trot::sim::project(f.view, {post.x, post.y, 0.0}, u0, v0) &&
+        const bool postEligibleHere = truth.goalEligible[static_cast<std::size_t>(g)] &&
+                                      trot::sim::project(f.view, {post.x, post.y, 0.0}, u0, v0) &&
                                       trot::sim::project(f.view, {post.x, post.y, goal.height}, u1, v1) && u0 >= 3 &&
                                       u0 <= f.view.width - 3 && v0 < f.view.height - 2 && v1 >= 0;
         const trot::Landmark* seen = nullptr;
@@ -398,7 +270,7 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
       }
     }
     for (int b = 0; b < 8; ++b) {
-      if (!beaconVisible[b]) continue;
+      if (!truth.beaconEligible[static_cast<std::size_t>(b)]) continue;
       ++beaconEligible;
       for (const auto& l : result.landmarks.landmarks) {
         if (l.type != trot::LandmarkType::Beacon || l.id != b) continue;
@@ -410,7 +282,7 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
       }
     }
     for (int g = 0; g < 2; ++g) {
-      if (!goalVisible[g]) continue;
+      if (!truth.goalEligible[static_cast<std::size_t>(g)]) continue;
       ++goalEligible;
       for (const auto& l : result.landmarks.landmarks)
         if (l.type == trot::LandmarkType::GoalCenter && l.id == g) ++goalFound;

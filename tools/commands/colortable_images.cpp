@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <stdexcept>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "trot/representations/symbolic_color.hpp"
+#include "trot/vision/color_learning.hpp"
 
 namespace trot::tools {
 namespace {
@@ -48,17 +48,19 @@ cv::Mat readLabels(const std::string& path, const cv::Size& size) {
   const cv::Mat labels = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (labels.empty()) throw std::runtime_error(path + ": cannot read the label mask");
   if (labels.type() != CV_8UC1)
-    throw std::runtime_error(path + ": label mask must be 8-bit with one channel (got " + std::to_string(labels.channels()) +
-                             " channels, depth " + std::to_string(labels.depth()) + ")");
+    throw std::runtime_error(path + ": label mask must be 8-bit with one channel (got " +
+                             std::to_string(labels.channels()) + " channels, depth " + std::to_string(labels.depth()) +
+                             ")");
   if (labels.size() != size)
-    throw std::runtime_error(path + ": label mask is " + std::to_string(labels.cols) + "x" + std::to_string(labels.rows) +
-                             ", the image " + std::to_string(size.width) + "x" + std::to_string(size.height));
+    throw std::runtime_error(path + ": label mask is " + std::to_string(labels.cols) + "x" +
+                             std::to_string(labels.rows) + ", the image " + std::to_string(size.width) + "x" +
+                             std::to_string(size.height));
   for (int y = 0; y < labels.rows; ++y)
     for (int x = 0; x < labels.cols; ++x)
-      if (labels.at<std::uint8_t>(y, x) > kSymbolicColorCount)
+      if (labels.at<std::uint8_t>(y, x) > vision::kBackgroundLabel)
         throw std::runtime_error(path + ": pixel (" + std::to_string(x) + ", " + std::to_string(y) + "): label " +
                                  std::to_string(labels.at<std::uint8_t>(y, x)) + " out of range [0, " +
-                                 std::to_string(kSymbolicColorCount) + "]");
+                                 std::to_string(vision::kBackgroundLabel) + "]");
   return labels;
 }
 
@@ -92,6 +94,45 @@ cv::Mat yuyvToBgr(const std::uint8_t* yuyv, int width, int height) {
   cv::Mat bgr;
   cv::cvtColor(packed, bgr, cv::COLOR_YUV2BGR_YUYV);
   return bgr;
+}
+
+// BGR display colour of a symbolic colour (first of a mask), for the diagnostic overlays.
+cv::Vec3b displayColor(SymbolicColor c) {
+  switch (c) {
+    case SymbolicColor::White:
+      return {235, 235, 235};
+    case SymbolicColor::Green:
+      return {60, 140, 40};
+    case SymbolicColor::DarkBlue:
+      return {150, 40, 25};
+    case SymbolicColor::LightBlue:
+      return {230, 170, 80};
+    case SymbolicColor::Orange:
+      return {10, 120, 255};
+    case SymbolicColor::Yellow:
+      return {40, 210, 230};
+    case SymbolicColor::Red:
+      return {40, 30, 205};
+    case SymbolicColor::Pink:
+      return {175, 100, 240};
+    case SymbolicColor::Black:
+      return {25, 25, 25};
+    default:
+      return {90, 90, 90};
+  }
+}
+cv::Vec3b displayMask(vision::ColorMask m) {
+  if (m == 0) return {90, 90, 90};
+  // Several colours: the first, tinted magenta so multi-label cells stand out.
+  for (std::size_t c = 1; c <= kSymbolicColorCount; ++c)
+    if (vision::hasColor(m, static_cast<SymbolicColor>(c))) {
+      cv::Vec3b v = displayColor(static_cast<SymbolicColor>(c));
+      if ((m & (m - 1)) != 0)
+        v = {static_cast<std::uint8_t>(v[0] / 2 + 127), static_cast<std::uint8_t>(v[1] / 2),
+             static_cast<std::uint8_t>(v[2] / 2 + 127)};
+      return v;
+    }
+  return {90, 90, 90};
 }
 
 }  // namespace trot::tools

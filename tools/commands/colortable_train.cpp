@@ -2,18 +2,18 @@
 // scored on held-out images. trot colortable score: a table's accuracy on labelled images.
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
+#include "colortable_confusion.hpp"
 #include "colortable_images.hpp"
 #include "command_registry.hpp"
 #include "trot/vision/color_learning.hpp"
 #include "trot/vision/color_table_file.hpp"
 
 namespace {
-using trot::SymbolicColor;
 using trot::kSymbolicColorCount;
 using trot::kSymbolicColorNames;
+using trot::SymbolicColor;
 
 nlohmann::json scoreJson(const trot::vision::ColorScore& score) {
   nlohmann::json perColor = nlohmann::json::object();
@@ -33,7 +33,10 @@ struct TrainOptions {
   std::string labels;
   std::string output;
   std::string testImages;
+  std::string confusionPng;
   bool yuvPng = false;
+  bool negatives = false;
+  float backgroundRatio = 1.0F;
   int radius = 4;
   float margin = 0.75F;
   unsigned minSamples = 1;
@@ -54,7 +57,7 @@ int train(const TrainOptions& o) {
       continue;
     }
     const auto li = trot::tools::readLabelledImage(paths[i], o.labels, o.yuvPng);
-    samples.addImage(li.yuv.data, li.labels.data, li.labels.total());
+    samples.addImage(li.yuv.data, li.labels.data, li.labels.total(), o.negatives);
     ++trained;
   }
   if (!o.testImages.empty()) heldOut = trot::tools::listImages(o.testImages);
@@ -62,14 +65,19 @@ int train(const TrainOptions& o) {
   parameters.radius = o.radius;
   parameters.multiLabelMargin = o.margin;
   parameters.minSamplesPerCell = o.minSamples;
+  parameters.backgroundRatio = o.backgroundRatio;
   const trot::vision::ColorTable table = trot::vision::learnColorTable(samples, parameters);
   trot::vision::saveColorTable(o.output, table);
 
   trot::vision::ColorScore score;
+  trot::vision::ColorConfusion confusion;
   for (const auto& path : heldOut) {
     const auto li = trot::tools::readLabelledImage(path, o.testImages.empty() ? o.labels : std::string(), o.yuvPng);
     score.addImage(table, li.yuv.data, li.labels.data, li.labels.total());
+    confusion.addImage(table, li.yuv.data, li.labels.data, li.labels.total(), o.negatives);
   }
+  if (!heldOut.empty()) std::cerr << trot::tools::confusionText(confusion);
+  if (!o.confusionPng.empty()) trot::tools::writeConfusionPng(confusion, o.confusionPng);
   nlohmann::json samplesJson = nlohmann::json::object();
   nlohmann::json cellsJson = nlohmann::json::object();
   for (std::size_t c = 1; c <= kSymbolicColorCount; ++c) {
@@ -88,7 +96,10 @@ int train(const TrainOptions& o) {
                                  {"cells", cellsJson},
                                  {"labelled_cells", table.labelledCells()},
                                  {"multi_label_cells", table.multiLabelCells()},
-                                 {"held_out", scoreJson(score)}};
+                                 {"negatives", o.negatives},
+                                 {"background_ratio", o.backgroundRatio},
+                                 {"held_out", scoreJson(score)},
+                                 {"confusion", trot::tools::confusionJson(confusion)}};
   std::cout << report.dump() << std::endl;
   return 0;
 }
@@ -107,7 +118,15 @@ void setupTrain(CLI::App& root) {
   cmd->add_option("--radius", o->radius, "cells (4 levels each) a sample influences")->check(CLI::Range(0, 15));
   cmd->add_option("--margin", o->margin, "cells: colours this much further than the nearest also label a cell")
       ->check(CLI::Range(0.0, 15.0));
-  cmd->add_option("--min-samples", o->minSamples, "samples a cell needs before it counts")->check(CLI::Range(1, 1000000));
+  cmd->add_flag("--negatives", o->negatives,
+                "unlabelled pixels are background (negative samples), as when every object was painted");
+  cmd->add_option("--background-ratio", o->backgroundRatio,
+                  "a cell sampled as background too takes a colour only when its samples outnumber the "
+                  "background's this many times")
+      ->check(CLI::Range(1.0, 100.0));
+  cmd->add_option("--confusion", o->confusionPng, "write the held-out confusion table as a PNG here");
+  cmd->add_option("--min-samples", o->minSamples, "samples a cell needs before it counts")
+      ->check(CLI::Range(1, 1000000));
   cmd->callback([o] {
     try {
       trot::tools::exitCode() = train(*o);

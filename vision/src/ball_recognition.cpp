@@ -1,5 +1,5 @@
 // Recognizer::findBall (3.2): the largest orange blobs in turn, until one passes the report's
-// restrictions; its distance from the angle its circle spans.
+// restrictions and the shape test; its distance from the angle its fitted circle spans.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -10,70 +10,48 @@ namespace trot::vision {
 namespace {
 using Frame = detail::RecognitionFrame;
 
-bool circleFromEdgePoints(const detail::RecognitionFrame& f, std::int32_t blobIndex, const Blob& blob, Circle& circle) {
-  // Boundary points of the ball that are not on the image border: run ends away from the left
-  // and right edges (a run cut by the top or bottom edge still ends on the circle).
+// The ball's boundary points that are not on the image border: run ends away from the left and
+// right edges (a run cut by the top or bottom edge still ends on the circle), and the middle of
+// the top and bottom rows above and below them when those are not on the border.
+std::size_t edgePoints(const Frame& f, std::int32_t blobIndex, const Blob& blob, std::vector<Vec2>& points) {
   const auto& runs = f.segments.runs();
-  float ax = 0.0F;
-  float ay = 0.0F;
-  bool haveA = false;
-  // A: the first boundary point; B: the one farthest from A; C: the farthest from line AB.
-  // That is the widest inscribed triangle the report's Figure 3.1 draws.
-  const auto forEachPoint = [&](auto&& visit) {
-    for (std::size_t i = static_cast<std::size_t>(blob.firstRun); i < f.segments.runCount(); ++i) {
-      const Run& r = runs[i];
-      if (r.blob != blobIndex) continue;
-      if (r.x0 > 0) visit(static_cast<float>(r.x0) - 0.5F, static_cast<float>(r.y));
-      if (r.x1 < f.width - 1) visit(static_cast<float>(r.x1) + 0.5F, static_cast<float>(r.y));
-      if (static_cast<std::int32_t>(r.y) > blob.y1) break;
-    }
+  std::size_t n = 0;
+  const auto add = [&](float x, float y) {
+    if (n < points.size()) points[n++] = Vec2{x, y};
   };
-  forEachPoint([&](float x, float y) {
-    if (!haveA) {
-      ax = x;
-      ay = y;
-      haveA = true;
-    }
-  });
-  if (!haveA) return false;
-  float bx = ax;
-  float by = ay;
-  float best = -1.0F;
-  forEachPoint([&](float x, float y) {
-    const float d = (x - ax) * (x - ax) + (y - ay) * (y - ay);
-    if (d > best) {
-      best = d;
-      bx = x;
-      by = y;
-    }
-  });
-  float cx = ax;
-  float cy = ay;
-  best = -1.0F;
-  forEachPoint([&](float x, float y) {
-    const float d = std::abs((bx - ax) * (y - ay) - (by - ay) * (x - ax));
-    if (d > best) {
-      best = d;
-      cx = x;
-      cy = y;
-    }
-  });
-  return circleThroughPoints(ax, ay, bx, by, cx, cy, circle);
+  for (std::size_t i = static_cast<std::size_t>(blob.firstRun); i < f.segments.runCount(); ++i) {
+    const Run& r = runs[i];
+    if (static_cast<std::int32_t>(r.y) > blob.y1) break;
+    if (r.blob != blobIndex) continue;
+    if (r.x0 > 0) add(static_cast<float>(r.x0) - 0.5F, static_cast<float>(r.y));
+    if (r.x1 < f.width - 1) add(static_cast<float>(r.x1) + 0.5F, static_cast<float>(r.y));
+    const bool topRow = static_cast<std::int32_t>(r.y) == blob.y0 && !blob.touchesTop;
+    const bool bottomRow = static_cast<std::int32_t>(r.y) == blob.y1 && !blob.touchesBottom;
+    const float middle = static_cast<float>(r.x0 + r.x1) / 2.0F;
+    if (topRow) add(middle, static_cast<float>(r.y) - 0.5F);
+    if (bottomRow) add(middle, static_cast<float>(r.y) + 0.5F);
+  }
+  return n;
 }
 
-// Centre and diameter: the bounding box when the whole ball is in view, else the circle through
-// three edge points (3.2, Figure 3.1), when that fits the blob's size. `threePoint`: the latter.
-Circle ballCircle(const Frame& f, std::int32_t blobIndex, const Blob& b, bool& threePoint) {
+// Centre and diameter: the circle fitted to the blob's edge points (3.2, Figure 3.1's three-point
+// circle made robust with more points) when it fits the blob's size, else the bounding box.
+// `threePoint`: the ball is cut by the image edge and the fitted circle gives its size.
+Circle ballCircle(const RecognitionParameters& p, const Frame& f, std::int32_t blobIndex, const Blob& b,
+                  std::vector<Vec2>& points, bool& threePoint) {
   const auto longer = static_cast<float>(b.longerSide());
   Circle circle{static_cast<float>(b.x0 + b.x1) / 2.0F, static_cast<float>(b.y0 + b.y1) / 2.0F, longer / 2.0F};
   threePoint = false;
+  Circle fitted;
+  if (!fitCircle(points.data(), edgePoints(f, blobIndex, b, points), p.ballFitInlierPx, fitted)) return circle;
+  const float diameter = fitted.radius * 2.0F;
   if (b.touchesEdge()) {
-    Circle fitted;
-    if (circleFromEdgePoints(f, blobIndex, b, fitted) && fitted.radius * 2.0F >= longer * 0.9F &&
-        fitted.radius * 2.0F <= longer * 6.0F) {
+    if (diameter >= longer * 0.9F && diameter <= longer * 6.0F) {
       circle = fitted;
       threePoint = true;
     }
+  } else if (diameter >= longer * 0.75F && diameter <= longer * 1.25F) {
+    circle = fitted;
   }
   return circle;
 }
@@ -134,11 +112,15 @@ BallRejection checkSurroundings(const RecognitionParameters& p, const Frame& f, 
 
 // Why orange blob `b` is not the ball, None when it is; then `circle` is its circle.
 BallRejection checkBall(const RecognitionParameters& p, const Frame& f, std::int32_t blobIndex, const Blob& b,
-                        Circle& circle, bool& threePoint) {
+                        std::vector<Vec2>& points, Circle& circle, bool& threePoint) {
   const auto longer = static_cast<float>(b.longerSide());
+  const auto shorter = static_cast<float>(std::min(b.width(), b.height()));
   if (longer <= p.ballMinLongerSidePx * f.scale) return BallRejection::TooSmall;
   if (b.fill() <= p.ballMinFill) return BallRejection::LowFill;
-  circle = ballCircle(f, blobIndex, b, threePoint);
+  if (shorter <= p.ballMinShorterSidePx * f.scale) return BallRejection::TooThin;
+  if (!b.touchesEdge() && (shorter < p.ballMinAspect * longer || b.fill() < p.ballMinWholeFill))
+    return BallRejection::NotRound;
+  circle = ballCircle(p, f, blobIndex, b, points, threePoint);
   if (b.touchesEdge() && longer <= p.ballMinLongerSideAtEdgePx * f.scale &&
       !edgeBallInView(p, f, b, circle, threePoint))
     return BallRejection::EdgeTooSmall;
@@ -194,7 +176,7 @@ void Recognizer::findBall(const Frame& f, VisionResult& out) {
     Circle circle;
     bool threePoint = false;
     const BallRejection why =
-        checkBall(p, f, f.segments.colorBlobIndex(SymbolicColor::Orange, rank), b, circle, threePoint);
+        checkBall(p, f, f.segments.colorBlobIndex(SymbolicColor::Orange, rank), b, edgePoints_, circle, threePoint);
     out.ballRejections.push_back(why);
     if (why != BallRejection::None) continue;
     reportBall(p, f, b, circle, threePoint, out);

@@ -20,9 +20,9 @@ void ColorSamples::add(std::uint8_t y, std::uint8_t u, std::uint8_t v, SymbolicC
 void ColorSamples::addImage(const std::uint8_t* yuv, const std::uint8_t* labels, std::size_t pixels,
                             bool unlabelledIsBackground) {
   for (std::size_t i = 0; i < pixels; ++i, yuv += 3) {
-    if (labels[i] != 0) {
+    if (labels[i] != 0 && labels[i] <= kSymbolicColorCount) {
       add(yuv[0], yuv[1], yuv[2], static_cast<SymbolicColor>(labels[i]));
-    } else if (unlabelledIsBackground) {
+    } else if (labels[i] == kBackgroundLabel || (labels[i] == 0 && unlabelledIsBackground)) {
       ++counts_[0][ColorTable::indexOf(yuv[0], yuv[1], yuv[2])];
       ++totals_[0];
     }
@@ -47,13 +47,14 @@ ColorTable learnColorTable(const ColorSamples& samples, const LearningParameters
   constexpr std::uint8_t kFar = 255;
   std::array<std::vector<std::uint8_t>, kSymbolicColorCount + 1> nearest;
   // A cell sampled both as background and as colours belongs to the majority: the colours seed
-  // it only when their samples there outnumber the background's, the background only when it
-  // outnumbers them. (Under varied light the bright hall and the darkest white share cells; the
+  // it only when their samples there outnumber the background's (by backgroundRatio), the
+  // background otherwise. (Under varied light the bright hall and the darkest white share cells; the
   // hall is far more common there, and a tie must not make it white.)
+  const double ratio = std::max(parameters.backgroundRatio, 1.0F);
   const auto backgroundOwns = [&](std::size_t cell) {
     std::uint64_t colours = 0;
     for (std::size_t c = 1; c <= kSymbolicColorCount; ++c) colours += samples.counts_[c][cell];
-    return static_cast<std::uint64_t>(samples.counts_[0][cell]) > colours;
+    return static_cast<double>(colours) < ratio * static_cast<double>(samples.counts_[0][cell]);
   };
   for (std::size_t c = 0; c <= kSymbolicColorCount; ++c) {
     nearest[c].assign(ColorTable::kCellCount, kFar);
@@ -125,6 +126,28 @@ double ColorScore::accuracy() const {
 double ColorScore::accuracy(SymbolicColor color) const {
   const auto c = static_cast<std::size_t>(color);
   return labelled[c] == 0 ? 0.0 : static_cast<double>(correct[c]) / static_cast<double>(labelled[c]);
+}
+
+void ColorConfusion::addImage(const ColorTable& table, const std::uint8_t* yuv, const std::uint8_t* labels,
+                              std::size_t pixels, bool unlabelledIsBackground) {
+  for (std::size_t i = 0; i < pixels; ++i, yuv += 3) {
+    std::size_t row = labels[i];
+    if (row == kBackgroundLabel) row = 0;
+    if (row > kSymbolicColorCount || (labels[i] == 0 && !unlabelledIsBackground)) continue;
+    const ColorMask mask = table.lookup(yuv[0], yuv[1], yuv[2]);
+    std::size_t column = 0;
+    if (row != 0 && hasColor(mask, static_cast<SymbolicColor>(row)))
+      column = row;
+    else
+      for (std::size_t c = 1; c <= kSymbolicColorCount && column == 0; ++c)
+        if (hasColor(mask, static_cast<SymbolicColor>(c))) column = c;
+    ++counts[row][column];
+    if ((mask & (mask - 1)) != 0) ++multi[row];
+  }
+}
+
+std::uint64_t ColorConfusion::rowTotal(std::size_t row) const {
+  return std::accumulate(counts[row].begin(), counts[row].end(), std::uint64_t{0});
 }
 
 }  // namespace trot::vision

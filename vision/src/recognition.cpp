@@ -39,6 +39,58 @@ bool circleThroughPoints(float x0, float y0, float x1, float y1, float x2, float
   return true;
 }
 
+bool fitCircle(const Vec2* p, std::size_t n, float inlierPx, Circle& out) {
+  if (n < 5) return false;
+  const auto inliers = [&](const Circle& c) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::abs(std::hypot(p[i].x - c.cx, p[i].y - c.cy) - c.radius) <= inlierPx) ++k;
+    return k;
+  };
+  constexpr std::size_t kStarts = 12;
+  Circle best;
+  std::size_t bestCount = 0;
+  for (std::size_t k = 0; k < kStarts; ++k) {
+    const std::size_t a = k * n / kStarts, b = (a + n / 3) % n, c = (a + 2 * n / 3) % n;
+    Circle candidate;
+    if (!circleThroughPoints(p[a].x, p[a].y, p[b].x, p[b].y, p[c].x, p[c].y, candidate)) continue;
+    const std::size_t count = inliers(candidate);
+    if (count > bestCount) {
+      bestCount = count;
+      best = candidate;
+    }
+  }
+  if (bestCount < 3) return false;
+  for (int pass = 0; pass < 2; ++pass) {
+    // x^2 + y^2 + D x + E y + F = 0 by least squares over the inliers, about their mean.
+    const Circle from = best;
+    double mx = 0.0, my = 0.0;
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::abs(std::hypot(p[i].x - from.cx, p[i].y - from.cy) - from.radius) <= inlierPx) {
+        mx += p[i].x, my += p[i].y, ++m;
+      }
+    if (m < 3) break;
+    mx /= static_cast<double>(m), my /= static_cast<double>(m);
+    double sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0, sz = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::abs(std::hypot(p[i].x - from.cx, p[i].y - from.cy) - from.radius) > inlierPx) continue;
+      const double x = p[i].x - mx, y = p[i].y - my, z = x * x + y * y;
+      sxx += x * x, sxy += x * y, syy += y * y, sxz += x * z, syz += y * z, sz += z;
+    }
+    // With centred coordinates the sums of x and y vanish: D, E from a 2x2 system, F = -mean z.
+    const double det = sxx * syy - sxy * sxy;
+    if (std::abs(det) < 1e-9) break;
+    const double d = -(sxz * syy - syz * sxy) / det, e = -(syz * sxx - sxz * sxy) / det;
+    const double f = -sz / static_cast<double>(m);
+    const double cx = -d / 2.0, cy = -e / 2.0, r2 = cx * cx + cy * cy - f;
+    if (r2 <= 0.0) break;
+    best = Circle{static_cast<float>(mx + cx), static_cast<float>(my + cy), static_cast<float>(std::sqrt(r2))};
+  }
+  out = best;
+  return true;
+}
+
 int skyLineRow(const CameraModel& camera, const RecognitionParameters& parameters) {
   const int width = camera.intrinsics().width;
   const int height = camera.intrinsics().height;
@@ -50,7 +102,11 @@ int skyLineRow(const CameraModel& camera, const RecognitionParameters& parameter
 }
 
 Recognizer::Recognizer(const RecognitionParameters& parameters, std::size_t maxBlobs)
-    : parameters_(parameters), usedBlob_(maxBlobs, 0), bottomOnBorder_(640, 0), bottomRow_(640, -1) {}
+    : parameters_(parameters),
+      usedBlob_(maxBlobs, 0),
+      bottomOnBorder_(640, 0),
+      bottomRow_(640, -1),
+      edgePoints_(kMaxEdgePoints) {}
 
 void Recognizer::recognize(const Segmenter& segments, const std::uint8_t* yuyv, const ColorTable& table,
                            const CameraModel& camera, VisionResult& out) {

@@ -266,6 +266,54 @@ TEST(Ball, CutByTheImageEdgeUsesTheThreePointCircle) {
   EXPECT_LT(ball->w, 20);
 }
 
+// The false balls of issue 27: strips one or two pixels wide where a pixel pair straddles a
+// colour edge, and elongated orange patches, are no ball.
+TEST(Ball, AStripAlongAnEdgeIsTooThin) {
+  for (const int width : {1, 2}) {
+    Scene s;
+    s.image.rect(100, 100, 99 + width, 120, SymbolicColor::Orange);
+    s.run();
+    EXPECT_TRUE(refusedAs(s, BallRejection::TooThin)) << width;
+  }
+  Scene three;  // 3 px is thick enough for the thickness rule; the shape test refuses it
+  three.image.rect(100, 100, 102, 120, SymbolicColor::Orange);
+  three.run();
+  EXPECT_TRUE(refusedAs(three, BallRejection::NotRound));
+}
+
+TEST(Ball, AnElongatedOrSparseBlobIsNotRound) {
+  Scene wide;
+  wide.image.rect(80, 110, 110, 117, SymbolicColor::Orange);  // 31 x 8: aspect 0.26
+  wide.run();
+  EXPECT_TRUE(refusedAs(wide, BallRejection::NotRound));
+  Scene ring;  // a square outline 14 px across, 2 px thick: fill 0.49 passes the report's 0.4
+  ring.image.rect(90, 110, 103, 123, SymbolicColor::Orange);
+  ring.image.rect(92, 112, 101, 121, SymbolicColor::Green);
+  ring.run();
+  EXPECT_TRUE(refusedAs(ring, BallRejection::NotRound));
+  // The same elongated blob cut by the image edge is not held to the whole-ball shape.
+  Scene cut;
+  cut.image.disc(-8.0F, 120.0F, 14.0F, SymbolicColor::Orange);  // 6 x 29 in view
+  cut.run();
+  EXPECT_TRUE(cut.result.ball.seen);
+}
+
+TEST(Ball, DiameterFromTheFittedCircleNotTheBox) {
+  // A ball with a stray orange pixel pair beside it (hall noise read as orange, joined to the
+  // ball): the box grows by two columns, the fitted circle keeps the ball's size (pixel centres
+  // within 7 px: 14 px across, where the box of the ball alone says 15).
+  Scene s;
+  s.image.disc(100.0F, 120.0F, 7.0F, SymbolicColor::Orange);
+  s.image.rect(108, 120, 109, 120, SymbolicColor::Orange);
+  s.run();
+  ASSERT_TRUE(s.result.ball.seen);
+  const DetectedObject* ball = s.find(ObjectKind::Ball);
+  ASSERT_NE(ball, nullptr);
+  EXPECT_EQ(ball->w, 17);  // the box: 15 px of ball and the stray pair
+  EXPECT_NEAR(s.result.ball.diameterPx, 14.0F, 0.5F);
+  EXPECT_NEAR(s.result.ball.centerPx.x, 100.0F, 0.3F);
+}
+
 TEST(Ball, MultiLabelShadeCountsAsOrange) {
   Scene s;
   s.drawBall(600.0F, 0.0F);

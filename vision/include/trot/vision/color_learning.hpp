@@ -13,15 +13,21 @@
 
 namespace trot::vision {
 
+// The label of pixels painted "background" (hall, robot bodies, anything of no colour class):
+// always negative samples, whether or not unlabelled pixels are.
+constexpr std::uint8_t kBackgroundLabel = 10;
+
 class ColorSamples {
  public:
   ColorSamples();
   void add(std::uint8_t y, std::uint8_t u, std::uint8_t v, SymbolicColor color, std::uint32_t count = 1);
   // Adds every labelled pixel of a YUV image (three bytes per pixel, Y U V) with its label
-  // image (label codes as SymbolicColor, 0 unlabelled; values above 9 are refused by caller).
-  // With `unlabelledIsBackground` (ground truth that labels every object, as the simulator's),
-  // label 0 counts as background: a cell whose nearest sample is background stays empty, so
-  // that, say, a dark wall does not take the colour of the dark ball next to it.
+  // image (label codes as SymbolicColor, 0 unlabelled, kBackgroundLabel background; larger
+  // values are refused by the caller). Background pixels are negative samples: a cell whose
+  // nearest sample is background stays empty, so that, say, a dark wall does not take the
+  // colour of the dark ball next to it. With `unlabelledIsBackground` (ground truth that labels
+  // every object, as the simulator's, or images where every object was painted) label 0 counts
+  // as background too.
   void addImage(const std::uint8_t* yuv, const std::uint8_t* labels, std::size_t pixels,
                 bool unlabelledIsBackground = false);
   std::uint32_t count(SymbolicColor color, std::size_t cell) const;
@@ -35,9 +41,12 @@ class ColorSamples {
 };
 
 struct LearningParameters {
-  int radius = 4;                 // cells (one cell is 4 levels of Y, U or V)
+  int radius = 4;                  // cells (one cell is 4 levels of Y, U or V)
   float multiLabelMargin = 0.75F;  // cells: colours this much further than the nearest also apply
   std::uint32_t minSamplesPerCell = 1;
+  // A cell sampled both as background and as colours takes the colours only when their samples
+  // outnumber the background's by this factor (1: a plain majority); else the background's.
+  float backgroundRatio = 1.0F;
 };
 
 ColorTable learnColorTable(const ColorSamples& samples, const LearningParameters& parameters);
@@ -53,6 +62,20 @@ struct ColorScore {
   std::uint64_t correctTotal() const;
   double accuracy() const;
   double accuracy(SymbolicColor c) const;
+};
+
+// Per-colour confusion of a table on labelled images: row = the pixel's label (0: background),
+// column = what the table says (0: no colour; a colour: the label's own when the cell holds it,
+// else the cell's first colour). `multi` counts, per row, pixels whose cell has several colours.
+struct ColorConfusion {
+  static constexpr std::size_t kSize = kSymbolicColorCount + 1;
+  std::array<std::array<std::uint64_t, kSize>, kSize> counts{};
+  std::array<std::uint64_t, kSize> multi{};
+  // Pixels labelled kBackgroundLabel are background rows; so are unlabelled ones with
+  // `unlabelledIsBackground`, else they are skipped.
+  void addImage(const ColorTable& table, const std::uint8_t* yuv, const std::uint8_t* labels, std::size_t pixels,
+                bool unlabelledIsBackground);
+  std::uint64_t rowTotal(std::size_t row) const;
 };
 
 }  // namespace trot::vision

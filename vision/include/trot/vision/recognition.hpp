@@ -50,8 +50,17 @@ struct RecognitionParameters {
   // report's rule alone. At 208x160 a ball 1.5 m away is 10 px across, so the literal rule
   // refuses every ball beyond that which the image edge cuts.
   float ballEdgeMinCircleShare = 0.5F;
-  int ballMaxUniformHits = 3;  // "red or white more than three times around" rejects
-  int ballCandidates = 6;      // largest orange blobs tried, biggest first
+  // Beyond the report, the ball's shape: a ball is round. One not cut by the image edge needs
+  // its shorter side at least this share of its longer and this fill of its box (a disc fills
+  // 79 %); every candidate needs its shorter side over this many pixels (at the reference
+  // width), so a strip where a pixel pair straddles a colour edge (its chroma the mean of a
+  // saturated colour and grey) is not a ball.
+  float ballMinAspect = 0.6F;
+  float ballMinWholeFill = 0.55F;
+  float ballMinShorterSidePx = 5.0F;
+  float ballFitInlierPx = 1.0F;  // edge points within this of the fitted circle are its own
+  int ballMaxUniformHits = 3;    // "red or white more than three times around" rejects
+  int ballCandidates = 6;        // largest orange blobs tried, biggest first
   // Beacons (2.1.2), sizes from the field file.
   float beaconBandHeightMm = 100.0F;
   float beaconWhiteHeightMm = 200.0F;
@@ -103,7 +112,17 @@ struct DetectedObject {
 };
 
 // Why ball candidates were turned down, for tests and statistics.
-enum class BallRejection : std::uint8_t { None, TooSmall, LowFill, EdgeTooSmall, BeaconBoundary, Uniform, NoGreen };
+enum class BallRejection : std::uint8_t {
+  None,
+  TooSmall,
+  LowFill,
+  EdgeTooSmall,
+  BeaconBoundary,
+  Uniform,
+  NoGreen,
+  TooThin,   // shorter side too short: an edge strip
+  NotRound,  // whole in view, but too elongated or too sparse for a disc
+};
 
 struct VisionResult {
   BallPercept ball;
@@ -125,6 +144,12 @@ struct Circle {
 };
 // The circle through three points; false when they are (nearly) on one line.
 bool circleThroughPoints(float x0, float y0, float x1, float y1, float x2, float y2, Circle& out);
+// A circle fitted to edge points, robust to strays (an orange pixel of the hall beside the ball,
+// a notch where a line crosses it): of the three-point circles (the report's construction)
+// through points a third of the list apart, tried from 12 starts, the one with the most points
+// within `inlierPx`; then the least-squares circle (algebraic) through its inliers, twice.
+// False with fewer than 5 points or when no triple spans a circle.
+bool fitCircle(const Vec2* points, std::size_t count, float inlierPx, Circle& out);
 
 // The first row worth segmenting: below the sky line at both image ends.
 int skyLineRow(const CameraModel& camera, const RecognitionParameters& parameters);
@@ -153,11 +178,13 @@ class Recognizer {
   void findLinePoints(const Frame& f, VisionResult& out);
 
   RecognitionParameters parameters_;
-  std::vector<std::uint8_t> usedBlob_;   // blobs taken by a beacon, so goals skip them
+  std::vector<std::uint8_t> usedBlob_;  // blobs taken by a beacon, so goals skip them
   // The goal blob's outline in the image turned by the camera's roll: per column, its lowest row
   // (-1: none), and whether that pixel lies on the image border.
   std::vector<std::uint8_t> bottomOnBorder_;
   std::vector<std::int32_t> bottomRow_;
+  static constexpr std::size_t kMaxEdgePoints = 2 * 480 + 2;
+  std::vector<Vec2> edgePoints_;  // the ball candidate's edge points, for the circle fit
 };
 
 }  // namespace trot::vision
