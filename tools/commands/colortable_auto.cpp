@@ -62,31 +62,6 @@ std::vector<double> absolute(std::vector<double> v) {
 using trot::tools::displayColor;
 using trot::tools::displayMask;
 
-const char* rejectionName(trot::vision::BallRejection r) {
-  using R = trot::vision::BallRejection;
-  switch (r) {
-    case R::None:
-      return "accepted";
-    case R::TooSmall:
-      return "too_small";
-    case R::LowFill:
-      return "low_fill";
-    case R::EdgeTooSmall:
-      return "edge_too_small";
-    case R::BeaconBoundary:
-      return "beacon_boundary";
-    case R::Uniform:
-      return "uniform";
-    case R::NoGreen:
-      return "no_green";
-    case R::TooThin:
-      return "too_thin";
-    case R::NotRound:
-      return "not_round";
-  }
-  return "?";
-}
-
 // Camera picture | table classification | simulator labels, 3x, with the true ball (green
 // circle), the ball found (red circle) and every orange blob's box (cyan), plus the reasons.
 void dumpFrame(const std::string& dir, const std::string& name, const Frame& f, const trot::vision::ColorTable& table,
@@ -124,7 +99,7 @@ void dumpFrame(const std::string& dir, const std::string& name, const Frame& f, 
                  std::max(2, static_cast<int>(result.ball.diameterPx / 2.0F * kScale)), {0, 0, 255}, 1);
   }
   std::string text = note;
-  for (const auto r : result.ballRejections) text += std::string(" ") + rejectionName(r);
+  for (const auto r : result.ballRejections) text += std::string(" ") + trot::vision::ballRejectionName(r);
   cv::putText(row, text, {4, h * kScale - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {255, 255, 255}, 1);
   cv::imwrite((std::filesystem::path(dir) / (name + ".png")).string(), row);
 }
@@ -189,7 +164,7 @@ nlohmann::json evaluate(const AutoOptions& o, const trot::FieldModel& field, con
       else if (result.ballRejections.empty())
         why = "no_orange_blob";
       else
-        why = rejectionName(result.ballRejections[0]);
+        why = trot::vision::ballRejectionName(result.ballRejections[0]);
       ++missReasons[why];
       if (!o.dumpDir.empty()) {
         char name[64];

@@ -82,7 +82,10 @@ cv::Mat galleryTile(const std::vector<std::uint8_t>& yuyv, int w, int h, const t
         {static_cast<int>((r.ball.centerPx.x + 0.5F) * kScale), static_cast<int>((r.ball.centerPx.y + 0.5F) * kScale)},
         std::max(2, static_cast<int>(r.ball.diameterPx / 2.0F * kScale)), {0, 0, 255}, 1);
   std::string note = name;
-  if (o.ballEligible && !o.ballFound) note += " ball missed";
+  if (o.ballEligible && !o.ballFound) {
+    note += " ball missed:";
+    for (const auto why : r.ballRejections) note += std::string(" ") + trot::vision::ballRejectionName(why);
+  }
   if (o.falseBall) note += " false ball";
   if (o.beaconsMissed > 0) note += " beacon missed";
   if (o.goalsMissed > 0) note += " goal missed";

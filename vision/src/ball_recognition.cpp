@@ -83,6 +83,16 @@ bool onBeaconBoundary(const Frame& f, const Blob& b) {
   return (b.y0 > 0 && b.y1 < f.height - 1) && ((yellowAbove && pinkBelow) || (pinkAbove && yellowBelow));
 }
 
+// Whether white at (x, y) is a beacon's base: a band colour above it on its column, within the
+// base's height (it is 2.5 ball diameters tall, and beyond the ball). A ball at a beacon's foot
+// is no ball on a robot.
+bool beaconBase(const Frame& f, int x, int y, const Circle& ball) {
+  const int reach = static_cast<int>(6.0F * ball.radius) + 4;
+  for (const SymbolicColor band : {SymbolicColor::Pink, SymbolicColor::Yellow, SymbolicColor::LightBlue})
+    if (f.vertical(x, y - 1, y - reach, band)) return true;
+  return false;
+}
+
 // Around the ball: red or white (not orange) more than three times means a uniform; no green at
 // all means a ball off the field. None when neither.
 BallRejection checkSurroundings(const RecognitionParameters& p, const Frame& f, const Circle& circle) {
@@ -101,7 +111,7 @@ BallRejection checkSurroundings(const RecognitionParameters& p, const Frame& f, 
       ++inside;
       green = green || hasColor(m, SymbolicColor::Green);
       if (ring == 0 && !hasColor(m, SymbolicColor::Orange) &&
-          (hasColor(m, SymbolicColor::Red) || hasColor(m, SymbolicColor::White)))
+          (hasColor(m, SymbolicColor::Red) || (hasColor(m, SymbolicColor::White) && !beaconBase(f, x, y, circle))))
         ++uniformHits;
     }
   }
@@ -166,6 +176,30 @@ void reportBall(const RecognitionParameters& p, const Frame& f, const Blob& b, c
   o->threePointCircle = threePoint;
 }
 }  // namespace
+
+const char* ballRejectionName(BallRejection r) {
+  switch (r) {
+    case BallRejection::None:
+      return "accepted";
+    case BallRejection::TooSmall:
+      return "too_small";
+    case BallRejection::LowFill:
+      return "low_fill";
+    case BallRejection::EdgeTooSmall:
+      return "edge_too_small";
+    case BallRejection::BeaconBoundary:
+      return "beacon_boundary";
+    case BallRejection::Uniform:
+      return "uniform";
+    case BallRejection::NoGreen:
+      return "no_green";
+    case BallRejection::TooThin:
+      return "too_thin";
+    case BallRejection::NotRound:
+      return "not_round";
+  }
+  return "?";
+}
 
 void Recognizer::findBall(const Frame& f, VisionResult& out) {
   const RecognitionParameters& p = parameters_;

@@ -124,6 +124,9 @@ enum class BallRejection : std::uint8_t {
   NotRound,  // whole in view, but too elongated or too sparse for a disc
 };
 
+// The rejection's name in reports: "accepted", "too_small", "low_fill", ...
+const char* ballRejectionName(BallRejection r);
+
 struct VisionResult {
   BallPercept ball;
   LandmarkPercepts landmarks;
