@@ -13,7 +13,8 @@ using Frame = detail::RecognitionFrame;
 // The ball's boundary points that are not on the image border: run ends away from the left and
 // right edges (a run cut by the top or bottom edge still ends on the circle), and the middle of
 // the top and bottom rows above and below them when those are not on the border.
-std::size_t edgePoints(const Frame& f, std::int32_t blobIndex, const Blob& blob, std::vector<Vec2>& points) {
+std::size_t edgePoints(const Frame& f, std::int32_t blobIndex, const Blob& blob, bool topAndBottom,
+                       std::vector<Vec2>& points) {
   const auto& runs = f.segments.runs();
   std::size_t n = 0;
   const auto add = [&](float x, float y) {
@@ -25,13 +26,47 @@ std::size_t edgePoints(const Frame& f, std::int32_t blobIndex, const Blob& blob,
     if (r.blob != blobIndex) continue;
     if (r.x0 > 0) add(static_cast<float>(r.x0) - 0.5F, static_cast<float>(r.y));
     if (r.x1 < f.width - 1) add(static_cast<float>(r.x1) + 0.5F, static_cast<float>(r.y));
-    const bool topRow = static_cast<std::int32_t>(r.y) == blob.y0 && !blob.touchesTop;
-    const bool bottomRow = static_cast<std::int32_t>(r.y) == blob.y1 && !blob.touchesBottom;
+    const bool topRow = topAndBottom && static_cast<std::int32_t>(r.y) == blob.y0 && !blob.touchesTop;
+    const bool bottomRow = topAndBottom && static_cast<std::int32_t>(r.y) == blob.y1 && !blob.touchesBottom;
     const float middle = static_cast<float>(r.x0 + r.x1) / 2.0F;
     if (topRow) add(middle, static_cast<float>(r.y) - 0.5F);
     if (bottomRow) add(middle, static_cast<float>(r.y) + 0.5F);
   }
   return n;
+}
+
+// The report's circle (3.2, Figure 3.1): through the first edge point A, the one farthest from
+// it B, and the one farthest from line AB, the widest inscribed triangle.
+bool threePointCircle(const Vec2* p, std::size_t n, Circle& circle) {
+  if (n == 0) return false;
+  std::size_t b = 0, c = 0;
+  float best = -1.0F;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float d = (p[i].x - p[0].x) * (p[i].x - p[0].x) + (p[i].y - p[0].y) * (p[i].y - p[0].y);
+    if (d > best) best = d, b = i;
+  }
+  best = -1.0F;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float d = std::abs((p[b].x - p[0].x) * (p[i].y - p[0].y) - (p[b].y - p[0].y) * (p[i].x - p[0].x));
+    if (d > best) best = d, c = i;
+  }
+  return circleThroughPoints(p[0].x, p[0].y, p[b].x, p[b].y, p[c].x, p[c].y, circle);
+}
+
+// The report's centre and diameter: the bounding box when the whole ball is in view, else the
+// three-point circle when that fits the blob's size.
+Circle reportCircle(const Frame& f, std::int32_t blobIndex, const Blob& b, std::vector<Vec2>& points,
+                    bool& threePoint) {
+  const auto longer = static_cast<float>(b.longerSide());
+  Circle circle{static_cast<float>(b.x0 + b.x1) / 2.0F, static_cast<float>(b.y0 + b.y1) / 2.0F, longer / 2.0F};
+  threePoint = false;
+  Circle fitted;
+  if (b.touchesEdge() && threePointCircle(points.data(), edgePoints(f, blobIndex, b, false, points), fitted) &&
+      fitted.radius * 2.0F >= longer * 0.9F && fitted.radius * 2.0F <= longer * 6.0F) {
+    circle = fitted;
+    threePoint = true;
+  }
+  return circle;
 }
 
 // Centre and diameter: the circle fitted to the blob's edge points (3.2, Figure 3.1's three-point
@@ -43,7 +78,7 @@ Circle ballCircle(const RecognitionParameters& p, const Frame& f, std::int32_t b
   Circle circle{static_cast<float>(b.x0 + b.x1) / 2.0F, static_cast<float>(b.y0 + b.y1) / 2.0F, longer / 2.0F};
   threePoint = false;
   Circle fitted;
-  if (!fitCircle(points.data(), edgePoints(f, blobIndex, b, points), p.ballFitInlierPx, fitted)) return circle;
+  if (!fitCircle(points.data(), edgePoints(f, blobIndex, b, true, points), p.ballFitInlierPx, fitted)) return circle;
   const float diameter = fitted.radius * 2.0F;
   if (b.touchesEdge()) {
     if (diameter >= longer * 0.9F && diameter <= longer * 6.0F) {
@@ -111,7 +146,8 @@ BallRejection checkSurroundings(const RecognitionParameters& p, const Frame& f, 
       ++inside;
       green = green || hasColor(m, SymbolicColor::Green);
       if (ring == 0 && !hasColor(m, SymbolicColor::Orange) &&
-          (hasColor(m, SymbolicColor::Red) || (hasColor(m, SymbolicColor::White) && !beaconBase(f, x, y, circle))))
+          (hasColor(m, SymbolicColor::Red) ||
+           (hasColor(m, SymbolicColor::White) && !(p.ballShapeTest && beaconBase(f, x, y, circle)))))
         ++uniformHits;
     }
   }
@@ -127,10 +163,11 @@ BallRejection checkBall(const RecognitionParameters& p, const Frame& f, std::int
   const auto shorter = static_cast<float>(std::min(b.width(), b.height()));
   if (longer <= p.ballMinLongerSidePx * f.scale) return BallRejection::TooSmall;
   if (b.fill() <= p.ballMinFill) return BallRejection::LowFill;
-  if (shorter <= p.ballMinShorterSidePx * f.scale) return BallRejection::TooThin;
-  if (!b.touchesEdge() && (shorter < p.ballMinAspect * longer || b.fill() < p.ballMinWholeFill))
+  if (p.ballShapeTest && shorter <= p.ballMinShorterSidePx * f.scale) return BallRejection::TooThin;
+  if (p.ballShapeTest && !b.touchesEdge() && (shorter < p.ballMinAspect * longer || b.fill() < p.ballMinWholeFill))
     return BallRejection::NotRound;
-  circle = ballCircle(p, f, blobIndex, b, points, threePoint);
+  circle = p.ballShapeTest ? ballCircle(p, f, blobIndex, b, points, threePoint)
+                           : reportCircle(f, blobIndex, b, points, threePoint);
   if (b.touchesEdge() && longer <= p.ballMinLongerSideAtEdgePx * f.scale &&
       !edgeBallInView(p, f, b, circle, threePoint))
     return BallRejection::EdgeTooSmall;

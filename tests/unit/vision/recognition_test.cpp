@@ -275,6 +275,14 @@ TEST(Ball, AStripAlongAnEdgeIsTooThin) {
     s.run();
     EXPECT_TRUE(refusedAs(s, BallRejection::TooThin)) << width;
   }
+  // The report's rules alone (vision.ball_shape_test off) took such a strip for the ball.
+  RecognitionParameters report;
+  report.ballShapeTest = false;
+  Scene literal;
+  literal.recognizer = Recognizer(report);
+  literal.image.rect(100, 100, 101, 120, SymbolicColor::Orange);
+  literal.run();
+  EXPECT_TRUE(literal.result.ball.seen);
   Scene three;  // 3 px is thick enough for the thickness rule; the shape test refuses it
   three.image.rect(100, 100, 102, 120, SymbolicColor::Orange);
   three.run();

@@ -29,13 +29,16 @@ struct GoalDefinition {
 };
 
 // The configurable recognition parameters (docs/parameters.md#vision).
-#define TROT_RECOGNITION_PARAMETERS(P)                                                        \
-  P(param::Float, ballDiameterMm, "vision.ball_diameter_mm", 80.0, (10.0, 500.0), "mm",       \
-    "the ball's diameter, from which its distance follows")                                   \
-  P(param::Float, skyElevationDeg, "vision.sky_elevation_deg", 25.0, (0.0, 90.0), "deg",      \
-    "rays more than this above level are sky: segmentation starts below them")                \
-  P(param::Float, lineScanSpacingPx, "vision.line_scan_spacing_px", 16.0, (2.0, 200.0), "px", \
-    "spacing of the vertical field-line scan lines, at 412 px image width (scaled with the width)")
+#define TROT_RECOGNITION_PARAMETERS(P)                                                              \
+  P(param::Float, ballDiameterMm, "vision.ball_diameter_mm", 80.0, (10.0, 500.0), "mm",             \
+    "the ball's diameter, from which its distance follows")                                         \
+  P(param::Float, skyElevationDeg, "vision.sky_elevation_deg", 25.0, (0.0, 90.0), "deg",            \
+    "rays more than this above level are sky: segmentation starts below them")                      \
+  P(param::Float, lineScanSpacingPx, "vision.line_scan_spacing_px", 16.0, (2.0, 200.0), "px",       \
+    "spacing of the vertical field-line scan lines, at 412 px image width (scaled with the width)") \
+  P(param::Bool, ballShapeTest, "vision.ball_shape_test", true, (), "",                             \
+    "ball shape test (thickness, aspect, fill), diameter from a robust circle fit, a beacon's "     \
+    "base no uniform; off: the report's rules (box, three-point circle when cut)")
 
 struct RecognitionParameters {
   TROT_PARAMETERS(RecognitionParameters, TROT_RECOGNITION_PARAMETERS)
