@@ -1,10 +1,9 @@
 #include "trot/vision/camera_model.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/Geometry>
 
 namespace trot::vision {
 namespace {
@@ -76,17 +75,28 @@ float CameraModel::elevationRow(float px, float elevationRad) const {
     if (std::abs(r22) < 1e-6F) return r20 + r21 * a > 0.0F ? 1e6F : -1e6F;
     return rowOf(-(r20 + r21 * a) / r22);
   }
-  const auto elevation = [&](float b) {
+  // Whether direction b lies below the elevation: z / |(x, y)| < tan(elevation), compared
+  // without a square root or an arc tangent (the bisection asks 40 times a call).
+  const float t = std::tan(std::clamp(elevationRad, -1.5707F, 1.5707F));
+  const auto below = [&](float b) {
     const Eigen::Vector3f d = rotation_ * Eigen::Vector3f(1.0F, a, b);
-    return std::atan2(d.z(), std::hypot(d.x(), d.y()));
+    const float z = d.z(), level2 = d.x() * d.x() + d.y() * d.y();
+    const float bound2 = t * t * level2;
+    return t >= 0.0F ? (z < 0.0F || z * z < bound2) : (z < 0.0F && z * z > bound2);
+  };
+  const auto above = [&](float b) {
+    const Eigen::Vector3f d = rotation_ * Eigen::Vector3f(1.0F, a, b);
+    const float z = d.z(), level2 = d.x() * d.x() + d.y() * d.y();
+    const float bound2 = t * t * level2;
+    return t >= 0.0F ? (z > 0.0F && z * z > bound2) : (z >= 0.0F || z * z < bound2);
   };
   float lo = -10.0F;  // about 84 degrees below the optical axis
   float hi = 10.0F;
-  if (elevation(lo) > elevationRad) return rowOf(lo);
-  if (elevation(hi) < elevationRad) return rowOf(hi);
+  if (above(lo)) return rowOf(lo);
+  if (below(hi)) return rowOf(hi);
   for (int i = 0; i < 40; ++i) {
     const float mid = (lo + hi) / 2.0F;
-    (elevation(mid) < elevationRad ? lo : hi) = mid;
+    (below(mid) ? lo : hi) = mid;
   }
   return rowOf((lo + hi) / 2.0F);
 }
@@ -102,9 +112,9 @@ float CameraModel::angleBetween(float px0, float py0, float px1, float py1) cons
 
 namespace trot::vision {
 CameraPose cameraPoseFromAngles(float heightMm, float tiltDownRad, float panRad) {
-  const Eigen::Matrix3f r = (Eigen::AngleAxisf(panRad, Eigen::Vector3f::UnitZ()) *
-                             Eigen::AngleAxisf(tiltDownRad, Eigen::Vector3f::UnitY()))
-                                .toRotationMatrix();
+  const Eigen::Matrix3f r =
+      (Eigen::AngleAxisf(panRad, Eigen::Vector3f::UnitZ()) * Eigen::AngleAxisf(tiltDownRad, Eigen::Vector3f::UnitY()))
+          .toRotationMatrix();
   CameraPose pose;
   pose.translation = {0.0F, 0.0F, heightMm};
   for (int row = 0; row < 3; ++row)

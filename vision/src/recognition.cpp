@@ -41,10 +41,15 @@ bool circleThroughPoints(float x0, float y0, float x1, float y1, float x2, float
 
 bool fitCircle(const Vec2* p, std::size_t n, float inlierPx, Circle& out) {
   if (n < 5) return false;
+  // Within inlierPx of the circle: between the squared radii r - inlierPx and r + inlierPx.
+  const auto near = [&](const Circle& c, std::size_t i) {
+    const float dx = p[i].x - c.cx, dy = p[i].y - c.cy, d2 = dx * dx + dy * dy;
+    const float inner = std::max(c.radius - inlierPx, 0.0F), outer = c.radius + inlierPx;
+    return d2 >= inner * inner && d2 <= outer * outer;
+  };
   const auto inliers = [&](const Circle& c) {
     std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::abs(std::hypot(p[i].x - c.cx, p[i].y - c.cy) - c.radius) <= inlierPx) ++k;
+    for (std::size_t i = 0; i < n; ++i) k += near(c, i) ? 1 : 0;
     return k;
   };
   constexpr std::size_t kStarts = 12;
@@ -67,14 +72,14 @@ bool fitCircle(const Vec2* p, std::size_t n, float inlierPx, Circle& out) {
     double mx = 0.0, my = 0.0;
     std::size_t m = 0;
     for (std::size_t i = 0; i < n; ++i)
-      if (std::abs(std::hypot(p[i].x - from.cx, p[i].y - from.cy) - from.radius) <= inlierPx) {
+      if (near(from, i)) {
         mx += p[i].x, my += p[i].y, ++m;
       }
     if (m < 3) break;
     mx /= static_cast<double>(m), my /= static_cast<double>(m);
     double sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0, sz = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (std::abs(std::hypot(p[i].x - from.cx, p[i].y - from.cy) - from.radius) > inlierPx) continue;
+      if (!near(from, i)) continue;
       const double x = p[i].x - mx, y = p[i].y - my, z = x * x + y * y;
       sxx += x * x, sxy += x * y, syy += y * y, sxz += x * z, syz += y * z, sz += z;
     }
