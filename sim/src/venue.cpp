@@ -91,6 +91,22 @@ void readMaterials(const Reader& r, const YAML::Node& materials, Venue& v) {
   }
 }
 
+Venue readVenue(const YAML::Node& root, const std::string& sourceName) {
+  const Reader r(sourceName);
+  if (!root.IsMap())
+    throw VenueError(sourceName + ":1: a venue file is a map with format, version, name, light, camera, materials");
+  r.allowKeys(root, "", {"format", "version", "name", "light", "camera", "materials"});
+  if (r.text(root, "format", "format") != "trot-venue") r.fail(root["format"], "format", "must be 'trot-venue'");
+  if (r.number(root, "version", "version", 1, 1) != 1.0) r.fail(root["version"], "version", "unsupported");
+  Venue v;  // the simulator's own venue, as far as the file does not say otherwise
+  v.sourcePath = sourceName;
+  v.name = r.text(root, "name", "name");
+  if (root["light"].IsDefined()) readLight(r, root["light"], v);
+  if (root["camera"].IsDefined()) readCamera(r, root["camera"], v);
+  if (root["materials"].IsDefined()) readMaterials(r, root["materials"], v);
+  return v;
+}
+
 }  // namespace
 
 Venue defaultVenue() {
@@ -100,20 +116,12 @@ Venue defaultVenue() {
 }
 
 Venue parseVenue(const std::string& yamlText, const std::string& sourceName) {
-  const YAML::Node root = detail::parseYaml<VenueError>(yamlText, sourceName);
-  const Reader r(sourceName);
-  if (!root.IsMap())
-    throw VenueError(sourceName + ":1: a venue file is a map with format, version, name, light, camera, materials");
-  r.allowKeys(root, "", {"format", "version", "name", "light", "camera", "materials"});
-  if (r.text(root, "format", "format") != "trot-venue") r.fail(root["format"], "format", "must be 'trot-venue'");
-  if (r.number(root, "version", "version", 1, 1) != 1.0) r.fail(root["version"], "version", "unsupported");
-  Venue v = defaultVenue();
-  v.sourcePath = sourceName;
-  v.name = r.text(root, "name", "name");
-  if (root["light"].IsDefined()) readLight(r, root["light"], v);
-  if (root["camera"].IsDefined()) readCamera(r, root["camera"], v);
-  if (root["materials"].IsDefined()) readMaterials(r, root["materials"], v);
-  return v;
+  try {
+    return readVenue(detail::parseYaml<VenueError>(yamlText, sourceName), sourceName);
+  } catch (const YAML::Exception& e) {
+    // A node of the wrong kind where a scalar must be (a list as a key, say).
+    throw VenueError(sourceName + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 Venue loadVenue(const std::string& path) {

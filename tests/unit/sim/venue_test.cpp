@@ -84,6 +84,7 @@ TEST(Venue, RefusalsNameTheLineAndTheKey) {
   EXPECT_EQ(refusal(kHeader + "camera:\n  blur: maybe\n"), "v.yaml:5: key 'camera.blur': expected true or false");
   EXPECT_EQ(refusal(kHeader + "name: [\n"), "v.yaml:5: YAML syntax error: end of sequence flow not found");
   EXPECT_EQ(refusal("version: 1\nname: t\n"), "v.yaml:1: key 'format': missing");
+  EXPECT_EQ(refusal(kHeader + "materials:\n  [a]: [1, 2, 3]\n").rfind("v.yaml:5: ", 0), 0U);  // a list as a key
   EXPECT_EQ(refusal("- 1\n"), "v.yaml:1: a venue file is a map with format, version, name, light, camera, materials");
 }
 
