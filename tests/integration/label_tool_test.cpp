@@ -68,6 +68,10 @@ void labelAndCheck(bool window) {
               "next\n"          // saves img0 and opens img1
               "color pink\n"
               "drag 0 0 1 1\n"
+              "color background\n"
+              "brush 20 20 1\n"  // a plus of 5 pixels
+              "drag 40 5 49 14\n"
+              "undo\n"  // takes the drag back, keeps the brush
               "save\n"
               "quit\n";
   }
@@ -103,14 +107,18 @@ void labelAndCheck(bool window) {
 
   const cv::Mat b = cv::imread((f.dir / "img1.labels.png").string(), cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(b.empty());
-  EXPECT_EQ(cv::countNonZero(b), 4);
+  EXPECT_EQ(cv::countNonZero(b), 4 + 5);
   EXPECT_EQ(b.at<std::uint8_t>(1, 1), 8);  // pink
+  for (const cv::Point p :
+       {cv::Point(20, 20), cv::Point(19, 20), cv::Point(21, 20), cv::Point(20, 19), cv::Point(20, 21)})
+    EXPECT_EQ(b.at<std::uint8_t>(p), 10) << p;  // background
+  EXPECT_EQ(b.at<std::uint8_t>(10, 45), 0);     // the undone drag
 
   // The tool reports what it saved, one JSON line per save.
   std::ifstream out(f.dir / "out.txt");
   const std::string text((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("img0.labels.png\", \"labelled_pixels\": 1215"), std::string::npos) << text;
-  EXPECT_NE(text.find("img1.labels.png\", \"labelled_pixels\": 4"), std::string::npos) << text;
+  EXPECT_NE(text.find("img1.labels.png\", \"labelled_pixels\": 9"), std::string::npos) << text;
 }
 
 TEST(LabelTool, ScriptedSessionWithTheWindowUnderXvfb) {

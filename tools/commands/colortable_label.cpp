@@ -1,23 +1,25 @@
 // trot colortable label: the interactive labelling tool (Jolly Pochie ch. 2). Pick a symbolic
-// colour (keys 1-9, 0 erases), then click a point, drag a rectangle, or, in region mode (key r),
-// click a region of the pre-segmented image; s saves NAME.labels.png, n / p save and move to the
-// next / previous image, q quits. --script FILE drives the very same actions from a file, one per
-// line (color NAME|N, point X Y, drag X0 Y0 X1 Y1, region X Y, save, next, prev, quit), so a
-// test can run the tool under Xvfb.
+// colour (keys 1-9, 0 erases, b paints "background": negative samples for training), then click a
+// point, drag a rectangle, paint with the brush (right button; [ and ] change its radius), or, in
+// region mode (key r), click a region of the pre-segmented image; u undoes the last action;
+// s saves NAME.labels.png, n / p save and move to the next / previous image, q quits. --script
+// FILE drives the very same actions from a file, one per line (color NAME|N|background, point X
+// Y, drag X0 Y0 X1 Y1, brush X Y R, region X Y, undo, save, next, prev, quit), so a test can run
+// the tool under Xvfb.
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <cctype>
-#include <sstream>
-
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "colortable_images.hpp"
 #include "command_registry.hpp"
 #include "trot/representations/symbolic_color.hpp"
+#include "trot/vision/color_learning.hpp"
 #include "trot/vision/region_segmentation.hpp"
 
 namespace {
@@ -25,8 +27,16 @@ using trot::SymbolicColor;
 constexpr const char* kWindow = "trot colortable label";
 
 // BGR overlay colour of each label code.
-const cv::Vec3b kOverlay[] = {{0, 0, 0},       {255, 255, 255}, {0, 160, 0},   {140, 0, 0},   {255, 200, 80},
-                              {0, 128, 255},   {0, 230, 230},   {0, 0, 210},   {200, 100, 255}, {40, 40, 40}};
+const cv::Vec3b kOverlay[] = {{0, 0, 0},       {255, 255, 255}, {0, 160, 0},   {140, 0, 0},
+                              {255, 200, 80},  {0, 128, 255},   {0, 230, 230}, {0, 0, 210},
+                              {200, 100, 255}, {40, 40, 40},    {160, 0, 160}};
+constexpr std::size_t kUndoSteps = 32;
+
+std::string labelName(std::uint8_t code) {
+  return code == trot::vision::kBackgroundLabel
+             ? "background"
+             : std::string(trot::symbolicColorName(static_cast<SymbolicColor>(code)));
+}
 
 struct LabelOptions {
   std::string images;
@@ -45,11 +55,27 @@ class LabelTool {
     open(0);
   }
 
-  void selectColor(int code) { color_ = static_cast<std::uint8_t>(std::clamp(code, 0, 9)); }
+  void selectColor(int code) { color_ = static_cast<std::uint8_t>(std::clamp(code, 0, 10)); }
   void point(int x, int y) {
+    remember();
     if (inside(x, y)) labels_.at<std::uint8_t>(y, x) = color_;
   }
+  // A disc of radius r; `stroke` continues the last brush action (one undo step per stroke).
+  void brush(int x, int y, int r, bool stroke = false) {
+    if (!stroke) remember();
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx)
+        if (dx * dx + dy * dy <= r * r && inside(x + dx, y + dy)) labels_.at<std::uint8_t>(y + dy, x + dx) = color_;
+  }
+  void undo() {
+    if (undo_.empty()) return;
+    labels_ = undo_.back();
+    undo_.pop_back();
+  }
+  int brushRadius() const { return brushRadius_; }
+  void setBrushRadius(int r) { brushRadius_ = std::clamp(r, 0, 20); }
   void drag(int x0, int y0, int x1, int y1) {
+    remember();
     for (int y = std::max(0, std::min(y0, y1)); y <= std::min(labels_.rows - 1, std::max(y0, y1)); ++y)
       for (int x = std::max(0, std::min(x0, x1)); x <= std::min(labels_.cols - 1, std::max(x0, x1)); ++x)
         labels_.at<std::uint8_t>(y, x) = color_;
@@ -60,6 +86,7 @@ class LabelTool {
       const cv::Mat continuous = yuv_.clone();
       trot::vision::segmentRegions(continuous.data, yuv_.cols, yuv_.rows, o_.regions, regionOf_);
     }
+    remember();
     const std::int32_t id = regionOf_[static_cast<std::size_t>(y * yuv_.cols + x)];
     for (int i = 0; i < yuv_.cols * yuv_.rows; ++i)
       if (regionOf_[static_cast<std::size_t>(i)] == id) labels_.data[i] = color_;
@@ -88,8 +115,8 @@ class LabelTool {
       }
     cv::Mat shown;
     cv::resize(bgr, shown, {}, o_.scale, o_.scale, cv::INTER_NEAREST);
-    const std::string status = std::string(trot::symbolicColorName(static_cast<SymbolicColor>(color_))) +
-                               (regionMode_ ? "  [region]" : "  [point/drag]") + "  " +
+    const std::string status = labelName(color_) + (regionMode_ ? "  [region]" : "  [point/drag]") + "  brush " +
+                               std::to_string(brushRadius_) + "  " +
                                std::filesystem::path(paths_[index_]).filename().string();
     cv::putText(shown, status, {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 255, 255}, 1);
     return shown;
@@ -97,13 +124,18 @@ class LabelTool {
 
  private:
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < labels_.cols && y < labels_.rows; }
+  void remember() {
+    if (undo_.size() == kUndoSteps) undo_.erase(undo_.begin());
+    undo_.push_back(labels_.clone());
+  }
   void open(std::size_t i) {
     index_ = i;
     yuv_ = trot::tools::readYuvPng(paths_[i], o_.yuvPng);
     labelsPath_ = trot::tools::labelsPathFor(paths_[i], o_.labels);
     labels_ = std::filesystem::exists(labelsPath_) ? trot::tools::readLabels(labelsPath_, yuv_.size())
-                                                    : cv::Mat::zeros(yuv_.size(), CV_8UC1);
+                                                   : cv::Mat::zeros(yuv_.size(), CV_8UC1);
     regionOf_.clear();
+    undo_.clear();
   }
 
   LabelOptions o_;
@@ -113,12 +145,15 @@ class LabelTool {
   cv::Mat labels_;
   std::string labelsPath_;
   std::vector<std::int32_t> regionOf_;
+  std::vector<cv::Mat> undo_;  // the labels before each of the last actions
   std::uint8_t color_ = 1;
+  int brushRadius_ = 2;
   bool regionMode_ = false;
 };
 
 int colorCode(const std::string& word) {
   if (!word.empty() && std::isdigit(static_cast<unsigned char>(word[0]))) return std::stoi(word);
+  if (word == "background") return trot::vision::kBackgroundLabel;
   for (std::size_t c = 0; c < trot::kSymbolicColorNames.size(); ++c)
     if (trot::kSymbolicColorNames[c] == word) return static_cast<int>(c);
   return -1;
@@ -138,8 +173,9 @@ bool runLine(LabelTool& tool, const std::string& line, const std::string& where)
     std::string name;
     in >> name;
     const int code = colorCode(name);
-    if (code < 0 || code > 9)
-      throw std::runtime_error(where + ": colour '" + name + "' unknown (a name such as orange, or 0 to 9)");
+    if (code < 0 || code > 10)
+      throw std::runtime_error(where + ": colour '" + name +
+                               "' unknown (a name such as orange or background, or 0 to 10)");
     tool.selectColor(code);
   } else if (verb == "point") {
     need(2);
@@ -147,6 +183,11 @@ bool runLine(LabelTool& tool, const std::string& line, const std::string& where)
   } else if (verb == "drag") {
     need(4);
     tool.drag(a, b, c, d);
+  } else if (verb == "brush") {
+    if (!(in >> a >> b >> c)) throw std::runtime_error(where + ": 'brush' needs x, y and a radius");
+    tool.brush(a, b, c);
+  } else if (verb == "undo") {
+    tool.undo();
   } else if (verb == "region") {
     need(2);
     tool.region(a, b);
@@ -157,7 +198,8 @@ bool runLine(LabelTool& tool, const std::string& line, const std::string& where)
   } else if (verb == "quit") {
     return false;
   } else {
-    throw std::runtime_error(where + ": unknown action '" + verb + "' (color, point, drag, region, save, next, prev, quit)");
+    throw std::runtime_error(where + ": unknown action '" + verb +
+                             "' (color, point, drag, brush, region, undo, save, next, prev, quit)");
   }
   return true;
 }
@@ -167,12 +209,18 @@ struct MouseState {
   int x0 = 0;
   int y0 = 0;
   bool down = false;
+  bool painting = false;  // the right button is down: the brush paints
 };
 
 void onMouse(int event, int x, int y, int /*flags*/, void* data) {
   auto& m = *static_cast<MouseState*>(data);
   const int s = m.tool->scale();
-  if (event == cv::EVENT_LBUTTONDOWN) {
+  if (event == cv::EVENT_RBUTTONDOWN || (event == cv::EVENT_MOUSEMOVE && m.painting)) {
+    m.tool->brush(x / s, y / s, m.tool->brushRadius(), event == cv::EVENT_MOUSEMOVE);
+    m.painting = true;
+  } else if (event == cv::EVENT_RBUTTONUP) {
+    m.painting = false;
+  } else if (event == cv::EVENT_LBUTTONDOWN) {
     m.down = true;
     m.x0 = x / s;
     m.y0 = y / s;
@@ -221,6 +269,9 @@ int label(const LabelOptions& o) {
     if (key < 0) continue;
     if (key == 'q' || key == 27) break;
     if (key >= '0' && key <= '9') tool.selectColor(key - '0');
+    if (key == 'b') tool.selectColor(trot::vision::kBackgroundLabel);
+    if (key == 'u') tool.undo();
+    if (key == '[' || key == ']') tool.setBrushRadius(tool.brushRadius() + (key == ']' ? 1 : -1));
     if (key == 'r') tool.toggleRegionMode();
     if (key == 's') tool.save();
     if (key == 'n') tool.step(1);
