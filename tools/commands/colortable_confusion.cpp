@@ -58,12 +58,12 @@ std::string confusionText(const ColorConfusion& c) {
 }
 
 void writeConfusionPng(const ColorConfusion& c, const std::string& path) {
-  constexpr int kCell = 56;
+  constexpr int kCell = 66;
   constexpr int kLabel = 96;
   const int n = static_cast<int>(ColorConfusion::kSize);
   cv::Mat image(kLabel + n * kCell, kLabel + n * kCell, CV_8UC3, cv::Scalar(255, 255, 255));
   const auto text = [&](const std::string& s, int x, int y, const cv::Scalar& colour) {
-    cv::putText(image, s, {x, y}, cv::FONT_HERSHEY_SIMPLEX, 0.38, colour, 1, cv::LINE_AA);
+    cv::putText(image, s, {x, y}, cv::FONT_HERSHEY_SIMPLEX, 0.34, colour, 1, cv::LINE_AA);
   };
   text("label \\ table", 4, 16, {0, 0, 0});
   for (int k = 0; k < n; ++k) {
