@@ -13,6 +13,7 @@ constexpr std::size_t kSmallMax = 512;
 
 CappedAllocator::CappedAllocator(std::size_t limitBytes)
     : limit_(limitBytes),
+      softLimit_(limitBytes - std::max(limitBytes / 16, std::min<std::size_t>(limitBytes / 4, 64 * 1024))),
       regionBytes_(2 * ((limitBytes + kAlign - 1) / kAlign * kAlign) + kAlign),
       // Not value-initialised: the pages stay untouched (and unbacked) until a block uses them.
       region_(new std::byte[regionBytes_ + kAlign]) {}

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "lua_internal.hpp"
 
@@ -286,38 +287,43 @@ bool validModuleName(std::string_view name) {
 }
 
 // require, but only for text files inside the behaviour search folders: names are dotted
-// identifiers (no "..", no absolute paths), so a script cannot reach outside.
+// identifiers (no "..", no absolute paths), so a script cannot reach outside. Every string lives
+// on the Lua stack: a C++ object with a destructor here would leak when an error unwinds it.
 int luaRequire(lua_State* L) {
   std::size_t n = 0;
   const char* cname = luaL_checklstring(L, 1, &n);
-  const std::string_view name(cname, n);
-  lua_getfield(L, LUA_REGISTRYINDEX, "trot.loaded");
-  lua_getfield(L, -1, cname);
+  lua_settop(L, 1);
+  lua_getfield(L, LUA_REGISTRYINDEX, "trot.loaded");  // 2
+  lua_getfield(L, 2, cname);
   if (!lua_isnil(L, -1)) return 1;
   lua_pop(L, 1);
-  if (!validModuleName(name)) return luaL_error(L, "require '%s': module names are dotted identifiers inside the behaviour folder", cname);
-  std::string relative(name);
-  std::replace(relative.begin(), relative.end(), '.', '/');
-  relative += ".lua";
-  std::string tried;
-  for (const std::string& dir : engineOf(L)->searchDirs()) {
-    const std::string path = dir + "/" + relative;
-    if (FILE* f = std::fopen(path.c_str(), "r")) {
+  if (!validModuleName(std::string_view(cname, n)))
+    return luaL_error(L, "require '%s': module names are dotted identifiers inside the behaviour folder", cname);
+  luaL_gsub(L, cname, ".", "/");  // 3: the relative path without ".lua"
+  luaL_Buffer tried;
+  luaL_buffinit(L, &tried);  // may push a box: the paths are built above it
+  const std::vector<std::string>& dirs = engineOf(L)->searchDirs();
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const char* path = lua_pushfstring(L, "%s/%s.lua", dirs[i].c_str(), lua_tostring(L, 3));
+    if (FILE* f = std::fopen(path, "r")) {
       std::fclose(f);
-      if (luaL_loadfilex(L, path.c_str(), "t") != LUA_OK) return lua_error(L);
-      lua_pushstring(L, cname);
+      if (luaL_loadfilex(L, path, "t") != LUA_OK) return lua_error(L);
+      lua_pushvalue(L, 1);
       lua_call(L, 1, 1);
       if (lua_isnil(L, -1)) {
         lua_pop(L, 1);
         lua_pushboolean(L, 1);
       }
       lua_pushvalue(L, -1);
-      lua_setfield(L, -3, cname);
+      lua_setfield(L, 2, cname);
       return 1;
     }
-    tried += "\n\tno file '" + path + "'";
+    lua_pushfstring(L, "\n\tno file '%s'", path);
+    lua_remove(L, -2);
+    luaL_addvalue(&tried);
   }
-  return luaL_error(L, "module '%s' not found in the behaviour folder:%s", cname, tried.c_str());
+  luaL_pushresult(&tried);
+  return luaL_error(L, "module '%s' not found in the behaviour folder:%s", cname, lua_tostring(L, -1));
 }
 
 int strictIndex(lua_State* L) {
@@ -377,6 +383,7 @@ void installSandbox(lua_State* L) {
   luaL_requiref(L, LUA_MATHLIBNAME, luaopen_math, 1);
   luaL_requiref(L, LUA_UTF8LIBNAME, luaopen_utf8, 1);
   lua_settop(L, 0);
+  installCappedLibrary(L);
   lua_pushglobaltable(L);
   for (const char* banned : {"dofile", "loadfile", "load", "loadstring", "collectgarbage", "rawset"}) {
     lua_pushnil(L);

@@ -3,8 +3,40 @@
 #include "lua_internal.hpp"
 
 namespace trot::behaviors::detail {
+namespace {
 
-void copyValue(lua_State* from, int index, lua_State* to, int depth) {
+bool plainKey(int type) { return type == LUA_TSTRING || type == LUA_TNUMBER || type == LUA_TBOOLEAN; }
+bool plainValue(int type) { return plainKey(type) || type == LUA_TTABLE; }
+
+// The copy of the table at `index` of `from`, through the identity map: a table met again
+// (shared or in a cycle) is the copy made the first time, so the copy has the original's shape
+// and costs what the original holds, however often its tables are referenced.
+void copyTable(lua_State* from, int index, lua_State* to, int depth, int seen) {
+  const void* id = lua_topointer(from, index);
+  if (lua_rawgetp(to, seen, id) != LUA_TNIL) return;
+  lua_pop(to, 1);
+  if (depth <= 0 || !lua_checkstack(from, 4) || !lua_checkstack(to, 6)) {
+    lua_pushnil(to);
+    return;
+  }
+  lua_newtable(to);
+  lua_pushvalue(to, -1);
+  lua_rawsetp(to, seen, id);
+  lua_pushnil(from);
+  while (lua_next(from, index) != 0) {
+    if (plainKey(lua_type(from, -2)) && plainValue(lua_type(from, -1))) {
+      copyValue(from, -2, to, 1, seen);
+      copyValue(from, -1, to, depth - 1, seen);
+      if (lua_isnil(to, -1)) lua_pop(to, 2);
+      else lua_rawset(to, -3);
+    }
+    lua_pop(from, 1);
+  }
+}
+
+}  // namespace
+
+void copyValue(lua_State* from, int index, lua_State* to, int depth, int seen) {
   index = lua_absindex(from, index);
   switch (lua_type(from, index)) {
     case LUA_TBOOLEAN: lua_pushboolean(to, lua_toboolean(from, index)); return;
@@ -18,25 +50,7 @@ void copyValue(lua_State* from, int index, lua_State* to, int depth) {
       lua_pushlstring(to, s, n);
       return;
     }
-    case LUA_TTABLE:
-      if (depth <= 0) break;
-      lua_newtable(to);
-      lua_pushnil(from);
-      while (lua_next(from, index) != 0) {
-        const int keyType = lua_type(from, -2);
-        const int valueType = lua_type(from, -1);
-        const bool plainKey = keyType == LUA_TSTRING || keyType == LUA_TNUMBER || keyType == LUA_TBOOLEAN;
-        const bool plainValue = valueType == LUA_TSTRING || valueType == LUA_TNUMBER || valueType == LUA_TBOOLEAN ||
-                                valueType == LUA_TTABLE;
-        if (plainKey && plainValue) {
-          copyValue(from, -2, to, 1);
-          copyValue(from, -1, to, depth - 1);
-          if (lua_isnil(to, -1)) lua_pop(to, 2);
-          else lua_rawset(to, -3);
-        }
-        lua_pop(from, 1);
-      }
-      return;
+    case LUA_TTABLE: copyTable(from, index, to, depth, seen); return;
     default: break;
   }
   lua_pushnil(to);

@@ -62,7 +62,13 @@ constexpr int kWorldRefCount = 24;
 constexpr int kWorldProxyRef = 22;  // the registry reference of the world proxy
 
 // Copies the value at `index` of `from` onto the top of `to` (nil, booleans, numbers, strings and
-// tables of those, `depth` levels deep); anything else becomes nil.
-void copyValue(lua_State* from, int index, lua_State* to, int depth);
+// tables of those, `depth` levels deep); anything else becomes nil. `seen` (an absolute index in
+// `to`) is an empty table the copy uses as its identity map: shared tables and cycles are
+// copied once. Allocates in `to`: call it protected there.
+void copyValue(lua_State* from, int index, lua_State* to, int depth, int seen);
+// The host's replacements for library functions that loop in C (lua_capped.cpp): installed over
+// the string and table libraries, they check sizes before work and the tick's budget while they
+// work.
+void installCappedLibrary(lua_State* L);
 
 }  // namespace trot::behaviors::detail

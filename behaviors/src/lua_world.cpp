@@ -20,11 +20,19 @@ constexpr int kOpponentCapacity = 8;
 
 int readOnly(lua_State* L) { return luaL_error(L, "world is read-only (tried to set '%s')", luaL_tolstring(L, 2, nullptr)); }
 
+// pairs(proxy): the iterator holds the raw table as its upvalue and walks it with the proxy as
+// its state, so the loop sees the raw table's contents but never the table itself (a script
+// holding it could write the world).
+int rawNext(lua_State* L) {
+  lua_settop(L, 2);
+  if (lua_next(L, lua_upvalueindex(1)) != 0) return 2;
+  lua_pushnil(L);
+  return 1;
+}
+
 int rawPairs(lua_State* L) {
-  lua_getmetatable(L, 1);
-  lua_getfield(L, -1, "__index");
-  lua_getglobal(L, "next");
-  lua_insert(L, -2);
+  lua_pushvalue(L, lua_upvalueindex(1));  // the proxy's iterator, made with the proxy
+  lua_pushvalue(L, 1);
   lua_pushnil(L);
   return 3;
 }
@@ -78,8 +86,12 @@ int listPairs(lua_State* L) {
 
 // Pushes a proxy of the raw table at `raw` (absolute index).
 void pushProxy(lua_State* L, int raw) {
+  lua_pushvalue(L, raw);
+  lua_pushcclosure(L, rawNext, 1);
+  const int iterator = lua_gettop(L);
   lua_newtable(L);
-  setMetatable(L, {{"__index", nullptr, raw}, {"__newindex", readOnly}, {"__pairs", rawPairs}}, "read-only");
+  setMetatable(L, {{"__index", nullptr, raw}, {"__newindex", readOnly}, {"__pairs", rawPairs, iterator}}, "read-only");
+  lua_remove(L, iterator);
 }
 
 // A list's proxy counts only the entries the host filled this tick (the raw table's n).

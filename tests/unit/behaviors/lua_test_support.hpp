@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "trot/behaviors/lua_engine.hpp"
@@ -54,5 +55,26 @@ struct TickWorld {
     return input;
   }
 };
+
+// One engine loading one script (main.lua) from its own folder.
+struct ScriptRun {
+  Rng rng{3};
+  EngineLimits limits;
+  std::unique_ptr<LuaEngine> engine;
+  ScriptDir dir;
+  TickWorld world;
+  Requests requests;
+  bool load(const std::string& script, const std::string& root = "b") {
+    dir.write("main.lua", script);
+    engine = std::make_unique<LuaEngine>(limits, &rng);
+    return engine->load(dir.spec("main.lua", root));
+  }
+  bool tick() { return engine->tick(world.next(), requests); }
+};
+
+// A behaviour whose only state runs `body` every tick (the body starts at line 4).
+inline std::string each(const std::string& body) {
+  return "b = Behavior('b')\nfunction b.init() b.setState('run') end\nfunction b.run()\n" + body + "\nend\n";
+}
 
 }  // namespace trot::behaviors::testing

@@ -9,28 +9,8 @@ namespace trot::behaviors {
 namespace {
 
 using ::testing::HasSubstr;
-using testing::ScriptDir;
-using testing::TickWorld;
-
-struct ScriptRun {
-  Rng rng{3};
-  EngineLimits limits;
-  std::unique_ptr<LuaEngine> engine;
-  ScriptDir dir;
-  TickWorld world;
-  Requests requests;
-  bool load(const std::string& script, const std::string& root = "b") {
-    dir.write("main.lua", script);
-    engine = std::make_unique<LuaEngine>(limits, &rng);
-    return engine->load(dir.spec("main.lua", root));
-  }
-  bool tick() { return engine->tick(world.next(), requests); }
-};
-
-// A behaviour whose only state runs `body` every tick.
-std::string each(const std::string& body) {
-  return "b = Behavior('b')\nfunction b.init() b.setState('run') end\nfunction b.run()\n" + body + "\nend\n";
-}
+using testing::each;
+using testing::ScriptRun;
 
 TEST(Sandbox, DangerousLibrariesAreAbsent) {
   ScriptRun r;
@@ -152,7 +132,7 @@ TEST(Budget, MemoryCapTurnsIntoAnError) {
   EXPECT_FALSE(r.tick());
   EXPECT_TRUE(r.engine->error().memory);
   EXPECT_LE(r.engine->heap().peak(), 1024U * 1024U);
-  EXPECT_GT(r.engine->heap().refusals(), 0U);
+  EXPECT_THAT(r.engine->error().file, HasSubstr("main.lua")) << r.engine->error().text();
 }
 
 // The collector runs between ticks (collectStep), not inside them: garbage piles up while only

@@ -12,6 +12,12 @@
 // limit, so that blocks parked on other classes' lists leave room for the limit; pages of it are
 // touched only when first used. Lua passes every block's size when it frees or resizes it, so
 // blocks carry no header.
+//
+// Below the limit lies a soft limit (the limit less a reserve of a sixteenth, at least 64 KiB
+// where the limit allows): the engine's hook turns crossing it into an error that names the
+// script line, while the reserve still serves the message handler's traceback. Only a burst of
+// allocations between two hook calls reaches the hard limit, where Lua raises its bare memory
+// error.
 #include <array>
 #include <cstddef>
 #include <memory>
@@ -29,6 +35,8 @@ class CappedAllocator {
   std::size_t used() const { return used_; }  // bytes Lua holds (as it asked for them)
   std::size_t peak() const { return peak_; }
   std::size_t limit() const { return limit_; }
+  std::size_t softLimit() const { return softLimit_; }
+  bool overSoftLimit() const { return used_ > softLimit_; }
   std::size_t refusals() const { return refusals_; }
   // Bytes handed out so far, freed or not: what drives the collector's work.
   std::size_t allocated() const { return allocated_; }
@@ -48,6 +56,7 @@ class CappedAllocator {
   void give(void* block, std::size_t bytes);
 
   std::size_t limit_;
+  std::size_t softLimit_;
   std::size_t regionBytes_;
   std::unique_ptr<std::byte[]> region_;
   std::size_t carved_ = 0;

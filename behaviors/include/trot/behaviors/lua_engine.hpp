@@ -33,7 +33,11 @@ namespace trot::behaviors {
   P(param::UInt64, loadInstructions, "behavior.lua.load_instructions", 50000000, (1000, 2000000000), "", \
     "Lua instructions that loading the scripts may run")                                                 \
   P(param::Int64, loadWallUs, "behavior.lua.load_wall_us", 500000, (1000, 60000000), "us",               \
-    "wall-clock time that loading the scripts may take")
+    "wall-clock time that loading the scripts may take")                                                 \
+  P(param::UInt64, reloadInstructions, "behavior.lua.reload_instructions", 5000000, (1000, 2000000000), "", \
+    "Lua instructions that a hot reload (in the cognition cycle) may run to load the new code")          \
+  P(param::Int64, reloadWallUs, "behavior.lua.reload_wall_us", 20000, (1000, 60000000), "us",             \
+    "wall-clock time that a hot reload may take to load the new code")
 
 struct EngineLimits {
   TROT_PARAMETERS(EngineLimits, TROT_ENGINE_LIMITS)
@@ -87,6 +91,9 @@ class LuaEngine {
   void collectStep();
   const CappedAllocator& heap() const { return *heap_; }
   const EngineLimits& limits() const { return limits_; }
+  // For the host's C functions that loop (lua_capped.cpp): raises the tick's budget error when
+  // the wall-clock budget is spent or the tick is already being aborted. Only inside a call.
+  void checkBudget(lua_State* L);
 
   // For the bindings (lua_bindings.cpp).
   Requests* currentRequests() const { return requests_; }
@@ -97,8 +104,10 @@ class LuaEngine {
  private:
   bool protectedCall(int args, int results, std::uint64_t instructionBudget, std::int64_t wallUs);
   void captureError(int status);
-  void readRunning();
+  void carryFrom(LuaEngine& carry);
   static void hook(lua_State* L, lua_Debug* ar);
+  void abortTick(lua_State* L, int level, const char* why, bool withCount = false);  // raises: never returns
+  void noteMemoryPosition(lua_State* L, lua_Debug* ar);
 
   EngineLimits limits_;
   Rng* rng_;
@@ -119,6 +128,8 @@ class LuaEngine {
   std::uint64_t instructionBudget_ = 0;
   std::chrono::steady_clock::time_point deadline_{};
   bool aborting_ = false;
+  bool memoryAbort_ = false;           // the abort is the heap's soft cap, not the clock or the count
+  std::array<char, 160> memoryWhere_{};  // last "file:line" the hook saw while the heap was near its cap
   double lastTime_ = 0.0;  // world time of the last tick, handed to new code on reload
   // Registry references to the core's functions and the world's raw tables.
   int refTick_ = -2;
@@ -126,8 +137,6 @@ class LuaEngine {
   int refCalls_ = -2;
   int refExport_ = -2;
   int refImport_ = -2;
-  int refTraceback_ = -2;
-  int refWorldProxy_ = -2;
   std::array<int, 24> worldRefs_{};
 };
 
