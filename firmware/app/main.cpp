@@ -1,12 +1,12 @@
 // trot-firmware: what runs on the robot (and, unchanged, against the simulator).
-#include <csignal>
-#include <cstdio>
-#include <iostream>
-
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
 
 #include "trot/build/version.hpp"
 #include "trot/firmware/config_schema.hpp"
@@ -20,8 +20,8 @@ void onSignal(int /*signal*/) { gStop = true; }
 
 int main(int argc, char** argv) {
   CLI::App app{"trot-firmware: the Trot robot firmware (cognition and motion loops over a HAL)"};
-  app.set_version_flag("--version", std::string("trot-firmware ") + trot::build::version() + " (git " +
-                                        trot::build::gitCommit() + ")");
+  app.set_version_flag(
+      "--version", std::string("trot-firmware ") + trot::build::version() + " (git " + trot::build::gitCommit() + ")");
   trot::hal::BackendOptions backendOptions;
   bool printStats = false;
   bool dumpConfig = false;
@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario, "scenario config layer (YAML)")->check(CLI::ExistingFile);
   app.add_option("--set", overrides, "override a config key: key=value (repeatable)");
   app.add_flag("--dump-config", dumpConfig, "print the effective configuration and exit");
-  app.add_option("--connect", backendOptions.connect, "bridge: the hardware daemon's address (unix:PATH, tcp:HOST:PORT)");
+  app.add_option("--connect", backendOptions.connect,
+                 "bridge: the hardware daemon's address (unix:PATH, tcp:HOST:PORT)");
   app.add_option("--connect-timeout-ms", backendOptions.connectTimeoutMs, "bridge: how long to retry connecting")
       ->check(CLI::Range(0, 600000));
   app.add_option("--silence-timeout-ms", backendOptions.silenceTimeoutMs, "bridge: a daemon silent this long is gone")
@@ -53,6 +54,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100));
   app.add_option("--player", backendOptions.player, "player number")->check(CLI::Range(1, 20));
   app.add_option("--behaviors", behaviorsDir, "folder of Lua behaviours");
+  bool degraded = false;
+  app.add_flag("--degraded", degraded,
+               "start even without a colour table or motions (vision.allow_no_color_table, motion.allow_no_motions); "
+               "--stats lists what is missing under degraded");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -70,6 +75,10 @@ int main(int argc, char** argv) {
   const trot::ConfigSchema schema = trot::firmware::makeConfigSchema();
   trot::Config config(schema);
   try {
+    if (degraded) {
+      config.applyOverride("vision.allow_no_color_table=true");
+      config.applyOverride("motion.allow_no_motions=true");
+    }
     if (!robotConfig.empty()) config.applyFile(robotConfig);
     if (!scenario.empty()) config.applyFile(scenario);
     for (const auto& o : overrides) config.applyOverride(o);
@@ -125,8 +134,10 @@ int main(int argc, char** argv) {
       }
     } else {
       const auto report = runtime.runRealtime(cycles, gStop);
-      realtime = {{"sched_fifo", report.schedFifo}, {"sched_fifo_error", report.schedFifoError},
-                  {"memory_locked", report.memoryLocked}, {"memory_lock_error", report.memoryLockError}};
+      realtime = {{"sched_fifo", report.schedFifo},
+                  {"sched_fifo_error", report.schedFifoError},
+                  {"memory_locked", report.memoryLocked},
+                  {"memory_lock_error", report.memoryLockError}};
     }
     runtime.writeStatsToLog();
     const std::string failure = backend->failure();

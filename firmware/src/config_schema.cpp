@@ -20,6 +20,9 @@ void declareRuntimeConfig(ConfigSchema& s) {
   param::declare<Int>(s, "cognition.budget_us", 30000, range(100, 1000000), "us", "time budget of one cognition cycle");
   param::declare<Int>(s, "cognition.slip_tolerance_us", 5000, range(0, 1000000), "us",
                       "a cognition cycle that starts later than this after its frame has slipped");
+  param::declare<Int>(s, "cognition.liveness_ms", 2000, range(50, 600000), "ms",
+                      "real time: a cognition cycle that has not ended after this long is stuck, and the process "
+                      "aborts with a message (the liveness watchdog)");
   param::declare<Int>(s, "motion.period_ms", 5, range(1, 100), "ms",
                       "joint sensor frame period, which paces the motion loop and is its step time");
   param::declare<Int>(s, "motion.budget_us", 2000, range(50, 100000), "us", "time budget of one motion cycle");
@@ -41,6 +44,9 @@ void declareRuntimeConfig(ConfigSchema& s) {
                       "UDP port that return data goes to, at the GameController's address");
   param::declare<Int>(s, "network.team_port_base", 10000, range(1, 65000), "",
                       "team messages use this UDP port plus the team number");
+  param::declare<Int>(s, "network.max_datagrams_per_cycle", 64, range(1, 100000), "",
+                      "datagrams one cognition cycle reads at most (a flood waits in the sockets and is counted, "
+                      "not read)");
   param::declare<Text>(s, "network.bind_address", "127.0.0.1", range(), "",
                        "address the GameController and team ports bind to: 0.0.0.0 on a robot network, to hear "
                        "their broadcasts");

@@ -1,6 +1,7 @@
 #include "trot/firmware/cycle_log.hpp"
 
 #include <fcntl.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -49,14 +50,35 @@ bool CycleLogWriter::finish(std::size_t payloadSize) {
     const ssize_t n = ::write(fd_, buffer_.data() + done, total - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      ++failures_;
+      dropFrame(n < 0 ? errno : ENOSPC);
       return false;
     }
     done += static_cast<std::size_t>(n);
   }
+  if (dropping_) {
+    spdlog::info("cycle log: writing again, after {} dropped frames", droppedInRun_);
+    dropping_ = false;
+  }
   ++frames_;
   bytes_ += total;
   return true;
+}
+
+// A full disk (or any failed write): the torn piece is cut off, so the log stays a sequence of
+// whole frames, and the next frame is tried again in its place. Said once per run of failures.
+void CycleLogWriter::dropFrame(int error) {
+  ++failures_;
+  if (::ftruncate(fd_, static_cast<off_t>(bytes_)) != 0 || ::lseek(fd_, static_cast<off_t>(bytes_), SEEK_SET) < 0)
+    ++cutFailures_;
+  if (!dropping_) {
+    spdlog::warn(
+        "cycle log: writing failed ({}); frames are dropped until writes succeed again, the log keeps its "
+        "{} whole frames",
+        std::strerror(error), frames_);
+    dropping_ = true;
+    droppedInRun_ = 0;
+  }
+  ++droppedInRun_;
 }
 
 void CycleLogWriter::close() {
@@ -64,41 +86,64 @@ void CycleLogWriter::close() {
   fd_ = -1;
 }
 
+namespace {
+
+// Why the bytes at `offset` are not a whole frame, or empty when they are one.
+std::string frameProblem(const std::vector<std::uint8_t>& b, std::size_t offset, std::uint32_t& size) {
+  if (b.size() - offset < CycleLogWriter::kHeaderBytes + CycleLogWriter::kTrailerBytes)
+    return "torn frame header at byte " + std::to_string(offset);
+  std::uint32_t magic = 0;
+  std::memcpy(&magic, b.data() + offset, 4);
+  std::memcpy(&size, b.data() + offset + 4, 4);
+  if (magic != kFrameMagic) return "bad frame magic at byte " + std::to_string(offset);
+  const std::size_t total = CycleLogWriter::kHeaderBytes + std::size_t{size} + CycleLogWriter::kTrailerBytes;
+  if (b.size() - offset < total)
+    return "torn frame at byte " + std::to_string(offset) + " (" + std::to_string(total) + " bytes declared, " +
+           std::to_string(b.size() - offset) + " present)";
+  std::uint32_t crc = 0;
+  std::memcpy(&crc, b.data() + offset + CycleLogWriter::kHeaderBytes + size, 4);
+  if (crc32(b.data() + offset + 8, std::size_t{size} + 1) != crc)
+    return "CRC mismatch in frame at byte " + std::to_string(offset);
+  return {};
+}
+
+// The next offset after `from` where a whole frame starts, or the file's size.
+std::size_t resync(const std::vector<std::uint8_t>& b, std::size_t from) {
+  std::uint8_t magic[4];
+  std::memcpy(magic, &kFrameMagic, 4);
+  for (std::size_t o = from; o + 4 <= b.size(); ++o) {
+    if (std::memcmp(b.data() + o, magic, 4) != 0) continue;
+    std::uint32_t size = 0;
+    if (frameProblem(b, o, size).empty()) return o;
+  }
+  return b.size();
+}
+
+}  // namespace
+
 LogContents readCycleLog(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open log");
+  return parseCycleLog(std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+}
+
+LogContents parseCycleLog(std::vector<std::uint8_t> bytes) {
   LogContents log;
-  log.bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  log.bytes = std::move(bytes);
   const auto& b = log.bytes;
   std::size_t offset = 0;
   while (offset < b.size()) {
-    if (b.size() - offset < CycleLogWriter::kHeaderBytes + CycleLogWriter::kTrailerBytes) {
-      log.complete = false;
-      log.stopReason = "torn frame header at byte " + std::to_string(offset);
-      break;
-    }
-    std::uint32_t magic = 0;
     std::uint32_t size = 0;
-    std::memcpy(&magic, b.data() + offset, 4);
-    std::memcpy(&size, b.data() + offset + 4, 4);
-    if (magic != kFrameMagic) {
+    const std::string problem = frameProblem(b, offset, size);
+    if (!problem.empty()) {
+      // A bad stretch: said once (the first), skipped to the next whole frame if there is one.
+      if (log.complete) log.stopReason = problem;
       log.complete = false;
-      log.stopReason = "bad frame magic at byte " + std::to_string(offset);
-      break;
-    }
-    const std::size_t total = CycleLogWriter::kHeaderBytes + std::size_t{size} + CycleLogWriter::kTrailerBytes;
-    if (b.size() - offset < total) {
-      log.complete = false;
-      log.stopReason = "torn frame at byte " + std::to_string(offset) + " (" + std::to_string(total) + " bytes declared, " +
-                       std::to_string(b.size() - offset) + " present)";
-      break;
-    }
-    std::uint32_t crc = 0;
-    std::memcpy(&crc, b.data() + offset + CycleLogWriter::kHeaderBytes + size, 4);
-    if (crc32(b.data() + offset + 8, std::size_t{size} + 1) != crc) {
-      log.complete = false;
-      log.stopReason = "CRC mismatch in frame at byte " + std::to_string(offset);
-      break;
+      const std::size_t next = resync(b, offset + 1);
+      log.skippedBytes += next - offset;
+      if (next < b.size()) ++log.resyncs;
+      offset = next;
+      continue;
     }
     LogFrame frame;
     frame.kind = static_cast<FrameKind>(b[offset + 8]);
@@ -106,7 +151,7 @@ LogContents readCycleLog(const std::string& path) {
     frame.payload = b.data() + offset + CycleLogWriter::kHeaderBytes;
     frame.size = size;
     log.frames.push_back(frame);
-    offset += total;
+    offset += CycleLogWriter::kHeaderBytes + std::size_t{size} + CycleLogWriter::kTrailerBytes;
   }
   return log;
 }

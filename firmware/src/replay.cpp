@@ -8,8 +8,8 @@
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/cycle_log.hpp"
 #include "trot/framework/serialize.hpp"
-#include "trot/representations/game.hpp"
 #include "trot/representations/frame.hpp"
+#include "trot/representations/game.hpp"
 
 namespace trot::firmware {
 namespace {
@@ -29,6 +29,8 @@ ReplayReport replayLog(const std::string& path) {
   ReplayReport report;
   report.logComplete = log.complete;
   report.stopReason = log.stopReason;
+  report.skippedBytes = log.skippedBytes;
+  report.resyncs = log.resyncs;
   report.commit = header.commit;
   report.seed = header.seed;
 

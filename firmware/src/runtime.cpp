@@ -2,15 +2,17 @@
 
 #include <pthread.h>
 #include <sched.h>
+#include <spdlog/spdlog.h>
 #include <sys/mman.h>
 
+#include <array>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <thread>
 
-#include <spdlog/spdlog.h>
-
 #include "trot/build/version.hpp"
+#include "trot/firmware/liveness.hpp"
 #include "trot/framework/serialize.hpp"
 #include "trot/representations/audio.hpp"
 #include "trot/representations/game.hpp"
@@ -31,7 +33,8 @@ Runtime::Runtime(const Config& config, hal::Backend& backend, RuntimeOptions opt
       motionPeriod_(config.getInt("motion.period_ms") * hal::kNsPerMs),
       cognitionSlack_(config.getInt("cognition.slip_tolerance_us") * hal::kNsPerUs),
       motionSlack_(config.getInt("motion.slip_tolerance_us") * hal::kNsPerUs),
-      watchdogTimeout_(config.getInt("motion.watchdog_ms") * hal::kNsPerMs) {
+      watchdogTimeout_(config.getInt("motion.watchdog_ms") * hal::kNsPerMs),
+      maxDatagramsPerCycle_(static_cast<std::uint64_t>(config.getInt("network.max_datagrams_per_cycle"))) {
   const ModuleEnvironment env{config_, options_.seed, options_.team, options_.player, options_.behaviorsDir};
   cognition_ = std::make_unique<Cognition>(env);
   motion_ = std::make_unique<Pipeline>("motion", makeMotionModules(env), motionInputs(),
@@ -54,6 +57,7 @@ void Runtime::openNetwork() {
   // The ports this robot listens on; sending needs no setup. A port that cannot be opened is
   // reported and the robot plays on without it (buttons instead of the GameController, no team).
   const auto gameController = static_cast<std::uint16_t>(config_.getInt("network.gamecontroller_port"));
+  gameControllerPort_ = gameController;
   const auto team = static_cast<std::uint16_t>(config_.getInt("network.team_port_base") + options_.team);
   for (const auto port : {gameController, team}) {
     std::string error;
@@ -160,6 +164,51 @@ void Runtime::takeAudio(AudioData& audio) {
   }
 }
 
+// A flood must not hold the cycle: at most network.max_datagrams_per_cycle are read (the rest
+// waits in the sockets, whose buffers the kernel lets overflow), and no port takes more than
+// half of the pool, so that a flood on one port leaves room for the other's packets.
+void Runtime::drainInbox(NetworkInbox& inbox) {
+  inbox.pool.clear();
+  inbox.overflowed = 0;
+  constexpr std::size_t kPorts = 4;
+  std::array<std::uint16_t, kPorts> ports{};
+  std::array<std::size_t, kPorts> packets{};
+  std::array<std::size_t, kPorts> bytes{};
+  const std::size_t packetQuota = inbox.pool.packets.capacity() / 2;
+  const std::size_t byteQuota = inbox.pool.bytes.capacity() / 2;
+  std::uint64_t read = 0;
+  while (read < maxDatagramsPerCycle_ && backend_.network().receive(datagram_)) {
+    ++read;
+    std::size_t slot = 0;
+    while (slot + 1 < kPorts && ports[slot] != datagram_.port && ports[slot] != 0) ++slot;
+    ports[slot] = datagram_.port;
+    const bool room = packets[slot] < packetQuota && bytes[slot] + datagram_.size <= byteQuota;
+    if (!room || !inbox.pool.add(datagram_.port, datagram_.data.data(), datagram_.size, datagram_.truncated,
+                                 datagram_.sourceAddress)) {
+      ++inbox.overflowed;
+      continue;
+    }
+    ++packets[slot];
+    bytes[slot] += datagram_.size;
+  }
+  inboxStats_.received += read;
+  inboxStats_.overflowed += inbox.overflowed;
+  if (read == maxDatagramsPerCycle_) ++inboxStats_.capHits;
+}
+
+// The receiver obeys one GameController at a time (GameState::lastPacketSource while it is
+// heard): its port then takes that source's datagrams only, so a flood from elsewhere cannot
+// crowd the real packets out of the socket's buffer.
+void Runtime::lockGameControllerPort() {
+  const Blackboard& bb = cognition_->blackboard();
+  if (!bb.has<GameState>()) return;
+  const GameState& game = bb.get<GameState>();
+  const std::uint32_t source = game.fromGameController ? game.lastPacketSource : 0;
+  if (source == lockedGameController_) return;
+  backend_.network().acceptOnlyFrom(gameControllerPort_, source);
+  lockedGameController_ = source;
+}
+
 bool Runtime::cognitionCycle() {
   hal::Clock& clock = backend_.clock();
   const hal::TimeNs deadline = clock.now() + (backend_.ownsTime() ? 0 : 2 * cognitionPeriod_);
@@ -198,16 +247,10 @@ bool Runtime::cognitionCycle() {
   distance.headValid = psd.headValid;
   bb.get<ButtonInput>().pressed = backend_.buttons().read().pressed;
   takeAudio(bb.get<AudioData>());
-  auto& inbox = bb.get<NetworkInbox>();
-  inbox.pool.clear();
-  inbox.overflowed = 0;
-  hal::Datagram datagram;
-  while (backend_.network().receive(datagram)) {
-    if (!inbox.pool.add(datagram.port, datagram.data.data(), datagram.size, datagram.truncated, datagram.sourceAddress))
-      ++inbox.overflowed;
-  }
+  drainInbox(bb.get<NetworkInbox>());
 
   cognition_->run(costStart, clock);
+  lockGameControllerPort();
 
   cognition_->stampRequest(++requestSequence_, now);
   requests_.publish(bb.get<MotionRequest>());
@@ -278,7 +321,13 @@ RealtimeReport Runtime::runRealtime(std::uint64_t cycles, const std::atomic<bool
     while (!finished()) motionCycle();
   });
   report.schedFifoError = raise(50);
-  while (!finished()) cognitionCycle();
+  {
+    LivenessWatchdog liveness(std::chrono::milliseconds(config_.getInt("cognition.liveness_ms")));
+    while (!finished()) {
+      cognitionCycle();
+      liveness.beat(cognitionCycleCount_.load(std::memory_order_relaxed));
+    }
+  }
   done = true;
   motionThread.join();
   backend_.stop();
@@ -337,9 +386,20 @@ nlohmann::json Runtime::statsJson() {
   j["stages"] = stages;
   addModuleStats(j, cognition_->pipeline());
   addModuleStats(j, *motion_);
-  j["watchdog"] = {{"trips", watchdogTrips_}, {"active", watchdogActive_},
-                   {"timeout_ms", watchdogTimeout_ / hal::kNsPerMs}};
-  j["log"] = {{"path", options_.logPath}, {"frames", log_.framesWritten()}, {"bytes", log_.bytesWritten()},
+  j["watchdog"] = {
+      {"trips", watchdogTrips_}, {"active", watchdogActive_}, {"timeout_ms", watchdogTimeout_ / hal::kNsPerMs}};
+  // What a start told to run degraded (--degraded) went without.
+  nlohmann::json degraded = nlohmann::json::array();
+  if (j.contains("vision") && !j["vision"].value("table_loaded", true)) degraded.push_back("vision: no colour table");
+  if (j.contains("motion") && j["motion"].value("motions", 1) == 0) degraded.push_back("motion: no motions");
+  j["degraded"] = degraded;
+  j["inbox"] = {{"received", inboxStats_.received},
+                {"overflowed", inboxStats_.overflowed},
+                {"cap_hits", inboxStats_.capHits},
+                {"max_per_cycle", maxDatagramsPerCycle_}};
+  j["log"] = {{"path", options_.logPath},
+              {"frames", log_.framesWritten()},
+              {"bytes", log_.bytesWritten()},
               {"failures", log_.failures()}};
   return j;
 }

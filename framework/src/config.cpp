@@ -6,7 +6,10 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
+
+#include "trot/util/read_file.hpp"
 
 namespace trot {
 namespace {
@@ -54,16 +57,29 @@ bool admits(const ConfigSchema::Key& key, const Config::Value& value) {
   return false;
 }
 
+// YAML would silently keep one of two values given to one key: a config file that says a thing
+// twice is an error that names both lines.
+ConfigError duplicateKey(const std::string& source, int line, const std::string& name, int firstLine) {
+  return ConfigError(source + ":" + std::to_string(line) + ": key '" + name + "' is given twice (first at line " +
+                     std::to_string(firstLine) + ")");
+}
+
 void flatten(const YAML::Node& node, const std::string& prefix, const std::string& source,
              std::vector<std::tuple<std::string, std::string, std::string>>& out) {
   if (node.IsMap()) {
+    std::vector<std::pair<std::string, int>> seen;  // this map's keys and their lines
     for (const auto& item : node) {
+      const int line = item.first.Mark().line + 1;
       // A list or map as a key (`[1, 2]: x`, found by the fuzzer) has no name to look up.
       if (!item.first.IsScalar())
-        throw ConfigError(source + ":" + std::to_string(item.first.Mark().line + 1) + ": a key must be a name" +
+        throw ConfigError(source + ":" + std::to_string(line) + ": a key must be a name" +
                           (prefix.empty() ? std::string() : " (under '" + prefix + "')") + ", found a list or map");
       const std::string key = item.first.Scalar();
-      flatten(item.second, prefix.empty() ? key : prefix + "." + key, source, out);
+      const std::string name = prefix.empty() ? key : prefix + "." + key;
+      for (const auto& [other, otherLine] : seen)
+        if (other == key) throw duplicateKey(source, line, name, otherLine);
+      seen.emplace_back(key, line);
+      flatten(item.second, name, source, out);
     }
     return;
   }
@@ -77,10 +93,14 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
 
 std::string typeName(ConfigSchema::Type type) {
   switch (type) {
-    case ConfigSchema::Type::Int: return "integer";
-    case ConfigSchema::Type::Double: return "number";
-    case ConfigSchema::Type::Bool: return "boolean";
-    case ConfigSchema::Type::String: return "string";
+    case ConfigSchema::Type::Int:
+      return "integer";
+    case ConfigSchema::Type::Double:
+      return "number";
+    case ConfigSchema::Type::Bool:
+      return "boolean";
+    case ConfigSchema::Type::String:
+      return "string";
   }
   return "?";
 }
@@ -98,7 +118,8 @@ std::string rangeText(const ConfigSchema::Key& key) {
       out.append(formatNumber(key.min)).append(", ");
       return out.append(formatNumber(key.max)).append("]");
     }
-    case ConfigSchema::Type::Bool: return "true or false";
+    case ConfigSchema::Type::Bool:
+      return "true or false";
     case ConfigSchema::Type::String: {
       if (key.choices.empty()) return "any string";
       std::string out = "one of ";
@@ -118,10 +139,14 @@ std::string valueText(const Config::Value& value) {
   return std::visit(
       [](const auto& v) -> std::string {
         using V = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<V, std::string>) return "\"" + v + "\"";
-        else if constexpr (std::is_same_v<V, bool>) return v ? "true" : "false";
-        else if constexpr (std::is_same_v<V, double>) return formatNumber(v);
-        else return std::to_string(v);
+        if constexpr (std::is_same_v<V, std::string>)
+          return "\"" + v + "\"";
+        else if constexpr (std::is_same_v<V, bool>)
+          return v ? "true" : "false";
+        else if constexpr (std::is_same_v<V, double>)
+          return formatNumber(v);
+        else
+          return std::to_string(v);
       },
       value);
 }
@@ -133,7 +158,8 @@ void ConfigSchema::add(Key key) {
                            allowedText(key));
   keys_.emplace(key.name, std::move(key));
 }
-void ConfigSchema::addInt(const std::string& name, long long defaultValue, long long min, long long max, std::string doc) {
+void ConfigSchema::addInt(const std::string& name, long long defaultValue, long long min, long long max,
+                          std::string doc) {
   add({name, Type::Int, static_cast<double>(min), static_cast<double>(max), {}, defaultValue, std::move(doc), {}});
 }
 void ConfigSchema::addDouble(const std::string& name, double defaultValue, double min, double max, std::string doc) {
@@ -142,7 +168,8 @@ void ConfigSchema::addDouble(const std::string& name, double defaultValue, doubl
 void ConfigSchema::addBool(const std::string& name, bool defaultValue, std::string doc) {
   add({name, Type::Bool, 0, 1, {}, defaultValue, std::move(doc), {}});
 }
-void ConfigSchema::addString(const std::string& name, std::string defaultValue, std::vector<std::string> choices, std::string doc) {
+void ConfigSchema::addString(const std::string& name, std::string defaultValue, std::vector<std::string> choices,
+                             std::string doc) {
   add({name, Type::String, 0, 0, std::move(choices), std::move(defaultValue), std::move(doc), {}});
 }
 const ConfigSchema::Key* ConfigSchema::find(const std::string& name) const {
@@ -200,9 +227,12 @@ void Config::set(const std::string& name, const std::string& text, const std::st
       break;
     }
     case ConfigSchema::Type::Bool:
-      if (text == "true") value = true;
-      else if (text == "false") value = false;
-      else throw bad("not a boolean:");
+      if (text == "true")
+        value = true;
+      else if (text == "false")
+        value = false;
+      else
+        throw bad("not a boolean:");
       break;
     case ConfigSchema::Type::String:
       value = text;
@@ -223,6 +253,12 @@ void Config::applyYaml(const std::string& text, const std::string& sourceName) {
   if (!root.IsMap()) throw ConfigError(sourceName + ":1: the top level must be a map of keys");
   std::vector<std::tuple<std::string, std::string, std::string>> items;
   flatten(root, "", sourceName, items);
+  // The same key as a nested and as a dotted name (`motion: {period_ms: 5}` and `motion.period_ms: 6`).
+  std::map<std::string, std::string> firstAt;
+  for (const auto& [name, value, where] : items) {
+    const auto [it, fresh] = firstAt.emplace(name, where);
+    if (!fresh) throw ConfigError(where + ": key '" + name + "' is given twice (first at " + it->second + ")");
+  }
   // Validate everything before changing anything, so a bad file leaves the config as it was.
   Config trial(*this);
   for (const auto& [name, value, where] : items) trial.set(name, value, where);
@@ -230,17 +266,15 @@ void Config::applyYaml(const std::string& text, const std::string& sourceName) {
 }
 
 void Config::applyFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  applyYaml(text.str(), path);
+  std::string text;
+  std::string error;
+  if (!readFileCapped(path, kMaxConfigFileBytes, text, error)) throw ConfigError(error + " (config file)");
+  applyYaml(text, path);
 }
 
 void Config::applyOverride(const std::string& assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ConfigError("command line: '" + assignment + "': expected key=value");
+  if (eq == std::string::npos || eq == 0) throw ConfigError("command line: '" + assignment + "': expected key=value");
   set(assignment.substr(0, eq), assignment.substr(eq + 1), "command line");
 }
 
@@ -251,9 +285,15 @@ const Config::Entry& Config::entry(const std::string& name, ConfigSchema::Type t
   return values_.at(name);
 }
 
-long long Config::getInt(const std::string& name) const { return std::get<long long>(entry(name, ConfigSchema::Type::Int).value); }
-double Config::getDouble(const std::string& name) const { return std::get<double>(entry(name, ConfigSchema::Type::Double).value); }
-bool Config::getBool(const std::string& name) const { return std::get<bool>(entry(name, ConfigSchema::Type::Bool).value); }
+long long Config::getInt(const std::string& name) const {
+  return std::get<long long>(entry(name, ConfigSchema::Type::Int).value);
+}
+double Config::getDouble(const std::string& name) const {
+  return std::get<double>(entry(name, ConfigSchema::Type::Double).value);
+}
+bool Config::getBool(const std::string& name) const {
+  return std::get<bool>(entry(name, ConfigSchema::Type::Bool).value);
+}
 const std::string& Config::getString(const std::string& name) const {
   return std::get<std::string>(entry(name, ConfigSchema::Type::String).value);
 }

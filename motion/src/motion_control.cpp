@@ -17,7 +17,13 @@ class MotionControl final : public Module {
   explicit MotionControl(const MotionControlParameters& p)
       : model_(loadRobotModel(p.robotFile.empty() ? defaultRobotModelPath() : p.robotFile)),
         library_(loadMotionLibrary(p.motionDir.empty() ? defaultMotionDir() : p.motionDir, model_)),
-        engine_(model_, library_, p) {}
+        engine_(model_, library_, p) {
+    const std::string dir = p.motionDir.empty() ? defaultMotionDir() : p.motionDir;
+    if (library_.motions().empty() && !p.allowNoMotions)
+      throw MotionFileError(dir +
+                            ":0: the folder holds no .motion file (motion.allow_no_motions=true, or "
+                            "trot-firmware --degraded, starts without motions)");
+  }
   std::string_view name() const override { return "MotionControl"; }
   void declare(Declarations& d) const override {
     d.reads<MotionInput>().reads<JointSensorData>().writes<JointRequest>().writes<MotionInfo>();
@@ -67,9 +73,7 @@ class CameraPoseProvider final : public Module {
   explicit CameraPoseProvider(const MotionControlParameters& p)
       : model_(loadRobotModel(p.robotFile.empty() ? defaultRobotModelPath() : p.robotFile)) {}
   std::string_view name() const override { return "CameraPoseProvider"; }
-  void declare(Declarations& d) const override {
-    d.reads<JointAngles>().reads<InertialData>().writes<CameraPose>();
-  }
+  void declare(Declarations& d) const override { d.reads<JointAngles>().reads<InertialData>().writes<CameraPose>(); }
   void run(const ModuleContext& context) override {
     const auto& joints = context.read<JointAngles>();
     const auto& inertial = context.read<InertialData>();

@@ -8,6 +8,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "trot/util/read_file.hpp"
+
 namespace trot::motion {
 namespace {
 
@@ -240,11 +242,10 @@ KeyframeMotion parseMotion(std::string_view text, const std::string& source, con
   if (!haveInterruptible) throw MotionFileError(at + "interruptible: missing (yes or no)");
   if (motion.keys.empty()) throw MotionFileError(at + "key: a motion needs at least one key");
   if (motion.hasContact && motion.contactLast >= motion.totalSteps)
-    throw MotionFileError(source + ":" + std::to_string(contactLine) + ": contact.last: " +
-                          std::to_string(motion.contactLast) + " out of range [0, " +
+    throw MotionFileError(source + ":" + std::to_string(contactLine) +
+                          ": contact.last: " + std::to_string(motion.contactLast) + " out of range [0, " +
                           std::to_string(motion.totalSteps - 1) + "] (the motion's steps)");
-  if (motion.hasContact != haveEffect)
-    throw MotionFileError(at + "effect: 'contact' and 'effect' go together");
+  if (motion.hasContact != haveEffect) throw MotionFileError(at + "effect: 'contact' and 'effect' go together");
   if (motion.category == MotionCategory::Shot && !motion.hasContact)
     throw MotionFileError(at + "contact: a shot needs a contact phase and an effect");
   if (motion.isAreaShot && motion.category != MotionCategory::Shot)
@@ -254,11 +255,10 @@ KeyframeMotion parseMotion(std::string_view text, const std::string& source, con
 }
 
 KeyframeMotion loadMotion(const std::string& path, const RobotModel& model) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MotionFileError(path + ":0: cannot open the motion file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseMotion(text.str(), path, model);
+  std::string text;
+  std::string error;
+  if (!readFileCapped(path, kMaxMotionFileBytes, text, error)) throw MotionFileError(error + " (motion file)");
+  return parseMotion(text, path, model);
 }
 
 MotionLibrary::MotionLibrary(std::vector<KeyframeMotion> motions) : motions_(std::move(motions)) {

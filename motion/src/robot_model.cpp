@@ -1,11 +1,13 @@
 #include "trot/motion/robot_model.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
+#include "trot/util/read_file.hpp"
 
 #ifndef TROT_DEFAULT_DATA_DIR
 #define TROT_DEFAULT_DATA_DIR "data"
@@ -180,11 +182,10 @@ std::string defaultDataDir() { return TROT_DEFAULT_DATA_DIR; }
 std::string defaultRobotModelPath() { return defaultDataDir() + "/robots/ers7.yaml"; }
 
 RobotModel loadRobotModel(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RobotModelError(path + ":0: cannot open the robot model file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseRobotModel(text.str(), path);
+  std::string text;
+  std::string error;
+  if (!readFileCapped(path, kMaxConfigFileBytes, text, error)) throw RobotModelError(error + " (robot model file)");
+  return parseRobotModel(text, path);
 }
 
 RobotModel parseRobotModel(const std::string& text, const std::string& sourceName) {
@@ -198,8 +199,7 @@ RobotModel parseRobotModel(const std::string& text, const std::string& sourceNam
   if (!root.IsMap()) throw RobotModelError(sourceName + ":1: expected a map at the top level");
   RobotModel model;
   model.source = sourceName;
-  if (reader.text(root, "format", "") != "trot-robot")
-    reader.fail(root["format"], "format", "expected 'trot-robot'");
+  if (reader.text(root, "format", "") != "trot-robot") reader.fail(root["format"], "format", "expected 'trot-robot'");
   const double version = reader.number(root, "version", "", 1, 1);
   (void)version;
   model.name = reader.text(root, "name", "");

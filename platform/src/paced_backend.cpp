@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+
 #include "frame_wait.hpp"
 #include "trot/hal/monotonic_clock.hpp"
 
 namespace trot::hal {
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 PacedBackend::PacedBackend(const BackendOptions& options)
     : options_(options), lockstep_(options.lockstep), epochCost_(monotonicNs()) {
@@ -21,7 +21,7 @@ PacedBackend::~PacedBackend() { stop(); }
 
 TimeNs PacedBackend::now() const {
   if (lockstep_) return now_.load(std::memory_order_acquire);
-  return monotonicNs() - epochCost_;
+  return monotonicNs() - epochCost_.load(std::memory_order_relaxed);
 }
 
 TimeNs PacedBackend::costNow() const { return monotonicNs(); }
@@ -61,8 +61,12 @@ bool PacedBackend::advance() {
 
 void PacedBackend::start() {
   if (lockstep_ || pacer_.joinable()) return;
-  pacer_ = std::thread([this] {
-    TimeNs next = monotonicNs();
+  // Real time starts now: frame timestamps count motion steps from here, so now() must count
+  // from here too, or every frame would look late by the time the runtime took to start.
+  const TimeNs epoch = monotonicNs() - static_cast<TimeNs>(steps_) * options_.motionPeriod;
+  epochCost_ = epoch;
+  pacer_ = std::thread([this, epoch] {
+    TimeNs next = epoch + static_cast<TimeNs>(steps_) * options_.motionPeriod;
     for (;;) {
       next += options_.motionPeriod;
       const TimeNs wait = next - monotonicNs();

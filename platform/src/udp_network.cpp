@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <fcntl.h>
+#include <linux/filter.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <iterator>
 
 namespace trot::hal {
 
@@ -63,6 +65,27 @@ bool UdpNetwork::receive(Datagram& datagram) {
     return true;
   }
   return false;
+}
+
+void UdpNetwork::acceptOnlyFrom(std::uint16_t port, std::uint32_t source) {
+  for (const Socket& socket : sockets_) {
+    if (socket.port != port) continue;
+    if (source == 0) {
+      const int unused = 0;
+      ::setsockopt(socket.fd, SOL_SOCKET, SO_DETACH_FILTER, &unused, sizeof unused);
+      continue;
+    }
+    // The source address sits 12 bytes into the IPv4 header (SKF_NET_OFF: the network header);
+    // a load takes it in host order.
+    sock_filter code[] = {
+        BPF_STMT(BPF_LD | BPF_W | BPF_ABS, static_cast<std::uint32_t>(SKF_NET_OFF + 12)),
+        BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, source, 0, 1),
+        BPF_STMT(BPF_RET | BPF_K, 0xFFFFFFFFU),
+        BPF_STMT(BPF_RET | BPF_K, 0),
+    };
+    sock_fprog program{static_cast<unsigned short>(std::size(code)), code};
+    ::setsockopt(socket.fd, SOL_SOCKET, SO_ATTACH_FILTER, &program, sizeof program);
+  }
 }
 
 bool UdpNetwork::send(std::uint16_t port, const std::uint8_t* data, std::size_t size) {

@@ -31,7 +31,8 @@ SimBackend::SimBackend(const hal::BackendOptions& options, const FieldModel& fie
     : PacedBackend(options),
       ownWorld_(std::make_unique<World>(field, WorldOptions{}, options.seed)),
       world_(ownWorld_.get()),
-      robot_(ownWorld_->addRobot(options.team % 2 == 0 ? Uniform::Blue : Uniform::Red, options.player, -800.0, 0.0, 0.0)),
+      robot_(
+          ownWorld_->addRobot(options.team % 2 == 0 ? Uniform::Blue : Uniform::Red, options.player, -800.0, 0.0, 0.0)),
       renderer_(field, RenderOptions{}, Rng::stream(options.seed, 100).next()),
       rng_(Rng::stream(options.seed, 200)),
       labels_(hal::kMaxCameraWidth * hal::kMaxCameraHeight),
@@ -39,13 +40,15 @@ SimBackend::SimBackend(const hal::BackendOptions& options, const FieldModel& fie
       network_(nullptr, 0),
       audioRng_(Rng::stream(options.seed, 300)) {
   ownWorld_->placeBall(0.0, 0.0);
+  if (!options.lockstep) udp_ = std::make_unique<hal::UdpNetwork>(options.bindAddress, options.sendAddress);
 }
 
 SimBackend::SimBackend(const hal::BackendOptions& options, World& world, int robot, PacketRouter* router)
     : PacedBackend(options),
       world_(&world),
       robot_(robot),
-      renderer_(world.field(), RenderOptions{}, Rng::stream(options.seed, 100 + static_cast<std::uint64_t>(robot)).next()),
+      renderer_(world.field(), RenderOptions{},
+                Rng::stream(options.seed, 100 + static_cast<std::uint64_t>(robot)).next()),
       rng_(Rng::stream(options.seed, 200 + static_cast<std::uint64_t>(robot))),
       labels_(hal::kMaxCameraWidth * hal::kMaxCameraHeight),
       lastImage_(hal::kMaxCameraBytes),
@@ -75,7 +78,8 @@ void SimBackend::simulateStep(hal::TimeNs now, const hal::JointTargets& targets,
     imu.acceleration = {0.0F, static_cast<float>(g), 0.0F};
   } else {
     // At rest an accelerometer reads +g along the body's up: nose down (pitch > 0) tips it backwards.
-    imu.acceleration = {static_cast<float>(-g * std::sin(r.bodyPitch)), 0.0F, static_cast<float>(g * std::cos(r.bodyPitch))};
+    imu.acceleration = {static_cast<float>(-g * std::sin(r.bodyPitch)), 0.0F,
+                        static_cast<float>(g * std::cos(r.bodyPitch))};
   }
   for (auto& a : imu.acceleration) a += rng_.normalf(0.0F, 0.05F);
   imu.timestamp = now;
@@ -102,7 +106,8 @@ void SimBackend::simulateStep(hal::TimeNs now, const hal::JointTargets& targets,
 }
 
 void SimBackend::hear(hal::TimeNs now) {
-  constexpr hal::TimeNs kBlockNs = static_cast<hal::TimeNs>(hal::kAudioBlockFrames) * 1'000'000'000 / hal::kAudioSampleRate;
+  constexpr hal::TimeNs kBlockNs =
+      static_cast<hal::TimeNs>(hal::kAudioBlockFrames) * 1'000'000'000 / hal::kAudioSampleRate;
   const SimRobot& r = world_->robot(robot_);
   while (static_cast<hal::TimeNs>(blocks_ + 1) * kBlockNs <= now) {
     // How hard the servos work: the legs' joint travel over the block, full at half a radian.

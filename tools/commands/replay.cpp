@@ -1,11 +1,13 @@
 // trot replay LOG: runs the cognition code over a cycle log and checks every output bit for bit.
-#include <iostream>
+// Exit status 0: every cycle matches and the log is whole; 1: a mismatch; 2: unreadable; 3: it
+// matches, but bytes of the log were not whole frames (a torn tail, a corrupt stretch).
+#include "trot/firmware/replay.hpp"
 
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "command_registry.hpp"
 #include "trot/build/version.hpp"
-#include "trot/firmware/replay.hpp"
 
 namespace {
 void setup(CLI::App& root) {
@@ -25,13 +27,18 @@ void setup(CLI::App& root) {
                           {"seed", r.seed},
                           {"log_commit", r.commit},
                           {"replay_commit", trot::build::gitCommit()}};
-      if (!r.logComplete) j["stop_reason"] = r.stopReason;
+      if (!r.logComplete) {
+        j["stop_reason"] = r.stopReason;
+        j["skipped_bytes"] = r.skippedBytes;
+        j["resyncs"] = r.resyncs;
+      }
       if (r.firstMismatchCycle >= 0) {
         j["first_mismatch_cycle"] = r.firstMismatchCycle;
         j["first_mismatch"] = r.firstMismatch;
       }
       std::cout << j.dump() << std::endl;
-      trot::tools::exitCode() = r.matches() ? 0 : 1;
+      // 1: an output differs; 3: what was read matches, but some of the log was not whole frames.
+      trot::tools::exitCode() = !r.matches() ? 1 : r.logComplete ? 0 : 3;
     } catch (const std::exception& e) {
       std::cerr << "trot replay: " << e.what() << "\n";
       trot::tools::exitCode() = 2;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "trot/util/crc32.hpp"
+#include "trot/util/read_file.hpp"
 
 namespace trot::vision {
 namespace {
@@ -184,10 +185,10 @@ void saveColorTable(const std::string& path, const ColorTable& table) {
 }
 
 void loadColorTable(const std::string& path, ColorTable& out) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw ColorTableError(path + ": cannot open colour table");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  parseColorTable(bytes.data(), bytes.size(), path, out);
+  std::string bytes;
+  std::string error;
+  if (!readFileCapped(path, kMaxColorTableBytes, bytes, error)) throw ColorTableError(error + " (colour table)");
+  parseColorTable(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), path, out);
 }
 
 }  // namespace trot::vision

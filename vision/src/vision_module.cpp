@@ -19,7 +19,8 @@ class Vision final : public Module {
  public:
   explicit Vision(const VisionParameters& parameters)
       : parameters_(parameters), recognizer_(parameters.recognition, SegmenterLimits{}.maxBlobs) {
-    fixedPose_ = cameraPoseFromAngles(parameters.fixedCameraHeightMm, parameters.fixedCameraTiltDownDeg * kDegToRad, 0.0F);
+    fixedPose_ =
+        cameraPoseFromAngles(parameters.fixedCameraHeightMm, parameters.fixedCameraTiltDownDeg * kDegToRad, 0.0F);
   }
   std::string_view name() const override { return "Vision"; }
   void declare(Declarations& d) const override {
@@ -37,8 +38,12 @@ class Vision final : public Module {
       spdlog::info("vision: colour table {} ({} cells labelled, {} multi-label)", parameters_.colorTablePath,
                    table_.labelledCells(), table_.multiLabelCells());
     } catch (const ColorTableError& e) {
-      // Said once: without a table the module runs and reports nothing.
-      spdlog::warn("vision: no colour table, no percepts until one is given: {}", e.what());
+      // A robot that cannot see must not look as if it played: it starts blind only when told to.
+      if (!parameters_.allowNoColorTable)
+        throw ColorTableError(std::string(e.what()) +
+                              " (vision.allow_no_color_table=true, or trot-firmware --degraded, "
+                              "starts without percepts)");
+      spdlog::warn("vision: degraded, no colour table, no percepts until one is given: {}", e.what());
     }
   }
   void run(const ModuleContext& context) override {
@@ -62,7 +67,8 @@ class Vision final : public Module {
     }
     camera_.setImageSize(image.width, image.height);
     camera_.setPose(*pose);
-    if (!segmenter_.segment(image.yuyv, image.width, image.height, table_, skyLineRow(camera_, parameters_.recognition)))
+    if (!segmenter_.segment(image.yuyv, image.width, image.height, table_,
+                            skyLineRow(camera_, parameters_.recognition)))
       ++refusedFrames_;
     recognizer_.recognize(segmenter_, image.yuyv, table_, camera_, result_);
     ball = result_.ball;
@@ -73,8 +79,8 @@ class Vision final : public Module {
   }
   std::string_view statsKey() const override { return "vision"; }
   std::string statsJson() const override {
-    return "{\"table_loaded\": " + std::string(tableLoaded_ ? "true" : "false") + ", \"frames\": " +
-           std::to_string(frames_) + ", \"frames_with_ball\": " + std::to_string(balls_) +
+    return "{\"table_loaded\": " + std::string(tableLoaded_ ? "true" : "false") +
+           ", \"frames\": " + std::to_string(frames_) + ", \"frames_with_ball\": " + std::to_string(balls_) +
            ", \"refused_frames\": " + std::to_string(refusedFrames_) +
            ", \"segment_overflows\": " + std::to_string(segmenter_.overflows()) + "}";
   }

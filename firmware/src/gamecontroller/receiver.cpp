@@ -1,7 +1,8 @@
 #include "receiver.hpp"
 
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+
+#include <nlohmann/json.hpp>
 
 #include "trot/protocol/gamecontroller.hpp"
 #include "trot/representations/audio.hpp"
@@ -52,6 +53,7 @@ class GameControllerReceiver final : public Module {
       // Silence: from now on the buttons decide, starting from what the GameController last said.
       game.fromGameController = false;
       game.playingOnWhistle = false;
+      locked_ = false;  // the next GameController heard may be another (a restarted one elsewhere)
       ++timeouts_;
     }
     if (game.fromGameController) followWhistle(context.readIfPresent<WhistleState>(), frame.time, game);
@@ -63,9 +65,17 @@ class GameControllerReceiver final : public Module {
 
   std::string_view statsKey() const override { return "gamecontroller"; }
   std::string statsJson() const override {
-    nlohmann::json j = {{"accepted", accepted_},       {"wrong_size", byError_[1]},  {"wrong_header", byError_[2]},
-                        {"wrong_version", byError_[3]}, {"bad_value", byError_[4]},   {"wrong_team", wrongTeam_},
-                        {"timeouts", timeouts_},       {"whistle_starts", whistleStarts_}, {"whistle_reverts", whistleReverts_}};
+    nlohmann::json j = {{"accepted", accepted_},
+                        {"wrong_size", byError_[1]},
+                        {"wrong_header", byError_[2]},
+                        {"wrong_version", byError_[3]},
+                        {"bad_value", byError_[4]},
+                        {"wrong_team", wrongTeam_},
+                        {"timeouts", timeouts_},
+                        {"whistle_starts", whistleStarts_},
+                        {"whistle_reverts", whistleReverts_},
+                        {"other_source", otherSource_},
+                        {"stale", stale_}};
     return j.dump();
   }
 
@@ -88,8 +98,35 @@ class GameControllerReceiver final : public Module {
         ++game.packetsDropped;
         continue;
       }
+      if (!admit(ref.peer, packet_.packetNumber, now)) {
+        ++game.packetsDropped;
+        continue;
+      }
       accept(game, ours, identity.player, now, ref.peer);
     }
+  }
+
+  // The lock: once a valid packet for our team came, only its source is obeyed until it falls
+  // silent for the timeout, and from it only packets numbered after the last one (the number is
+  // a byte that wraps). A number far behind is a restarted GameController, and so is a run of
+  // packets a little behind; one a little behind is stale (a replay, a spoof of the source).
+  bool admit(std::uint32_t source, std::uint8_t number, hal::TimeNs now) {
+    if (locked_ && now - lockedAt_ > settings_.timeout) locked_ = false;
+    if (locked_ && source != lockedSource_) {
+      ++otherSource_;
+      return false;
+    }
+    const auto behind = static_cast<std::uint8_t>(lastNumber_ - number);
+    if (locked_ && behind > 0 && behind <= kStaleWindow && ++staleRun_ < kRestartRun) {
+      ++stale_;
+      return false;
+    }
+    locked_ = true;
+    lockedSource_ = source;
+    lockedAt_ = now;
+    lastNumber_ = number;
+    staleRun_ = 0;
+    return true;
   }
 
   void drop(GameState& game, gc::Error error) {
@@ -117,8 +154,9 @@ class GameControllerReceiver final : public Module {
     game.theirScore = them.score;
     game.ourColour = us.fieldPlayerColour;
     game.teamIndex = static_cast<std::uint8_t>(ours);
-    game.ownGoalSign = static_cast<float>(settings_.sideByColour ? gc::ownGoalSignByColour(us.fieldPlayerColour)
-                                                                 : gc::ownGoalSignByIndex(ours, settings_.firstListedOwnGoalSign));
+    game.ownGoalSign =
+        static_cast<float>(settings_.sideByColour ? gc::ownGoalSignByColour(us.fieldPlayerColour)
+                                                  : gc::ownGoalSignByIndex(ours, settings_.firstListedOwnGoalSign));
     game.messageBudget = us.messageBudget;
     game.playersOnTeam = playersOnTeam(us);
     if (player >= 1 && static_cast<std::size_t>(player) <= gc::kMaxPlayers) {
@@ -136,7 +174,8 @@ class GameControllerReceiver final : public Module {
   }
 
   std::uint8_t playersOnTeam(const gc::TeamInfo& team) const {
-    const std::size_t listed = packet_.playersPerTeam == 0 ? gc::kMaxPlayers : std::min<std::size_t>(packet_.playersPerTeam, gc::kMaxPlayers);
+    const std::size_t listed =
+        packet_.playersPerTeam == 0 ? gc::kMaxPlayers : std::min<std::size_t>(packet_.playersPerTeam, gc::kMaxPlayers);
     std::uint8_t count = 0;
     for (std::size_t p = 0; p < listed; ++p) {
       const auto penalty = static_cast<gc::Penalty>(team.players[p].penalty);
@@ -201,8 +240,18 @@ class GameControllerReceiver final : public Module {
   // A whistle may begin a little before the first Set packet arrives (packets come at 2 Hz).
   static constexpr hal::TimeNs kOnsetSlack = 500 * hal::kNsPerMs;
 
+  static constexpr std::uint8_t kStaleWindow = 32;  // 16 s of packets at 2 Hz
+  static constexpr int kRestartRun = 4;
+
   ReceiverSettings settings_;
   gc::Data packet_{};
+  bool locked_ = false;
+  std::uint32_t lockedSource_ = 0;
+  hal::TimeNs lockedAt_ = 0;  // the last packet obeyed
+  std::uint8_t lastNumber_ = 0;
+  int staleRun_ = 0;
+  std::uint64_t otherSource_ = 0;
+  std::uint64_t stale_ = 0;
   hal::TimeNs setSince_ = -1;
   GameState last_{};
   bool reported_ = false;

@@ -1,13 +1,16 @@
 #include "trot/hal/bridge_server.hpp"
 
+#include <poll.h>
+#include <spdlog/spdlog.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cstring>
-#include <vector>
 #include <ctime>
+#include <vector>
 
-#include <spdlog/spdlog.h>
 #include "trot/hal/monotonic_clock.hpp"
 
 namespace trot::hal::bridge {
@@ -41,9 +44,15 @@ bool Server::listen(const std::string& address, std::string& error) {
 
 bool Server::admit(int count, const Admit& admit, const Plan& plan, std::string& error) {
   const TimeNs deadline = monotonicNs() + static_cast<TimeNs>(options_.admitTimeoutMs) * kNsPerMs;
+  struct Pending {
+    std::unique_ptr<Peer> peer;
+    TimeNs helloBy;
+  };
+  std::vector<Pending> pending;
+  std::vector<pollfd> fds;
   while (static_cast<int>(peers_.size()) < count) {
-    const int left = leftMs(deadline);
-    if (left <= 0) {
+    int wait = leftMs(deadline);
+    if (wait <= 0) {
       std::string have;
       for (const auto& p : peers_) have += (have.empty() ? "" : ", ") + p->name;
       error = "bridge " + address_.text + ": only " + std::to_string(peers_.size()) + " of " + std::to_string(count) +
@@ -51,50 +60,84 @@ bool Server::admit(int count, const Admit& admit, const Plan& plan, std::string&
               (have.empty() ? "" : " (" + have + ")");
       return false;
     }
-    const int fd = acceptOne(listenFd_, left, error);
-    if (fd < 0) {
-      if (!error.empty()) return false;
-      continue;
+    fds.assign(1, pollfd{listenFd_, POLLIN, 0});
+    for (const Pending& p : pending) {
+      fds.push_back(pollfd{p.peer->link.fd(), POLLIN, 0});
+      wait = std::min(wait, leftMs(p.helloBy) + 1);
     }
-    auto peer = std::make_unique<Peer>(fd);
-    if (peer->link.receive(options_.helloTimeoutMs) != Link::Status::Ok || peer->link.header().kind != pb::Kind::Hello) {
-      spdlog::warn("bridge {}: a connection did not say hello within {} ms; closed", address_.text, options_.helloTimeoutMs);
-      continue;
+    if (::poll(fds.data(), fds.size(), wait) < 0 && errno != EINTR) {
+      error = "bridge " + address_.text + ": poll: " + std::strerror(errno);
+      return false;
     }
-    pb::Hello hello;
-    const pb::ParseResult parsed = pb::decode(peer->link.payload(), peer->link.header().payloadSize, hello);
-    pb::Welcome welcome;
-    welcome.cameraWidth = options_.cameraWidth;
-    welcome.cameraHeight = options_.cameraHeight;
-    welcome.motionPeriodUs = static_cast<std::uint32_t>(options_.motionPeriod / kNsPerUs);
-    welcome.cameraPeriodUs = static_cast<std::uint32_t>(options_.cameraPeriod / kNsPerUs);
-    welcome.lockstep = true;
-    std::string name;
-    std::string reason;
-    int slot = -1;
-    if (!parsed.ok()) {
-      reason = "bad hello: " + parsed.message();
-    } else {
-      slot = admit(hello, name, reason);
-      if (slot >= 0 && find(slot) != nullptr) {
-        reason = name + " is already connected";
-        slot = -1;
+    // Hellos first (their fds are fds[1..]), then the new connection, which joins the wait.
+    for (std::size_t i = pending.size(); i-- > 0;) {
+      const bool ready = (fds[i + 1].revents & (POLLIN | POLLHUP | POLLERR)) != 0;
+      if (ready) {
+        const Link::Status status = pending[i].peer->link.receive(std::max(0, leftMs(pending[i].helloBy)));
+        greet(std::move(pending[i].peer), static_cast<int>(status), admit, plan);
+      } else if (monotonicNs() >= pending[i].helloBy) {
+        spdlog::warn("bridge {}: a connection did not say hello within {} ms; closed", address_.text,
+                     options_.helloTimeoutMs);
+      } else {
+        continue;
       }
+      pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(i));
     }
-    welcome.accepted = slot >= 0;
-    pb::setText(welcome.text, welcome.accepted ? name : reason);
-    if (welcome.accepted) welcome.network = plan(slot);
-    (void)peer->link.send(pb::Kind::Welcome, 0, pb::encode(welcome, peer->link.sendPayload()), 1000);
-    if (!welcome.accepted) {
-      spdlog::warn("bridge {}: refused team {} player {}: {}", address_.text, hello.team, hello.player, reason);
-      continue;
+    if ((fds[0].revents & POLLIN) != 0) {
+      const int fd = acceptOne(listenFd_, 0, error);
+      if (fd < 0 && !error.empty()) return false;
+      if (fd >= 0)
+        pending.push_back(
+            {std::make_unique<Peer>(fd), monotonicNs() + static_cast<TimeNs>(options_.helloTimeoutMs) * kNsPerMs});
     }
-    peer->slot = slot;
-    peer->name = name;
-    spdlog::info("bridge {}: {} connected", address_.text, name);
-    peers_.push_back(std::move(peer));
   }
   return true;
+}
+
+void Server::greet(std::unique_ptr<Peer> peer, int status, const Admit& admit, const Plan& plan) {
+  const auto received = static_cast<Link::Status>(status);
+  if (received != Link::Status::Ok) {
+    // A frame that cannot be one (a payload size past the limit, a bad CRC) is not silence.
+    spdlog::warn("bridge {}: a connection's first frame was refused ({}); closed", address_.text, statusName(received));
+    return;
+  }
+  if (peer->link.header().kind != pb::Kind::Hello) {
+    spdlog::warn("bridge {}: a connection sent frame kind {} before its hello; closed", address_.text,
+                 static_cast<int>(peer->link.header().kind));
+    return;
+  }
+  pb::Hello hello;
+  const pb::ParseResult parsed = pb::decode(peer->link.payload(), peer->link.header().payloadSize, hello);
+  pb::Welcome welcome;
+  welcome.cameraWidth = options_.cameraWidth;
+  welcome.cameraHeight = options_.cameraHeight;
+  welcome.motionPeriodUs = static_cast<std::uint32_t>(options_.motionPeriod / kNsPerUs);
+  welcome.cameraPeriodUs = static_cast<std::uint32_t>(options_.cameraPeriod / kNsPerUs);
+  welcome.lockstep = true;
+  std::string name;
+  std::string reason;
+  int slot = -1;
+  if (!parsed.ok()) {
+    reason = "bad hello: " + parsed.message();
+  } else {
+    slot = admit(hello, name, reason);
+    if (slot >= 0 && find(slot) != nullptr) {
+      reason = name + " is already connected";
+      slot = -1;
+    }
+  }
+  welcome.accepted = slot >= 0;
+  pb::setText(welcome.text, welcome.accepted ? name : reason);
+  if (welcome.accepted) welcome.network = plan(slot);
+  (void)peer->link.send(pb::Kind::Welcome, 0, pb::encode(welcome, peer->link.sendPayload()), 1000);
+  if (!welcome.accepted) {
+    spdlog::warn("bridge {}: refused team {} player {}: {}", address_.text, hello.team, hello.player, reason);
+    return;
+  }
+  peer->slot = slot;
+  peer->name = name;
+  spdlog::info("bridge {}: {} connected", address_.text, name);
+  peers_.push_back(std::move(peer));
 }
 
 void Server::attach(int slot, Backend& backend) {
@@ -109,7 +152,8 @@ Server::Peer* Server::find(int slot) {
 
 void Server::drop(Peer& peer, std::string reason, std::vector<Departure>& departures) {
   departures.push_back({peer.slot, peer.name, peer.sentStep, reason});
-  spdlog::warn("bridge {}: {} {} at step {}; removed from the session", address_.text, peer.name, reason, peer.sentStep);
+  spdlog::warn("bridge {}: {} {} at step {}; removed from the session", address_.text, peer.name, reason,
+               peer.sentStep);
   pb::Bye bye;
   bye.reason = pb::ByeReason::Removed;
   pb::setText(bye.text, reason);
@@ -168,13 +212,14 @@ void Server::sendStep() {
       peer->awaitingReply = true;
       continue;
     }
-    std::string reason = status == Link::Status::Timeout
-                             ? "went silent (stopped reading its frames for " + std::to_string(options_.replyTimeoutMs) + " ms)"
-                             : "disconnected (" + std::string(statusName(status)) + ")";
+    std::string reason = status == Link::Status::Timeout ? "went silent (stopped reading its frames for " +
+                                                               std::to_string(options_.replyTimeoutMs) + " ms)"
+                                                         : "disconnected (" + std::string(statusName(status)) + ")";
     // A firmware that left properly said why before closing: report that instead.
     pb::Bye bye;
     if (status == Link::Status::Closed && peer->link.receive(0) == Link::Status::Ok &&
-        peer->link.header().kind == pb::Kind::Bye && pb::decode(peer->link.payload(), peer->link.header().payloadSize, bye).ok())
+        peer->link.header().kind == pb::Kind::Bye &&
+        pb::decode(peer->link.payload(), peer->link.header().payloadSize, bye).ok())
       reason = "said goodbye (" + std::string(pb::text(bye.text)) + ")";
     drop(*peer, reason, pendingDepartures_);
   }
@@ -192,8 +237,10 @@ void Server::collectReplies(std::vector<Departure>& departures) {
         break;
       }
       if (status != Link::Status::Ok) {
-        drop(*peer, std::string(status == Link::Status::Closed ? "disconnected" : "broke the protocol") + " (" +
-                        std::string(statusName(status)) + (peer->link.lastError().empty() ? "" : ": " + peer->link.lastError()) + ")",
+        drop(*peer,
+             std::string(status == Link::Status::Closed ? "disconnected" : "broke the protocol") + " (" +
+                 std::string(statusName(status)) +
+                 (peer->link.lastError().empty() ? "" : ": " + peer->link.lastError()) + ")",
              departures);
         break;
       }
@@ -205,18 +252,21 @@ void Server::collectReplies(std::vector<Departure>& departures) {
         break;
       }
       pb::Actuators actuators;
-      const pb::ParseResult parsed = header.kind == pb::Kind::Actuators
-                                         ? pb::decode(peer->link.payload(), header.payloadSize, actuators)
-                                         : pb::ParseResult{pb::Error::WrongKind, 5, "kind", static_cast<std::int64_t>(header.kind)};
+      const pb::ParseResult parsed =
+          header.kind == pb::Kind::Actuators
+              ? pb::decode(peer->link.payload(), header.payloadSize, actuators)
+              : pb::ParseResult{pb::Error::WrongKind, 5, "kind", static_cast<std::int64_t>(header.kind)};
       if (!parsed.ok()) {
-        drop(*peer, "sent a bad " + std::string(pb::kindName(header.kind)) + " frame (" + parsed.message() + ")", departures);
+        drop(*peer, "sent a bad " + std::string(pb::kindName(header.kind)) + " frame (" + parsed.message() + ")",
+             departures);
         break;
       }
       if (header.sequence != peer->sentStep) continue;  // a late answer to an older step: skip it
       JointTargets targets;
       targets.angles = actuators.angles;
       targets.stiffness = actuators.stiffness;
-      for (std::size_t i = 0; i < targets.motion.size() && i < actuators.motion.size(); ++i) targets.motion[i] = actuators.motion[i];
+      for (std::size_t i = 0; i < targets.motion.size() && i < actuators.motion.size(); ++i)
+        targets.motion[i] = actuators.motion[i];
       targets.motionStep = actuators.motionStep;
       peer->backend->jointActuators().write(targets);
       LedState leds;

@@ -1,5 +1,6 @@
 #include "trot/protocol/bridge.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -37,13 +38,20 @@ bool readFinite(ByteReader& r, std::array<float, N>& out, std::string_view field
 
 std::size_t expectedPayload(Kind kind) {
   switch (kind) {
-    case Kind::Hello: return kHelloSize;
-    case Kind::Welcome: return kWelcomeSize;
-    case Kind::Sensors: return kSensorsSize;
-    case Kind::Actuators: return kActuatorsSize;
-    case Kind::Bye: return kByeSize;
-    case Kind::Camera: return 0;  // variable
-    case Kind::Audio: return kAudioSize;
+    case Kind::Hello:
+      return kHelloSize;
+    case Kind::Welcome:
+      return kWelcomeSize;
+    case Kind::Sensors:
+      return kSensorsSize;
+    case Kind::Actuators:
+      return kActuatorsSize;
+    case Kind::Bye:
+      return kByeSize;
+    case Kind::Camera:
+      return 0;  // variable
+    case Kind::Audio:
+      return kAudioSize;
   }
   return 0;
 }
@@ -51,41 +59,63 @@ std::size_t expectedPayload(Kind kind) {
 
 std::string_view errorName(Error error) {
   switch (error) {
-    case Error::None: return "none";
-    case Error::Truncated: return "truncated";
-    case Error::WrongMagic: return "wrong_magic";
-    case Error::WrongVersion: return "wrong_version";
-    case Error::WrongKind: return "wrong_kind";
-    case Error::WrongSize: return "wrong_size";
-    case Error::BadCrc: return "bad_crc";
-    case Error::BadValue: return "bad_value";
+    case Error::None:
+      return "none";
+    case Error::Truncated:
+      return "truncated";
+    case Error::WrongMagic:
+      return "wrong_magic";
+    case Error::WrongVersion:
+      return "wrong_version";
+    case Error::WrongKind:
+      return "wrong_kind";
+    case Error::WrongSize:
+      return "wrong_size";
+    case Error::BadCrc:
+      return "bad_crc";
+    case Error::BadValue:
+      return "bad_value";
   }
   return "unknown";
 }
 
 std::string_view kindName(Kind kind) {
   switch (kind) {
-    case Kind::Hello: return "hello";
-    case Kind::Welcome: return "welcome";
-    case Kind::Sensors: return "sensors";
-    case Kind::Camera: return "camera";
-    case Kind::Actuators: return "actuators";
-    case Kind::Bye: return "bye";
-    case Kind::Audio: return "audio";
+    case Kind::Hello:
+      return "hello";
+    case Kind::Welcome:
+      return "welcome";
+    case Kind::Sensors:
+      return "sensors";
+    case Kind::Camera:
+      return "camera";
+    case Kind::Actuators:
+      return "actuators";
+    case Kind::Bye:
+      return "bye";
+    case Kind::Audio:
+      return "audio";
   }
   return "unknown";
 }
 
 std::string ParseResult::message() const {
-  std::string m = std::string(errorName(error)) + " at offset " + std::to_string(offset) + ", field " + std::string(field) +
-                  ": " + std::to_string(value);
+  std::string m = std::string(errorName(error)) + " at offset " + std::to_string(offset) + ", field " +
+                  std::string(field) + ": " + std::to_string(value);
   switch (error) {
     // Appended piece by piece: `literal + std::to_string(...)` trips GCC 12's -Wrestrict false
     // positive in the cross builds.
-    case Error::WrongVersion: m.append(", expected ").append(std::to_string(kVersion)); break;
-    case Error::WrongKind: m.append(", expected 1..").append(std::to_string(kMaxKind)); break;
-    case Error::BadValue: m += " (not a finite number or out of range)"; break;
-    default: break;
+    case Error::WrongVersion:
+      m.append(", expected ").append(std::to_string(kVersion));
+      break;
+    case Error::WrongKind:
+      m.append(", expected 1..").append(std::to_string(kMaxKind));
+      break;
+    case Error::BadValue:
+      m += " (not a finite number or out of range)";
+      break;
+    default:
+      break;
   }
   return m;
 }
@@ -269,6 +299,11 @@ std::size_t encode(const CameraHeader& in, std::uint8_t* payload) {
   return kCameraHeaderSize;
 }
 
+// A bad value in thousandths for the error report, saturated: a huge float must not overflow it.
+static std::int64_t permille(float v) {
+  return static_cast<std::int64_t>(std::clamp(static_cast<double>(v) * 1000.0, -9e18, 9e18));
+}
+
 ParseResult decode(const std::uint8_t* payload, std::size_t size, Actuators& out) {
   if (auto r = needSize(size, kActuatorsSize); !r.ok()) return r;
   ByteReader r{payload};
@@ -278,7 +313,7 @@ ParseResult decode(const std::uint8_t* payload, std::size_t size, Actuators& out
     const std::size_t at = r.at;
     s = r.f32();
     if (!finite(s, at, "stiffness", result)) return result;
-    if (s < 0.0F || s > 1.0F) return fail(Error::BadValue, at, "stiffness", static_cast<std::int64_t>(s * 1000.0F));
+    if (s < 0.0F || s > 1.0F) return fail(Error::BadValue, at, "stiffness", permille(s));
   }
   r.chars(out.motion);
   out.motion.back() = '\0';

@@ -1,8 +1,17 @@
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <thread>
+#include <vector>
 
 #include "firmware_fixture.hpp"
 #include "trot/firmware/replay.hpp"
@@ -104,7 +113,8 @@ TEST(Runtime, ReplayDetectsATamperedOutput) {
   bytes[at] ^= 0x40;
   const std::uint32_t crc = trot::crc32(bytes.data() + frame.offset + 8, frame.size + 1);
   std::memcpy(bytes.data() + frame.offset + 9 + frame.size, &crc, 4);
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   const auto report = trot::firmware::replayLog(path);
   EXPECT_EQ(report.mismatches, 1U);
   EXPECT_EQ(report.firstMismatchCycle, 4);
@@ -149,4 +159,114 @@ TEST(Runtime, RealTimeModeRunsBothLoopsOnTheMonotonicClock) {
   // Without privileges these are refused; either way the report says which.
   EXPECT_TRUE(report.schedFifo || !report.schedFifoError.empty());
   EXPECT_TRUE(report.memoryLocked || !report.memoryLockError.empty());
+}
+
+// Frame timestamps and now() count from the same start: a run that starts a while after the
+// backend was made (a robot loading its behaviours) does not count every cycle as a slip.
+TEST(Runtime, AnIdleRealTimeRunDoesNotSlip) {
+  trot::hal::BackendOptions options;
+  options.kind = "null";
+  options.lockstep = false;
+  std::string error;
+  auto backend = trot::hal::makeBackend(options, error);
+  ASSERT_TRUE(backend);
+  const auto schema = trot::firmware::makeConfigSchema();
+  trot::Config config(schema);
+  trot::firmware::Runtime runtime(config, *backend, {});
+  usleep(200'000);  // start-up, before the loops run
+  std::atomic<bool> stop{false};
+  runtime.runRealtime(25, stop);
+  const auto loops = runtime.statsJson()["loops"];
+  EXPECT_EQ(loops["cognition"]["cycles"].get<std::uint64_t>(), 25U);
+  EXPECT_LT(loops["cognition"]["slips"].get<std::uint64_t>(), 12U) << loops.dump();
+  EXPECT_LT(loops["motion"]["slips"].get<std::uint64_t>(), loops["motion"]["cycles"].get<std::uint64_t>() / 2)
+      << loops.dump();
+}
+
+// A flood on both ports from another local address (a thread sending as fast as it can) while
+// the GameController sends at 100 Hz: one cycle reads no more than
+// network.max_datagrams_per_cycle, what it read but could not keep is counted, and once the
+// receiver obeys the GameController its port takes that source only, so its packets still arrive.
+TEST(Runtime, AUdpFloodIsCappedPerCycleCountedAndCannotDrownTheGameController) {
+  trot::sim::registerBackends();
+  const auto schema = trot::firmware::makeConfigSchema();
+  trot::Config config(schema);
+  const int gcPort = 20000 + static_cast<int>(getpid() % 10000);
+  const int teamBase = 40000 + static_cast<int>(getpid() % 10000);
+  config.applyOverride("network.gamecontroller_port=" + std::to_string(gcPort));
+  config.applyOverride("network.team_port_base=" + std::to_string(teamBase));
+  config.applyOverride("network.max_datagrams_per_cycle=32");
+  config.applyOverride("behavior.engine=builtin");
+  trot::hal::BackendOptions options;
+  options.kind = "sim";
+  options.lockstep = false;
+  options.team = 5;
+  std::string error;
+  auto backend = trot::hal::makeBackend(options, error);
+  ASSERT_TRUE(backend) << error;
+  trot::firmware::RuntimeOptions runtimeOptions;
+  runtimeOptions.team = 5;
+  trot::firmware::Runtime runtime(config, *backend, runtimeOptions);
+  std::ifstream in(std::string(TROT_SOURCE_DIR) + "/tests/data/gamecontroller/v15_playing.bin", std::ios::binary);
+  std::vector<std::uint8_t> packet((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(packet.size(), 5U);
+  auto sender = [](const char* from) {
+    const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in self{};
+    self.sin_family = AF_INET;
+    inet_pton(AF_INET, from, &self.sin_addr);
+    bind(fd, reinterpret_cast<sockaddr*>(&self), sizeof self);
+    return fd;
+  };
+  auto to = [](int port) {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    return a;
+  };
+  std::atomic<bool> stop{false};
+  std::atomic<std::uint64_t> flooded{0};
+  std::atomic<std::uint64_t> gcSent{0};
+  std::thread gameController([&] {
+    const int fd = sender("127.0.0.1");
+    const sockaddr_in a = to(gcPort);
+    for (std::uint8_t number = 0; !stop.load(); ++number) {
+      packet[5] = number;
+      if (sendto(fd, packet.data(), packet.size(), 0, reinterpret_cast<const sockaddr*>(&a), sizeof a) > 0)
+        gcSent.fetch_add(1);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    close(fd);
+  });
+  std::thread flood([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));  // the GameController is obeyed by then
+    const int fd = sender("127.0.0.2");
+    std::array<std::uint8_t, 200> junk{};
+    for (std::size_t i = 0; i < junk.size(); ++i) junk[i] = static_cast<std::uint8_t>(i * 7);
+    const sockaddr_in gc = to(gcPort);
+    const sockaddr_in team = to(teamBase + 5);
+    for (std::uint64_t i = 0; !stop.load(); ++i) {
+      const sockaddr_in& a = i % 2 == 0 ? gc : team;
+      if (sendto(fd, junk.data(), junk.size(), 0, reinterpret_cast<const sockaddr*>(&a), sizeof a) > 0)
+        flooded.fetch_add(1);
+    }
+    close(fd);
+  });
+  runtime.runRealtime(50, stop);
+  stop = true;
+  flood.join();
+  gameController.join();
+  const auto stats = runtime.statsJson();
+  const auto cycles = stats["loops"]["cognition"]["cycles"].get<std::uint64_t>();
+  const auto& inbox = stats["inbox"];
+  EXPECT_GT(flooded.load(), 10U * cycles);
+  EXPECT_LE(inbox["received"].get<std::uint64_t>(), 32U * cycles) << inbox.dump();
+  EXPECT_GT(inbox["cap_hits"].get<std::uint64_t>(), 0U) << inbox.dump();
+  EXPECT_GT(inbox["overflowed"].get<std::uint64_t>(), 0U) << inbox.dump();
+  const auto accepted = stats["gamecontroller"]["accepted"].get<std::uint64_t>();
+  std::printf("GameController packets: %llu sent, %llu obeyed; %llu flood datagrams\n",
+              static_cast<unsigned long long>(gcSent.load()), static_cast<unsigned long long>(accepted),
+              static_cast<unsigned long long>(flooded.load()));
+  EXPECT_GT(static_cast<double>(accepted), 0.6 * static_cast<double>(gcSent.load())) << stats["gamecontroller"].dump();
 }

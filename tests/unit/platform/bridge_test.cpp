@@ -1,25 +1,30 @@
 // The bridge: wire format, and a daemon (Server over a null backend) talking to the firmware's
 // bridge backend over a real Unix socket.
+#include "trot/protocol/bridge.hpp"
+
+#include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <future>
 #include <limits>
 #include <thread>
-
-#include <gtest/gtest.h>
+#include <vector>
 
 #include "trot/hal/backends.hpp"
+#include "trot/hal/bridge_link.hpp"
 #include "trot/hal/bridge_server.hpp"
-#include "trot/protocol/bridge.hpp"
 
 namespace {
 using namespace trot;
 namespace pb = protocol::bridge;
 
-std::vector<std::uint8_t> frameOf(pb::Kind kind, std::uint32_t sequence, const std::uint8_t* payload, std::size_t size) {
+std::vector<std::uint8_t> frameOf(pb::Kind kind, std::uint32_t sequence, const std::uint8_t* payload,
+                                  std::size_t size) {
   std::vector<std::uint8_t> frame(pb::kHeaderSize + size + pb::kCrcSize);
   std::memcpy(frame.data() + pb::kHeaderSize, payload, size);
   frame.resize(pb::seal(frame.data(), kind, sequence, size));
@@ -331,6 +336,38 @@ TEST(BridgeSession, RefusedHelloGivesTheFirmwareTheReason) {
   EXPECT_NE(clientError.find("player 9 is not in this match"), std::string::npos) << clientError;
 }
 
+// Twelve connections that never say hello (and one that sends a frame too large to be one) used
+// to be admitted one at a time, 2 s each, and a real firmware behind them gave up: the daemon
+// now waits for all hellos side by side.
+TEST(BridgeSession, SilentConnectionsDoNotHoldUpARealFirmware) {
+  Session s;
+  std::string error;
+  hal::bridge::Address address;
+  ASSERT_TRUE(hal::bridge::parseAddress(s.address, address, error)) << error;
+  std::vector<int> silent;
+  for (int i = 0; i < 12; ++i) {
+    const int fd = hal::bridge::connectTo(address, 1000, error);
+    ASSERT_GE(fd, 0) << error;
+    silent.push_back(fd);
+  }
+  const int huge = hal::bridge::connectTo(address, 1000, error);
+  ASSERT_GE(huge, 0) << error;
+  std::array<std::uint8_t, pb::kHeaderSize> header{};
+  std::memcpy(header.data(), pb::kMagic.data(), 4);
+  header[4] = 2;
+  header[5] = static_cast<std::uint8_t>(pb::Kind::Hello);
+  std::memset(header.data() + 12, 0xFF, 4);
+  ASSERT_EQ(::write(huge, header.data(), header.size()), static_cast<ssize_t>(header.size()));
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string clientError;
+  auto client = s.connect(clientError);
+  const auto took = std::chrono::steady_clock::now() - t0;
+  EXPECT_NE(client, nullptr) << clientError;
+  EXPECT_LT(took, std::chrono::milliseconds(1500));
+  for (const int fd : silent) ::close(fd);
+  ::close(huge);
+}
+
 TEST(BridgeSession, FirmwareReportsASilentDaemon) {
   Session s;
   std::string error;
@@ -350,7 +387,8 @@ TEST(BridgeSession, NoDaemonIsAClearError) {
   b.connectTimeoutMs = 200;
   std::string error;
   EXPECT_EQ(hal::makeBackend(b, error), nullptr);
-  EXPECT_NE(error.find("cannot connect to bridge daemon at unix:/tmp/trot-no-such-daemon.sock"), std::string::npos) << error;
+  EXPECT_NE(error.find("cannot connect to bridge daemon at unix:/tmp/trot-no-such-daemon.sock"), std::string::npos)
+      << error;
 }
 
 }  // namespace

@@ -46,12 +46,12 @@ struct Harness {
     pipeline->blackboard().get<RobotIdentity>().player = static_cast<std::uint8_t>(player);
   }
   const GameState& cycle(double timeS, const std::vector<std::vector<std::uint8_t>>& packets, bool chest = false,
-                         std::uint16_t port = 3838) {
+                         std::uint16_t port = 3838, std::uint32_t from = 0) {
     auto& bb = pipeline->blackboard();
     bb.get<FrameInfo>().time = static_cast<hal::TimeNs>(timeS * 1e9);
     auto& inbox = bb.get<NetworkInbox>();
     inbox.pool.clear();
-    for (const auto& p : packets) inbox.pool.add(port, p.data(), p.size());
+    for (const auto& p : packets) inbox.pool.add(port, p.data(), p.size(), false, from);
     bb.get<ButtonInput>().pressed[static_cast<std::size_t>(hal::Button::Chest)] = chest;
     pipeline->run(0, clock);
     return bb.get<GameState>();
@@ -115,4 +115,32 @@ TEST(GameControllerReceiver, FallsBackToButtonsAfterSilence) {
   EXPECT_TRUE(h.cycle(2.9, {}, true).penalized);
   const std::string stats = h.pipeline->find("GameControllerReceiver")->statsJson();
   EXPECT_NE(stats.find("\"timeouts\":1"), std::string::npos) << stats;
+}
+
+// A spoofed packet from another address, or an older one from the GameController's own, once
+// penalised a robot: the receiver obeys the source of the first valid packets, numbered onwards.
+TEST(GameControllerReceiver, ObeysOnlyTheFirstSourceAndNoOlderPackets) {
+  Harness h(5);
+  const auto playing = fixture("v15_playing.bin");  // packet number 0x13
+  const auto initial = fixture("v15_initial.bin");  // 0x07: older
+  ASSERT_EQ(playing[5], 0x13);
+  ASSERT_EQ(initial[5], 0x07);
+  constexpr std::uint32_t kReal = 0x0A000001U;
+  constexpr std::uint32_t kSpoof = 0x7F000002U;
+  EXPECT_EQ(h.cycle(0.0, {playing}, false, 3838, kReal).state, GamePhaseState::Playing);
+  EXPECT_EQ(h.cycle(0.5, {initial}, false, 3838, kSpoof).state, GamePhaseState::Playing);
+  EXPECT_EQ(h.cycle(1.0, {initial}, false, 3838, kReal).state, GamePhaseState::Playing);
+  auto later = initial;
+  later[5] = 0x14;
+  EXPECT_EQ(h.cycle(1.5, {later}, false, 3838, kReal).state, GamePhaseState::Initial);
+  const std::string stats = h.pipeline->find("GameControllerReceiver")->statsJson();
+  EXPECT_NE(stats.find("\"other_source\":1"), std::string::npos) << stats;
+  EXPECT_NE(stats.find("\"stale\":1"), std::string::npos) << stats;
+  // Silence past the timeout (2 s) ends the lock: the next GameController heard is obeyed.
+  EXPECT_FALSE(h.cycle(4.0, {}).fromGameController);
+  EXPECT_EQ(h.cycle(4.1, {playing}, false, 3838, kSpoof).state, GamePhaseState::Playing);
+  // A restarted GameController (a number far behind) is obeyed at once.
+  auto restarted = initial;
+  restarted[5] = 0xE0;
+  EXPECT_EQ(h.cycle(4.6, {restarted}, false, 3838, kSpoof).state, GamePhaseState::Initial);
 }

@@ -22,7 +22,9 @@ namespace gc = trot::protocol::gc;
 using namespace trot;
 
 namespace {
-std::string fixturePath(const std::string& name) { return std::string(TROT_SOURCE_DIR) + "/tests/data/gamecontroller/" + name; }
+std::string fixturePath(const std::string& name) {
+  return std::string(TROT_SOURCE_DIR) + "/tests/data/gamecontroller/" + name;
+}
 std::vector<std::uint8_t> fixture(const std::string& name) {
   std::ifstream in(fixturePath(name), std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -46,13 +48,18 @@ struct Receiver {
     std::vector<ModuleEntry> modules;
     modules.push_back({firmware::makeGameControllerReceiver(env), 0});
     Declarations inputs;
-    inputs.writes<FrameInfo>().writes<NetworkInbox>().writes<RobotIdentity>().writes<ButtonInput>().writes<WhistleState>();
+    inputs.writes<FrameInfo>()
+        .writes<NetworkInbox>()
+        .writes<RobotIdentity>()
+        .writes<ButtonInput>()
+        .writes<WhistleState>();
     pipeline = std::make_unique<Pipeline>("test", std::move(modules), inputs, 40 * hal::kNsPerMs);
     pipeline->start();
     pipeline->blackboard().get<RobotIdentity>().team = static_cast<std::uint8_t>(team);
     pipeline->blackboard().get<RobotIdentity>().player = static_cast<std::uint8_t>(player);
   }
-  const GameState& cycle(double timeS, const std::uint8_t* packet = nullptr, std::size_t size = 0, std::uint32_t from = 0x0A000001U) {
+  const GameState& cycle(double timeS, const std::uint8_t* packet = nullptr, std::size_t size = 0,
+                         std::uint32_t from = 0x0A000001U) {
     auto& bb = pipeline->blackboard();
     bb.get<FrameInfo>().time = static_cast<hal::TimeNs>(timeS * 1e9);
     auto& inbox = bb.get<NetworkInbox>();
@@ -62,7 +69,9 @@ struct Receiver {
     bb.get<WhistleState>().heard = false;
     return bb.get<GameState>();
   }
-  const GameState& cycle(double timeS, const std::vector<std::uint8_t>& packet) { return cycle(timeS, packet.data(), packet.size()); }
+  const GameState& cycle(double timeS, const std::vector<std::uint8_t>& packet) {
+    return cycle(timeS, packet.data(), packet.size());
+  }
   void whistle(double onsetS) {
     auto& w = pipeline->blackboard().get<WhistleState>();
     w.heard = true;
@@ -113,14 +122,17 @@ TEST(RealGame, TheVenueSettingAndTheColourRuleDecideTheSideWhereTheyAreChosen) {
   EXPECT_EQ(yellow.cycle(1.0, fixture("v15_half2_playing.bin")).ownGoalSign, -1.0F);
   // The Four-Legged League's rule: by colour, the same goal in both halves.
   Receiver colour(0, 1, {"gamecontroller.side_rule=colour"});
-  EXPECT_EQ(colour.cycle(0.0, fixture("v15_half1_ready.bin")).ownGoalSign, 1.0F);   // red
+  EXPECT_EQ(colour.cycle(0.0, fixture("v15_half1_ready.bin")).ownGoalSign, 1.0F);  // red
   EXPECT_EQ(colour.cycle(1.0, fixture("v15_half2_playing.bin")).ownGoalSign, 1.0F);
 }
 
+// The receiver obeys one GameController at a time: another address is heard once the first
+// has been silent for gamecontroller.timeout_s (5 s).
 TEST(RealGame, ReturnDataGoesBackToTheAddressThePacketsCameFrom) {
   Receiver r(4);
   EXPECT_EQ(r.cycle(0.0, fixture("v15_half1_ready.bin").data(), 118, 0x0A000001U).lastPacketSource, 0x0A000001U);
-  EXPECT_EQ(r.cycle(0.5, fixture("v15_half1_ready.bin").data(), 118, 0x0A00000AU).lastPacketSource, 0x0A00000AU);
+  EXPECT_EQ(r.cycle(0.5, fixture("v15_half1_ready.bin").data(), 118, 0x0A00000AU).lastPacketSource, 0x0A000001U);
+  EXPECT_EQ(r.cycle(5.5, fixture("v15_half1_ready.bin").data(), 118, 0x0A00000AU).lastPacketSource, 0x0A00000AU);
 }
 
 TEST(RealGame, ASubstituteStaysOutOfPlayAndAPenalisedPlayerIsNamed) {
@@ -176,7 +188,8 @@ TEST(RealGame, PacedMessagesStayWithinTheBudgetOverAWholeGame) {
   // Four robots over two 10-minute halves and the stoppages, with an event every 2 s each.
   worldmodel::PacerSettings settings;
   std::array<worldmodel::MessagePacer, 4> robots{worldmodel::MessagePacer(settings), worldmodel::MessagePacer(settings),
-                                                 worldmodel::MessagePacer(settings), worldmodel::MessagePacer(settings)};
+                                                 worldmodel::MessagePacer(settings),
+                                                 worldmodel::MessagePacer(settings)};
   int budget = 1200;
   const double counted = 2 * 600.0 * settings.stoppageFactor;
   const double playPerCounted = 1.0 / settings.stoppageFactor;

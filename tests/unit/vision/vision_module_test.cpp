@@ -1,25 +1,25 @@
 // The Vision module end to end on a crafted frame, with and without a colour table, and the
 // rule that a frame costs no heap allocation. Global operator new is replaced in this test
 // binary to count allocations; the replacement only counts, it changes nothing else.
+#include "trot/vision/vision_module.hpp"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <new>
 #include <string>
 
-#include <unistd.h>
-
+#include "counting_new.hpp"
 #include "trot/framework/config.hpp"
+#include "trot/framework/field_model.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/percepts.hpp"
-#include "trot/framework/field_model.hpp"
 #include "trot/vision/color_table_file.hpp"
-#include "trot/vision/vision_module.hpp"
-#include "counting_new.hpp"
 #include "vision_test_support.hpp"
-
 
 namespace trot::vision {
 namespace {
@@ -30,9 +30,10 @@ struct Harness {
   std::unique_ptr<Module> module;
   testing::TestImage image{208, 160, SymbolicColor::None};
 
-  explicit Harness(const std::string& tablePath) {
+  explicit Harness(const std::string& tablePath, bool degraded = false) {
     VisionParameters p;
     p.colorTablePath = tablePath;
+    p.allowNoColorTable = degraded;
     module = makeVision(p);
     module->declare(declarations);
     declarations.createAll(blackboard);
@@ -59,8 +60,23 @@ std::string writeTable() {
   return path;
 }
 
-TEST(VisionModule, WithoutATableItRunsAndReportsNothing) {
-  Harness h("/nonexistent/table.ctab");
+TEST(VisionModule, WithoutATableItRefusesToStart) {
+  EXPECT_THROW(Harness("/nonexistent/table.ctab"), ColorTableError);
+  const auto broken =
+      (std::filesystem::temp_directory_path() / ("trot_broken_" + std::to_string(getpid()) + ".ctab")).string();
+  std::ofstream(broken) << "not a colour table";
+  try {
+    Harness h(broken);
+    ADD_FAILURE() << "a broken table started";
+  } catch (const ColorTableError& e) {
+    EXPECT_NE(std::string(e.what()).find("allow_no_color_table"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(broken);
+  EXPECT_THROW(Harness("/dev/zero"), ColorTableError);
+}
+
+TEST(VisionModule, DegradedWithoutATableItRunsAndReportsNothing) {
+  Harness h("/nonexistent/table.ctab", true);
   h.run();
   EXPECT_FALSE(h.blackboard.get<BallPercept>().seen);
   EXPECT_NE(h.module->statsJson().find("\"table_loaded\": false"), std::string::npos);

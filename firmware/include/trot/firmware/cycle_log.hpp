@@ -2,8 +2,10 @@
 // The binary cycle log: a sequence of frames, each
 //   u32 magic 'TRFR' | u32 payload size | u8 kind | payload | u32 CRC-32 of kind and payload
 // written with one write() per frame from a buffer sized at start-up. A crash or SIGKILL leaves
-// every complete frame readable; the reader stops at the first torn or corrupt frame and says
-// where. Format details: firmware/README.md.
+// every complete frame readable. A write that fails (a full disk) is cut back to the last whole
+// frame, so later frames follow it directly. The reader skips a torn or corrupt stretch to the
+// next whole frame (by its magic and CRC) and says where the first one was. Format details:
+// firmware/README.md.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,7 +13,7 @@
 namespace trot::firmware {
 
 constexpr std::uint32_t kFrameMagic = 0x52465254;  // "TRFR" little-endian
-constexpr std::uint32_t kLogFormatVersion = 2;  // 2: JointAngles carries targets and stiffness
+constexpr std::uint32_t kLogFormatVersion = 2;     // 2: JointAngles carries targets and stiffness
 
 enum class FrameKind : std::uint8_t { Header = 1, Cognition = 2, Stats = 3 };
 
@@ -32,14 +34,19 @@ class CycleLogWriter {
   void close();
   std::uint64_t framesWritten() const { return frames_; }
   std::uint64_t bytesWritten() const { return bytes_; }
-  std::uint64_t failures() const { return failures_; }
+  std::uint64_t failures() const { return failures_; }  // frames dropped: too large, or the write failed
 
   static constexpr std::size_t kHeaderBytes = 9;
   static constexpr std::size_t kTrailerBytes = 4;
 
  private:
+  void dropFrame(int error);
+
   int fd_ = -1;
   std::vector<std::uint8_t> buffer_;
+  bool dropping_ = false;           // the last write failed
+  std::uint64_t droppedInRun_ = 0;  // frames dropped since writes last succeeded
+  std::uint64_t cutFailures_ = 0;   // a torn frame could not be cut off
   std::uint64_t frames_ = 0;
   std::uint64_t bytes_ = 0;
   std::uint64_t failures_ = 0;
@@ -55,12 +62,16 @@ struct LogFrame {
 struct LogContents {
   std::vector<std::uint8_t> bytes;
   std::vector<LogFrame> frames;
-  bool complete = true;   // false: the file ends in a torn or corrupt frame
-  std::string stopReason; // why reading stopped early, with the byte offset
+  bool complete = true;          // false: some bytes were not whole frames (a torn tail, a corrupt stretch)
+  std::string stopReason;        // the first bad stretch, with its byte offset
+  std::size_t skippedBytes = 0;  // bytes that were not whole frames
+  std::size_t resyncs = 0;       // bad stretches after which a whole frame was found again
 };
 
 // Reads every complete frame. Throws std::runtime_error only when the file cannot be read.
 LogContents readCycleLog(const std::string& path);
+// The same over bytes already in memory (the fuzz target's way in).
+LogContents parseCycleLog(std::vector<std::uint8_t> bytes);
 
 // The header frame: who ran, with which build and configuration.
 struct LogHeader {

@@ -5,9 +5,8 @@
 // bit; in real time each loop has its own thread paced by its data.
 #include <atomic>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "trot/firmware/cognition.hpp"
 #include "trot/firmware/cycle_log.hpp"
@@ -16,6 +15,7 @@
 #include "trot/representations/audio.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/motion.hpp"
+#include "trot/representations/network.hpp"
 
 namespace trot::firmware {
 
@@ -23,9 +23,9 @@ struct RuntimeOptions {
   std::uint64_t seed = 1;
   int team = 1;
   int player = 1;
-  std::string logPath;       // binary cycle log; empty: none
+  std::string logPath;  // binary cycle log; empty: none
   std::string behaviorsDir;
-  std::string configDump;    // the effective config, stored in the log header
+  std::string configDump;  // the effective config, stored in the log header
 };
 
 struct RealtimeReport {
@@ -64,6 +64,8 @@ class Runtime {
  private:
   // Moves the microphones' waiting blocks onto the blackboard, counting the lost ones.
   void takeAudio(AudioData& audio);
+  void drainInbox(NetworkInbox& inbox);
+  void lockGameControllerPort();
   struct MotionFeedback {
     JointAngles joints;
     MotionInfo info;
@@ -88,6 +90,15 @@ class Runtime {
   hal::TimeNs cognitionSlack_;
   hal::TimeNs motionSlack_;
   hal::TimeNs watchdogTimeout_;
+  std::uint64_t maxDatagramsPerCycle_;
+  struct InboxStats {
+    std::uint64_t received = 0;
+    std::uint64_t overflowed = 0;  // read but not kept: the pool or the port's half of it was full
+    std::uint64_t capHits = 0;     // cycles that stopped reading at the cap
+  } inboxStats_;
+  hal::Datagram datagram_{};
+  std::uint16_t gameControllerPort_ = 0;
+  std::uint32_t lockedGameController_ = 0;  // the source the GameController port is filtered to
   hal::TimeNs lastFreshRequest_ = 0;
   std::uint64_t lastRequestSequence_ = 0;
   std::uint64_t requestSequence_ = 0;

@@ -11,13 +11,16 @@ namespace trot::motion {
 
 // The motion engine's own parameters (docs/parameters.md#motion); the walk's and the head's are
 // in WalkParameters and HeadParameters.
-#define TROT_MOTION_CONTROL_PARAMETERS(P)                                                             \
-  P(param::Float, maxJointSpeedRadPerS, "motion.max_joint_speed", 3.0, (0.1, 20.0), "rad/s",          \
-    "speed limit of every joint on its way back to standing after a motion and into the safe stance") \
-  P(param::Text, robotFile, "motion.robot_file", "", (), "",                                          \
-    "robot model file (empty: robots/ers7.yaml in the build's data folder)")                          \
-  P(param::Text, motionDir, "motion.motion_dir", "", (), "",                                          \
-    "folder of the keyframe motion files, *.motion (empty: motions/ in the build's data folder)")
+#define TROT_MOTION_CONTROL_PARAMETERS(P)                                                                              \
+  P(param::Float, maxJointSpeedRadPerS, "motion.max_joint_speed", 3.0, (0.1, 20.0), "rad/s",                           \
+    "speed limit of every joint on its way back to standing after a motion and into the safe stance")                  \
+  P(param::Text, robotFile, "motion.robot_file", "", (), "",                                                           \
+    "robot model file (empty: robots/ers7.yaml in the build's data folder)")                                           \
+  P(param::Text, motionDir, "motion.motion_dir", "", (), "",                                                           \
+    "folder of the keyframe motion files, *.motion (empty: motions/ in the build's data folder)")                      \
+  P(param::Bool, allowNoMotions, "motion.allow_no_motions", false, (), "",                                             \
+    "start with a motion folder that holds no motion (degraded: no kicks, `--stats` motion.motions 0); else it stops " \
+    "the start")
 
 struct MotionControlParameters {
   TROT_PARAMETERS(MotionControlParameters, TROT_MOTION_CONTROL_PARAMETERS)

@@ -19,9 +19,9 @@
 namespace trot::hal::bridge {
 
 struct ServerOptions {
-  int replyTimeoutMs = 2000;     // a robot that does not answer a step within this is gone
-  int admitTimeoutMs = 30000;    // how long to wait for the robots to connect
-  int helloTimeoutMs = 2000;     // a connection must say hello within this
+  int replyTimeoutMs = 2000;   // a robot that does not answer a step within this is gone
+  int admitTimeoutMs = 30000;  // how long to wait for the robots to connect
+  int helloTimeoutMs = 2000;   // a connection must say hello within this
   std::uint16_t cameraWidth = 208;
   std::uint16_t cameraHeight = 160;
   TimeNs motionPeriod = 5 * kNsPerMs;
@@ -51,7 +51,8 @@ class Server {
   bool listen(const std::string& address, std::string& error);
   const std::string& address() const { return address_.text; }
   // Accepts connections until `count` robots are admitted or the admit timeout passes. Refused
-  // connections get a Welcome that says why and do not count.
+  // connections get a Welcome that says why and do not count. Connections wait for their hello
+  // side by side: a silent one costs its own hello timeout, not everybody's.
   bool admit(int count, const Admit& admit, const Plan& plan, std::string& error);
   // The backend whose sensors robot `slot` receives and whose actuators it drives.
   void attach(int slot, Backend& backend);
@@ -73,6 +74,8 @@ class Server {
  private:
   struct Peer;
   Peer* find(int slot);
+  // Answers a connection's first frame (received with `status`): welcome or refusal.
+  void greet(std::unique_ptr<Peer> peer, int status, const Admit& admit, const Plan& plan);
   void drop(Peer& peer, std::string reason, std::vector<Departure>& departures);
 
   ServerOptions options_;

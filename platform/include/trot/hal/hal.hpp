@@ -83,6 +83,10 @@ class Network {
   virtual bool send(std::uint16_t port, const std::uint8_t* data, std::size_t size) = 0;
   // To one host (IPv4, host order): return data to the GameController that sent the last packet.
   virtual bool sendTo(std::uint32_t address, std::uint16_t port, const std::uint8_t* data, std::size_t size) = 0;
+  // From now on `port` takes datagrams from `source` only (IPv4, host order; 0: from anyone
+  // again), dropped before they queue where the network can: the GameController's port, once
+  // the receiver obeys one GameController, under a flood from elsewhere. Default: no filter.
+  virtual void acceptOnlyFrom(std::uint16_t /*port*/, std::uint32_t /*source*/) {}
 };
 
 // Network settings a backend imposes: a bridge daemon decides where a robot's UDP ports live
@@ -126,14 +130,14 @@ class Backend {
 };
 
 struct BackendOptions {
-  std::string kind = "sim";      // sim | null | bridge
+  std::string kind = "sim";  // sim | null | bridge
   bool lockstep = false;
   std::uint64_t seed = 1;
   TimeNs motionPeriod = 5 * kNsPerMs;
   TimeNs cameraPeriod = 40 * kNsPerMs;
-  std::string connect;           // bridge address
-  int connectTimeoutMs = 10000;  // bridge: how long to retry connecting
-  int silenceTimeoutMs = 5000;   // bridge: no frame for this long means the daemon is gone
+  std::string connect;                    // bridge address
+  int connectTimeoutMs = 10000;           // bridge: how long to retry connecting
+  int silenceTimeoutMs = 5000;            // bridge: no frame for this long means the daemon is gone
   std::string bindAddress = "127.0.0.1";  // UDP ports bind here unless the daemon says otherwise
   std::string sendAddress = "127.0.0.1";  // datagrams go here unless the daemon says otherwise
   int team = 1;

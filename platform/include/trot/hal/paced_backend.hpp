@@ -13,7 +13,11 @@
 
 namespace trot::hal {
 
-class PacedBackend : public Backend, protected Clock, protected Camera, protected JointSensors, protected JointActuators {
+class PacedBackend : public Backend,
+                     protected Clock,
+                     protected Camera,
+                     protected JointSensors,
+                     protected JointActuators {
  public:
   explicit PacedBackend(const BackendOptions& options);
   ~PacedBackend() override;
@@ -53,7 +57,7 @@ class PacedBackend : public Backend, protected Clock, protected Camera, protecte
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::atomic<TimeNs> now_{0};
-  TimeNs epochCost_ = 0;
+  std::atomic<TimeNs> epochCost_{0};  // real time: where now() counts from (set again at start())
   std::uint64_t steps_ = 0;
   std::uint64_t stepsPerFrame_ = 8;
   JointTargets targets_{};

@@ -22,6 +22,9 @@ class UdpNetwork final : public Network {
   bool receive(Datagram& datagram) override;
   bool send(std::uint16_t port, const std::uint8_t* data, std::size_t size) override;
   bool sendTo(std::uint32_t address, std::uint16_t port, const std::uint8_t* data, std::size_t size) override;
+  // A socket filter (classic BPF on the IPv4 source address): the kernel drops the rest before
+  // it takes room in the socket's buffer.
+  void acceptOnlyFrom(std::uint16_t port, std::uint32_t source) override;
 
  private:
   bool sendToAddress(const sockaddr_in& address, const std::uint8_t* data, std::size_t size);

@@ -7,6 +7,7 @@
 
 #include "trot/hal/paced_backend.hpp"
 #include "trot/hal/simple_devices.hpp"
+#include "trot/hal/udp_network.hpp"
 #include "trot/sim/memory_network.hpp"
 #include "trot/sim/renderer.hpp"
 #include "trot/sim/world.hpp"
@@ -31,7 +32,10 @@ class SimBackend final : public hal::PacedBackend {
   hal::DistanceSensors& distanceSensors() override { return psd_; }
   hal::Buttons& buttons() override { return buttons_; }
   hal::Leds& leds() override { return leds_; }
-  hal::Network& network() override { return network_; }
+  // A standalone robot in real time is on the host's network (UDP on network.bind_address, as a
+  // robot is: a GameController or a flood can reach it); in lockstep, and in a shared world, it
+  // has the in-memory network only, so that one seed gives one run.
+  hal::Network& network() override { return udp_ != nullptr ? static_cast<hal::Network&>(*udp_) : network_; }
   hal::Microphones& microphones() override { return microphones_; }
 
   MemoryNetwork& memoryNetwork() { return network_; }
@@ -67,6 +71,7 @@ class SimBackend final : public hal::PacedBackend {
   hal::HeldButtons buttons_;
   hal::HeldLeds leds_;
   MemoryNetwork network_;
+  std::unique_ptr<hal::UdpNetwork> udp_;
   hal::AudioQueue microphones_;
   Rng audioRng_;
   hal::AudioBlock block_{};

@@ -16,6 +16,9 @@ inline constexpr char kDefaultColorTable[] = "colortables/default.ctab";
 #define TROT_VISION_PARAMETERS(P)                                                                                   \
   P(param::DataFile<kDefaultColorTable>, colorTablePath, "vision.color_table", "", (), "",                          \
     "colour-table file, as `trot colortable train` writes it (empty: colortables/default.ctab in the data folder)") \
+  P(param::Bool, allowNoColorTable, "vision.allow_no_color_table", false, (), "",                                   \
+    "start without a colour table (degraded: no percepts, `--stats` vision.table_loaded false); else a missing or " \
+    "broken table stops the start")                                                                                 \
   P(param::Bool, useCameraPose, "vision.use_camera_pose", true, (), "",                                             \
     "take the camera pose from CameraPose (motion's camera-pose provider); false: the fixed pose")                  \
   P(param::Float, fixedCameraHeightMm, "vision.fixed_camera_height_mm", 250.0, (50.0, 1000.0), "mm",                \
