@@ -42,3 +42,4 @@ add_subdirectory(lua)  # Lua behaviour tests and luacheck (behaviours owner)
 add_subdirectory(deploy)  # deploy tests against a stand-in robot (toolchain owner)
 add_subdirectory(series)  # the series engines: local process pool and Slurm job arrays
 add_subdirectory(docs)  # no dates or commit hashes in docs and comments
+add_subdirectory(soak)  # the firmware in real time against hostile scripts and a flood

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build ccache pkg-config git
+  build-essential cmake ninja-build ccache pkg-config git clang
   libeigen3-dev libopencv-dev liblua5.4-dev lua5.4 lua-check
   libgtest-dev libgmock-dev libbenchmark-dev
   libbox2d-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libfftw3-dev

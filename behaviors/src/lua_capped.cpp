@@ -44,7 +44,8 @@ int cappedRep(lua_State* L) {
     return 1;
   }
   if (n > 0) {
-    const double bytes = static_cast<double>(l) * static_cast<double>(n) + static_cast<double>(lsep) * static_cast<double>(n - 1);
+    const double bytes =
+        static_cast<double>(l) * static_cast<double>(n) + static_cast<double>(lsep) * static_cast<double>(n - 1);
     const auto cap = static_cast<double>(engineOf(L)->limits().memoryBytes);
     if (bytes > cap)
       return luaL_error(L, "string.rep: a result of %f bytes is over the Lua heap cap (%I bytes)", bytes,
@@ -60,8 +61,10 @@ double patternCost(std::size_t subject, const char* p, std::size_t lp, bool anch
   const double n = static_cast<double>(subject) + 1.0;
   double cost = 1.0;
   std::size_t i = 0;
-  if (anchorable && lp > 0 && p[0] == '^') ++i;
-  else cost = n;
+  if (anchorable && lp > 0 && p[0] == '^')
+    ++i;
+  else
+    cost = n;
   bool item = false;
   while (i < lp) {
     const char c = p[i];
@@ -183,11 +186,11 @@ int cappedInsert(lua_State* L) {
   const lua_Integer e = luaL_len(L, 1) + 1;  // first empty slot
   lua_Integer pos = e;
   switch (lua_gettop(L)) {
-    case 2: break;
+    case 2:
+      break;
     case 3: {
       pos = luaL_checkinteger(L, 2);
-      luaL_argcheck(L, static_cast<lua_Unsigned>(pos) - 1U < static_cast<lua_Unsigned>(e), 2,
-                    "position out of bounds");
+      luaL_argcheck(L, static_cast<lua_Unsigned>(pos) - 1U < static_cast<lua_Unsigned>(e), 2, "position out of bounds");
       for (lua_Integer i = e; i > pos; --i) {
         budgetStep(L, e - i);
         lua_geti(L, 1, i - 1);
@@ -195,7 +198,8 @@ int cappedInsert(lua_State* L) {
       }
       break;
     }
-    default: return luaL_error(L, "wrong number of arguments to 'insert'");
+    default:
+      return luaL_error(L, "wrong number of arguments to 'insert'");
   }
   lua_seti(L, 1, pos);
   return 0;
@@ -305,7 +309,12 @@ void replace(lua_State* L, const char* library, std::initializer_list<Capped> fu
 }  // namespace
 
 void installCappedLibrary(lua_State* L) {
-  replace(L, "string", {{"rep", cappedRep}, {"find", cappedFind}, {"match", cappedMatch}, {"gmatch", cappedGmatch}, {"gsub", cappedGsub}});
+  replace(L, "string",
+          {{"rep", cappedRep},
+           {"find", cappedFind},
+           {"match", cappedMatch},
+           {"gmatch", cappedGmatch},
+           {"gsub", cappedGsub}});
   replace(L, "table", {{"move", cappedMove}, {"insert", cappedInsert}, {"remove", cappedRemove}, {"sort", cappedSort}});
 }
 

@@ -27,8 +27,10 @@ void copyTable(lua_State* from, int index, lua_State* to, int depth, int seen) {
     if (plainKey(lua_type(from, -2)) && plainValue(lua_type(from, -1))) {
       copyValue(from, -2, to, 1, seen);
       copyValue(from, -1, to, depth - 1, seen);
-      if (lua_isnil(to, -1)) lua_pop(to, 2);
-      else lua_rawset(to, -3);
+      if (lua_isnil(to, -1))
+        lua_pop(to, 2);
+      else
+        lua_rawset(to, -3);
     }
     lua_pop(from, 1);
   }
@@ -39,10 +41,14 @@ void copyTable(lua_State* from, int index, lua_State* to, int depth, int seen) {
 void copyValue(lua_State* from, int index, lua_State* to, int depth, int seen) {
   index = lua_absindex(from, index);
   switch (lua_type(from, index)) {
-    case LUA_TBOOLEAN: lua_pushboolean(to, lua_toboolean(from, index)); return;
+    case LUA_TBOOLEAN:
+      lua_pushboolean(to, lua_toboolean(from, index));
+      return;
     case LUA_TNUMBER:
-      if (lua_isinteger(from, index)) lua_pushinteger(to, lua_tointeger(from, index));
-      else lua_pushnumber(to, lua_tonumber(from, index));
+      if (lua_isinteger(from, index))
+        lua_pushinteger(to, lua_tointeger(from, index));
+      else
+        lua_pushnumber(to, lua_tonumber(from, index));
       return;
     case LUA_TSTRING: {
       std::size_t n = 0;
@@ -50,8 +56,11 @@ void copyValue(lua_State* from, int index, lua_State* to, int depth, int seen) {
       lua_pushlstring(to, s, n);
       return;
     }
-    case LUA_TTABLE: copyTable(from, index, to, depth, seen); return;
-    default: break;
+    case LUA_TTABLE:
+      copyTable(from, index, to, depth, seen);
+      return;
+    default:
+      break;
   }
   lua_pushnil(to);
 }

@@ -12,8 +12,8 @@
 namespace trot::behaviors {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::each;
+using ::testing::HasSubstr;
 using testing::ScriptDir;
 using testing::ScriptRun;
 using testing::TickWorld;
@@ -223,7 +223,8 @@ TEST(HostileReload, SharedAndCyclicTablesAreCopiedOnce) {
   for i = 1, 60000 do big[i] = i end
   for i = 1, 8 do memory[i] = big end
   memory.self = memory
-end)")) << r.old.error().text();
+end)"))
+      << r.old.error().text();
   ASSERT_TRUE(r.reload("print(#memory[1], rawequal(memory[1], memory[8]), rawequal(memory.self, memory))"))
       << r.fresh.error().text();
   ASSERT_TRUE(r.fresh.tick(r.world.next(), r.requests)) << r.fresh.error().text();

@@ -23,20 +23,20 @@ namespace trot::behaviors {
 
 // The sandbox's budgets (docs/parameters.md#behavior). The wall-clock budgets back up the
 // instruction counts, on the steady clock.
-#define TROT_ENGINE_LIMITS(P)                                                                            \
-  P(param::KibAsBytes, memoryBytes, "behavior.lua.memory_kib", 8192, (256, 262144), "KiB",               \
-    "cap of the Lua heap (the capped allocator refuses more)")                                           \
-  P(param::UInt64, tickInstructions, "behavior.lua.tick_instructions", 500000, (1000, 1000000000), "",   \
-    "Lua instructions one tick may run before it is aborted")                                            \
-  P(param::Int64, tickWallUs, "behavior.lua.tick_wall_us", 20000, (100, 10000000), "us",                 \
-    "wall-clock time one tick may take before it is aborted")                                            \
-  P(param::UInt64, loadInstructions, "behavior.lua.load_instructions", 50000000, (1000, 2000000000), "", \
-    "Lua instructions that loading the scripts may run")                                                 \
-  P(param::Int64, loadWallUs, "behavior.lua.load_wall_us", 500000, (1000, 60000000), "us",               \
-    "wall-clock time that loading the scripts may take")                                                 \
+#define TROT_ENGINE_LIMITS(P)                                                                               \
+  P(param::KibAsBytes, memoryBytes, "behavior.lua.memory_kib", 8192, (256, 262144), "KiB",                  \
+    "cap of the Lua heap (the capped allocator refuses more)")                                              \
+  P(param::UInt64, tickInstructions, "behavior.lua.tick_instructions", 500000, (1000, 1000000000), "",      \
+    "Lua instructions one tick may run before it is aborted")                                               \
+  P(param::Int64, tickWallUs, "behavior.lua.tick_wall_us", 20000, (100, 10000000), "us",                    \
+    "wall-clock time one tick may take before it is aborted")                                               \
+  P(param::UInt64, loadInstructions, "behavior.lua.load_instructions", 50000000, (1000, 2000000000), "",    \
+    "Lua instructions that loading the scripts may run")                                                    \
+  P(param::Int64, loadWallUs, "behavior.lua.load_wall_us", 500000, (1000, 60000000), "us",                  \
+    "wall-clock time that loading the scripts may take")                                                    \
   P(param::UInt64, reloadInstructions, "behavior.lua.reload_instructions", 5000000, (1000, 2000000000), "", \
-    "Lua instructions that a hot reload (in the cognition cycle) may run to load the new code")          \
-  P(param::Int64, reloadWallUs, "behavior.lua.reload_wall_us", 20000, (1000, 60000000), "us",             \
+    "Lua instructions that a hot reload (in the cognition cycle) may run to load the new code")             \
+  P(param::Int64, reloadWallUs, "behavior.lua.reload_wall_us", 20000, (1000, 60000000), "us",               \
     "wall-clock time that a hot reload may take to load the new code")
 
 struct EngineLimits {
@@ -50,12 +50,12 @@ struct LoadSpec {
 };
 
 struct ScriptError {
-  std::string message;    // first line, with file:line when Lua knows it
+  std::string message;  // first line, with file:line when Lua knows it
   std::string file;
   int line = 0;
   std::string traceback;
-  bool budget = false;    // over the instruction or wall-clock budget
-  bool memory = false;    // the capped allocator refused
+  bool budget = false;       // over the instruction or wall-clock budget
+  bool memory = false;       // the capped allocator refused
   std::string text() const;  // message and traceback, for logs and stats
 };
 
@@ -128,9 +128,9 @@ class LuaEngine {
   std::uint64_t instructionBudget_ = 0;
   std::chrono::steady_clock::time_point deadline_{};
   bool aborting_ = false;
-  bool memoryAbort_ = false;           // the abort is the heap's soft cap, not the clock or the count
+  bool memoryAbort_ = false;             // the abort is the heap's soft cap, not the clock or the count
   std::array<char, 160> memoryWhere_{};  // last "file:line" the hook saw while the heap was near its cap
-  double lastTime_ = 0.0;  // world time of the last tick, handed to new code on reload
+  double lastTime_ = 0.0;                // world time of the last tick, handed to new code on reload
   // Registry references to the core's functions and the world's raw tables.
   int refTick_ = -2;
   int refRunning_ = -2;

@@ -1,0 +1,2 @@
+-- Soak attack: new code that does not parse.
+soak = Behavior('soak'
