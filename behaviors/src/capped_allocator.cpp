@@ -18,6 +18,15 @@ CappedAllocator::CappedAllocator(std::size_t limitBytes)
       // Not value-initialised: the pages stay untouched (and unbacked) until a block uses them.
       region_(new std::byte[regionBytes_ + kAlign]) {}
 
+void CappedAllocator::reset() {
+  carved_ = 0;
+  freeList_.fill(nullptr);
+  used_ = 0;
+  peak_ = 0;
+  refusals_ = 0;
+  allocated_ = 0;
+}
+
 int CappedAllocator::classOf(std::size_t bytes) {
   if (bytes <= kSmallMax) return static_cast<int>((std::max<std::size_t>(bytes, 1) + 15) / 16) - 1;
   // Four classes per power of two: (5, 6, 7, 8) x 2^(p-2) for 2^p < bytes <= 2^(p+1).

@@ -150,7 +150,10 @@ int loadAll(lua_State* L) {
 
 std::string ScriptError::text() const { return traceback.empty() ? message : message + "\n" + traceback; }
 
-LuaEngine::LuaEngine(EngineLimits limits, Rng* rng) : limits_(limits), rng_(rng) {
+// The heap's region is set aside with the engine, once: a hot reload in the cognition cycle must
+// not take 16 MiB from malloc (and, under mlockall, fault in and lock all of it).
+LuaEngine::LuaEngine(EngineLimits limits, Rng* rng)
+    : limits_(limits), rng_(rng), heap_(std::make_unique<CappedAllocator>(limits.memoryBytes)) {
   running_.reserve(64);
   state_.reserve(64);
 }
@@ -304,7 +307,7 @@ bool LuaEngine::load(const LoadSpec& spec, LuaEngine* carry) {
   state_.clear();
   dirs_ = spec.searchDirs;
   entry_ = spec.entry;
-  heap_ = std::make_unique<CappedAllocator>(limits_.memoryBytes);
+  heap_->reset();
   L_ = lua_newstate(&CappedAllocator::allocate, heap_.get());
   if (L_ == nullptr) {
     error_.message = "cannot create a Lua state within the memory cap";

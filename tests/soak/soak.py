@@ -130,8 +130,11 @@ def main():
                     help="default: one round of every attack, at most half the run")
     ap.add_argument("--max-growth-kib", type=int, default=1024)
     ap.add_argument("--keep", action="store_true", help="keep the work folder (log, human log)")
+    ap.add_argument("--only", default="", help="comma list of attacks (file names without .lua) to run, in order")
     args = ap.parse_args()
     folder, hostile = scripts()
+    if args.only:
+        hostile = [name + ".lua" for name in args.only.split(",")]
     warmup = args.warmup_s if args.warmup_s is not None else min(args.seconds / 2, 2 * len(hostile) * args.swap_s)
 
     work = tempfile.mkdtemp(prefix="trot_soak_")

@@ -25,13 +25,15 @@ TEST(Liveness, QuietWhileTheLoopBeatsAndFiresWhenItIsStuck) {
     message = m;
     fired.fetch_add(1);
   });
+  auto stuck = std::chrono::steady_clock::now();
   for (int i = 1; i <= 30; ++i) {
     watchdog.beat(static_cast<std::uint64_t>(i));
+    stuck = std::chrono::steady_clock::now();
     std::this_thread::sleep_for(10ms);
   }
   EXPECT_EQ(fired.load(), 0);
-  // The loop is stuck in cycle 31: the watchdog fires within its bound and a check step.
-  const auto stuck = std::chrono::steady_clock::now();
+  // The loop is stuck in cycle 31 since its last beat: the watchdog fires within its bound and a
+  // check step.
   while (fired.load() == 0 && std::chrono::steady_clock::now() - stuck < 5s) std::this_thread::sleep_for(5ms);
   const auto after = std::chrono::steady_clock::now() - stuck;
   EXPECT_EQ(fired.load(), 1);

@@ -29,6 +29,9 @@ class CappedAllocator {
   explicit CappedAllocator(std::size_t limitBytes);
   CappedAllocator(const CappedAllocator&) = delete;
   CappedAllocator& operator=(const CappedAllocator&) = delete;
+  // Forgets every block (the Lua state using them must be closed): the region is kept, with its
+  // pages, for the next state, so a reload takes nothing from malloc and faults in nothing.
+  void reset();
   // Matches lua_Alloc; `ud` is the CappedAllocator.
   static void* allocate(void* ud, void* ptr, std::size_t oldSize, std::size_t newSize);
 
