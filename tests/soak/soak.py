@@ -153,7 +153,10 @@ def main():
            "--set", "log.level=warn", "--set", "log.image_every=0", "--set", "behavior.lua.root=soak",
            "--set", f"network.gamecontroller_port={gc_port}", "--set", f"network.team_port_base={team_base}",
            "--set", f"cognition.liveness_ms={liveness_ms}", "--set", f"behavior.lua.tick_wall_us={tick_wall_us}"]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # stderr to a file: a pipe nobody reads fills at 64 KiB and then blocks the firmware's logging
+    # (and with it the cognition cycle).
+    err_file = open(os.path.join(work, "stderr.txt"), "w+")
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=err_file, text=True)
     flood = Flood([gc_port, team_base + 5], args.flood_rate, packet)
     flood.start()
     start = time.monotonic()
@@ -180,10 +183,13 @@ def main():
     if alive:
         proc.send_signal(signal.SIGINT)
     try:
-        out, err = proc.communicate(timeout=30)
+        out, _ = proc.communicate(timeout=30)
     except subprocess.TimeoutExpired:
         proc.kill()
-        out, err = proc.communicate()
+        out, _ = proc.communicate()
+    err_file.seek(0)
+    err = err_file.read()
+    err_file.close()
     problems = []
     if not alive:
         problems.append(f"trot-firmware ended early with status {proc.returncode}: {err[-2000:]}")
