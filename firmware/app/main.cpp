@@ -7,10 +7,12 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "trot/build/version.hpp"
 #include "trot/firmware/config_schema.hpp"
 #include "trot/firmware/runtime.hpp"
+#include "trot/firmware/view_hook.hpp"
 #include "trot/hal/backends.hpp"
 
 namespace {
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
   std::string scenario;
   std::vector<std::string> overrides;
   std::string behaviorsDir;
+  std::string viewAddress;
   app.add_option("--backend", backendOptions.kind, "HAL backend")->check(CLI::IsMember(trot::hal::backendNames()));
   app.add_flag("--lockstep", backendOptions.lockstep, "let the backend own time (deterministic)");
   app.add_option("--seed", backendOptions.seed, "seed of every random generator");
@@ -58,6 +61,7 @@ int main(int argc, char** argv) {
   app.add_flag("--degraded", degraded,
                "start even without a colour table or motions (vision.allow_no_color_table, motion.allow_no_motions); "
                "--stats lists what is missing under degraded");
+  app.add_option("--view", viewAddress, "serve the live view of this robot on HOST:PORT (host builds)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -122,6 +126,20 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   try {
     trot::firmware::Runtime runtime(config, *backend, options);
+    std::unique_ptr<trot::firmware::ViewService> view;
+    if (!viewAddress.empty()) {
+      const auto factory = trot::firmware::viewFactory();
+      if (factory == nullptr) {
+        std::cerr << "trot-firmware: --view: this build has no view\n";
+        return 2;
+      }
+      view = factory({runtime, config, options.team, options.player, viewAddress}, error);
+      if (!view) {
+        std::cerr << "trot-firmware: " << error << "\n";
+        return 2;
+      }
+      std::cerr << "trot-firmware: view on " << view->url() << std::endl;
+    }
     spdlog::info("trot-firmware {} (git {}) backend={} lockstep={} seed={}", trot::build::version(),
                  trot::build::gitCommit(), backend->name(), backend->ownsTime(), options.seed);
     nlohmann::json realtime;
