@@ -19,6 +19,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed);
   app.add_flag("--check", o.check);
   CLI11_PARSE(app, argc, argv);
+  // The scripted world has no clock of its own and the tests share a host with others: the
+  // wall-clock backstops would make a result depend on the host's load. The instruction budget
+  // still bounds every tick; the engine's unit tests cover the wall-clock aborts.
+  o.limits.tickWallUs = 10'000'000;
+  o.limits.loadWallUs = 60'000'000;
   if (api) {
     std::cout << trot::behaviors::apiReferenceMarkdown();
     return 0;

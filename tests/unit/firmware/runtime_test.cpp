@@ -162,7 +162,9 @@ TEST(Runtime, RealTimeModeRunsBothLoopsOnTheMonotonicClock) {
 }
 
 // Frame timestamps and now() count from the same start: a run that starts a while after the
-// backend was made (a robot loading its behaviours) does not count every cycle as a slip.
+// backend was made (a robot loading its behaviours) does not count every cycle as a slip. The
+// bounds leave room for a host busy with other tests (preemption slips a cycle too); the fault
+// this guards against slips all 25.
 TEST(Runtime, AnIdleRealTimeRunDoesNotSlip) {
   trot::hal::BackendOptions options;
   options.kind = "null";
@@ -172,14 +174,15 @@ TEST(Runtime, AnIdleRealTimeRunDoesNotSlip) {
   ASSERT_TRUE(backend);
   const auto schema = trot::firmware::makeConfigSchema();
   trot::Config config(schema);
+  config.applyOverride("behavior.engine=builtin");
   trot::firmware::Runtime runtime(config, *backend, {});
   usleep(200'000);  // start-up, before the loops run
   std::atomic<bool> stop{false};
   runtime.runRealtime(25, stop);
   const auto loops = runtime.statsJson()["loops"];
   EXPECT_EQ(loops["cognition"]["cycles"].get<std::uint64_t>(), 25U);
-  EXPECT_LT(loops["cognition"]["slips"].get<std::uint64_t>(), 12U) << loops.dump();
-  EXPECT_LT(loops["motion"]["slips"].get<std::uint64_t>(), loops["motion"]["cycles"].get<std::uint64_t>() / 2)
+  EXPECT_LT(loops["cognition"]["slips"].get<std::uint64_t>(), 20U) << loops.dump();
+  EXPECT_LT(loops["motion"]["slips"].get<std::uint64_t>(), loops["motion"]["cycles"].get<std::uint64_t>() * 4 / 5)
       << loops.dump();
 }
 
