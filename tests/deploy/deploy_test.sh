@@ -72,13 +72,18 @@ done
 daemon_pid=$!
 
 # The stand-in robot's service manager: what systemd's `restart trot` does on a robot. The
-# firmware and its data come from the deployed package under the robot's root.
+# firmware and its data come from the deployed package under the robot's root. Under qemu-user
+# the robot's CPU is emulated many times slower than a robot's: a hot reload of the whole
+# behaviour folder does not fit the reload budget a robot has (behavior.lua.reload_wall_us), so
+# the stand-in gets a larger one; the budget itself is tested natively.
+reload_budget=""
+[[ ${#emulator[@]} -gt 0 ]] && reload_budget="--set behavior.lua.reload_wall_us=2000000"
 cat >"$robot/restart.sh" <<EOF
 #!/bin/sh
 r="$robot"
 if [ -f "\$r/run/trot.pid" ]; then kill "\$(cat "\$r/run/trot.pid")" 2>/dev/null; sleep 0.5; fi
 TROT_DATA_DIR="\$r/usr/share/trot/data" nohup ${emulator[*]} "\$r/usr/bin/trot-firmware" --backend bridge --connect "unix:$work/daemon.sock" \
-  --robot-config "\$r/etc/trot/robot.yaml" --behaviors "\$r/usr/share/trot/behaviors" \
+  --robot-config "\$r/etc/trot/robot.yaml" --behaviors "\$r/usr/share/trot/behaviors" $reload_budget \
   >>"\$r/var/log/trot.log" 2>&1 </dev/null &
 echo \$! > "\$r/run/trot.pid"
 EOF
