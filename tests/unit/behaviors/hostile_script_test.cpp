@@ -30,12 +30,24 @@ double threadCpuMs() {
 constexpr std::int64_t kWallUs = 10'000;
 constexpr double kCpuBoundMs = 40.0;
 
+// For what only sets an attack up (a prelude building big tables, the old code filling
+// `memory`): wall budgets that an emulated CPU (the robot tests under qemu) or a loaded host
+// cannot overrun; the instruction budget still bounds it.
+EngineLimits setUpLimits() {
+  EngineLimits limits;
+  limits.tickWallUs = 10'000'000;
+  limits.loadWallUs = 60'000'000;
+  limits.reloadWallUs = 60'000'000;
+  return limits;
+}
+
 struct Attack {
   ScriptRun run;
   double cpuMs = 0.0;
   // `prelude` lines come before the behaviour, whose body starts at line 4 + their count.
   explicit Attack(const std::string& body, const std::string& prelude = "", std::int64_t wallUs = kWallUs) {
     run.limits.tickWallUs = wallUs;
+    run.limits.loadWallUs = setUpLimits().loadWallUs;
     EXPECT_TRUE(run.load(prelude + each(body))) << run.engine->error().text();
     EXPECT_TRUE(run.tick()) << run.engine->error().text();  // init
   }
@@ -195,8 +207,10 @@ struct Reload {
   Rng rng{1};
   TickWorld world;
   Requests requests;
-  LuaEngine old{EngineLimits{}, &rng};
-  LuaEngine fresh{EngineLimits{}, &rng};
+  LuaEngine old{setUpLimits(), &rng};
+  LuaEngine fresh;
+  // `freshLimits`: the new code's, whose reload budget some attacks test.
+  explicit Reload(EngineLimits freshLimits = EngineLimits{}) : fresh(freshLimits, &rng) {}
   bool start(const std::string& body) {
     dir.write("main.lua", each(body));
     return old.load(dir.spec("main.lua", "b")) && old.tick(world.next(), requests) && old.tick(world.next(), requests);
@@ -217,7 +231,7 @@ TEST(HostileReload, MemorySetToNilStartsAfresh) {
 }
 
 TEST(HostileReload, SharedAndCyclicTablesAreCopiedOnce) {
-  Reload r;
+  Reload r(setUpLimits());  // what is tested is the copy, not its time
   ASSERT_TRUE(r.start(R"(if not memory[1] then
   local big = {}
   for i = 1, 60000 do big[i] = i end
