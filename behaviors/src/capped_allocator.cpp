@@ -13,9 +13,19 @@ constexpr std::size_t kSmallMax = 512;
 
 CappedAllocator::CappedAllocator(std::size_t limitBytes)
     : limit_(limitBytes),
+      softLimit_(limitBytes - std::max(limitBytes / 16, std::min<std::size_t>(limitBytes / 4, 64 * 1024))),
       regionBytes_(2 * ((limitBytes + kAlign - 1) / kAlign * kAlign) + kAlign),
       // Not value-initialised: the pages stay untouched (and unbacked) until a block uses them.
       region_(new std::byte[regionBytes_ + kAlign]) {}
+
+void CappedAllocator::reset() {
+  carved_ = 0;
+  freeList_.fill(nullptr);
+  used_ = 0;
+  peak_ = 0;
+  refusals_ = 0;
+  allocated_ = 0;
+}
 
 int CappedAllocator::classOf(std::size_t bytes) {
   if (bytes <= kSmallMax) return static_cast<int>((std::max<std::size_t>(bytes, 1) + 15) / 16) - 1;
