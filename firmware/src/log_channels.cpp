@@ -6,6 +6,7 @@
 
 #include "trot/firmware/log_json.hpp"
 #include "trot/representations/audio.hpp"
+#include "trot/representations/behavior.hpp"
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/motion.hpp"
@@ -55,20 +56,30 @@ LogChannel cameraChannel() {
             readValue(in, image.timestamp);
             readValue(in, image.sequence);
             const bool pixels = in.take(std::size_t{image.width} * image.height * 2) != nullptr;
-            const nlohmann::json j = {{"width", image.width}, {"height", image.height}, {"timestamp", image.timestamp},
-                                      {"sequence", image.sequence}, {"pixels", pixels}};
+            const nlohmann::json j = {{"width", image.width},
+                                      {"height", image.height},
+                                      {"timestamp", image.timestamp},
+                                      {"sequence", image.sequence},
+                                      {"pixels", pixels}};
             return j.dump();
           }};
 }
 
 const std::vector<LogChannel>& channels() {
   static const std::vector<LogChannel> all = {
-      channel<FrameInfo>(),      cameraChannel(),          channel<JointAngles>(),      channel<InertialData>(),
-      channel<DistanceData>(),   channel<ButtonInput>(),   channel<MotionInfo>(),       channel<NetworkInbox>(),
-      channel<RobotIdentity>(),  channel<ImageSummary>(),  channel<CameraPose>(),       channel<BallPercept>(),
-      channel<LandmarkPercepts>(), channel<PlayerPercepts>(), channel<LinePointPercepts>(), channel<RobotPose>(),
-      channel<BallModel>(),      channel<TeammateStates>(), channel<TeamBall>(),        channel<GameState>(),
-      channel<MotionRequest>(),  channel<NetworkOutbox>(),   channel<AudioData>(),       channel<WhistleState>(),
+      channel<FrameInfo>(),         cameraChannel(),
+      channel<JointAngles>(),       channel<InertialData>(),
+      channel<DistanceData>(),      channel<ButtonInput>(),
+      channel<MotionInfo>(),        channel<NetworkInbox>(),
+      channel<RobotIdentity>(),     channel<ImageSummary>(),
+      channel<CameraPose>(),        channel<BallPercept>(),
+      channel<LandmarkPercepts>(),  channel<PlayerPercepts>(),
+      channel<LinePointPercepts>(), channel<RobotPose>(),
+      channel<BallModel>(),         channel<TeammateStates>(),
+      channel<TeamBall>(),          channel<GameState>(),
+      channel<MotionRequest>(),     channel<NetworkOutbox>(),
+      channel<AudioData>(),         channel<WhistleState>(),
+      channel<BehaviorStatus>(),    channel<TeamMessageFields>(),
   };
   return all;
 }

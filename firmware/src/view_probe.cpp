@@ -22,19 +22,10 @@ std::uint64_t packetsOn(const Pool& pool, std::uint16_t port) {
 
 }  // namespace
 
-ViewProbe::ViewProbe(std::uint16_t teamPort)
-    : teamPort_(teamPort),
-      snapshots_(std::make_unique<LatestValue<RobotSnapshot>>()),
-      camera_(std::make_unique<LatestValue<CameraShot>>()) {}
-
-void ViewProbe::publish(const Blackboard& board, hal::TimeNs cycleCost) {
-  if (board.has<NetworkOutbox>()) sent_ += packetsOn(board.get<NetworkOutbox>().pool, teamPort_);
-  if (board.has<NetworkInbox>()) heard_ += packetsOn(board.get<NetworkInbox>().pool, teamPort_);
-  RobotSnapshot& s = snapshots_->writeSlot();
+void fillSnapshot(const Blackboard& board, RobotSnapshot& s) {
   s.valid = true;
   s.cycle = board.get<FrameInfo>().cycle;
   s.time = board.get<FrameInfo>().time;
-  s.cycleUs = static_cast<double>(cycleCost) / 1e3;
   copyIfWritten(board, s.identity);
   copyIfWritten(board, s.pose);
   copyIfWritten(board, s.ball);
@@ -50,6 +41,39 @@ void ViewProbe::publish(const Blackboard& board, hal::TimeNs cycleCost) {
   copyIfWritten(board, s.players);
   copyIfWritten(board, s.linePoints);
   copyIfWritten(board, s.camera);
+}
+
+bool copyCameraShot(const Blackboard& board, CameraShot& shot) {
+  if (!board.has<CameraImage>()) return false;
+  const auto& image = board.get<CameraImage>();
+  const std::size_t bytes = std::size_t{image.width} * image.height * 2;
+  if (image.yuyv == nullptr || bytes > hal::kMaxCameraBytes) return false;
+  shot.sequence = image.sequence;
+  shot.width = image.width;
+  shot.height = image.height;
+  std::memcpy(shot.yuyv.data(), image.yuyv, bytes);
+  return true;
+}
+
+std::uint64_t teamPacketsSent(const Blackboard& board, std::uint16_t teamPort) {
+  return board.has<NetworkOutbox>() ? packetsOn(board.get<NetworkOutbox>().pool, teamPort) : 0;
+}
+
+std::uint64_t teamPacketsHeard(const Blackboard& board, std::uint16_t teamPort) {
+  return board.has<NetworkInbox>() ? packetsOn(board.get<NetworkInbox>().pool, teamPort) : 0;
+}
+
+ViewProbe::ViewProbe(std::uint16_t teamPort)
+    : teamPort_(teamPort),
+      snapshots_(std::make_unique<LatestValue<RobotSnapshot>>()),
+      camera_(std::make_unique<LatestValue<CameraShot>>()) {}
+
+void ViewProbe::publish(const Blackboard& board, hal::TimeNs cycleCost) {
+  sent_ += teamPacketsSent(board, teamPort_);
+  heard_ += teamPacketsHeard(board, teamPort_);
+  RobotSnapshot& s = snapshots_->writeSlot();
+  fillSnapshot(board, s);
+  s.cycleUs = static_cast<double>(cycleCost) / 1e3;
   s.messagesSent = sent_;
   s.messagesHeard = heard_;
   snapshots_->publish();
@@ -57,15 +81,7 @@ void ViewProbe::publish(const Blackboard& board, hal::TimeNs cycleCost) {
 }
 
 void ViewProbe::copyCamera(const Blackboard& board) {
-  const auto& image = board.get<CameraImage>();
-  const std::size_t bytes = std::size_t{image.width} * image.height * 2;
-  if (image.yuyv == nullptr || bytes > hal::kMaxCameraBytes) return;
-  CameraShot& shot = camera_->writeSlot();
-  shot.sequence = image.sequence;
-  shot.width = image.width;
-  shot.height = image.height;
-  std::memcpy(shot.yuyv.data(), image.yuyv, bytes);
-  camera_->publish();
+  if (copyCameraShot(board, camera_->writeSlot())) camera_->publish();
 }
 
 const RobotSnapshot& ViewProbe::latest() {

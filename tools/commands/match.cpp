@@ -115,37 +115,55 @@ int runMatch(const MatchOptions& given) {
 }
 
 void setup(CLI::App& root) {
-  auto* cmd = root.add_subcommand("match", "play a 4-vs-4 match in the simulator, every robot running the whole firmware");
+  auto* cmd =
+      root.add_subcommand("match", "play a 4-vs-4 match in the simulator, every robot running the whole firmware");
   auto o = std::make_shared<MatchOptions>();
   cmd->add_option("--seed", o->seed, "seed of the whole match");
   cmd->add_option("--minutes", o->minutes, "playing time (two halves)")->check(CLI::Range(0.05, 60.0));
   cmd->add_flag("--realtime", o->realtime, "pace the match to the wall clock");
-  cmd->add_option("--out", o->out, "output folder (summary.json, field.png, heatmap.png, track.csv, localization.csv, red1.log)");
+  cmd->add_option("--out", o->out,
+                  "output folder (summary.json, field.png, heatmap.png, track.csv, localization.csv, red1.log)");
+  cmd->add_option("--robot-logs", o->robotLogs,
+                  "which in-process robots keep a cycle log in --out: red1, all (for `trot view`'s beliefs and "
+                  "cameras; about 10 MB per robot and simulated minute), none")
+      ->check(CLI::IsMember({"red1", "all", "none"}));
   cmd->add_option("--players", o->players, "players per team")->check(CLI::Range(1, 4));
   cmd->add_option("--team-loss", o->teamLoss, "fraction of team messages dropped")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--gc-silence-after", o->gcSilenceAfter, "failure injection: stop GameController packets after this many simulated seconds");
+  cmd->add_option("--gc-silence-after", o->gcSilenceAfter,
+                  "failure injection: stop GameController packets after this many simulated seconds");
   cmd->add_option("--failure", o->failures,
-                  "failure injection (repeatable): KIND[=VALUE][:ROBOT][@START[-END]], KIND camera-off, camera-stuck, camera-noisy, "
+                  "failure injection (repeatable): KIND[=VALUE][:ROBOT][@START[-END]], KIND camera-off, camera-stuck, "
+                  "camera-noisy, "
                   "joint-stuck=JOINT, fall, team-loss=P, gc-silence; ROBOT red1..blue4 or all; times in simulated s");
-  cmd->add_option("--team-latency-ms", o->teamLatencyMs, "simulated delay of team messages")->check(CLI::Range(0.0, 10000.0));
-  cmd->add_option("--external", o->external, "hardware in the loop: this many robots are trot-firmware processes over the bridge")
+  cmd->add_option("--team-latency-ms", o->teamLatencyMs, "simulated delay of team messages")
+      ->check(CLI::Range(0.0, 10000.0));
+  cmd->add_option("--external", o->external,
+                  "hardware in the loop: this many robots are trot-firmware processes over the bridge")
       ->check(CLI::Range(0, 8));
-  cmd->add_option("--listen", o->listen, "bridge address the external robots connect to (unix:PATH or tcp:127.0.0.1:PORT)");
-  cmd->add_option("--bridge-timeout-ms", o->bridgeTimeoutMs, "an external robot silent this long is removed")->check(CLI::Range(10, 600000));
-  cmd->add_option("--wait", o->waitSeconds, "seconds to wait for the external robots to connect")->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--listen", o->listen,
+                  "bridge address the external robots connect to (unix:PATH or tcp:127.0.0.1:PORT)");
+  cmd->add_option("--bridge-timeout-ms", o->bridgeTimeoutMs, "an external robot silent this long is removed")
+      ->check(CLI::Range(10, 600000));
+  cmd->add_option("--wait", o->waitSeconds, "seconds to wait for the external robots to connect")
+      ->check(CLI::Range(0.1, 3600.0));
   cmd->add_option("--gc-port", o->gameControllerPort, "UDP port of GameController data")->check(CLI::Range(1, 65535));
-  cmd->add_option("--return-port", o->returnPort, "UDP port of GameController return data")->check(CLI::Range(1, 65535));
-  cmd->add_option("--team-port-base", o->teamPortBase, "team messages use this plus the team number")->check(CLI::Range(1, 65000));
+  cmd->add_option("--return-port", o->returnPort, "UDP port of GameController return data")
+      ->check(CLI::Range(1, 65535));
+  cmd->add_option("--team-port-base", o->teamPortBase, "team messages use this plus the team number")
+      ->check(CLI::Range(1, 65000));
   cmd->add_option("--view", o->view,
                   "serve the live view on HOST:PORT (e.g. 127.0.0.1:8080; port 0: any free one, printed on stderr); "
                   "the page's controls then pace the match");
   cmd->add_option("--view-hold", o->viewHoldS, "keep serving the view this many seconds after full time")
       ->check(CLI::Range(0.0, 86400.0));
-  cmd->add_option("--threads", o->threads, "threads for the per-robot phase of each step (default: the machine's cores)")->check(CLI::Range(1, 64));
+  cmd->add_option("--threads", o->threads,
+                  "threads for the per-robot phase of each step (default: the machine's cores)")
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--set", o->overrides, "firmware config override key=value (repeatable)");
   cmd->add_option("--red-strategy", o->redStrategy, "red team's behaviour: lua or chaser (the built-in trivial chaser)")
       ->check(CLI::IsMember({"lua", "chaser"}));
-  cmd->add_option("--blue-strategy", o->blueStrategy, "blue team's behaviour: lua or chaser")->check(CLI::IsMember({"lua", "chaser"}));
+  cmd->add_option("--blue-strategy", o->blueStrategy, "blue team's behaviour: lua or chaser")
+      ->check(CLI::IsMember({"lua", "chaser"}));
   cmd->add_option("--red-behaviors", o->redBehaviors,
                   "red Lua team's behaviour folder, or rev:REV for behaviors/lua of a git revision of this repository "
                   "(extracted under --out; default: this checkout's behaviors/lua)");

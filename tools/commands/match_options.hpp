@@ -39,6 +39,9 @@ struct MatchOptions {
   bool redStationaryKeeper = false;
   bool blueStationaryKeeper = false;
   // The live view's address (HOST:PORT; empty: none) and how long it stays up after full time.
+  // Which in-process robots keep a cycle log in `out` (red1.log, blue2.log, ...): red 1 only, every
+  // one (for the replay of the robots' beliefs in `trot view`), or none.
+  std::string robotLogs = "red1";
   std::string view;
   double viewHoldS = 0.0;
   int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));  // for the per-robot phase

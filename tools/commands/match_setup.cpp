@@ -52,16 +52,21 @@ hal::BackendOptions backendOptions(const Match& match, const Config& config, con
   return b;
 }
 
-// The whole firmware over the robot's backend; the first robot (red 1) keeps a cycle log.
+// Whether robot `index` (red 1 is 0) keeps a cycle log, by --robot-logs.
+bool keepsLog(const MatchOptions& o, int index) {
+  return o.robotLogs == "all" || (o.robotLogs == "red1" && index == 0);
+}
+
+// The whole firmware over the robot's backend; --robot-logs says which robots keep a cycle log.
 std::unique_ptr<firmware::Runtime> inProcessFirmware(const Config& teamConfig, sim::SimBackend& backend,
-                                                     const hal::BackendOptions& b, int index, const MatchOptions& o,
-                                                     const std::string& behaviors) {
+                                                     const hal::BackendOptions& b, int index, const std::string& name,
+                                                     const MatchOptions& o, const std::string& behaviors) {
   firmware::RuntimeOptions ro;
   ro.seed = b.seed;
   ro.team = b.team;
   ro.player = b.player;
   ro.behaviorsDir = behaviors;
-  if (index == 0) ro.logPath = (std::filesystem::path(o.out) / "red1.log").string();
+  if (keepsLog(o, index)) ro.logPath = (std::filesystem::path(o.out) / (name + ".log")).string();
   ro.configDump = teamConfig.dump();
   return std::make_unique<firmware::Runtime>(teamConfig, backend, ro);
 }
@@ -115,7 +120,8 @@ void addPlayers(Match& match, const MatchConfigs& configs, const MatchOptions& o
       const bool stationary = p == 1 && (red ? o.redStationaryKeeper : o.blueStationaryKeeper);
       const Config& teamConfig = stationary ? configs.stationaryKeeper : red ? configs.red : configs.blue;
       double x = 0, y = 0, theta = 0;
-      sim::Referee::kickoffPose(match.referee.kickoffPlan(), match.referee.ownGoalSign(team), p, team == sim::Uniform::Red, x, y, theta);
+      sim::Referee::kickoffPose(match.referee.kickoffPlan(), match.referee.ownGoalSign(team), p,
+                                team == sim::Uniform::Red, x, y, theta);
       const int index = match.world.addRobot(team, p, x, y, theta);
       const hal::BackendOptions b = backendOptions(match, configs.base, o, team, p, index);
       Player player;
@@ -125,7 +131,8 @@ void addPlayers(Match& match, const MatchConfigs& configs, const MatchOptions& o
         match.bridge.attach(index, *player.backend);
       } else {
         match.network.addInProcess(b.team, player.backend.get());
-        player.runtime = inProcessFirmware(teamConfig, *player.backend, b, index, o, behaviors);
+        const std::string name = (red ? "red" : "blue") + std::to_string(p);
+        player.runtime = inProcessFirmware(teamConfig, *player.backend, b, index, name, o, behaviors);
       }
       match.players.push_back(std::move(player));
     }

@@ -7,8 +7,7 @@
 #include <thread>
 
 #include "trot/protocol/gamecontroller.hpp"
-#include "trot/vision/color_table_file.hpp"
-#include "trot/vision/vision_module.hpp"
+#include "trot/view/camera_frame.hpp"
 
 namespace trot::tools {
 namespace {
@@ -20,12 +19,9 @@ std::uint64_t stepsPerFrameOf(const Config& config) {
 
 // The robots' colour table, for the camera's classes; none when it cannot be read.
 std::shared_ptr<const vision::ColorTable> colorTableOf(const Config& config) {
-  auto table = std::make_shared<vision::ColorTable>();
-  try {
-    vision::loadColorTable(vision::visionParametersFrom(config).colorTablePath, *table);
-  } catch (const std::exception& e) {
-    std::cerr << "trot match: view: no colour classes (" << e.what() << ")\n";
-  }
+  std::string error;
+  auto table = view::robotColorTable(config, error);
+  if (!error.empty()) std::cerr << "trot match: view: no colour classes (" << error << ")\n";
   return table;
 }
 

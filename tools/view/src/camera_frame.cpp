@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "trot/vision/camera_model.hpp"
+#include "trot/vision/color_table_file.hpp"
+#include "trot/vision/vision_module.hpp"
 
 namespace trot::view {
 namespace {
@@ -99,6 +101,16 @@ std::string cameraFrame(const firmware::CameraShot& shot, const vision::ColorTab
   }
   out += classes;
   return out;
+}
+
+std::shared_ptr<const vision::ColorTable> robotColorTable(const Config& config, std::string& error) {
+  auto table = std::make_shared<vision::ColorTable>();
+  try {
+    vision::loadColorTable(vision::visionParametersFrom(config).colorTablePath, *table);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  return table;
 }
 
 }  // namespace trot::view

@@ -1,11 +1,13 @@
 #include "trot/view/replay_source.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "trot/protocol/gamecontroller.hpp"
+#include "trot/view/camera_frame.hpp"
 #include "trot/view/view_json.hpp"
 
 namespace trot::view {
@@ -14,6 +16,7 @@ using nlohmann::json;
 
 constexpr double kFastestReplay = 16.0;  // "as fast as possible" when there is nothing to compute
 constexpr int kPlaying = static_cast<int>(protocol::gc::State::Playing);
+constexpr double kCameraMaxAgeS = 2.0;  // matches log an image every 25th cycle (1 s)
 
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> cells;
@@ -52,6 +55,7 @@ ReplaySource::ReplaySource(const std::string& folder, const FieldModel& field) {
   readTrack(folder + "/track.csv");
   readBeliefs(folder + "/localization.csv");
   countPlayingTime();
+  readLogs(folder);
   info_["mode"] = "replay";
   info_["field"] = fieldJson(field);
   info_["duration_s"] = duration();
@@ -154,6 +158,23 @@ void ReplaySource::readBeliefs(const std::string& path) {
   }
 }
 
+void ReplaySource::readLogs(const std::string& folder) {
+  snapshot_ = std::make_unique<firmware::RobotSnapshot>();
+  shot_ = std::make_unique<firmware::CameraShot>();
+  json logs = json::array();
+  for (const auto& [red, player] : robots_) {
+    const std::string name = robotName(red, player);
+    const std::string path = folder + "/" + name + ".log";
+    logs_.push_back(std::filesystem::exists(path) ? std::make_unique<RobotLogReplay>(path) : nullptr);
+    if (logs_.back() != nullptr)
+      logs.push_back({{"robot", name},
+                      {"cycles", logs_.back()->cycles()},
+                      {"images", logs_.back()->images()},
+                      {"complete", logs_.back()->complete()}});
+  }
+  info_["logs"] = logs;
+}
+
 void ReplaySource::countPlayingTime() {
   if (trackHasClock_) return;
   double played = 0.0;
@@ -188,7 +209,7 @@ bool ReplaySource::seek(double t) {
   return true;
 }
 
-json ReplaySource::robotJson(const ReplaySample& s, std::size_t i) const {
+json ReplaySource::robotJson(const ReplaySample& s, std::size_t i) {
   const auto [red, player] = robots_[i];
   const ReplayRobot& r = s.robots[i];
   const ReplayBelief& b = r.belief;
@@ -203,6 +224,8 @@ json ReplaySource::robotJson(const ReplaySample& s, std::size_t i) const {
   json robot = {{"name", robotName(red, player)}, {"team", red ? "red" : "blue"}, {"player", player}, {"truth", truth}};
   if (b.present)
     robot["believed"] = {{"pose", {{"x", b.x}, {"y", b.y}, {"theta", b.theta}, {"confidence", b.confidence}}}};
+  // The robot's own log says more, in the live view's words.
+  if (logs_[i] != nullptr && logs_[i]->snapshotAt(s.t, *snapshot_)) robot.update(view::robotJson(*snapshot_));
   return robot;
 }
 
@@ -236,5 +259,14 @@ json ReplaySource::state() {
 }
 
 json ReplaySource::info() { return info_; }
+
+bool ReplaySource::camera(int robot, std::string& out) {
+  const std::lock_guard lock(mutex_);
+  if (robot < 0 || robot >= static_cast<int>(logs_.size())) return false;
+  RobotLogReplay* log = logs_[static_cast<std::size_t>(robot)].get();
+  if (log == nullptr || !log->cameraAt(playhead(), kCameraMaxAgeS, *shot_, *snapshot_)) return false;
+  out = cameraFrame(*shot_, log->colorTable(), *snapshot_);
+  return true;
+}
 
 }  // namespace trot::view

@@ -42,12 +42,23 @@ struct RobotSnapshot {
   std::uint64_t messagesHeard = 0;
 };
 
+// The snapshot's representations from `board` (those it holds); the cycle's cost and the message
+// counts are the caller's. The live probe and the replay of a cycle log share it.
+void fillSnapshot(const Blackboard& board, RobotSnapshot& s);
+
 struct CameraShot {
   std::uint64_t sequence = 0;
   std::uint16_t width = 0;
   std::uint16_t height = 0;
   std::array<std::uint8_t, hal::kMaxCameraBytes> yuyv{};
 };
+
+// The image of `board`'s CameraImage into `shot`; false (shot untouched) when there is none or it
+// does not fit.
+bool copyCameraShot(const Blackboard& board, CameraShot& shot);
+// The team messages in a cycle's inbox and outbox on `teamPort`.
+std::uint64_t teamPacketsSent(const Blackboard& board, std::uint16_t teamPort);
+std::uint64_t teamPacketsHeard(const Blackboard& board, std::uint16_t teamPort);
 
 class ViewProbe {
  public:

@@ -1,17 +1,20 @@
 #pragma once
 // The view of a finished `trot match` from its output folder: track.csv (the true ball and
 // robots every 100 ms), localization.csv (what each in-process robot believed, the referee's
-// state, penalties and falls) and summary.json (teams, seed, goals). A track without the
-// match-time and score columns gets them from the referee's state and the goals (to 100 ms). Plays at the controls'
-// speed from where the time slider put it. What the folder does not hold (behaviours, team
-// messages, the camera) is not shown.
+// state, penalties and falls), summary.json (teams, seed, goals) and every robot's cycle log the
+// folder holds (red1.log, blue3.log, ...: `trot match --robot-logs all`), which adds what that
+// robot believed of the ball, its behaviour and state, its team messages, its percepts and its
+// camera. A track without the match-time and score columns gets them from the referee's state
+// and the goals (to 100 ms). Plays at the controls' speed from where the time slider put it.
 #include <array>
 #include <chrono>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "trot/framework/field_model.hpp"
+#include "trot/view/robot_log_replay.hpp"
 #include "trot/view/source.hpp"
 
 namespace trot::view {
@@ -44,7 +47,8 @@ class ReplaySource final : public ViewSource {
 
   nlohmann::json info() override;
   nlohmann::json state() override;
-  bool camera(int /*robot*/, std::string& /*out*/) override { return false; }
+  // From the robot's cycle log: the newest image logged in the last 2 s of the playhead.
+  bool camera(int robot, std::string& out) override;
   ViewControls& controls() override { return controls_; }
   bool seek(double t) override;
 
@@ -56,15 +60,19 @@ class ReplaySource final : public ViewSource {
   void readTrack(const std::string& path);
   void readBeliefs(const std::string& path);
   void readSummary(const std::string& path);
+  void readLogs(const std::string& folder);
   void countPlayingTime();  // only for a track without match_time_s
   double playhead();
-  nlohmann::json robotJson(const ReplaySample& s, std::size_t i) const;
+  nlohmann::json robotJson(const ReplaySample& s, std::size_t i);
 
   nlohmann::json info_;
   std::vector<ReplaySample> samples_;
   std::vector<std::pair<bool, int>> robots_;    // red?, player
   std::vector<std::pair<double, bool>> goals_;  // match time, red scored
   bool trackHasClock_ = false;
+  std::vector<std::unique_ptr<RobotLogReplay>> logs_;  // per robot, null: no log in the folder
+  std::unique_ptr<firmware::RobotSnapshot> snapshot_;  // scratch for a robot's logged cycle
+  std::unique_ptr<firmware::CameraShot> shot_;
   ViewControls controls_{1.0};
   std::mutex mutex_;
   double base_ = 0.0;  // s of recording at anchor_
