@@ -5,10 +5,9 @@
 #include "trot/firmware/view_hook.hpp"
 #include "trot/firmware/view_probe.hpp"
 #include "trot/framework/field_model.hpp"
+#include "trot/view/camera_frame.hpp"
 #include "trot/view/live_source.hpp"
 #include "trot/view/server.hpp"
-#include "trot/vision/color_table_file.hpp"
-#include "trot/vision/vision_module.hpp"
 
 namespace {
 using namespace trot;
@@ -37,13 +36,9 @@ class FirmwareView final : public firmware::ViewService {
             {"controls", false}};
   }
   static std::shared_ptr<const vision::ColorTable> colorTable(const Config& config) {
-    auto table = std::make_shared<vision::ColorTable>();
-    try {
-      vision::loadColorTable(vision::visionParametersFrom(config).colorTablePath, *table);
-    } catch (const std::exception&) {
-      return nullptr;  // the camera is shown without classes
-    }
-    return table;
+    std::string error;
+    auto table = view::robotColorTable(config, error);
+    return error.empty() ? table : nullptr;  // the camera is shown without classes
   }
 
   firmware::Runtime& runtime_;
