@@ -22,7 +22,7 @@ if(TROT_HOST_TOOLS)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/view/web/ DESTINATION share/trot/view)
   # trot-firmware --view: an object file (kept by the linker) that registers the view's factory.
   add_library(trot_view_firmware OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/view/registration/firmware_view.cpp)
-  target_link_libraries(trot_view_firmware PUBLIC trot_view)
+  target_link_libraries(trot_view_firmware PUBLIC trot_view trot_sim)
   trot_apply_warnings(trot_view_firmware)
   target_link_libraries(trot-firmware PRIVATE trot_view_firmware)
 endif()

@@ -4,10 +4,13 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "trot/build/version.hpp"
 #include "trot/firmware/config_schema.hpp"
@@ -18,6 +21,22 @@
 namespace {
 std::atomic<bool> gStop{false};
 void onSignal(int /*signal*/) { gStop = true; }
+
+// Lockstep with a live view: one cognition cycle at a time, so that the page can pause, step and
+// pace the run and read the simulator between cycles. A signal handler cannot wake the view, so a
+// watcher does when one arrives.
+void runLockstepWithView(trot::firmware::Runtime& runtime, trot::firmware::ViewService& view, std::uint64_t cycles) {
+  std::atomic<bool> done{false};
+  std::thread watcher([&] {
+    while (!gStop && !done) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    view.release();
+  });
+  while (!gStop && (cycles == 0 || runtime.cognitionCycles() < cycles) &&
+         runtime.runLockstep(runtime.cognitionCycles() + 1))
+    view.cycleDone();
+  done = true;
+  watcher.join();
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,7 +152,7 @@ int main(int argc, char** argv) {
         std::cerr << "trot-firmware: --view: this build has no view\n";
         return 2;
       }
-      view = factory({runtime, config, options.team, options.player, viewAddress}, error);
+      view = factory({runtime, *backend, config, options.team, options.player, viewAddress}, error);
       if (!view) {
         std::cerr << "trot-firmware: " << error << "\n";
         return 2;
@@ -143,7 +162,9 @@ int main(int argc, char** argv) {
     spdlog::info("trot-firmware {} (git {}) backend={} lockstep={} seed={}", trot::build::version(),
                  trot::build::gitCommit(), backend->name(), backend->ownsTime(), options.seed);
     nlohmann::json realtime;
-    if (backend->ownsTime()) {
+    if (backend->ownsTime() && view) {
+      runLockstepWithView(runtime, *view, cycles);
+    } else if (backend->ownsTime()) {
       if (cycles == 0) {
         while (!gStop && runtime.runLockstep(runtime.cognitionCycles() + 25)) {
         }

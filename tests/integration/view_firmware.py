@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """`trot-firmware --backend sim --view`: one robot's view, its snapshot advancing, the camera,
-and a port in use refused with status 2.
+and a port in use refused with status 2; in lockstep the simulator's truth on the page and the
+page's controls (pause holds the firmware, a step runs one cognition cycle, resume), and a
+paused firmware still ends on SIGTERM.
 
 Usage: view_firmware.py TROT_FIRMWARE
 """
@@ -18,20 +20,71 @@ def get(url, path):
         return r.read()
 
 
+def post(url, path):
+    req = urllib.request.Request(url + path, method="POST")
+    with urllib.request.urlopen(req, timeout=5) as r:
+        return json.loads(r.read())
+
+
+def start(firmware, *extra):
+    proc = subprocess.Popen([firmware, "--backend", "sim", "--view", "127.0.0.1:0", "--team", "3", "--player", "2",
+                             *extra], stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True)
+    for _ in range(50):
+        m = re.search(r"view on (http://127\.0\.0\.1:(\d+)/)", proc.stderr.readline())
+        if m:
+            return proc, m.group(1), m.group(2)
+    proc.kill()
+    sys.exit("view_firmware: no view address on stderr")
+
+
+def live_cycle(url):
+    for _ in range(100):
+        state = json.loads(get(url, "api/state"))
+        if state["robots"][0].get("live"):
+            return state, state["robots"][0]["cycle"]
+        time.sleep(0.05)
+    sys.exit("view_firmware: the robot never showed a snapshot")
+
+
+def lockstep(firmware):
+    """Truth and controls when the firmware owns its simulator's time."""
+    proc, url, _ = start(firmware, "--lockstep")
+    try:
+        info = json.loads(get(url, "api/info"))
+        assert info["controls"] is True and info["title"].endswith("(simulator)"), info
+        post(url, "api/control?cmd=pause")
+        state, paused_at = live_cycle(url)
+        time.sleep(0.3)
+        state = json.loads(get(url, "api/state"))
+        assert state["robots"][0]["cycle"] == paused_at, "a paused firmware ran on"
+        assert state["truth"] is True and "x" in state["ball"], state
+        truth = state["robots"][0]["truth"]
+        believed = state["robots"][0]["believed"]["pose"]
+        assert abs(truth["x"]) <= 3000 and abs(truth["y"]) <= 2000 and "x" in believed, state["robots"][0]
+        post(url, "api/control?cmd=step&value=1")
+        for _ in range(50):
+            stepped = json.loads(get(url, "api/state"))["robots"][0]["cycle"]
+            if stepped != paused_at:
+                break
+            time.sleep(0.02)
+        time.sleep(0.2)
+        stepped = json.loads(get(url, "api/state"))["robots"][0]["cycle"]
+        assert stepped == paused_at + 1, (paused_at, stepped)
+        proc.terminate()
+        assert proc.wait(timeout=10) == 0, "a paused firmware did not end on SIGTERM"
+        return paused_at, stepped
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+
+
 def main():
     firmware = sys.argv[1]
-    proc = subprocess.Popen([firmware, "--backend", "sim", "--view", "127.0.0.1:0", "--team", "3", "--player", "2"],
-                            stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True)
+    paused_at, stepped = lockstep(firmware)
+    proc, url, port = start(firmware)
     try:
-        url = None
-        for _ in range(50):
-            m = re.search(r"view on (http://127\.0\.0\.1:(\d+)/)", proc.stderr.readline())
-            if m:
-                url, port = m.group(1), m.group(2)
-                break
-        assert url, "no view address on stderr"
         info = json.loads(get(url, "api/info"))
-        assert info["title"] == "trot-firmware team 3 player 2" and info["controls"] is False, info
+        assert info["title"].startswith("trot-firmware team 3 player 2") and info["controls"] is False, info
         cycles = []
         for _ in range(100):
             robot = json.loads(get(url, "api/state"))["robots"][0]
@@ -55,7 +108,8 @@ def main():
         busy = subprocess.run([firmware, "--backend", "sim", "--view", f"127.0.0.1:{port}", "--cycles", "5"],
                               capture_output=True, text=True, timeout=60)
         assert busy.returncode == 2 and "cannot listen" in busy.stderr, busy
-        print(f"view_firmware: cycles {cycles[0]} -> {cycles[-1]} on the page, camera {w}x{h}; a port in use refused")
+        print(f"view_firmware: cycles {cycles[0]} -> {cycles[-1]} on the page, camera {w}x{h}; a port in use refused; "
+              f"lockstep: truth shown, paused at cycle {paused_at}, one step to {stepped}, SIGTERM while paused")
     finally:
         proc.terminate()
         proc.wait(timeout=10)

@@ -1,10 +1,14 @@
-// The live view of one trot-firmware process: its probe, a live source without truth or
-// controls, and the server. Registered before main() in the executables that link this object.
+// The live view of one trot-firmware process: its probe, a live source and the server.
+// Registered before main() in the executables that link this object. Over the simulator backend
+// in lockstep the page's controls pace the run and the page shows the truth (the ball and the
+// robot as the simulator has them) beside the robot's beliefs.
+#include <algorithm>
 #include <memory>
 
 #include "trot/firmware/view_hook.hpp"
 #include "trot/firmware/view_probe.hpp"
 #include "trot/framework/field_model.hpp"
+#include "trot/sim/sim_backend.hpp"
 #include "trot/view/camera_frame.hpp"
 #include "trot/view/live_source.hpp"
 #include "trot/view/server.hpp"
@@ -16,11 +20,16 @@ class FirmwareView final : public firmware::ViewService {
  public:
   explicit FirmwareView(const firmware::ViewRequest& r)
       : runtime_(r.runtime),
+        sim_(dynamic_cast<sim::SimBackend*>(&r.backend)),
+        controlled_(sim_ != nullptr && r.backend.ownsTime()),
         probe_(static_cast<std::uint16_t>(r.config.getInt("network.team_port_base") + r.team)),
         field_(loadField(defaultFieldPath())),
-        source_(field_, {{true, r.player, &probe_}}, 0.0, info(r), colorTable(r.config)),
+        source_(field_, {{red(), r.player, &probe_}}, 0.0, info(r), colorTable(r.config)),
         server_(source_) {}
-  ~FirmwareView() override { runtime_.attachView(nullptr); }
+  ~FirmwareView() override {
+    source_.controls().release();
+    runtime_.attachView(nullptr);
+  }
   FirmwareView(const FirmwareView&) = delete;
   FirmwareView& operator=(const FirmwareView&) = delete;
 
@@ -30,10 +39,22 @@ class FirmwareView final : public firmware::ViewService {
   }
   std::string url() const override { return server_.url(); }
 
+  void cycleDone() override {
+    if (!controlled_) return;
+    const firmware::RobotSnapshot& robot = probe_.latest();
+    const double time = static_cast<double>(robot.time) * 1e-9;
+    publishTruth(time, static_cast<std::uint8_t>(robot.game.state));
+    source_.controls().frameDone(time);
+  }
+  void release() override { source_.controls().release(); }
+
  private:
-  static nlohmann::json info(const firmware::ViewRequest& r) {
-    return {{"title", "trot-firmware team " + std::to_string(r.team) + " player " + std::to_string(r.player)},
-            {"controls", false}};
+  bool red() const { return sim_ == nullptr || sim_->world().robot(0).team == sim::Uniform::Red; }
+
+  nlohmann::json info(const firmware::ViewRequest& r) const {
+    return {{"title", "trot-firmware team " + std::to_string(r.team) + " player " + std::to_string(r.player) +
+                          (sim_ != nullptr ? " (simulator)" : "")},
+            {"controls", controlled_}};
   }
   static std::shared_ptr<const vision::ColorTable> colorTable(const Config& config) {
     std::string error;
@@ -41,11 +62,42 @@ class FirmwareView final : public firmware::ViewService {
     return error.empty() ? table : nullptr;  // the camera is shown without classes
   }
 
+  // The simulator's ball and robots; the game state is the one the robot obeys (there is no
+  // referee in a single firmware's world).
+  void publishTruth(double time, std::uint8_t state) {
+    const sim::World& world = sim_->world();
+    truth_.valid = true;
+    truth_.time = time;
+    truth_.state = state;
+    truth_.ballX = world.ballX();
+    truth_.ballY = world.ballY();
+    truth_.robotCount = std::min<int>(world.robotCount(), static_cast<int>(view::kMaxViewRobots));
+    for (int i = 0; i < truth_.robotCount; ++i) {
+      const sim::SimRobot& r = world.robot(i);
+      truth_.robots[static_cast<std::size_t>(i)] = {r.team == sim::Uniform::Red,
+                                                    static_cast<std::uint8_t>(r.player),
+                                                    r.x,
+                                                    r.y,
+                                                    r.theta,
+                                                    r.fallen,
+                                                    r.removed,
+                                                    false,
+                                                    0,
+                                                    0};
+    }
+    source_.publishTruth(truth_);
+  }
+
   firmware::Runtime& runtime_;
+  sim::SimBackend* sim_;  // null: the robot's hardware or a bridge, no truth
+  // Only a firmware that owns its simulator's time is paced by its page: over the bridge the
+  // match's page has the controls, and a pause here would stall the match.
+  bool controlled_;
   firmware::ViewProbe probe_;
   FieldModel field_;
   view::LiveSource source_;
   view::ViewServer server_;
+  view::FieldTruth truth_;
 };
 
 std::unique_ptr<firmware::ViewService> makeView(const firmware::ViewRequest& request, std::string& error) {

@@ -14,10 +14,17 @@ class ViewService {
  public:
   virtual ~ViewService() = default;
   virtual std::string url() const = 0;
+  // Lockstep only: the stepping thread, after each cognition cycle while the backend stands
+  // still. The view may read the backend's simulator here, and waits while the page has paused
+  // the run (or paces it to the page's speed).
+  virtual void cycleDone() = 0;
+  // The run is ending: a cycleDone waiting for the page returns, and no later one waits.
+  virtual void release() = 0;
 };
 
 struct ViewRequest {
   Runtime& runtime;
+  hal::Backend& backend;
   const Config& config;
   int team = 1;
   int player = 1;
