@@ -57,13 +57,7 @@ struct RenderedSet {
       renderer.render(scene, trot::sim::cameraLookingAt(x, y, z, yaw, pitch), f.yuyv.data(), f.labels.data(), visible);
       f.camera =
           CameraModel(CameraIntrinsics{}, cameraPoseFromAngles(static_cast<float>(z), static_cast<float>(pitch), 0.0F));
-      std::vector<std::uint8_t> yuv(f.labels.size() * 3);
-      for (std::size_t p = 0; p < f.labels.size(); ++p) {
-        const std::size_t pair = p & ~std::size_t{1};
-        yuv[p * 3] = f.yuyv[p * 2];
-        yuv[p * 3 + 1] = f.yuyv[pair * 2 + 1];
-        yuv[p * 3 + 2] = f.yuyv[pair * 2 + 3];
-      }
+      const std::vector<std::uint8_t> yuv = yuyvToYuv(f.yuyv.data(), f.labels.size());
       samples.addImage(yuv.data(), f.labels.data(), f.labels.size(), true);
     }
     table = learnColorTable(samples, LearningParameters{});

@@ -58,6 +58,8 @@ def lockstep(firmware):
         state = json.loads(get(url, "api/state"))
         assert state["robots"][0]["cycle"] == paused_at, "a paused firmware ran on"
         assert state["truth"] is True and "x" in state["ball"], state
+        # No referee in a single firmware's world: no score or clock, the state the robot obeys.
+        assert "score" not in state and state["state"] == state["robots"][0]["game"]["state"], state
         truth = state["robots"][0]["truth"]
         believed = state["robots"][0]["believed"]["pose"]
         assert abs(truth["x"]) <= 3000 and abs(truth["y"]) <= 2000 and "x" in believed, state["robots"][0]

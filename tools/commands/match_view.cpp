@@ -8,6 +8,7 @@
 
 #include "trot/protocol/gamecontroller.hpp"
 #include "trot/view/camera_frame.hpp"
+#include "trot/view/world_truth.hpp"
 
 namespace trot::tools {
 namespace {
@@ -97,22 +98,10 @@ void MatchView::publishTruth(double simTime) {
   truth_.inPlay = referee.inPlay();
   truth_.redScore = referee.score(sim::Uniform::Red);
   truth_.blueScore = referee.score(sim::Uniform::Blue);
-  truth_.ballX = world.ballX();
-  truth_.ballY = world.ballY();
-  truth_.robotCount = std::min<int>(world.robotCount(), static_cast<int>(view::kMaxViewRobots));
+  view::copyWorldTruth(world, match_.external, truth_);
   for (int i = 0; i < truth_.robotCount; ++i) {
     const sim::SimRobot& r = world.robot(i);
     view::RobotTruth& t = truth_.robots[static_cast<std::size_t>(i)];
-    t = {r.team == sim::Uniform::Red,
-         static_cast<std::uint8_t>(r.player),
-         r.x,
-         r.y,
-         r.theta,
-         r.fallen,
-         r.removed,
-         match_.external[static_cast<std::size_t>(i)],
-         0,
-         0};
     const std::size_t slot = static_cast<std::size_t>(r.player - 1);
     if (decoded && slot < protocol::gc::kMaxPlayers) {
       const auto& info = packet.teams[referee.indexOf(r.team)].players[slot];

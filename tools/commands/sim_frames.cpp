@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "trot/vision/camera_model.hpp"
+#include "trot/vision/color_learning.hpp"
 
 namespace trot::tools {
 namespace {
@@ -86,16 +87,7 @@ void randomFrame(Rng& rng, const FieldModel& field, trot::sim::Renderer& rendere
     }
 }
 
-std::vector<std::uint8_t> toYuv(const SimFrame& f) {
-  std::vector<std::uint8_t> yuv(f.labels.size() * 3);
-  for (std::size_t p = 0; p < f.labels.size(); ++p) {
-    const std::size_t pair = p & ~std::size_t{1};
-    yuv[p * 3] = f.yuyv[p * 2];
-    yuv[p * 3 + 1] = f.yuyv[pair * 2 + 1];
-    yuv[p * 3 + 2] = f.yuyv[pair * 2 + 3];
-  }
-  return yuv;
-}
+std::vector<std::uint8_t> toYuv(const SimFrame& f) { return vision::yuyvToYuv(f.yuyv.data(), f.labels.size()); }
 
 FrameTruth frameTruth(const SimFrame& f, const FieldModel& field) {
   FrameTruth t;

@@ -6,6 +6,17 @@
 
 namespace trot::vision {
 
+std::vector<std::uint8_t> yuyvToYuv(const std::uint8_t* yuyv, std::size_t pixels) {
+  std::vector<std::uint8_t> yuv(pixels * 3);
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const std::size_t pair = p & ~std::size_t{1};
+    yuv[p * 3] = yuyv[p * 2];
+    yuv[p * 3 + 1] = yuyv[pair * 2 + 1];
+    yuv[p * 3 + 2] = yuyv[pair * 2 + 3];
+  }
+  return yuv;
+}
+
 ColorSamples::ColorSamples() {
   for (std::size_t c = 0; c <= kSymbolicColorCount; ++c) counts_[c].assign(ColorTable::kCellCount, 0);
 }

@@ -12,6 +12,7 @@
 #include "trot/view/camera_frame.hpp"
 #include "trot/view/live_source.hpp"
 #include "trot/view/server.hpp"
+#include "trot/view/world_truth.hpp"
 
 namespace {
 using namespace trot;
@@ -39,11 +40,11 @@ class FirmwareView final : public firmware::ViewService {
   }
   std::string url() const override { return server_.url(); }
 
+  // The probe has one reader, the page's server: the time comes from the backend's clock.
   void cycleDone() override {
     if (!controlled_) return;
-    const firmware::RobotSnapshot& robot = probe_.latest();
-    const double time = static_cast<double>(robot.time) * 1e-9;
-    publishTruth(time, static_cast<std::uint8_t>(robot.game.state));
+    const double time = static_cast<double>(sim_->clock().now()) * 1e-9;
+    publishTruth(time);
     source_.controls().frameDone(time);
   }
   void release() override { source_.controls().release(); }
@@ -62,29 +63,13 @@ class FirmwareView final : public firmware::ViewService {
     return error.empty() ? table : nullptr;  // the camera is shown without classes
   }
 
-  // The simulator's ball and robots; the game state is the one the robot obeys (there is no
-  // referee in a single firmware's world).
-  void publishTruth(double time, std::uint8_t state) {
-    const sim::World& world = sim_->world();
+  // The simulator's ball and robots; a single firmware's world has no referee (the page shows
+  // the game state the robot obeys).
+  void publishTruth(double time) {
     truth_.valid = true;
+    truth_.refereed = false;
     truth_.time = time;
-    truth_.state = state;
-    truth_.ballX = world.ballX();
-    truth_.ballY = world.ballY();
-    truth_.robotCount = std::min<int>(world.robotCount(), static_cast<int>(view::kMaxViewRobots));
-    for (int i = 0; i < truth_.robotCount; ++i) {
-      const sim::SimRobot& r = world.robot(i);
-      truth_.robots[static_cast<std::size_t>(i)] = {r.team == sim::Uniform::Red,
-                                                    static_cast<std::uint8_t>(r.player),
-                                                    r.x,
-                                                    r.y,
-                                                    r.theta,
-                                                    r.fallen,
-                                                    r.removed,
-                                                    false,
-                                                    0,
-                                                    0};
-    }
+    view::copyWorldTruth(sim_->world(), {}, truth_);
     source_.publishTruth(truth_);
   }
 

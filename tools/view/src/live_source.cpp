@@ -39,6 +39,13 @@ nlohmann::json LiveSource::state() {
   nlohmann::json robots = nlohmann::json::array();
   for (std::size_t i = 0; i < robots_.size(); ++i) robots.push_back(robotEntry(i, truthRobots));
   j["robots"] = robots;
+  // Without a referee, the state the first robot obeys.
+  if (!j.contains("state"))
+    for (const nlohmann::json& robot : robots)
+      if (robot.contains("game")) {
+        j["state"] = robot["game"]["state"];
+        break;
+      }
   j["controls"] = controls_.json();
   return j;
 }

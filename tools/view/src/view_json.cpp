@@ -139,6 +139,7 @@ json truthJson(const FieldTruth& t) {
                       {"penalty", protocol::gc::penaltyName(r.penalty)},
                       {"penalty_s", r.secsTillUnpenalised}});
   }
+  if (!t.refereed) return {{"time_s", t.time}, {"ball", {{"x", t.ballX}, {"y", t.ballY}}}, {"robots", robots}};
   return {{"time_s", t.time},
           {"match_time_s", t.matchTime},
           {"secs_remaining", t.secsRemaining},

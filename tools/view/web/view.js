@@ -37,11 +37,11 @@ function clockText(s) {
 }
 
 function drawHeader(s) {
-  if (!s.truth) return;
+  if (s.state) document.getElementById("state").textContent = s.state + (s.controls && s.controls.paused ? " (paused)" : "");
+  if (!s.truth || !s.score) return;  // no referee: no score or clock
   document.getElementById("score-red").textContent = s.score.red;
   document.getElementById("score-blue").textContent = s.score.blue;
   document.getElementById("clock").textContent = clockText(s);
-  document.getElementById("state").textContent = s.state + (s.controls && s.controls.paused ? " (paused)" : "");
 }
 
 function drawControls(c) {

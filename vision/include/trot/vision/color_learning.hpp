@@ -17,6 +17,10 @@ namespace trot::vision {
 // always negative samples, whether or not unlabelled pixels are.
 constexpr std::uint8_t kBackgroundLabel = 10;
 
+// A YUYV image as three bytes per pixel (each pixel with its pair's U and V), the layout the
+// samples and the label tool read.
+std::vector<std::uint8_t> yuyvToYuv(const std::uint8_t* yuyv, std::size_t pixels);
+
 class ColorSamples {
  public:
   ColorSamples();

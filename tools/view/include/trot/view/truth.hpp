@@ -22,6 +22,9 @@ struct RobotTruth {
 
 struct FieldTruth {
   bool valid = false;
+  // False in a world without a referee (a single firmware over the simulator): no clock, score
+  // or game state, only the ball and the robots.
+  bool refereed = true;
   double time = 0.0;       // s of simulated time
   double matchTime = 0.0;  // s of play
   double secsRemaining = 0.0;
