@@ -3,6 +3,8 @@
 # libFuzzer binaries, and ctest runs each for TROT_FUZZ_SECONDS from its corpus; otherwise they
 # link a small seeded driver that replays the corpus (corpus/<name>/) and then mutates it, and
 # ctest runs them as regression tests. toolchain/fuzz.sh runs them all for longer.
+# The host-fuzz preset passes -Wno-pass-failed: the sanitizers' instrumentation keeps clang's
+# vectorizer from the loops `#pragma omp simd` marks (worldmodel), which the other builds vectorize.
 set(TROT_FUZZ_SECONDS 10 CACHE STRING "seconds ctest runs each libFuzzer target (host-fuzz)")
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
 add_custom_target(fuzz_targets)
