@@ -39,6 +39,15 @@ std::uint64_t runAndHash(std::uint64_t seed, const std::string& name) {
   std::filesystem::remove(path);
   return crc;
 }
+// The null backend on the monotonic clock, for the real-time runs.
+std::unique_ptr<trot::hal::Backend> realTimeNullBackend() {
+  trot::hal::BackendOptions options;
+  options.kind = "null";
+  options.lockstep = false;
+  std::string error;
+  return trot::hal::makeBackend(options, error);
+}
+
 }  // namespace
 
 TEST(Runtime, LockstepRunsEightMotionCyclesPerCognitionCycle) {
@@ -143,11 +152,7 @@ TEST(Runtime, WatchdogTakesTheSafeStanceWhenCognitionStallsAndRecovers) {
 }
 
 TEST(Runtime, RealTimeModeRunsBothLoopsOnTheMonotonicClock) {
-  trot::hal::BackendOptions options;
-  options.kind = "null";
-  options.lockstep = false;
-  std::string error;
-  auto backend = trot::hal::makeBackend(options, error);
+  auto backend = realTimeNullBackend();
   ASSERT_TRUE(backend);
   const auto schema = trot::firmware::makeConfigSchema();
   trot::Config config(schema);
@@ -166,11 +171,7 @@ TEST(Runtime, RealTimeModeRunsBothLoopsOnTheMonotonicClock) {
 // bounds leave room for a host busy with other tests (preemption slips a cycle too); the fault
 // this guards against slips all 25.
 TEST(Runtime, AnIdleRealTimeRunDoesNotSlip) {
-  trot::hal::BackendOptions options;
-  options.kind = "null";
-  options.lockstep = false;
-  std::string error;
-  auto backend = trot::hal::makeBackend(options, error);
+  auto backend = realTimeNullBackend();
   ASSERT_TRUE(backend);
   const auto schema = trot::firmware::makeConfigSchema();
   trot::Config config(schema);
