@@ -47,6 +47,7 @@ LogChannel cameraChannel() {
             readValue(in, image.timestamp);
             readValue(in, image.sequence);
             image.yuyv = in.take(std::size_t{image.width} * image.height * 2);
+            image.recorded = image.yuyv != nullptr;
           },
           [](ByteReader& in) {
             // The geometry and timing: a JSON line per cycle must stay readable, so no pixels.

@@ -233,6 +233,7 @@ bool Runtime::cognitionCycle() {
   image.height = frame_.height;
   image.timestamp = frame_.timestamp;
   image.sequence = frame_.sequence;
+  image.recorded = recordsImage(info.cycle);
   feedback_.update();
   bb.get<JointAngles>() = feedback_.readSlot().joints;
   bb.get<MotionInfo>() = feedback_.readSlot().info;
@@ -272,10 +273,14 @@ bool Runtime::cognitionCycle() {
 void Runtime::logCognitionCycle() {
   if (!log_.isOpen()) return;
   const std::uint64_t cycle = cognitionCycleCount_.load(std::memory_order_relaxed);
-  const bool withImage = imageEvery_ > 0 && cycle % static_cast<std::uint64_t>(imageEvery_) == 0;
+  const bool withImage = recordsImage(cycle);
   std::uint8_t* payload = log_.begin(FrameKind::Cognition);
   const std::size_t size = cognition_->encodeCycle(cycle, withImage, payload, log_.capacity());
   if (size > 0) log_.finish(size);
+}
+
+bool Runtime::recordsImage(std::uint64_t cycle) const {
+  return log_.isOpen() && imageEvery_ > 0 && cycle % static_cast<std::uint64_t>(imageEvery_) == 0;
 }
 
 template <class Pool>

@@ -1,10 +1,10 @@
 #include "health_monitor.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 #include <cstdlib>
-
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include "trot/representations/frame.hpp"
 #include "trot/representations/game.hpp"
@@ -51,9 +51,18 @@ float wildNeighbourShare(const CameraImage& image) {
   return total > 0 ? static_cast<float>(wild) / static_cast<float>(total) : 0.0F;
 }
 
-enum Fault : std::size_t { CameraDark, CameraFrozen, CameraNoisy, Fallen, JointStuck, GameControllerSilent, TeamSilent, kFaults };
-constexpr std::array<const char*, kFaults> kFaultNames = {"camera_dark", "camera_frozen", "camera_noisy", "fallen",
-                                                          "joint_stuck", "gamecontroller_silent", "team_silent"};
+enum Fault : std::size_t {
+  CameraDark,
+  CameraFrozen,
+  CameraNoisy,
+  Fallen,
+  JointStuck,
+  GameControllerSilent,
+  TeamSilent,
+  kFaults
+};
+constexpr std::array<const char*, kFaults> kFaultNames = {
+    "camera_dark", "camera_frozen", "camera_noisy", "fallen", "joint_stuck", "gamecontroller_silent", "team_silent"};
 
 class HealthMonitor final : public Module {
  public:
@@ -76,9 +85,9 @@ class HealthMonitor final : public Module {
     auto& health = context.write<RobotHealth>();
 
     const bool dark = summary.meanY < params_.darkY;
-    const bool frozen = haveChecksum_ && summary.checksum == lastChecksum_;
-    lastChecksum_ = summary.checksum;
-    haveChecksum_ = true;
+    const bool frozen = haveFingerprint_ && summary.fingerprint == lastFingerprint_;
+    lastFingerprint_ = summary.fingerprint;
+    haveFingerprint_ = true;
     const bool noisy = !dark && wildNeighbourShare(context.read<CameraImage>()) > 0.3F;
     track(CameraDark, dark, params_.cameraFrames, frame.time);
     track(CameraFrozen, frozen && !dark, params_.cameraFrames, frame.time);
@@ -103,8 +112,8 @@ class HealthMonitor final : public Module {
     if (stuck != 0 && stuck != health.stuckJoints) {
       for (std::size_t j = 0; j < hal::kJointCount; ++j)
         if ((stuck & ~health.stuckJoints & (1U << j)) != 0)
-          spdlog::warn("health: joint {} does not follow its target (mean error {:.2f} rad)", hal::jointName(static_cast<hal::Joint>(j)),
-                       meanError_[j]);
+          spdlog::warn("health: joint {} does not follow its target (mean error {:.2f} rad)",
+                       hal::jointName(static_cast<hal::Joint>(j)), meanError_[j]);
     }
     track(JointStuck, stuck != 0, 1, frame.time);
     health.stuckJoints = stuck;
@@ -148,8 +157,8 @@ class HealthMonitor final : public Module {
   std::array<std::uint32_t, kFaults> started_{};
   std::uint32_t totalStarted_ = 0;
   std::array<float, hal::kJointCount> meanError_{};
-  std::uint32_t lastChecksum_ = 0;
-  bool haveChecksum_ = false;
+  std::uint32_t lastFingerprint_ = 0;
+  bool haveFingerprint_ = false;
   bool heardGameController_ = false;
   bool heardTeam_ = false;
 };

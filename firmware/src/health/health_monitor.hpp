@@ -25,7 +25,7 @@ struct HealthParameters {
 };
 
 // HealthMonitor: finds the robot's own faults from its sensors and writes RobotHealth.
-// - camera dark (mean Y under health.camera_dark_y), frozen (the image checksum unchanged) or
+// - camera dark (mean Y under health.camera_dark_y), frozen (the image fingerprint unchanged) or
 //   noisy (most neighbouring pixels differ wildly), each for health.camera_frames frames;
 // - fallen: gravity off the body's up axis for health.fall_frames frames;
 // - a stuck joint: a stiff joint whose error to its target, averaged over about a second, stays

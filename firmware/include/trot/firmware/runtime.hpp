@@ -80,6 +80,8 @@ class Runtime {
   template <class Pool>
   void sendPool(const Pool& pool);
   void logCognitionCycle();
+  // Whether this cognition cycle's log frame carries the camera image (log.image_every).
+  bool recordsImage(std::uint64_t cycle) const;
 
   const Config& config_;
   hal::Backend& backend_;

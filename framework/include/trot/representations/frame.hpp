@@ -11,7 +11,7 @@ namespace trot {
 
 struct FrameInfo {
   TROT_REPRESENTATION(FrameInfo);
-  hal::TimeNs time = 0;          // HAL clock at the start of the cycle
+  hal::TimeNs time = 0;  // HAL clock at the start of the cycle
   hal::TimeNs frameTimestamp = 0;
   std::uint64_t cycle = 0;
   TROT_FIELDS(time, frameTimestamp, cycle)
@@ -26,10 +26,19 @@ struct CameraImage {
   std::uint16_t height = 0;
   hal::TimeNs timestamp = 0;
   std::uint64_t sequence = 0;
+  // The cycle log keeps this image (live: this cycle writes it; replay: it was read from the
+  // log): ImageStatistics then checksums every pixel.
+  bool recorded = false;
   // Y, U, V of pixel (x, y) from the YUYV layout.
-  std::uint8_t y(int x, int row) const { return yuyv[(static_cast<std::size_t>(row) * width + static_cast<std::size_t>(x)) * 2]; }
-  std::uint8_t u(int x, int row) const { return yuyv[(static_cast<std::size_t>(row) * width + static_cast<std::size_t>(x & ~1)) * 2 + 1]; }
-  std::uint8_t v(int x, int row) const { return yuyv[(static_cast<std::size_t>(row) * width + static_cast<std::size_t>(x | 1)) * 2 + 1]; }
+  std::uint8_t y(int x, int row) const {
+    return yuyv[(static_cast<std::size_t>(row) * width + static_cast<std::size_t>(x)) * 2];
+  }
+  std::uint8_t u(int x, int row) const {
+    return yuyv[(static_cast<std::size_t>(row) * width + static_cast<std::size_t>(x & ~1)) * 2 + 1];
+  }
+  std::uint8_t v(int x, int row) const {
+    return yuyv[(static_cast<std::size_t>(row) * width + static_cast<std::size_t>(x | 1)) * 2 + 1];
+  }
 };
 
 // The latest joint sensor frame, as cognition sees it (handed over by motion).
@@ -64,15 +73,18 @@ struct ButtonInput {
   TROT_FIELDS(pressed)
 };
 
-// A cheap summary of the image, written by the foundation's image statistics stage; it makes a
-// log's outputs depend on every pixel, which the replay check relies on.
+// A cheap summary of the image, written by the foundation's image statistics stage. `fingerprint`
+// samples the image every frame (the frozen-camera check); `checksum`, a CRC-32 of every pixel
+// when the cycle log records the image (0 otherwise), makes a logged cycle's outputs depend on
+// every pixel, which the replay check relies on.
 struct ImageSummary {
   TROT_REPRESENTATION(ImageSummary);
   std::uint32_t meanY = 0;
   std::uint32_t meanU = 0;
   std::uint32_t meanV = 0;
+  std::uint32_t fingerprint = 0;
   std::uint32_t checksum = 0;
-  TROT_FIELDS(meanY, meanU, meanV, checksum)
+  TROT_FIELDS(meanY, meanU, meanV, fingerprint, checksum)
 };
 
 }  // namespace trot
