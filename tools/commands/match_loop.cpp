@@ -42,9 +42,8 @@ double maxTimeOf(const MatchOptions& o, const sim::RefereeOptions& r) {
 
 }  // namespace
 
-// The per-robot phase of each step runs on a pool of --threads threads. Parallel only on the
-// steps that render and run cognition (every cognition.period_ms / motion.period_ms-th): the
-// others cost microseconds, less than waking the pool.
+// The per-robot phase of each step runs on a pool of --threads threads; the steps that render
+// and run cognition are every cognition.period_ms / motion.period_ms-th.
 MatchLoop::MatchLoop(Match& match, const Config& config, const std::vector<FailureSpec>& failures,
                      const MatchOptions& o)
     : match_(match),
@@ -122,8 +121,7 @@ void MatchLoop::stepWorld() {
 // The heat map every step of play; the localisation and the track every 100 ms.
 void MatchLoop::record() {
   const sim::World& world = match_.world;
-  if (match_.referee.inPlay())
-    track_.addHeat(match_.field, world.ballX(), world.ballY());
+  if (match_.referee.inPlay()) track_.addHeat(match_.field, world.ballX(), world.ballY());
   if (step_ % 20 == 0) {
     recordLocalization();
     recordTrack();

@@ -1,40 +1,99 @@
 #include "match_stepper.hpp"
 
+#include <time.h>
+
 #include <algorithm>
+#include <numeric>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace trot::tools {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
-std::ptrdiff_t poolSize(int threads, std::size_t robots) {
-  return static_cast<std::ptrdiff_t>(
-      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(robots, 1)));
+
+double threadCpuNow() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
+
+std::size_t poolSize(int threads, std::size_t robots) {
+  return std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(robots, 1));
+}
+
+// Between two steps a worker waits for the caller's serial part (the world, the referee: some
+// ten microseconds) and on a frame step for the other threads' last robot: spinning that long
+// costs less than a sleep and a wake-up, longer waits sleep.
+constexpr auto kSpin = std::chrono::microseconds(60);
+
+void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+// Spins until `done()` or kSpin has passed; true when done.
+template <class Done>
+bool spinUntil(Done done) {
+  const auto until = Clock::now() + kSpin;
+  for (;;) {
+    for (int i = 0; i < 64; ++i) {
+      if (done()) return true;
+      relax();
+    }
+    if (Clock::now() >= until) return done();
+  }
+}
+
 }  // namespace
 
 RobotStepper::RobotStepper(std::vector<Robot> robots, int threads)
-    : robots_(std::move(robots)),
-      times_(robots_.size()),
-      start_(poolSize(threads, robots_.size())),
-      done_(poolSize(threads, robots_.size())) {
-  const std::ptrdiff_t n = poolSize(threads, robots_.size());
-  workers_.reserve(static_cast<std::size_t>(n - 1));
-  for (std::ptrdiff_t i = 1; i < n; ++i)
+    : robots_(std::move(robots)), times_(robots_.size()), order_(robots_.size()) {
+  std::iota(order_.begin(), order_.end(), std::size_t{0});
+  const std::size_t n = poolSize(threads, robots_.size());
+  workers_.reserve(n - 1);
+  for (std::size_t i = 1; i < n; ++i)
     workers_.emplace_back([this] {
-      for (;;) {
-        start_.arrive_and_wait();
-        if (stop_.load(std::memory_order_acquire)) return;
+      std::uint64_t seen = 0;
+      while (waitForStart(seen)) {
         work();
-        done_.arrive_and_wait();
+        if (busy_.fetch_sub(1) == 1 && callerSleeping_.load()) busy_.notify_all();
       }
     });
 }
 
 RobotStepper::~RobotStepper() {
   if (workers_.empty()) return;
-  stop_.store(true, std::memory_order_release);
-  start_.arrive_and_wait();
+  stop_ = true;
+  generation_.fetch_add(1);
+  generation_.notify_all();
   for (auto& t : workers_) t.join();
+}
+
+bool RobotStepper::waitForStart(std::uint64_t& seen) {
+  const auto started = [&] { return generation_.load(std::memory_order_acquire) != seen; };
+  if (!spinUntil(started)) {
+    // Said before looking again, and looked at after saying: either the caller sees a sleeper
+    // and wakes it, or this thread sees the new step (both sequentially consistent).
+    sleeping_.fetch_add(1);
+    while (generation_.load() == seen) generation_.wait(seen);
+    sleeping_.fetch_sub(1);
+  }
+  seen = generation_.load(std::memory_order_acquire);
+  return !stop_;
+}
+
+void RobotStepper::waitForDone() {
+  const auto done = [&] { return busy_.load(std::memory_order_acquire) == 0; };
+  if (spinUntil(done)) return;
+  callerSleeping_.store(true);
+  for (int busy = busy_.load(); busy != 0; busy = busy_.load()) busy_.wait(busy);
+  callerSleeping_.store(false);
 }
 
 void RobotStepper::run(std::size_t i) {
@@ -47,31 +106,78 @@ void RobotStepper::run(std::size_t i) {
   const auto t2 = Clock::now();
   r.runtime->cognitionCycle();
   const auto t3 = Clock::now();
-  t.simS += seconds(t0, t1);
-  t.motionS += seconds(t1, t2);
-  t.cognitionS += seconds(t2, t3);
+  t.wallS[Sim] += seconds(t0, t1);
+  t.wallS[Motion] += seconds(t1, t2);
+  t.wallS[Cognition] += seconds(t2, t3);
+  if (frame_) t.lastFrameS = seconds(t0, t3);
+}
+
+// The same, with the thread's CPU clock read between the parts.
+void RobotStepper::runSampled(std::size_t i) {
+  const Robot& r = robots_[i];
+  Times& t = times_[i];
+  const double c0 = threadCpuNow();
+  const auto t0 = Clock::now();
+  r.backend->advance();
+  const double c1 = threadCpuNow();
+  const auto t1 = Clock::now();
+  r.runtime->motionCycle();
+  const double c2 = threadCpuNow();
+  const auto t2 = Clock::now();
+  r.runtime->cognitionCycle();
+  const double c3 = threadCpuNow();
+  const auto t3 = Clock::now();
+  const std::array<double, kParts> wall{seconds(t0, t1), seconds(t1, t2), seconds(t2, t3)};
+  const std::array<double, kParts> cpu{c1 - c0, c2 - c1, c3 - c2};
+  for (std::size_t p = 0; p < kParts; ++p) {
+    t.wallS[p] += wall[p];
+    t.sampledWallS[p] += wall[p];
+    t.sampledCpuS[p] += cpu[p];
+  }
+  t.lastFrameS = seconds(t0, t3);
 }
 
 void RobotStepper::work() {
   // Robots taken one at a time in turn, so a thread that got cheap robots takes more.
   for (;;) {
-    const std::size_t i = next_.fetch_add(1, std::memory_order_relaxed);
-    if (i >= robots_.size()) return;
-    run(i);
+    const std::size_t k = next_.fetch_add(1, std::memory_order_relaxed);
+    if (k >= order_.size()) return;
+    if (sampled_)
+      runSampled(order_[k]);
+    else
+      run(order_[k]);
   }
 }
 
-void RobotStepper::step(bool parallel) {
+// Dearest first (ties by robot), so that the last robots taken are the cheap ones.
+void RobotStepper::order() {
+  std::sort(order_.begin(), order_.end(), [this](std::size_t a, std::size_t b) {
+    return times_[a].lastFrameS != times_[b].lastFrameS ? times_[a].lastFrameS > times_[b].lastFrameS : a < b;
+  });
+}
+
+void RobotStepper::step(bool frame) {
   const auto begin = Clock::now();
-  if (!parallel || workers_.empty()) {
-    for (std::size_t i = 0; i < robots_.size(); ++i) run(i);
+  frame_ = frame;
+  sampled_ = frame && frameSteps_ % kCpuSample == 0;
+  if (frame) {
+    order();
+    ++frameSteps_;
+  }
+  if (workers_.empty()) {
+    next_.store(0, std::memory_order_relaxed);
+    work();
   } else {
     next_.store(0, std::memory_order_relaxed);
-    start_.arrive_and_wait();  // the barrier orders next_ and everything before it for the workers
+    busy_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+    generation_.fetch_add(1);  // publishes frame_, sampled_, order_, next_ and busy_
+    if (sleeping_.load() > 0) generation_.notify_all();
     work();
-    done_.arrive_and_wait();  // and everything the workers did before the code after it
+    waitForDone();  // and orders everything the workers did before the code after it
   }
-  wallS_ += seconds(begin, Clock::now());
+  const double wall = seconds(begin, Clock::now());
+  wallS_ += wall;
+  if (frame) frameWallS_ += wall;
 }
 
 }  // namespace trot::tools

@@ -7,16 +7,20 @@
 //
 //   RobotStepper stepper(robots, threads);   // threads - 1 workers; the caller is the first
 //   while (...) {
-//     stepper.step(parallel);   // all robots, one motion step each
+//     stepper.step(frame);   // all robots, one motion step each
 //     network.pump(t); world.step(dt); referee.step(dt);
 //   }
 //
-// Which thread runs a robot changes nothing a robot computes, so a match gives the same result
-// with any thread count. Nothing allocates after construction.
+// Every step runs on the pool: the workers spin a little while before they sleep, so that the
+// short steps between frames (a few microseconds per robot) cost no wake-up, and on a frame step
+// the robots go dearest first (by their cost on the last frame), so that no thread is left with
+// a dear robot at the end. Which thread runs a robot changes nothing a robot computes, so a match
+// gives the same result with any thread count. Nothing allocates after construction.
+#include <array>
 #include <atomic>
-#include <barrier>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <thread>
 #include <vector>
 
@@ -31,39 +35,59 @@ class RobotStepper {
     hal::Backend* backend = nullptr;
     firmware::Runtime* runtime = nullptr;
   };
-  // Thread-seconds one robot spent in each part of its steps (sum over robots may exceed wall).
+  // Wall seconds one robot spent in each part of its steps (sums over robots may exceed wall),
+  // and on every kCpuSample-th frame step the wall and the thread CPU time of the same parts:
+  // CPU time is what a part computed, wall minus CPU the time its thread waited for a core.
+  enum Part : std::size_t { Sim, Motion, Cognition, kParts };  // Sim: backend advance and render
   struct alignas(64) Times {
-    double simS = 0.0;        // backend advance: sim step and rendering
-    double motionS = 0.0;     // firmware motion cycle
-    double cognitionS = 0.0;  // firmware cognition cycle
+    std::array<double, kParts> wallS{};
+    std::array<double, kParts> sampledWallS{};
+    std::array<double, kParts> sampledCpuS{};
+    double lastFrameS = 0.0;  // the robot's wall time on the last frame step, to order the next
   };
+  static constexpr std::uint64_t kCpuSample = 8;  // the thread CPU clock is a system call
 
   RobotStepper(std::vector<Robot> robots, int threads);
   ~RobotStepper();
   RobotStepper(const RobotStepper&) = delete;
   RobotStepper& operator=(const RobotStepper&) = delete;
 
-  // One motion step of every robot. On the pool when `parallel` (worth it on the steps that
-  // render and run cognition; the others are a few microseconds per robot), else in robot
-  // order on the calling thread.
-  void step(bool parallel);
+  // One motion step of every robot; `frame`: the step that renders and runs cognition.
+  void step(bool frame);
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
   const std::vector<Times>& times() const { return times_; }
-  double wallS() const { return wallS_; }  // wall-clock seconds inside step()
+  double wallS() const { return wallS_; }            // wall-clock seconds inside step()
+  double frameWallS() const { return frameWallS_; }  // of which on frame steps
+  std::uint64_t frameSteps() const { return frameSteps_; }
+  std::uint64_t sampledSteps() const { return (frameSteps_ + kCpuSample - 1) / kCpuSample; }
 
  private:
   void work();
   void run(std::size_t robot);
+  void runSampled(std::size_t robot);
+  void order();
+  bool waitForStart(std::uint64_t& seen);  // false: stop
+  void waitForDone();
 
   std::vector<Robot> robots_;
   std::vector<Times> times_;
-  std::barrier<> start_;
-  std::barrier<> done_;
-  std::atomic<std::size_t> next_{0};
-  std::atomic<bool> stop_{false};
+  std::vector<std::size_t> order_;  // the robots of the next frame step, dearest first
   std::vector<std::thread> workers_;
+  // A step: the caller sets frame_, sampled_ and next_, then bumps generation_ (which publishes
+  // them); each worker takes robots, then counts busy_ down. Who waits spins for up to kSpin,
+  // then sleeps on the atomic; the other side wakes it only when it says it sleeps.
+  bool frame_ = false;
+  bool sampled_ = false;
+  bool stop_ = false;
+  alignas(64) std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> sleeping_{0};  // workers asleep on generation_
+  alignas(64) std::atomic<std::size_t> next_{0};
+  alignas(64) std::atomic<int> busy_{0};  // workers still in the current step
+  std::atomic<bool> callerSleeping_{false};
   double wallS_ = 0.0;
+  double frameWallS_ = 0.0;
+  std::uint64_t frameSteps_ = 0;
 };
 
 }  // namespace trot::tools

@@ -1,5 +1,6 @@
 #include "match_summary.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -137,15 +138,30 @@ nlohmann::json summaryJson(const Match& match, const MatchLoop& loop, const Matc
 // Robot stages in thread-seconds summed over the robots (with --threads > 1 their sum exceeds
 // robots_wall, the wall-clock time of the per-robot phase); cognition and motion per module
 // from the firmware's own stage timers.
+namespace {
+// Wall time of the robots' parts over all steps, and on the frame steps sampled with the
+// thread CPU clock their wall and CPU time: where the two differ, a thread waited for a core.
+nlohmann::json robotPartsJson(const RobotStepper& stepper) {
+  using P = RobotStepper::Part;
+  std::array<double, P::kParts> wall{}, sampledWall{}, sampledCpu{};
+  for (const auto& t : stepper.times())
+    for (std::size_t p = 0; p < P::kParts; ++p) {
+      wall[p] += t.wallS[p];
+      sampledWall[p] += t.sampledWallS[p];
+      sampledCpu[p] += t.sampledCpuS[p];
+    }
+  const std::array<const char*, P::kParts> names{"sim_step_and_render", "firmware_motion", "firmware_cognition"};
+  nlohmann::json sampled = {{"frame_steps", stepper.sampledSteps()}, {"of_frame_steps", stepper.frameSteps()}};
+  for (std::size_t p = 0; p < P::kParts; ++p)
+    sampled[names[p]] = {{"wall_s", sampledWall[p]}, {"thread_cpu_s", sampledCpu[p]}};
+  return {{"wall", {{names[0], wall[0]}, {names[1], wall[1]}, {names[2], wall[2]}}}, {"cpu_sampled", sampled}};
+}
+}  // namespace
+
 nlohmann::json timingJson(const Match& match, const MatchLoop& loop) {
   double renderS = 0.0;
   for (const auto& p : match.players) renderS += static_cast<double>(p.backend->renderCostNs()) * 1e-9;
-  RobotStepper::Times robots;
-  for (const auto& t : loop.stepper().times()) {
-    robots.simS += t.simS;
-    robots.motionS += t.motionS;
-    robots.cognitionS += t.cognitionS;
-  }
+  const nlohmann::json parts = robotPartsJson(loop.stepper());
   const StageClock& stages = loop.stages();
   const double wall = loop.wallS();
   const double simTime = loop.simTime();
@@ -154,12 +170,14 @@ nlohmann::json timingJson(const Match& match, const MatchLoop& loop) {
           {"realtime_factor", simTime / wall},
           {"threads", loop.stepper().threads()},
           {"robots_wall_s", loop.stepper().wallS()},
+          {"robots_frame_steps_wall_s", loop.stepper().frameWallS()},
           {"module_stages_s", moduleStagesJson(match.players)},
+          {"robot_parts_sampled_s", parts["cpu_sampled"]},
           {"stages_s",
-           {{"sim_step_and_render", robots.simS},
+           {{"sim_step_and_render", parts["wall"]["sim_step_and_render"]},
             {"of_which_render", renderS},
-            {"firmware_motion", robots.motionS},
-            {"firmware_cognition", robots.cognitionS},
+            {"firmware_motion", parts["wall"]["firmware_motion"]},
+            {"firmware_cognition", parts["wall"]["firmware_cognition"]},
             {"physics", stages.physicsS},
             {"bridge_wait", stages.bridgeS},
             {"referee", stages.refereeS}}}};
