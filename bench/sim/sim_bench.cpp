@@ -31,15 +31,19 @@ void fillTeams(World& world) {
 }
 
 // A camera at a forward's kick-off place looking over the opponents' half: goal, beacons, robots.
-void BM_RenderFrame(benchmark::State& state) {
+// A match view (goal, beacons, 7 robots, ball) from a camera that moves between frames (the
+// still camera's reuse off); pitch 0.2 down, or level (range(0) = 1: the upper half is the hall).
+void renderFrames(benchmark::State& state, bool still) {
   const FieldModel field = loadField(defaultFieldPath());
   World world(field, WorldOptions{}, 1);
   fillTeams(world);
   world.placeBall(600.0, 100.0);
-  Renderer renderer(field, RenderOptions{}, 1);
+  RenderOptions options;
+  options.reuseStillGround = still;
+  Renderer renderer(field, options, 1);
   std::vector<std::uint8_t> yuyv(208 * 160 * 2), labels(208 * 160);
   VisibleObjects visible;
-  const CameraView camera = cameraLookingAt(-300.0, 0.0, 250.0, 0.0, 0.2);
+  const CameraView camera = cameraLookingAt(-300.0, 0.0, 250.0, 0.0, state.range(0) == 1 ? 0.0 : 0.2);
   const Scene& scene = world.scene(3);
   for (auto _ : state) {
     renderer.render(scene, camera, yuyv.data(), labels.data(), visible);
@@ -47,7 +51,11 @@ void BM_RenderFrame(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMicrosecond);
+void BM_RenderFrame(benchmark::State& state) { renderFrames(state, false); }
+BENCHMARK(BM_RenderFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+// The same views from a camera that stands still: the ground comes from the store.
+void BM_RenderFrameStill(benchmark::State& state) { renderFrames(state, true); }
+BENCHMARK(BM_RenderFrameStill)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // Looking down at the ball before the centre circle: nothing else in view.
 const CameraView kCarpetView = cameraLookingAt(-300.0, 100.0, 250.0, 0.3, 0.6);

@@ -31,6 +31,8 @@ Byte blendByte(bool take, Byte value, Byte old) {
 }
 
 constexpr double kNearMm = 1.0;  // the near plane, in front of the camera
+// At or above the horizon a ray is taken to meet the ground 1 / kHorizon ray lengths away.
+constexpr float kHorizon = 1e-20F;
 
 }  // namespace
 
@@ -202,6 +204,13 @@ Renderer::Renderer(const FieldModel& field, RenderOptions options, std::uint64_t
     noiseU_[i] = uniform(r >> 32, options_.noiseUV);
     noiseV_[i] = uniform(r >> 48, options_.noiseUV);
   }
+  if (options_.reuseStillGround) {
+    const std::size_t pixels = hal::kMaxCameraWidth * hal::kMaxCameraHeight;
+    stillT_.resize(pixels);
+    stillColour_.resize(pixels);
+    stillLight_.resize(pixels);
+    stillSky_.resize(hal::kMaxCameraHeight);
+  }
 }
 
 float Renderer::lightAt(double x, double y) const {
@@ -212,14 +221,11 @@ float Renderer::lightAt(double x, double y) const {
   return g.lightBase + g.lightX[gi] * g.lightY[gj];
 }
 
-// One row of YUYV from the row's colour codes and quantised light: Y = Y(colour) * light + noise,
-// U and V averaged over the pixel pair with the light capped at 1, then (optionally) the 3-tap
-// horizontal blur [1 2 1] / 4 on Y. `noise` holds (Y0, Y1, U, V) per pixel pair.
-void Renderer::shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w) {
+// The shade of every pixel of the row: two table lookups per pixel pair (gathers, scalar).
+void Renderer::shadeLookups(int w) {
   const std::uint8_t* colour = rowColour_.data();
   const std::uint8_t* light = rowLight_.data();
   const int pairs = w / 2;
-  // The table lookups (gathers, scalar), then the noise and the clamping (vectorised).
   std::int16_t* __restrict shadeY = rowShadeY_.data();
   std::int16_t* __restrict shadeU = rowShadeU_.data();
   std::int16_t* __restrict shadeV = rowShadeV_.data();
@@ -231,6 +237,26 @@ void Renderer::shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w) {
     shadeY[k + 1] = s1.y;
     shadeU[p] = static_cast<std::int16_t>(s0.u + s1.u);
     shadeV[p] = static_cast<std::int16_t>(s0.v + s1.v);
+  }
+}
+
+// One row of YUYV from the row's colour codes and quantised light: Y = Y(colour) * light + noise,
+// U and V averaged over the pixel pair with the light capped at 1, then (optionally) the 3-tap
+// horizontal blur [1 2 1] / 4 on Y. `noise` holds (Y0, Y1, U, V) per pixel pair.
+void Renderer::shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w) {
+  const int pairs = w / 2;
+  // The table lookups, then the noise and the clamping (vectorised).
+  std::int16_t* __restrict shadeY = rowShadeY_.data();
+  std::int16_t* __restrict shadeU = rowShadeU_.data();
+  std::int16_t* __restrict shadeV = rowShadeV_.data();
+  if (rowSky_ && rowObjectsFrom_ >= rowObjectsTo_) {
+    // Only the hall wall: one colour under one light, so one lookup.
+    const Shade& s = shade_[rowColour_[0]][rowLight_[0]];
+    std::fill_n(shadeY, w, s.y);
+    std::fill_n(shadeU, pairs, static_cast<std::int16_t>(2 * s.u));
+    std::fill_n(shadeV, pairs, static_cast<std::int16_t>(2 * s.v));
+  } else {
+    shadeLookups(w);
   }
   auto level = [](int value) { return static_cast<std::uint8_t>(std::min(std::max(value, 0), 255)); };
   const std::int16_t* __restrict noiseY = noiseY_.data() + 2 * noiseOffset;
@@ -425,8 +451,7 @@ void Renderer::addRobots(const Scene& scene, const CameraView& camera, VisibleOb
 }
 
 void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int w) {
-  groundCells(o, base, step, w);
-  colourGround(base, step, w);
+  groundRow(o, base, step, v, w);
   rowObjectsFrom_ = w;
   rowObjectsTo_ = 0;
   // The solids over this row, in order; a hit replaces what is there only when strictly nearer.
@@ -452,6 +477,70 @@ void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int 
   }
 }
 
+// The ground under the row: from the still camera's store when the camera has not moved, else
+// traced (and kept when the camera stood still since the last frame).
+void Renderer::groundRow(const V3& o, const V3& base, const V3& step, int v, int w) {
+  const auto n = static_cast<std::size_t>(w);
+  const std::size_t at = static_cast<std::size_t>(v) * n;
+  if (still_ == Still::Reuse) {
+    std::memcpy(rowT_.data(), stillT_.data() + at, n * sizeof(float));
+    std::memcpy(rowColour_.data(), stillColour_.data() + at, n);
+    std::memcpy(rowLight_.data(), stillLight_.data() + at, n);
+    rowSky_ = stillSky_[static_cast<std::size_t>(v)] != 0;
+    return;
+  }
+  rowSky_ = skyRow(o, base, step, w);
+  if (!rowSky_) {
+    groundCells(o, base, step, w);
+    colourGround(base, step, w);
+  }
+  if (still_ != Still::Keep) return;
+  std::memcpy(stillT_.data() + at, rowT_.data(), n * sizeof(float));
+  std::memcpy(stillColour_.data() + at, rowColour_.data(), n);
+  std::memcpy(stillLight_.data() + at, rowLight_.data(), n);
+  stillSky_[static_cast<std::size_t>(v)] = rowSky_ ? 1 : 0;
+}
+
+// A camera pose seen on two frames in a row is kept, and a third frame from it reuses the ground.
+void Renderer::planGround(const CameraView& camera) {
+  const auto same = [](const CameraView& a, const CameraView& b) {
+    return a.position == b.position && a.rotation == b.rotation && a.width == b.width && a.height == b.height &&
+           a.fovX == b.fovX && a.fovY == b.fovY;
+  };
+  if (!options_.reuseStillGround) {
+    still_ = Still::Trace;
+  } else if (stillValid_ && same(camera, stillCamera_)) {
+    still_ = Still::Reuse;
+    ++groundReuses_;
+  } else if (haveLast_ && same(camera, lastCamera_)) {
+    still_ = Still::Keep;
+    stillCamera_ = camera;
+    stillValid_ = true;
+  } else {
+    still_ = Still::Trace;
+    stillValid_ = false;
+  }
+  lastCamera_ = camera;
+  haveLast_ = true;
+}
+
+// A row whose every ray points at or above the horizon sees only the hall wall: its ground pass
+// gives every pixel the same colour, light and ray length, set here without the pass. The ray's
+// height bz + a * sz is monotonic in the column's slope a (so is its float rounding), so the
+// row's two ends decide; a margin keeps a row that grazes the horizon on the full pass, whichever
+// way the compiler rounds (or fuses) the sum there.
+inline bool Renderer::skyRow(const V3& o, const V3& base, const V3& step, int w) {
+  constexpr float kMargin = 1e-6F;
+  const auto bz = static_cast<float>(base[2]), sz = static_cast<float>(step[2]);
+  if (!(bz + columnF_[0] * sz > kMargin && bz + columnF_[static_cast<std::size_t>(w - 1)] * sz > kMargin)) return false;
+  const float rayLength = -static_cast<float>(o[2]) * (1.0F / -kHorizon);  // as groundCells has it
+  const auto n = static_cast<std::size_t>(w);
+  std::fill_n(rowT_.begin(), n, rayLength);
+  std::fill_n(rowColour_.begin(), n, static_cast<std::uint8_t>(SymbolicColor::None));
+  std::fill_n(rowLight_.begin(), n, quantiseLight(1.0F));
+  return true;
+}
+
 inline void Renderer::groundCells(const V3& o, const V3& base, const V3& step, int w) {
   // A pixel's ray is base + column_[u] * step; it meets the carpet plane at t = -o.z / d.z when
   // it points down. Cell coordinates are affine in d / d.z, so one division per pixel; this pass
@@ -464,7 +553,6 @@ inline void Renderer::groundCells(const V3& o, const V3& base, const V3& step, i
   const float gz = static_cast<float>(-o[2]) * invCell, oz = static_cast<float>(o[2]);
   const auto bx = static_cast<float>(base[0]), by = static_cast<float>(base[1]), bz = static_cast<float>(base[2]);
   const auto sx = static_cast<float>(step[0]), sy = static_cast<float>(step[1]), sz = static_cast<float>(step[2]);
-  constexpr float kHorizon = 1e-20F;
   const auto maxI = static_cast<float>(g.cellsX), maxJ = static_cast<float>(g.cellsY);
   const auto bitsPerRow = static_cast<float>(64 * g.wordsPerRow);
   const auto lightCellsX = static_cast<float>(g.lightCellsX);
@@ -629,6 +717,7 @@ void Renderer::render(const Scene& scene, const CameraView& camera, std::uint8_t
   const auto& R = camera.rotation;
   placeCamera(camera.position);
   setColumns(camera, w);
+  planGround(camera);
   // Camera ray of pixel (u, v): R * (1, column_[u], row) with row = -(v + 0.5 - cy) / fy, so
   // along a row it is base + column_[u] * step.
   const V3 step{R[1], R[4], R[7]};

@@ -153,3 +153,38 @@ TEST(Renderer, LightingNoiseBlurAndBallShading) {
   ASSERT_GT(nb, 10);
   EXPECT_GT(top / nt, bottom / nb + 10.0);
 }
+
+// A camera that stands still reuses the ground it traced: the frames are the same pixels, labels
+// and objects as a renderer that traces every frame (same seed), while the ball, a robot and then
+// the camera itself move; and the reuse does happen. A sky-sideways view covers the rows above
+// the horizon, traced in one go.
+TEST(Renderer, StillCameraReusesItsGroundExactly) {
+  const FieldModel field = loadField(defaultFieldPath());
+  RenderOptions traceAll;
+  traceAll.reuseStillGround = false;
+  Renderer reusing(field, RenderOptions{}, 9), tracing(field, traceAll, 9);
+  const CameraView still = cameraLookingAt(-300.0, -250.0, 250.0, 0.0, 0.2);
+  const CameraView sky = cameraLookingAt(0.0, 0.0, 250.0, 1.57, -0.2);
+  const CameraView views[] = {still, still, still, still, sky, sky, sky, still, still, still, still};
+  Scene scene;
+  scene.robots[0] = SceneRobot{700.0, -100.0, 0.3, Uniform::Red, true};
+  int frame = 0;
+  for (const CameraView& camera : views) {
+    scene.ballX = 300.0 + 40.0 * frame;
+    scene.ballY = -150.0 + 25.0 * frame;
+    scene.robots[0].x = 700.0 - 30.0 * frame;
+    Image a(camera), b(camera);
+    reference::render(reusing, scene, camera, a);
+    reference::render(tracing, scene, camera, b);
+    EXPECT_EQ(a.yuyv, b.yuyv) << "frame " << frame;
+    EXPECT_EQ(a.labels, b.labels) << "frame " << frame;
+    ASSERT_EQ(a.visible.count, b.visible.count) << "frame " << frame;
+    for (int i = 0; i < a.visible.count; ++i)
+      EXPECT_EQ(a.visible.objects[static_cast<std::size_t>(i)].pixels,
+                b.visible.objects[static_cast<std::size_t>(i)].pixels);
+    ++frame;
+  }
+  // The third and later frames of each still run reuse: frames 2, 3, 6, 9 and 10.
+  EXPECT_EQ(reusing.groundReuses(), 5U);
+  EXPECT_EQ(tracing.groundReuses(), 0U);
+}

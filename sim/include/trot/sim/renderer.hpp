@@ -100,6 +100,9 @@ struct RenderOptions {
   // What the robots' bodies (below the uniform, and the head) are made of: white plastic, or
   // kRobotBodyMaterial for bodies of no colour class.
   std::uint8_t robotBody = static_cast<std::uint8_t>(SymbolicColor::White);
+  // A camera that stands still (the same pose on consecutive frames) sees the same ground: keep
+  // it and reuse it, the same pixels for less work (and up to 6 bytes a pixel of store).
+  bool reuseStillGround = true;
 };
 
 class Renderer {
@@ -108,6 +111,8 @@ class Renderer {
   // Fills width*height*2 bytes of YUYV and width*height labels (labels may be null).
   void render(const Scene& scene, const CameraView& camera, std::uint8_t* yuyv, std::uint8_t* labels,
               VisibleObjects& visible);
+  // Frames whose ground came from the still camera's store.
+  std::uint64_t groundReuses() const { return groundReuses_; }
 
  private:
   // One solid in the frame's scene: a box turned about z, a vertical cylinder or a sphere.
@@ -149,6 +154,10 @@ class Renderer {
   // The row's ground cells (rowCell_, rowLightCell_) and ray lengths to the ground (rowT_), then
   // their colours and light.
   void groundCells(const V3& origin, const V3& base, const V3& step, int w);
+  void groundRow(const V3& origin, const V3& base, const V3& step, int v, int w);
+  void planGround(const CameraView& camera);
+  // The row's ground pass when every ray of it points above the horizon; false otherwise.
+  bool skyRow(const V3& origin, const V3& base, const V3& step, int w);
   void colourGround(const V3& base, const V3& step, int w);
   // One solid's hits on the row, columns solid.u0 to u1.
   void traceSphere(const Solid& solid, const V3& base, const V3& step, int u1);
@@ -185,6 +194,7 @@ class Renderer {
   };
   std::array<std::array<Shade, 256>, 16> shade_{};  // by colour code and quantised light
   void shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w);
+  void shadeLookups(int w);
   void writeLabels(std::uint8_t* labels, int w) const;
 
   FieldModel field_;
@@ -207,6 +217,19 @@ class Renderer {
   std::array<std::uint8_t, hal::kMaxCameraWidth> rowY_{};
   std::array<std::uint8_t, hal::kMaxCameraWidth / 2> rowU_{};
   std::array<std::uint8_t, hal::kMaxCameraWidth / 2> rowV_{};
+  bool rowSky_ = false;  // the row's ground pass saw only the hall wall
+  // The ground of a still camera (rowT_, rowColour_, rowLight_, rowSky_ of every row), allocated
+  // at construction: Keep writes it while tracing, Reuse reads it instead of tracing.
+  enum class Still : std::uint8_t { Trace, Keep, Reuse } still_ = Still::Trace;
+  CameraView lastCamera_;
+  CameraView stillCamera_;
+  bool haveLast_ = false;
+  bool stillValid_ = false;
+  std::uint64_t groundReuses_ = 0;
+  std::vector<float> stillT_;
+  std::vector<std::uint8_t> stillColour_;
+  std::vector<std::uint8_t> stillLight_;
+  std::vector<std::uint8_t> stillSky_;
   int rowObjectsFrom_ = 0;  // the columns [from, to) of this row that solids covered
   int rowObjectsTo_ = 0;
 };
