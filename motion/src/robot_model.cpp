@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "trot/hal/types.hpp"
 #include "trot/util/read_file.hpp"
 
 #ifndef TROT_DEFAULT_DATA_DIR
@@ -241,8 +242,14 @@ RobotModel parseRobotModel(const std::string& text, const std::string& sourceNam
   model.head.camera = reader.vector(head, "camera", "head", 500.0);
 
   const YAML::Node camera = reader.child(root, "camera", "");
-  model.camera.width = static_cast<int>(reader.number(camera, "width", "camera", 8, 4096));
-  model.camera.height = static_cast<int>(reader.number(camera, "height", "camera", 8, 4096));
+  // The HAL's frame buffers hold up to kMaxCameraWidth x kMaxCameraHeight; YUYV pairs pixels.
+  const double width = reader.number(camera, "width", "camera", 8, static_cast<double>(hal::kMaxCameraWidth));
+  const double height = reader.number(camera, "height", "camera", 8, static_cast<double>(hal::kMaxCameraHeight));
+  if (width != std::floor(width) || std::fmod(width, 2.0) != 0.0)
+    reader.fail(camera["width"], "camera.width", "must be an even whole number of pixels (YUYV holds pixel pairs)");
+  if (height != std::floor(height)) reader.fail(camera["height"], "camera.height", "must be a whole number of pixels");
+  model.camera.width = static_cast<int>(width);
+  model.camera.height = static_cast<int>(height);
   constexpr double kDeg = std::numbers::pi / 180.0;
   model.camera.fovX = reader.number(camera, "fov_x_deg", "camera", 1, 179) * kDeg;
   model.camera.fovY = reader.number(camera, "fov_y_deg", "camera", 1, 179) * kDeg;

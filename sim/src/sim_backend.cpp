@@ -110,11 +110,14 @@ void SimBackend::hear(hal::TimeNs now) {
   }
 }
 
+// The image size is the robot model's camera (data/robots/*.yaml), which its loader keeps
+// within the HAL's frame buffers.
 void SimBackend::renderFrame(hal::TimeNs /*now*/, std::uint8_t* yuyv, std::uint16_t& width, std::uint16_t& height) {
-  width = 208;
-  height = 160;
-  const std::size_t bytes = std::size_t{width} * height * 2;
   const hal::TimeNs start = costNow();
+  const CameraView camera = world_->camera(robot_);
+  width = static_cast<std::uint16_t>(camera.width);
+  height = static_cast<std::uint16_t>(camera.height);
+  const std::size_t bytes = std::size_t{width} * height * 2;
   switch (failures_.camera) {
     case Failures::Camera::Off:
       std::fill(yuyv, yuyv + bytes, std::uint8_t{0});
@@ -125,7 +128,7 @@ void SimBackend::renderFrame(hal::TimeNs /*now*/, std::uint8_t* yuyv, std::uint1
       break;
     case Failures::Camera::Ok:
     case Failures::Camera::Noisy:
-      renderer_.render(sceneFor(*world_, robot_), world_->camera(robot_), yuyv, labels_.data(), visible_);
+      renderer_.render(sceneFor(*world_, robot_), camera, yuyv, labels_.data(), visible_);
       if (failures_.camera == Failures::Camera::Noisy)
         for (std::size_t i = 0; i < bytes; ++i) yuyv[i] = static_cast<std::uint8_t>(rng_.next() & 0xFF);
       std::copy(yuyv, yuyv + bytes, lastImage_.begin());

@@ -19,8 +19,18 @@ MatchNetworkOptions networkOptionsFor(const MatchOptions& o) {
   return n;
 }
 
-hal::bridge::ServerOptions bridgeOptionsFor(const Config& config, const MatchOptions& o) {
+// The world's robots are the firmware's robot model (motion.robot_file): its camera's image size
+// is the size the simulator renders.
+sim::WorldOptions worldOptionsFor(const Config& config) {
+  sim::WorldOptions w;
+  w.robotFile = config.getString("motion.robot_file");
+  return w;
+}
+
+hal::bridge::ServerOptions bridgeOptionsFor(const Config& config, const MatchOptions& o, const sim::World& world) {
   hal::bridge::ServerOptions b;
+  b.cameraWidth = static_cast<std::uint16_t>(world.robotModel().camera.width);
+  b.cameraHeight = static_cast<std::uint16_t>(world.robotModel().camera.height);
   b.replyTimeoutMs = o.bridgeTimeoutMs;
   b.admitTimeoutMs = static_cast<int>(o.waitSeconds * 1000.0);
   b.motionPeriod = config.getInt("motion.period_ms") * hal::kNsPerMs;
@@ -105,11 +115,11 @@ std::vector<FailureSpec> matchFailures(const MatchOptions& o) {
 
 Match::Match(const FieldModel& f, const Config& config, const MatchOptions& o)
     : field(f),
-      world(f, sim::WorldOptions{}, o.seed),
+      world(f, worldOptionsFor(config), o.seed),
       refereeOptions(refereeOptionsFor(o)),
       referee(world, refereeOptions),
       network(referee, networkOptionsFor(o), o.seed),
-      bridge(bridgeOptionsFor(config, o)),
+      bridge(bridgeOptionsFor(config, o, world)),
       external(static_cast<std::size_t>(2 * o.players), false) {}
 
 void addPlayers(Match& match, const MatchConfigs& configs, const MatchOptions& o) {
