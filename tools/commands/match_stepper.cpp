@@ -156,6 +156,35 @@ void RobotStepper::order() {
   });
 }
 
+void BetweenFrames::frameStep(Clock::time_point now) {
+  if (frames_ >= 0 && frames_ < kEpochFrames) {
+    ++frames_;
+    return;
+  }
+  const double elapsed = std::chrono::duration<double>(now - epochStart_).count();
+  switch (phase_) {
+    case Phase::Warmup:  // the first epoch (loading, the first frames) is no measure
+      if (frames_ >= 0) phase_ = Phase::ProbeShared;
+      break;
+    case Phase::ProbeShared:
+      sharedS_ = elapsed;
+      phase_ = Phase::ProbeSerial;
+      break;
+    case Phase::ProbeSerial:
+      holdShared_ = sharedS_ <= elapsed;
+      ++probes_;
+      sharedWins_ += holdShared_ ? 1 : 0;
+      phase_ = Phase::Hold;
+      held_ = 0;
+      break;
+    case Phase::Hold:
+      if (++held_ == kHoldEpochs) phase_ = Phase::ProbeShared;
+      break;
+  }
+  epochStart_ = now;
+  frames_ = 1;
+}
+
 void RobotStepper::step(bool frame) {
   const auto begin = Clock::now();
   frame_ = frame;
@@ -163,8 +192,13 @@ void RobotStepper::step(bool frame) {
   if (frame) {
     order();
     ++frameSteps_;
+    betweenFrames_.frameStep(begin);
+  } else {
+    ++between_;
   }
-  if (workers_.empty()) {
+  const bool alone = workers_.empty() || (!frame && !betweenFrames_.shared());
+  if (!frame && !alone) ++sharedBetween_;
+  if (alone) {
     next_.store(0, std::memory_order_relaxed);
     work();
   } else {

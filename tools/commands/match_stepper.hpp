@@ -11,11 +11,13 @@
 //     network.pump(t); world.step(dt); referee.step(dt);
 //   }
 //
-// Every step runs on the pool: the workers spin a little while before they sleep, so that the
-// short steps between frames (a few microseconds per robot) cost no wake-up, and on a frame step
-// the robots go dearest first (by their cost on the last frame), so that no thread is left with
-// a dear robot at the end. Which thread runs a robot changes nothing a robot computes, so a match
-// gives the same result with any thread count. Nothing allocates after construction.
+// Frame steps run on the pool, the robots dearest first (by their cost on the last frame), so
+// that no thread is left with a dear robot at the end. The short steps between frames (a few
+// microseconds per robot) run on the pool too when that is faster: on an idle machine the
+// workers, spinning a little while before they sleep, take them at no wake-up cost; on a busy
+// one a step would wait for whichever thread lost its core, and the caller alone is faster. The
+// stepper times both ways now and then (BetweenFrames) and keeps the faster. Which thread runs a robot changes nothing
+// a robot computes, so a match gives the same result with any thread count. Nothing allocates after construction.
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -28,6 +30,32 @@
 #include "trot/hal/hal.hpp"
 
 namespace trot::tools {
+
+// Whether the steps between frames are shared by the pool: an epoch of kEpochFrames frames
+// shared, one on the caller alone, then the faster for kHoldEpochs epochs, and again.
+class BetweenFrames {
+ public:
+  using Clock = std::chrono::steady_clock;
+  static constexpr int kEpochFrames = 32;
+  static constexpr int kHoldEpochs = 12;
+  // At the start of every frame step.
+  void frameStep(Clock::time_point now);
+  bool shared() const {
+    return phase_ == Phase::Warmup || phase_ == Phase::ProbeShared || (phase_ == Phase::Hold && holdShared_);
+  }
+  int probes() const { return probes_; }
+  int sharedWins() const { return sharedWins_; }
+
+ private:
+  enum class Phase : std::uint8_t { Warmup, ProbeShared, ProbeSerial, Hold } phase_ = Phase::Warmup;
+  Clock::time_point epochStart_{};
+  int frames_ = -1;
+  int held_ = 0;
+  double sharedS_ = 0.0;
+  bool holdShared_ = true;
+  int probes_ = 0;
+  int sharedWins_ = 0;
+};
 
 class RobotStepper {
  public:
@@ -60,6 +88,9 @@ class RobotStepper {
   double wallS() const { return wallS_; }            // wall-clock seconds inside step()
   double frameWallS() const { return frameWallS_; }  // of which on frame steps
   std::uint64_t frameSteps() const { return frameSteps_; }
+  std::uint64_t sharedBetweenSteps() const { return sharedBetween_; }  // steps between frames on the pool
+  std::uint64_t betweenSteps() const { return between_; }
+  const BetweenFrames& betweenFrames() const { return betweenFrames_; }
   std::uint64_t sampledSteps() const { return (frameSteps_ + kCpuSample - 1) / kCpuSample; }
 
  private:
@@ -88,6 +119,9 @@ class RobotStepper {
   double wallS_ = 0.0;
   double frameWallS_ = 0.0;
   std::uint64_t frameSteps_ = 0;
+  std::uint64_t between_ = 0;
+  std::uint64_t sharedBetween_ = 0;
+  BetweenFrames betweenFrames_;
 };
 
 }  // namespace trot::tools
