@@ -160,7 +160,12 @@ nlohmann::json robotPartsJson(const RobotStepper& stepper) {
 
 nlohmann::json timingJson(const Match& match, const MatchLoop& loop) {
   double renderS = 0.0;
-  for (const auto& p : match.players) renderS += static_cast<double>(p.backend->renderCostNs()) * 1e-9;
+  std::uint64_t frames = 0, reuses = 0;
+  for (const auto& p : match.players) {
+    renderS += static_cast<double>(p.backend->renderCostNs()) * 1e-9;
+    frames += p.backend->framesRendered();
+    reuses += p.backend->groundReuses();
+  }
   const nlohmann::json parts = robotPartsJson(loop.stepper());
   const StageClock& stages = loop.stages();
   const double wall = loop.wallS();
@@ -176,6 +181,8 @@ nlohmann::json timingJson(const Match& match, const MatchLoop& loop) {
             {"on_the_pool", loop.stepper().sharedBetweenSteps()},
             {"probes", loop.stepper().betweenFrames().probes()},
             {"pool_faster", loop.stepper().betweenFrames().sharedWins()}}},
+          {"frames_rendered", frames},
+          {"frames_reusing_still_ground", reuses},
           {"module_stages_s", moduleStagesJson(match.players)},
           {"robot_parts_sampled_s", parts["cpu_sampled"]},
           {"stages_s",

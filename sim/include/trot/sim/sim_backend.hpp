@@ -48,6 +48,8 @@ class SimBackend final : public hal::PacedBackend {
   const std::vector<std::uint8_t>& lastLabels() const { return labels_; }
   std::uint64_t framesRendered() const { return frames_; }
   hal::TimeNs renderCostNs() const { return renderCost_; }
+  // Frames whose ground came from the still camera's store (Renderer::groundReuses).
+  std::uint64_t groundReuses() const { return renderer_.groundReuses(); }
 
  private:
   void simulateStep(hal::TimeNs now, const hal::JointTargets& targets, hal::JointSensorFrame& sensors) override;
