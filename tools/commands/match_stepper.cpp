@@ -192,7 +192,7 @@ void RobotStepper::step(bool frame) {
   if (frame) {
     order();
     ++frameSteps_;
-    betweenFrames_.frameStep(begin);
+    if (!workers_.empty()) betweenFrames_.frameStep(begin);
   } else {
     ++between_;
   }
