@@ -16,8 +16,9 @@
 // microseconds per robot) run on the pool too when that is faster: on an idle machine the
 // workers, spinning a little while before they sleep, take them at no wake-up cost; on a busy
 // one a step would wait for whichever thread lost its core, and the caller alone is faster. The
-// stepper times both ways now and then (BetweenFrames) and keeps the faster. Which thread runs a robot changes nothing
-// a robot computes, so a match gives the same result with any thread count. Nothing allocates after construction.
+// stepper times both ways now and then (BetweenFrames) and keeps the faster. Which thread runs a
+// robot changes nothing a robot computes, so a match gives the same result with any thread count.
+// Nothing allocates after construction.
 #include <array>
 #include <atomic>
 #include <chrono>
