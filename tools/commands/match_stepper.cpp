@@ -58,10 +58,10 @@ RobotStepper::RobotStepper(std::vector<Robot> robots, int threads)
   const std::size_t n = poolSize(threads, robots_.size());
   workers_.reserve(n - 1);
   for (std::size_t i = 1; i < n; ++i)
-    workers_.emplace_back([this] {
+    workers_.emplace_back([this, i] {
       std::uint64_t seen = 0;
       while (waitForStart(seen)) {
-        work();
+        work(i);
         if (busy_.fetch_sub(1) == 1 && callerSleeping_.load()) busy_.notify_all();
       }
     });
@@ -137,7 +137,14 @@ void RobotStepper::runSampled(std::size_t i) {
   t.lastFrameS = seconds(t0, t3);
 }
 
-void RobotStepper::work() {
+void RobotStepper::work(std::size_t thread) {
+  if (!frame_ && thread != kAlone) {
+    // Between frames each thread keeps the same share of the robots, so that a robot's state
+    // stays in one core's cache over the seven short steps.
+    const std::size_t threads = workers_.size() + 1, n = robots_.size();
+    for (std::size_t r = thread * n / threads; r < (thread + 1) * n / threads; ++r) run(r);
+    return;
+  }
   // Robots taken one at a time in turn, so a thread that got cheap robots takes more.
   for (;;) {
     const std::size_t k = next_.fetch_add(1, std::memory_order_relaxed);
@@ -200,13 +207,13 @@ void RobotStepper::step(bool frame) {
   if (!frame && !alone) ++sharedBetween_;
   if (alone) {
     next_.store(0, std::memory_order_relaxed);
-    work();
+    work(kAlone);
   } else {
     next_.store(0, std::memory_order_relaxed);
     busy_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
     generation_.fetch_add(1);  // publishes frame_, sampled_, order_, next_ and busy_
     if (sleeping_.load() > 0) generation_.notify_all();
-    work();
+    work(0);
     waitForDone();  // and orders everything the workers did before the code after it
   }
   const double wall = seconds(begin, Clock::now());

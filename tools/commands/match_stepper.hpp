@@ -95,7 +95,9 @@ class RobotStepper {
   std::uint64_t sampledSteps() const { return (frameSteps_ + kCpuSample - 1) / kCpuSample; }
 
  private:
-  void work();
+  // The robots `thread` runs in this step (kAlone: the caller runs them all).
+  void work(std::size_t thread);
+  static constexpr std::size_t kAlone = ~std::size_t{0};
   void run(std::size_t robot);
   void runSampled(std::size_t robot);
   void order();
