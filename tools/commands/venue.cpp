@@ -4,6 +4,9 @@
 //   DIR/train/frameNNNN.png + .labels.png   training images (YUV PNG) and their label masks
 //   DIR/test/frameNNNN.png + .labels.png    test images, from another seed stream
 //   DIR/test/truth.json                     per test image: camera, light, ball, beacons, goals
+// `--light MIN,MAX` replaces the venue's match range (a table for a deep cloud is learnt on
+// images under it); `--test-phases F,F,...` renders the test images as a sequence in equal
+// consecutive parts, each under one light factor (the light dropping mid-way and coming back).
 #include "trot/sim/venue.hpp"
 
 #include <filesystem>
@@ -12,6 +15,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 #include "command_registry.hpp"
 #include "sim_frames.hpp"
@@ -26,6 +30,8 @@ struct RenderVenueOptions {
   std::uint64_t seed = 1;
   int trainFrames = 24;
   int testFrames = 200;
+  std::vector<double> light;       // empty: the venue's match range
+  std::vector<double> testPhases;  // empty: test lights drawn from the range
 };
 
 void writeImage(const std::filesystem::path& base, const trot::tools::SimFrame& f) {
@@ -74,23 +80,35 @@ nlohmann::json truthJson(const std::string& image, const trot::tools::SimFrame& 
 // `count` frames of one seed stream into DIR/name; the truth of each when `truth` is given.
 void renderSet(const RenderVenueOptions& o, const trot::sim::Venue& venue, const trot::FieldModel& field,
                const std::string& name, int count, std::uint64_t stream, nlohmann::json* truth) {
+  const double lightMin = o.light.empty() ? venue.matchLightMin : o.light[0];
+  const double lightMax = o.light.empty() ? venue.matchLightMax : o.light[1];
+  const auto phases = truth != nullptr ? o.testPhases : std::vector<double>{};
   const auto dir = std::filesystem::path(o.out) / name;
   std::filesystem::create_directories(dir);
   trot::Rng rng = trot::Rng::stream(o.seed, stream);
   trot::sim::Renderer renderer(field, venue.render, o.seed ^ stream);
   trot::tools::SimFrame f;
   for (int i = 0; i < count; ++i) {
-    const double light = rng.uniform(venue.matchLightMin, venue.matchLightMax);
+    // The draw happens with phases too, so that a sequence shows the same scenes as without.
+    double light = rng.uniform(lightMin, lightMax);
+    const std::size_t phase = phases.empty() ? 0 : static_cast<std::size_t>(i) * phases.size() / count;
+    if (!phases.empty()) light = phases[phase];
     trot::tools::randomFrame(rng, field, renderer, light, f);
     char file[32];
     std::snprintf(file, sizeof file, "frame%04d", i);
     writeImage(dir / file, f);
-    if (truth != nullptr) truth->push_back(truthJson(std::string(file) + ".png", f, field));
+    if (truth != nullptr) {
+      truth->push_back(truthJson(std::string(file) + ".png", f, field));
+      truth->back()["phase"] = phase;
+    }
   }
 }
 
 int renderVenue(const RenderVenueOptions& o) {
   const trot::sim::Venue venue = trot::sim::loadVenue(o.venue);
+  if (!o.light.empty() && o.light[0] > o.light[1])
+    throw std::runtime_error("--light: MIN (" + std::to_string(o.light[0]) + ") is above MAX (" +
+                             std::to_string(o.light[1]) + ")");
   const trot::FieldModel field = trot::loadField(o.field.empty() ? trot::defaultFieldPath() : o.field);
   renderSet(o, venue, field, "train", o.trainFrames, 11, nullptr);
   nlohmann::json frames = nlohmann::json::array();
@@ -109,7 +127,9 @@ int renderVenue(const RenderVenueOptions& o) {
                               {"test_images", o.testFrames},
                               {"test_ball_eligible", eligible},
                               {"test_ball_free", ballFree},
-                              {"light", {venue.matchLightMin, venue.matchLightMax}}}
+                              {"light", o.light.empty() ? std::vector<double>{venue.matchLightMin, venue.matchLightMax}
+                                                        : o.light},
+                              {"test_phases", o.testPhases}}
                    .dump()
             << std::endl;
   return 0;
@@ -125,6 +145,14 @@ void setupRender(CLI::App& root) {
   cmd->add_option("--seed", o->seed, "seed (training and test images come from different streams)");
   cmd->add_option("--train", o->trainFrames, "training images")->check(CLI::Range(1, 10000));
   cmd->add_option("--test", o->testFrames, "test images")->check(CLI::Range(1, 100000));
+  cmd->add_option("--light", o->light, "MIN,MAX: light factors drawn per frame instead of the venue's match range")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(CLI::Range(0.05, 2.0));
+  cmd->add_option("--test-phases", o->testPhases,
+                  "F,F,...: test images as a sequence in equal parts, each under one light factor")
+      ->delimiter(',')
+      ->check(CLI::Range(0.05, 2.0));
   cmd->callback([o] {
     try {
       trot::tools::exitCode() = renderVenue(*o);

@@ -1,7 +1,9 @@
 // trot venue score: a colour table and the whole vision on a venue's held-out test images (from
 // `trot venue render`), against their ground truth: ball recall, false balls in ball-free frames,
 // ball diameter and distance errors, beacon and goal recall, the per-colour confusion table; a
-// gallery of the detections drawn on the images.
+// gallery of the detections drawn on the images. With a dim table the vision switches tables per
+// image by its mean luma (ImageStatistics, LightTableSwitch), in the images' order; test images
+// rendered in light phases (`venue render --test-phases`) get their figures per phase.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -11,14 +13,19 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "colortable_confusion.hpp"
 #include "colortable_images.hpp"
 #include "command_registry.hpp"
 #include "trot/framework/field_model.hpp"
+#include "trot/framework/module.hpp"
+#include "trot/representations/frame.hpp"
 #include "trot/vision/camera_model.hpp"
 #include "trot/vision/color_table_file.hpp"
+#include "trot/vision/image_statistics.hpp"
 #include "trot/vision/recognition.hpp"
+#include "trot/vision/table_switch.hpp"
 
 namespace {
 using nlohmann::json;
@@ -30,6 +37,32 @@ struct ScoreVenueOptions {
   std::string gallery;
   std::string confusionPng;
   int galleryTiles = 24;
+  std::string dimTable;
+  float dimLumaBelow = 0.0F;
+  float normalLumaAbove = 0.0F;
+  int switchFrames = 3;
+};
+
+// The firmware's ImageStatistics module on one image: its mean luma, as the Vision module reads it.
+class MeanLuma {
+ public:
+  MeanLuma() : module_(trot::vision::makeImageStatistics()) {
+    module_->declare(declarations_);
+    declarations_.createAll(blackboard_);
+  }
+  float operator()(const std::vector<std::uint8_t>& yuyv, int w, int h) {
+    auto& image = blackboard_.get<trot::CameraImage>();
+    image.yuyv = yuyv.data();
+    image.width = w;
+    image.height = h;
+    module_->run(trot::ModuleContext(blackboard_, declarations_, module_->name()));
+    return static_cast<float>(blackboard_.get<trot::ImageSummary>().meanY);
+  }
+
+ private:
+  trot::Blackboard blackboard_;
+  trot::Declarations declarations_;
+  std::unique_ptr<trot::Module> module_;
 };
 
 double median(std::vector<double> v) {
@@ -57,6 +90,8 @@ struct Tally {
   int beaconEligible = 0, beaconFound = 0, falseBeacons = 0, goalEligible = 0, goalFound = 0, falseGoals = 0;
   std::vector<double> diameterErrors, diameterBias, distanceErrors, farDiameterErrors;
   trot::vision::ColorConfusion confusion;
+  std::vector<double> meanLuma, light;
+  int dimFrames = 0;
 };
 
 // A picture of the image at 2x with what the vision found: the true ball (green circle), the ball
@@ -161,9 +196,44 @@ void writeGallery(const std::string& path, std::vector<std::pair<bool, cv::Mat>>
   if (!cv::imwrite(path, grid)) throw std::runtime_error(path + ": cannot write the gallery");
 }
 
+json figuresJson(const Tally& tally) {
+  const auto ratio = [](int a, int b) { return b == 0 ? std::nan("") : static_cast<double>(a) / b; };
+  const auto range = [](const std::vector<double>& v) {
+    return v.empty() ? json::array()
+                     : json{*std::min_element(v.begin(), v.end()), median(v), *std::max_element(v.begin(), v.end())};
+  };
+  return {{"frames", tally.frames},
+          {"ball_eligible", tally.ballEligible},
+          {"ball_recall", ratio(tally.ballFound, tally.ballEligible)},
+          {"ball_free_frames", tally.ballFree},
+          {"false_balls_in_ball_free_frames", tally.falseInBallFree},
+          {"false_ball_rate_ball_free", ratio(tally.falseInBallFree, tally.ballFree)},
+          {"frames_with_a_false_ball", tally.falseBalls},
+          {"diameter_error_median", median(tally.diameterErrors)},
+          {"diameter_error_median_beyond_1500mm", median(tally.farDiameterErrors)},
+          {"diameter_bias_median", median(tally.diameterBias)},
+          {"distance_error_median", median(tally.distanceErrors)},
+          {"beacon_eligible", tally.beaconEligible},
+          {"beacon_recall", ratio(tally.beaconFound, tally.beaconEligible)},
+          {"false_beacons", tally.falseBeacons},
+          {"goal_eligible", tally.goalEligible},
+          {"goal_recall", ratio(tally.goalFound, tally.goalEligible)},
+          {"false_goals", tally.falseGoals},
+          {"light_min_median_max", range(tally.light)},
+          {"mean_luma_min_median_max", range(tally.meanLuma)},
+          {"dim_table_frames", tally.dimFrames}};
+}
+
 int scoreVenue(const ScoreVenueOptions& o) {
   trot::vision::ColorTable table;
   trot::vision::loadColorTable(o.table, table);
+  trot::vision::ColorTable dimTable;
+  std::optional<trot::vision::LightTableSwitch> lightSwitch;
+  if (!o.dimTable.empty()) {
+    trot::vision::loadColorTable(o.dimTable, dimTable);
+    lightSwitch.emplace(trot::vision::LightSwitchSettings{o.dimLumaBelow, o.normalLumaAbove, o.switchFrames});
+  }
+  MeanLuma meanLuma;
   const trot::FieldModel field = trot::loadField(o.field.empty() ? trot::defaultFieldPath() : o.field);
   const auto truthPath = std::filesystem::path(o.images) / "truth.json";
   std::ifstream in(truthPath);
@@ -180,6 +250,7 @@ int scoreVenue(const ScoreVenueOptions& o) {
   trot::vision::Recognizer recognizer(parameters);
   trot::vision::VisionResult result;
   Tally tally;
+  std::vector<Tally> phases;
   std::vector<std::pair<bool, cv::Mat>> tiles;
   for (const auto& t : truth.at("frames")) {
     const std::string name = t.at("image").get<std::string>();
@@ -191,8 +262,19 @@ int scoreVenue(const ScoreVenueOptions& o) {
         trot::vision::CameraIntrinsics{w, h},
         trot::vision::cameraPoseFromAngles(t.at("camera").at("height_mm").get<float>(),
                                            t.at("camera").at("pitch_rad").get<float>(), 0.0F));
-    segmenter.segment(yuyv.data(), w, h, table, trot::vision::skyLineRow(camera, parameters));
-    recognizer.recognize(segmenter, yuyv.data(), table, camera, result);
+    const float luma = meanLuma(yuyv, w, h);
+    const bool dim = lightSwitch && lightSwitch->update(luma);
+    const trot::vision::ColorTable& frameTable = dim ? dimTable : table;
+    segmenter.segment(yuyv.data(), w, h, frameTable, trot::vision::skyLineRow(camera, parameters));
+    recognizer.recognize(segmenter, yuyv.data(), frameTable, camera, result);
+    const auto phase = t.value("phase", std::size_t{0});
+    if (phases.size() <= phase) phases.resize(phase + 1);
+    for (Tally* each : {&tally, &phases[phase]}) {
+      each->meanLuma.push_back(luma);
+      each->light.push_back(t.at("light").get<double>());
+      each->dimFrames += dim ? 1 : 0;
+    }
+    scoreFrame(result, t, phases[phase]);
     const Outcome outcome = scoreFrame(result, t, tally);
     const bool mistake = (outcome.ballEligible && !outcome.ballFound) || outcome.falseBall ||
                          outcome.beaconsMissed > 0 || outcome.goalsMissed > 0;
@@ -202,29 +284,19 @@ int scoreVenue(const ScoreVenueOptions& o) {
   if (!o.gallery.empty()) writeGallery(o.gallery, tiles, o.galleryTiles);
   if (!o.confusionPng.empty()) trot::tools::writeConfusionPng(tally.confusion, o.confusionPng);
   std::cerr << trot::tools::confusionText(tally.confusion);
-  const auto ratio = [](int a, int b) { return b == 0 ? std::nan("") : static_cast<double>(a) / b; };
-  std::cout << json{{"table", o.table},
-                    {"images", o.images},
-                    {"frames", tally.frames},
-                    {"ball_eligible", tally.ballEligible},
-                    {"ball_recall", ratio(tally.ballFound, tally.ballEligible)},
-                    {"ball_free_frames", tally.ballFree},
-                    {"false_balls_in_ball_free_frames", tally.falseInBallFree},
-                    {"false_ball_rate_ball_free", ratio(tally.falseInBallFree, tally.ballFree)},
-                    {"frames_with_a_false_ball", tally.falseBalls},
-                    {"diameter_error_median", median(tally.diameterErrors)},
-                    {"diameter_error_median_beyond_1500mm", median(tally.farDiameterErrors)},
-                    {"diameter_bias_median", median(tally.diameterBias)},
-                    {"distance_error_median", median(tally.distanceErrors)},
-                    {"beacon_eligible", tally.beaconEligible},
-                    {"beacon_recall", ratio(tally.beaconFound, tally.beaconEligible)},
-                    {"false_beacons", tally.falseBeacons},
-                    {"goal_eligible", tally.goalEligible},
-                    {"goal_recall", ratio(tally.goalFound, tally.goalEligible)},
-                    {"false_goals", tally.falseGoals},
-                    {"confusion", trot::tools::confusionJson(tally.confusion)}}
-                   .dump()
-            << std::endl;
+  json report = figuresJson(tally);
+  report["table"] = o.table;
+  report["images"] = o.images;
+  if (!o.dimTable.empty()) {
+    report["dim_table"] = o.dimTable;
+    report["table_switches"] = lightSwitch->switches();
+  }
+  report["confusion"] = trot::tools::confusionJson(tally.confusion);
+  if (phases.size() > 1) {
+    report["phases"] = json::array();
+    for (const auto& p : phases) report["phases"].push_back(figuresJson(p));
+  }
+  std::cout << report.dump() << std::endl;
   return 0;
 }
 
@@ -238,6 +310,13 @@ void setupScore(CLI::App& root) {
   cmd->add_option("--gallery", o->gallery, "write a PNG of detections drawn on the images, mistakes first");
   cmd->add_option("--gallery-tiles", o->galleryTiles, "images in the gallery")->check(CLI::Range(1, 600));
   cmd->add_option("--confusion", o->confusionPng, "write the confusion table on the test images as a PNG");
+  cmd->add_option("--dim-table", o->dimTable, "a second colour table for dim light, chosen per image by its mean luma");
+  cmd->add_option("--dim-luma-below", o->dimLumaBelow, "mean luma under which images count towards the dim table")
+      ->check(CLI::Range(0.0, 255.0));
+  cmd->add_option("--normal-luma-above", o->normalLumaAbove, "mean luma over which images count back to --table")
+      ->check(CLI::Range(0.0, 255.0));
+  cmd->add_option("--switch-frames", o->switchFrames, "consecutive images beyond a threshold before a change")
+      ->check(CLI::Range(1, 1000));
   cmd->callback([o] {
     try {
       trot::tools::exitCode() = scoreVenue(*o);

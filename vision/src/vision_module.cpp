@@ -3,6 +3,8 @@
 #include <spdlog/spdlog.h>
 
 #include <numbers>
+#include <optional>
+#include <stdexcept>
 
 #include "trot/representations/frame.hpp"
 #include "trot/representations/motion.hpp"
@@ -10,6 +12,7 @@
 #include "trot/vision/camera_model.hpp"
 #include "trot/vision/color_table_file.hpp"
 #include "trot/vision/segmentation.hpp"
+#include "trot/vision/table_switch.hpp"
 
 namespace trot::vision {
 namespace {
@@ -30,6 +33,7 @@ class Vision final : public Module {
         .writes<PlayerPercepts>()
         .writes<LinePointPercepts>();
     if (parameters_.useCameraPose) d.reads<CameraPose>();
+    if (!parameters_.dimColorTablePath.empty()) d.reads<ImageSummary>();
   }
   void start(Blackboard& /*blackboard*/) override {
     try {
@@ -45,6 +49,7 @@ class Vision final : public Module {
                               "starts without percepts)");
       spdlog::warn("vision: degraded, no colour table, no percepts until one is given: {}", e.what());
     }
+    if (!parameters_.dimColorTablePath.empty()) startDimTable();
   }
   void run(const ModuleContext& context) override {
     const auto& image = context.read<CameraImage>();
@@ -67,10 +72,10 @@ class Vision final : public Module {
     }
     camera_.setImageSize(image.width, image.height);
     camera_.setPose(*pose);
-    if (!segmenter_.segment(image.yuyv, image.width, image.height, table_,
-                            skyLineRow(camera_, parameters_.recognition)))
+    const ColorTable& table = tableFor(context);
+    if (!segmenter_.segment(image.yuyv, image.width, image.height, table, skyLineRow(camera_, parameters_.recognition)))
       ++refusedFrames_;
-    recognizer_.recognize(segmenter_, image.yuyv, table_, camera_, result_);
+    recognizer_.recognize(segmenter_, image.yuyv, table, camera_, result_);
     ball = result_.ball;
     landmarks = result_.landmarks;
     players = result_.players;
@@ -82,13 +87,52 @@ class Vision final : public Module {
     return "{\"table_loaded\": " + std::string(tableLoaded_ ? "true" : "false") +
            ", \"frames\": " + std::to_string(frames_) + ", \"frames_with_ball\": " + std::to_string(balls_) +
            ", \"refused_frames\": " + std::to_string(refusedFrames_) +
-           ", \"segment_overflows\": " + std::to_string(segmenter_.overflows()) + "}";
+           ", \"segment_overflows\": " + std::to_string(segmenter_.overflows()) +
+           ", \"dim_table_loaded\": " + std::string(dimLoaded_ ? "true" : "false") +
+           ", \"dim_frames\": " + std::to_string(dimFrames_) +
+           ", \"table_switches\": " + std::to_string(switch_ ? switch_->switches() : 0) + "}";
   }
 
  private:
+  // Both tables are checked by the loader at start-up; a broken dim table stops the start as a
+  // broken main table does (or, when degraded starts are allowed, leaves one table).
+  void startDimTable() {
+    try {
+      switch_.emplace(
+          LightSwitchSettings{parameters_.dimLumaBelow, parameters_.normalLumaAbove, parameters_.lightSwitchFrames});
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(std::string("vision.dim_luma_below / vision.normal_luma_above / vision.light_switch_frames: ") +
+                        e.what());
+    }
+    try {
+      dimTable_ = std::make_unique<ColorTable>();
+      loadColorTable(parameters_.dimColorTablePath, *dimTable_);
+      dimLoaded_ = true;
+      spdlog::info("vision: dim colour table {} ({} cells labelled), taken under mean luma {} until over {}",
+                   parameters_.dimColorTablePath, dimTable_->labelledCells(), parameters_.dimLumaBelow,
+                   parameters_.normalLumaAbove);
+    } catch (const ColorTableError& e) {
+      if (!parameters_.allowNoColorTable)
+        throw ColorTableError(std::string("vision.dim_color_table: ") + e.what() +
+                              " (vision.allow_no_color_table=true starts with vision.color_table alone)");
+      spdlog::warn("vision: no dim colour table, vision.color_table under every light: {}", e.what());
+    }
+  }
+  const ColorTable& tableFor(const ModuleContext& context) {
+    if (!switch_) return table_;
+    const bool dim = switch_->update(static_cast<float>(context.read<ImageSummary>().meanY));
+    if (!dim || !dimLoaded_) return table_;
+    ++dimFrames_;
+    return *dimTable_;
+  }
+
   VisionParameters parameters_;
   ColorTable table_;
   bool tableLoaded_ = false;
+  std::unique_ptr<ColorTable> dimTable_;  // only with vision.dim_color_table: a table is 512 KB
+  bool dimLoaded_ = false;
+  std::optional<LightTableSwitch> switch_;
+  std::uint64_t dimFrames_ = 0;
   CameraPose fixedPose_;
   CameraModel camera_;
   Segmenter segmenter_;

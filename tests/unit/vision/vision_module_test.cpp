@@ -30,10 +30,14 @@ struct Harness {
   std::unique_ptr<Module> module;
   testing::TestImage image{208, 160, SymbolicColor::None};
 
-  explicit Harness(const std::string& tablePath, bool degraded = false) {
+  explicit Harness(const std::string& tablePath, bool degraded = false, const std::string& dimTablePath = "") {
     VisionParameters p;
     p.colorTablePath = tablePath;
     p.allowNoColorTable = degraded;
+    p.dimColorTablePath = dimTablePath;
+    p.dimLumaBelow = 60.0F;
+    p.normalLumaAbove = 80.0F;
+    p.lightSwitchFrames = 2;
     module = makeVision(p);
     module->declare(declarations);
     declarations.createAll(blackboard);
@@ -102,6 +106,64 @@ TEST(VisionModule, NoAllocationPerFrame) {
   }
   EXPECT_EQ(allocations, 0U);
   EXPECT_TRUE(h.blackboard.get<BallPercept>().seen);
+}
+
+// The dim table here knows no colour, so the ball vanishes exactly while it is in use.
+TEST(VisionModule, SwitchesToTheDimTableByMeanLumaWithHysteresis) {
+  const auto dim =
+      (std::filesystem::temp_directory_path() / ("trot_vision_dim_" + std::to_string(getpid()) + ".ctab")).string();
+  saveColorTable(dim, ColorTable{});
+  Harness h(writeTable(), false, dim);
+  auto& summary = h.blackboard.get<ImageSummary>();
+  const auto ballWith = [&](std::uint32_t meanY) {
+    summary.meanY = meanY;
+    h.run();
+    return h.blackboard.get<BallPercept>().seen;
+  };
+  EXPECT_TRUE(ballWith(100));
+  EXPECT_TRUE(ballWith(50));  // one dark frame: not yet
+  EXPECT_TRUE(ballWith(100));
+  EXPECT_TRUE(ballWith(50));
+  EXPECT_FALSE(ballWith(50));  // the second in a row: the dim table
+  EXPECT_FALSE(ballWith(70));  // between the thresholds: stays dim
+  EXPECT_FALSE(ballWith(90));
+  EXPECT_TRUE(ballWith(90));  // back on the normal table
+  const std::string stats = h.module->statsJson();
+  EXPECT_NE(stats.find("\"dim_frames\": 3"), std::string::npos) << stats;
+  EXPECT_NE(stats.find("\"table_switches\": 2"), std::string::npos) << stats;
+  std::uint64_t allocations = 0;
+  {
+    const trot::testing::AllocationCounter counter;
+    for (int i = 0; i < 50; ++i) ballWith(i % 10 < 5 ? 40 : 120);
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0U);
+  std::filesystem::remove(dim);
+}
+
+TEST(VisionModule, ABrokenDimTableOrThresholdsWithoutAGapStopTheStart) {
+  const auto broken =
+      (std::filesystem::temp_directory_path() / ("trot_broken_dim_" + std::to_string(getpid()) + ".ctab")).string();
+  std::ofstream(broken) << "not a colour table";
+  try {
+    Harness h(writeTable(), false, broken);
+    ADD_FAILURE() << "a broken dim table started";
+  } catch (const ColorTableError& e) {
+    EXPECT_NE(std::string(e.what()).find("vision.dim_color_table"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(broken), std::string::npos) << e.what();
+  }
+  Harness degraded(writeTable(), true, broken);  // degraded: one table, still a ball
+  degraded.run();
+  EXPECT_TRUE(degraded.blackboard.get<BallPercept>().seen);
+  std::filesystem::remove(broken);
+  VisionParameters p;
+  p.colorTablePath = writeTable();
+  p.dimColorTablePath = p.colorTablePath;
+  p.dimLumaBelow = 80.0F;
+  p.normalLumaAbove = 80.0F;
+  auto module = makeVision(p);
+  Blackboard blackboard;
+  EXPECT_THROW(module->start(blackboard), ConfigError);
 }
 
 TEST(VisionModule, ConfigKeysAreDeclared) {
