@@ -68,20 +68,8 @@ void dumpFrame(const std::string& dir, const std::string& name, const Frame& f, 
                const trot::vision::Segmenter& segmenter, const trot::vision::VisionResult& result,
                const trot::sim::VisibleObject* ball, double radiusPx, const std::string& note) {
   const int w = f.view.width, h = f.view.height;
-  cv::Mat camera = trot::tools::yuyvToBgr(f.yuyv.data(), w, h);
-  cv::Mat classified(h, w, CV_8UC3), labels(h, w, CV_8UC3);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const std::size_t p = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
-      const std::size_t pair = p & ~std::size_t{1};
-      classified.at<cv::Vec3b>(y, x) =
-          displayMask(table.lookup(f.yuyv[p * 2], f.yuyv[pair * 2 + 1], f.yuyv[pair * 2 + 3]));
-      labels.at<cv::Vec3b>(y, x) = displayColor(static_cast<trot::SymbolicColor>(f.labels[p]));
-    }
   constexpr int kScale = 3;
-  cv::Mat row;
-  cv::hconcat(std::vector<cv::Mat>{camera, classified, labels}, row);
-  cv::resize(row, row, {}, kScale, kScale, cv::INTER_NEAREST);
+  cv::Mat row = trot::tools::classificationStrip(f.yuyv.data(), f.labels.data(), w, h, table, kScale);
   for (int panel = 0; panel < 3; ++panel) {
     const int ox = panel * w * kScale;
     for (std::size_t r = 0; r < segmenter.colorBlobCount(trot::SymbolicColor::Orange) && r < 6; ++r) {

@@ -135,4 +135,20 @@ cv::Vec3b displayMask(vision::ColorMask m) {
   return {90, 90, 90};
 }
 
+cv::Mat classificationStrip(const std::uint8_t* yuyv, const std::uint8_t* labels, int width, int height,
+                            const vision::ColorTable& table, int scale) {
+  cv::Mat classified(height, width, CV_8UC3), labelled(height, width, CV_8UC3);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const auto p = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+      const std::size_t pair = p & ~std::size_t{1};
+      classified.at<cv::Vec3b>(y, x) = displayMask(table.lookup(yuyv[p * 2], yuyv[pair * 2 + 1], yuyv[pair * 2 + 3]));
+      labelled.at<cv::Vec3b>(y, x) = displayColor(static_cast<SymbolicColor>(labels[p]));
+    }
+  cv::Mat row;
+  cv::hconcat(std::vector<cv::Mat>{yuyvToBgr(yuyv, width, height), classified, labelled}, row);
+  cv::resize(row, row, {}, scale, scale, cv::INTER_NEAREST);
+  return row;
+}
+
 }  // namespace trot::tools

@@ -40,4 +40,8 @@ cv::Mat yuyvToBgr(const std::uint8_t* yuyv, int width, int height);
 cv::Vec3b displayColor(SymbolicColor c);
 cv::Vec3b displayMask(vision::ColorMask m);
 
+// Camera picture | the table's classification | the labels (label codes), side by side, `scale`x.
+cv::Mat classificationStrip(const std::uint8_t* yuyv, const std::uint8_t* labels, int width, int height,
+                            const vision::ColorTable& table, int scale);
+
 }  // namespace trot::tools

@@ -1,5 +1,6 @@
 // trot colortable train: a colour table from labelled images by nearest-neighbour learning,
 // scored on held-out images. trot colortable score: a table's accuracy on labelled images.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -41,12 +42,21 @@ struct TrainOptions {
   float margin = 0.75F;
   unsigned minSamples = 1;
   int holdoutEvery = 5;
+  std::vector<float> lightFactors;
+  std::vector<std::string> lightColours;
 };
 
 int train(const TrainOptions& o) {
   const auto paths = trot::tools::listImages(o.images);
   if (paths.empty()) throw std::runtime_error(o.images + ": no training images (*.png)");
   trot::vision::ColorSamples samples;
+  trot::vision::ColorMask lightColours = 0;
+  for (const auto& name : o.lightColours) {
+    const auto* c = std::find(kSymbolicColorNames.begin() + 1, kSymbolicColorNames.end(), name);
+    if (c == kSymbolicColorNames.end()) throw std::runtime_error("--light-colours: no colour named " + name);
+    lightColours |= trot::colorBit(static_cast<SymbolicColor>(c - kSymbolicColorNames.begin()));
+  }
+  samples.setLightFactors(o.lightFactors, lightColours);
   std::vector<std::string> heldOut;
   std::size_t trained = 0;
   for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -91,6 +101,8 @@ int train(const TrainOptions& o) {
                                  {"training_images", trained},
                                  {"held_out_images", heldOut.size()},
                                  {"radius", o.radius},
+                                 {"light_factors", o.lightFactors},
+                                 {"light_colours", o.lightColours},
                                  {"multi_label_margin", o.margin},
                                  {"samples", samplesJson},
                                  {"cells", cellsJson},
@@ -120,6 +132,12 @@ void setupTrain(CLI::App& root) {
       ->check(CLI::Range(0.0, 15.0));
   cmd->add_flag("--negatives", o->negatives,
                 "unlabelled pixels are background (negative samples), as when every object was painted");
+  cmd->add_option("--light-factors", o->lightFactors,
+                  "F,F,...: also count each colour sample as under F times the light (Y, U-128, V-128 scaled)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.05, 4.0));
+  cmd->add_option("--light-colours", o->lightColours, "NAME,...: the colours --light-factors scales (default all)")
+      ->delimiter(',');
   cmd->add_option("--background-ratio", o->backgroundRatio,
                   "a cell sampled as background too takes a colour only when its samples outnumber the "
                   "background's this many times")

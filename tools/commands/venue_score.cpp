@@ -37,6 +37,7 @@ struct ScoreVenueOptions {
   std::string gallery;
   std::string confusionPng;
   int galleryTiles = 24;
+  std::string dumpDir;
   std::string dimTable;
   float dimLumaBelow = 0.0F;
   float normalLumaAbove = 0.0F;
@@ -278,6 +279,12 @@ int scoreVenue(const ScoreVenueOptions& o) {
     const Outcome outcome = scoreFrame(result, t, tally);
     const bool mistake = (outcome.ballEligible && !outcome.ballFound) || outcome.falseBall ||
                          outcome.beaconsMissed > 0 || outcome.goalsMissed > 0;
+    if (!o.dumpDir.empty() && mistake) {
+      std::filesystem::create_directories(o.dumpDir);
+      const auto path = (std::filesystem::path(o.dumpDir) / name).string();
+      if (!cv::imwrite(path, trot::tools::classificationStrip(yuyv.data(), li.labels.data, w, h, frameTable, 3)))
+        throw std::runtime_error(path + ": cannot write");
+    }
     if (!o.gallery.empty() && (mistake || static_cast<int>(tiles.size()) < o.galleryTiles))
       tiles.emplace_back(mistake, galleryTile(yuyv, w, h, result, t, outcome, name));
   }
@@ -310,6 +317,8 @@ void setupScore(CLI::App& root) {
   cmd->add_option("--gallery", o->gallery, "write a PNG of detections drawn on the images, mistakes first");
   cmd->add_option("--gallery-tiles", o->galleryTiles, "images in the gallery")->check(CLI::Range(1, 600));
   cmd->add_option("--confusion", o->confusionPng, "write the confusion table on the test images as a PNG");
+  cmd->add_option("--dump", o->dumpDir,
+                  "write, per image with a mistake, camera | classification | labels (3x) into this folder");
   cmd->add_option("--dim-table", o->dimTable, "a second colour table for dim light, chosen per image by its mean luma");
   cmd->add_option("--dim-luma-below", o->dimLumaBelow, "mean luma under which images count towards the dim table")
       ->check(CLI::Range(0.0, 255.0));

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 namespace trot::vision {
 
@@ -30,14 +32,34 @@ void ColorSamples::add(std::uint8_t y, std::uint8_t u, std::uint8_t v, SymbolicC
 
 void ColorSamples::addImage(const std::uint8_t* yuv, const std::uint8_t* labels, std::size_t pixels,
                             bool unlabelledIsBackground) {
+  const auto scaled = [](std::uint8_t value, float factor, float centre) {
+    return static_cast<std::uint8_t>(std::clamp(std::lround(centre + (value - centre) * factor), 0L, 255L));
+  };
   for (std::size_t i = 0; i < pixels; ++i, yuv += 3) {
-    if (labels[i] != 0 && labels[i] <= kSymbolicColorCount) {
-      add(yuv[0], yuv[1], yuv[2], static_cast<SymbolicColor>(labels[i]));
-    } else if (labels[i] == kBackgroundLabel || (labels[i] == 0 && unlabelledIsBackground)) {
-      ++counts_[0][ColorTable::indexOf(yuv[0], yuv[1], yuv[2])];
-      ++totals_[0];
+    const bool background = labels[i] == kBackgroundLabel || (labels[i] == 0 && unlabelledIsBackground);
+    if (!background && (labels[i] == 0 || labels[i] > kSymbolicColorCount)) continue;
+    const std::size_t label = background ? 0 : labels[i];
+    addPixel(yuv[0], yuv[1], yuv[2], label);
+    if (background || (scaledColours_ != 0 && !hasColor(scaledColours_, static_cast<SymbolicColor>(label)))) continue;
+    for (std::size_t k = 1; k < lightFactors_.size(); ++k) {
+      const float f = lightFactors_[k];
+      addPixel(scaled(yuv[0], f, 0.0F), scaled(yuv[1], f, 128.0F), scaled(yuv[2], f, 128.0F), label);
     }
   }
+}
+
+void ColorSamples::addPixel(std::uint8_t y, std::uint8_t u, std::uint8_t v, std::size_t label) {
+  ++counts_[label][ColorTable::indexOf(y, u, v)];
+  ++totals_[label];
+}
+
+void ColorSamples::setLightFactors(const std::vector<float>& factors, ColorMask colours) {
+  scaledColours_ = colours;
+  for (const float f : factors)
+    if (!(f > 0.0F && f <= 4.0F)) throw std::invalid_argument("light factor " + std::to_string(f) + " outside (0, 4]");
+  lightFactors_ = {1.0F};
+  for (const float f : factors)
+    if (f != 1.0F) lightFactors_.push_back(f);
 }
 
 std::uint32_t ColorSamples::count(SymbolicColor color, std::size_t cell) const {

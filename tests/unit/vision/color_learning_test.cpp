@@ -1,8 +1,13 @@
 // Negative samples in learning (pixels painted "background", or every unlabelled pixel when the
-// images are fully painted), the win ratio over the background, and the confusion table.
+// images are fully painted), the win ratio over the background, samples counted under other
+// light factors, and the confusion table.
 #include "trot/vision/color_learning.hpp"
 
 #include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace trot::vision {
 namespace {
@@ -49,6 +54,34 @@ TEST(NegativeSamples, AColourMustOutnumberTheBackgroundByTheRatio) {
   EXPECT_EQ(learnColorTable(samples, p).cell(ColorTable::cellIndex(25, 25, 25)), 0);
   p.backgroundRatio = 1.5F;  // 6 >= 1.5 * 4: orange again
   EXPECT_EQ(learnColorTable(samples, p).cell(ColorTable::cellIndex(25, 25, 25)), colorBit(SymbolicColor::Orange));
+}
+
+TEST(LightFactors, AColourSampledInOneLightAlsoCoversABrighterOne) {
+  // A yellow pixel at Y 100 (U 60, V 160), a hall pixel beside it; at 1.3x the light the yellow
+  // reads Y 130, U 128 - 68 * 1.3 = 40, V 128 + 32 * 1.3 = 170: cell (32, 10, 42).
+  constexpr auto kYellow = static_cast<std::uint8_t>(SymbolicColor::Yellow);
+  const std::uint8_t yuv[] = {100, 60, 160, 100, 120, 120};
+  const std::uint8_t labels[] = {kYellow, kBackgroundLabel};
+  const auto learn = [&](const std::vector<float>& factors, ColorMask colours) {
+    ColorSamples samples;
+    samples.setLightFactors(factors, colours);
+    samples.addImage(yuv, labels, 2);
+    return std::pair{learnColorTable(samples, LearningParameters{.radius = 1}), samples.total(SymbolicColor::None)};
+  };
+  const std::size_t bright = ColorTable::cellIndex(32, 10, 42);
+  const auto [plain, plainBackground] = learn({}, 0);
+  EXPECT_EQ(plain.cell(bright), 0);
+  const auto [lit, litBackground] = learn({1.3F}, 0);
+  EXPECT_EQ(lit.cell(bright), colorBit(SymbolicColor::Yellow));
+  EXPECT_EQ(lit.cell(ColorTable::cellIndex(25, 15, 40)), colorBit(SymbolicColor::Yellow));  // its own light
+  EXPECT_EQ(litBackground, plainBackground);  // background samples are not scaled
+  const auto [other, otherBackground] = learn({1.3F}, colorBit(SymbolicColor::Pink));
+  EXPECT_EQ(other.cell(bright), 0);  // only pink is scaled
+  const auto [yellow, yellowBackground] = learn({1.3F}, colorBit(SymbolicColor::Yellow));
+  EXPECT_EQ(yellow.cell(bright), colorBit(SymbolicColor::Yellow));
+  ColorSamples samples;
+  EXPECT_THROW(samples.setLightFactors({0.0F}), std::invalid_argument);
+  EXPECT_THROW(samples.setLightFactors({4.5F}), std::invalid_argument);
 }
 
 TEST(ColorConfusionTable, RowsAreLabelsColumnsTheTablesAnswer) {

@@ -34,6 +34,13 @@ class ColorSamples {
   // as background too.
   void addImage(const std::uint8_t* yuv, const std::uint8_t* labels, std::size_t pixels,
                 bool unlabelledIsBackground = false);
+  // Light factors each labelled colour pixel of addImage is also counted under besides its own
+  // (1): Y, U - 128 and V - 128 scaled by the factor, as a linear camera sees a surface under
+  // brighter or dimmer light, so that a colour sampled in one light also covers another (a
+  // beacon band brighter than any sampled). Only the colours in `colours` (all when 0);
+  // background samples stay as they are, and still win cells by the majority rule. Factors
+  // outside (0, 4] are refused (std::invalid_argument).
+  void setLightFactors(const std::vector<float>& factors, ColorMask colours = 0);
   std::uint32_t count(SymbolicColor color, std::size_t cell) const;
   std::uint64_t total(SymbolicColor color) const { return totals_[static_cast<std::size_t>(color)]; }
   std::uint64_t total() const;
@@ -42,6 +49,9 @@ class ColorSamples {
   friend ColorTable learnColorTable(const ColorSamples&, const struct LearningParameters&);
   std::array<std::vector<std::uint32_t>, kSymbolicColorCount + 1> counts_;
   std::array<std::uint64_t, kSymbolicColorCount + 1> totals_{};
+  std::vector<float> lightFactors_{1.0F};
+  ColorMask scaledColours_ = 0;
+  void addPixel(std::uint8_t y, std::uint8_t u, std::uint8_t v, std::size_t label);
 };
 
 struct LearningParameters {
