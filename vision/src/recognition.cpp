@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "recognition_frame.hpp"
@@ -106,12 +107,35 @@ int skyLineRow(const CameraModel& camera, const RecognitionParameters& parameter
   return row >= static_cast<float>(height) ? height : static_cast<int>(row);
 }
 
+namespace {
+constexpr int kMaxWidth = 640;
+constexpr int kMaxHeight = 480;
+constexpr std::uint8_t kScanWhite = 1;
+constexpr std::uint8_t kScanGreen = 2;
+
+// The field-line scan's column spacing at an image width, and how many columns that gives.
+int lineScanSpacing(const RecognitionParameters& p, int width) {
+  const float scale = static_cast<float>(width) / p.referenceWidthPx;  // as the frame's scale
+  return std::max(2, static_cast<int>(std::lround(p.lineScanSpacingPx * scale)));
+}
+int lineScanColumns(int width, int spacing) {
+  return width <= spacing / 2 ? 0 : (width - spacing / 2 - 1) / spacing + 1;
+}
+std::size_t maxLineScanColumns(const RecognitionParameters& p) {
+  int most = 0;
+  for (int w = 2; w <= kMaxWidth; w += 2) most = std::max(most, lineScanColumns(w, lineScanSpacing(p, w)));
+  return static_cast<std::size_t>(most);
+}
+}  // namespace
+
 Recognizer::Recognizer(const RecognitionParameters& parameters, std::size_t maxBlobs)
     : parameters_(parameters),
       usedBlob_(maxBlobs, 0),
-      bottomOnBorder_(640, 0),
-      bottomRow_(640, -1),
-      edgePoints_(kMaxEdgePoints) {}
+      bottomOnBorder_(kMaxWidth, 0),
+      bottomRow_(kMaxWidth, -1),
+      edgePoints_(kMaxEdgePoints),
+      lineScanColumns_(maxLineScanColumns(parameters)),
+      lineScan_(lineScanColumns_ * kMaxHeight, 0) {}
 
 void Recognizer::recognize(const Segmenter& segments, const std::uint8_t* yuyv, const ColorTable& table,
                            const CameraModel& camera, VisionResult& out) {
@@ -221,43 +245,73 @@ void Recognizer::findPlayers(const Frame& f, VisionResult& out) {
   }
 }
 
+// Every pixel the table calls white (green) lies in a white (green) run of its row, so the
+// runs give the scan columns' colours without looking the pixels up again (the lookups, random
+// reads in the table, were about a seventh of the pipeline). Column-major, kMaxHeight a column.
+void Recognizer::fillLineScan(const Frame& f, int spacing, int columns) {
+  const auto first = static_cast<std::size_t>(f.segments.firstRow());
+  const auto height = static_cast<std::size_t>(f.height);
+  for (int k = 0; k < columns; ++k)
+    std::fill_n(lineScan_.data() + static_cast<std::size_t>(k) * kMaxHeight + first, height - first, 0);
+  const int offset = spacing / 2;
+  const auto& runs = f.segments.runs();
+  for (std::size_t i = 0; i < f.segments.runCount(); ++i) {
+    const Run& r = runs[i];
+    const auto color = static_cast<SymbolicColor>(r.color);
+    if (color != SymbolicColor::White && color != SymbolicColor::Green) continue;
+    const std::uint8_t bit = color == SymbolicColor::White ? kScanWhite : kScanGreen;
+    // Columns offset + k * spacing within [x0, x1].
+    const int k0 = r.x0 <= offset ? 0 : (r.x0 - offset + spacing - 1) / spacing;
+    const int k1 = std::min(columns - 1, r.x1 < offset ? -1 : (r.x1 - offset) / spacing);
+    std::uint8_t* cell = lineScan_.data() + static_cast<std::size_t>(k0) * kMaxHeight + r.y;
+    for (int k = k0; k <= k1; ++k, cell += kMaxHeight) *cell |= bit;
+  }
+}
+
 void Recognizer::findLinePoints(const Frame& f, VisionResult& out) {
   const RecognitionParameters& p = parameters_;
-  const int spacing = std::max(2, static_cast<int>(std::lround(p.lineScanSpacingPx * f.scale)));
+  const int spacing = lineScanSpacing(p, f.width);
+  const int columns = std::min(lineScanColumns(f.width, spacing), static_cast<int>(lineScanColumns_));
+  if (f.height > kMaxHeight || columns <= 0) return;
+  fillLineScan(f, spacing, columns);
   const int maxLinePx = std::max(2, f.height / 4);
   constexpr int kMaxGap = 2;  // pixels of neither colour allowed between green and white
-  for (int x = spacing / 2; x < f.width && !out.linePoints.points.full(); x += spacing) {
+  for (int k = 0; k < columns && !out.linePoints.points.full(); ++k) {
+    const int x = spacing / 2 + k * spacing;
     const float horizon = f.camera.horizonRow(static_cast<float>(x));
-    int y = std::max(f.segments.firstRow(),
-                     horizon < 0.0F ? 0 : static_cast<int>(std::min(horizon + 1.0F, static_cast<float>(f.height))));
-    int lastGreen = -1000;
-    int whiteStart = -1;
-    int whiteEnd = -1;
-    int greenBeforeWhite = -1000;
-    for (; y < f.height; ++y) {
-      const ColorMask m = f.at(x, y);
-      const bool white = hasColor(m, SymbolicColor::White);
-      const bool green = hasColor(m, SymbolicColor::Green);
-      if (white && !green) {
-        if (whiteStart < 0) {
-          whiteStart = y;
-          greenBeforeWhite = lastGreen;
-        }
-        whiteEnd = y;
-      } else if (green) {
-        if (whiteStart >= 0 && whiteStart - greenBeforeWhite <= kMaxGap + 1 && y - whiteEnd <= kMaxGap + 1 &&
-            whiteEnd - whiteStart + 1 <= maxLinePx) {
-          Vec2 point;
-          const float middle = static_cast<float>(whiteStart + whiteEnd) / 2.0F;
-          if (f.camera.intersectPlane(static_cast<float>(x), middle, 0.0F, point) &&
-              std::hypot(point.x, point.y) <= p.lineMaxRangeMm && !out.linePoints.points.push_back(point))
-            return;
-        }
-        whiteStart = -1;
-        lastGreen = y;
-      } else if (whiteStart >= 0 && y - whiteEnd > kMaxGap) {
-        whiteStart = -1;
+    const int top =
+        std::max(f.segments.firstRow(),
+                 horizon < 0.0F ? 0 : static_cast<int>(std::min(horizon + 1.0F, static_cast<float>(f.height))));
+    const std::uint8_t* column = lineScan_.data() + static_cast<std::size_t>(k) * kMaxHeight;
+    int y = top;
+    while (y < f.height) {
+      // Outside a white run only white without green starts one: jump to it (memchr), and look
+      // back at most the allowed gap for the green it must follow.
+      const auto* hit =
+          static_cast<const std::uint8_t*>(std::memchr(column + y, kScanWhite, static_cast<std::size_t>(f.height - y)));
+      if (hit == nullptr) break;
+      const int whiteStart = static_cast<int>(hit - column);
+      bool greenBefore = false;
+      for (int g = whiteStart - 1; g >= std::max(top, whiteStart - kMaxGap - 1) && !greenBefore; --g)
+        greenBefore = (column[g] & kScanGreen) != 0;
+      // The white run: white without green, gaps of neither colour up to kMaxGap, until green.
+      int whiteEnd = whiteStart;
+      for (y = whiteStart + 1; y < f.height; ++y) {
+        const std::uint8_t m = column[y];
+        if (m == kScanWhite)
+          whiteEnd = y;
+        else if ((m & kScanGreen) != 0 || y - whiteEnd > kMaxGap)
+          break;
       }
+      if (y >= f.height || (column[y] & kScanGreen) == 0) continue;  // no green after it
+      if (greenBefore && whiteEnd - whiteStart + 1 <= maxLinePx) {
+        Vec2 point;
+        const float middle = static_cast<float>(whiteStart + whiteEnd) / 2.0F;
+        if (f.camera.intersectPlane(static_cast<float>(x), middle, 0.0F, point) &&
+            std::hypot(point.x, point.y) <= p.lineMaxRangeMm && !out.linePoints.points.push_back(point))
+          return;
+      }
+      ++y;  // the green that ended the run starts no run
     }
   }
 }

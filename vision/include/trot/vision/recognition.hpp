@@ -182,6 +182,8 @@ class Recognizer {
   void findGoalPosts(const Frame& f, std::size_t goal, std::int32_t blobIndex, const Blob& g, VisionResult& out);
   void findPlayers(const Frame& f, VisionResult& out);
   void findLinePoints(const Frame& f, VisionResult& out);
+  // The scan columns' white and green bits per row, from the segmenter's runs (no table lookups).
+  void fillLineScan(const Frame& f, int spacing, int columns);
 
   RecognitionParameters parameters_;
   std::vector<std::uint8_t> usedBlob_;  // blobs taken by a beacon, so goals skip them
@@ -191,6 +193,9 @@ class Recognizer {
   std::vector<std::int32_t> bottomRow_;
   static constexpr std::size_t kMaxEdgePoints = 2 * 480 + 2;
   std::vector<Vec2> edgePoints_;  // the ball candidate's edge points, for the circle fit
+  // Per row and field-line scan column: bit 0 white, bit 1 green (row-major, lineScanColumns_ wide).
+  std::size_t lineScanColumns_ = 0;
+  std::vector<std::uint8_t> lineScan_;
 };
 
 }  // namespace trot::vision
