@@ -45,6 +45,8 @@ if(TROT_HOST_TOOLS)
   trot_script_test(integration.log_show log_show.sh 120 integration $<TARGET_FILE:trot-firmware>)
   trot_script_test(integration.venue_light_switch venue_light_switch.sh 300 "integration;vision"
                    ${CMAKE_SOURCE_DIR}/data/venues/hall_b.yaml)
+  trot_script_test(integration.label_plan label_plan.sh 300 "integration;vision"
+                   ${CMAKE_SOURCE_DIR}/data/venues/hall_b.yaml)
 endif()
 # The robot on a robot network (two network namespaces): broadcasts heard, return data by unicast.
 if(TROT_HOST_TOOLS)
