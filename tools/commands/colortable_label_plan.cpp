@@ -36,6 +36,7 @@ struct Counts {
   int images = 0, colourChoices = 0, regionClicks = 0, brushDabs = 0;
   std::array<int, 3> dabsByRadius{};  // radius 0-3, 4-10, 11-20
   int radiusKeys = 0;                 // [ and ] presses to change the brush radius
+  int strokes = 0;                    // dabs in a row of one colour and radius, each touching the last
 };
 
 // Labels the plan has painted so far, and the script lines that paint them.
@@ -47,7 +48,8 @@ struct Session {
   std::array<std::int64_t, kSymbolicColorCount + 1> target{};  // per colour, its pixels to reach
   std::array<std::int64_t, kSymbolicColorCount + 1> agreeing{};
   int colour = -1;
-  int radius = 2;  // the tool's starting brush radius
+  int radius = 2;                    // the tool's starting brush radius
+  int lastX = -1000, lastY = -1000;  // the last dab's centre
   bool done(int c) const { return agreeing[static_cast<std::size_t>(c)] >= target[static_cast<std::size_t>(c)]; }
   void paint(int i, int c) {
     const std::uint8_t t = truth.data[i];
@@ -127,8 +129,14 @@ void brushRest(Session& s, int most) {
             if (r < 0 || d2 > r * r) continue;
             if (r > bestR || (r == bestR && d2 < bestD2)) bestX = qx, bestY = qy, bestR = r, bestD2 = d2;
           }
+        const bool sameColour = s.colour == c;
         s.choose(c);
         ++s.counts.brushDabs;
+        const int reach = 2 * bestR + 1;  // discs this far apart touch: one drag of the brush
+        if (!sameColour || bestR != s.radius || std::abs(bestX - s.lastX) > reach || std::abs(bestY - s.lastY) > reach)
+          ++s.counts.strokes;
+        s.lastX = bestX;
+        s.lastY = bestY;
         s.counts.radiusKeys += std::abs(bestR - s.radius);
         s.radius = bestR;
         ++s.counts.dabsByRadius[bestR <= 3 ? 0 : bestR <= 10 ? 1 : 2];
@@ -179,6 +187,7 @@ int plan(const PlanOptions& o) {
                               {"brush_dabs", counts.brushDabs},
                               {"brush_dabs_radius_0_3_4_10_11_20", counts.dabsByRadius},
                               {"brush_radius_keys", counts.radiusKeys},
+                              {"brush_strokes", counts.strokes},
                               {"image_changes", counts.images},
                               {"colour_pixels_in_truth", truthPixels},
                               {"colour_recall", truthPixels == 0 ? 1.0 : static_cast<double>(agreeing) / truthPixels},
