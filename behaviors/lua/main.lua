@@ -12,6 +12,7 @@ local goalie = require("strategies.goalie")
 local positioning = require("skills.positioning")
 local search = require("skills.search")
 local ball = require("skills.ball")
+local receive = require("skills.receive")
 
 local roleColours = {
   goalie = { 0, 0, 1 }, attacker = { 1, 0, 0 }, supporter = { 1, 1, 0 }, defender = { 0, 1, 0 }, none = { 0, 0, 0 },
@@ -93,6 +94,11 @@ function team(w)
   local c = roleColours[role]
   trot.led(1, c[1], c[2], c[3])
 
+  -- Off unless behavior.trap.in_play: then a field player receives a ball rolling at it.
+  if role ~= "goalie" and trot.trap.inPlay() then
+    local r = receive.select(w)
+    if r ~= nil then return r end
+  end
   if role == "goalie" then return goalie.strategy(w) end
   if role == "defender" then return defender.strategy(w, home, chaser) end
   if role == "attacker" then return attacker.AtFG(w, chaser) end

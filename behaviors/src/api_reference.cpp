@@ -34,6 +34,7 @@ std::string apiReferenceMarkdown() {
        "`string.dump`, `math.randomseed`.\n\n"
        "## Requests (`trot.*`)\n\n| call | what it asks for |\n| --- | --- |\n";
   for (const auto& e : detail::apiEntries()) o << "| `" << e.signature << "` | " << e.doc << " |\n";
+  for (const auto& e : detail::trapApiEntries()) o << "| `" << e.signature << "` | " << e.doc << " |\n";
   o << "| `trot.where(level=1)` | \"file:line\" of a caller (the core uses it to name where a behaviour was defined) |\n";
   o << "\nA tick that asks for no motion stands; the head keeps its last request. Team fields persist until set "
        "again.\n\n## World (`world.*`, read-only)\n\n| field | type | meaning |\n| --- | --- | --- |\n";
@@ -50,7 +51,8 @@ std::string apiReferenceMarkdown() {
        "| `rules.strategy_rules` | the editable strategy-switching rules (score, time) |\n"
        "| `skills.*` | search, ball (approach, shoot, catch, shootAfterCatch, carefulApproach), positioning "
        "(position, support, localize, standStill, kickoffPosition), goalie (positioningSearch, guard_position, "
-       "guard_down, guard_up, guard_combo, approachCatch, approachguard_combo) |\n"
+       "guard_down, guard_up, guard_combo, approachCatch, approachguard_combo), receive (receive, afterTrap, "
+       "select, arriving, shouldTrap: the trap, `trot.trap.*`) |\n"
        "| `strategies.*` | attacker (`AtFG(w, active)`, `AtMAX(w)`), defender, goalie |\n"
        "| `main` | roots `team` (games) and `penalty` (shoot-out) |\n";
   return o.str();

@@ -13,6 +13,7 @@ void declareBehaviorConfig(ConfigSchema& s) {
                               "tree if it exists, else <prefix>/share/trot/behaviors)");
   param::declare<LuaBehaviorSettings>(s);
   param::declare<EngineLimits>(s);
+  param::declare<TrapPlaySettings>(s);
 }
 
 std::string defaultBehaviorsDir() {
@@ -27,6 +28,7 @@ LuaBehaviorSettings luaBehaviorSettings(const Config& config, const std::string&
              : !config.getString("behavior.lua.dir").empty() ? config.getString("behavior.lua.dir")
                                                              : defaultBehaviorsDir();
   param::load(config, s.limits);
+  param::load(config, s.trap);
   s.seed = seed;
   return s;
 }

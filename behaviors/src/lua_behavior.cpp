@@ -34,7 +34,9 @@ class LuaBehavior final : public Module {
       : settings_(settings),
         rng_(Rng::stream(settings.seed, 0x4C7561)),  // "Lua"
         engines_{std::make_unique<LuaEngine>(settings.limits, &rng_),
-                 std::make_unique<LuaEngine>(settings.limits, &rng_)} {
+                 std::make_unique<LuaEngine>(settings.limits, &rng_)},
+        trap_(settings.trap) {
+    for (auto& engine : engines_) engine->setTrap(&trap_);
     spec_.searchDirs = {settings.folder};
     spec_.entry = settings.folder + "/" + settings.entry;
     spec_.root = settings.root;
@@ -59,6 +61,7 @@ class LuaBehavior final : public Module {
         .writes<BehaviorReport>();
     // Without a world model (tests, a bare loop) the script sees defaults.
     d.readsIfWritten<MotionInfo>()
+        .readsIfWritten<DistanceData>()
         .readsIfWritten<RobotIdentity>()
         .readsIfWritten<GameState>()
         .readsIfWritten<RobotPose>()
@@ -69,6 +72,8 @@ class LuaBehavior final : public Module {
   }
 
   void start(Blackboard& /*blackboard*/) override {
+    trap_.load();
+    if (!trap_.learned()) spdlog::error("trap weights refused, the hand-timed trap plays: {}", trap_.error());
     if (settings_.hotReload) watcher_ = std::make_unique<FolderWatcher>(settings_.folder);
     if (!active().load(spec_)) {
       ++reloadFailures_;
@@ -80,6 +85,7 @@ class LuaBehavior final : public Module {
     const auto& frame = context.read<FrameInfo>();
     world_.frame = &frame;
     world_.motion = context.readIfPresent<MotionInfo>();
+    world_.distance = context.readIfPresent<DistanceData>();
     world_.identity = context.readIfPresent<RobotIdentity>();
     if (world_.identity != nullptr) {
       team_ = world_.identity->team;
@@ -152,7 +158,10 @@ class LuaBehavior final : public Module {
                         {"reload_us_max", maxReloadUs_},
                         {"heap_kib_peak", static_cast<double>(active().heap().peak()) / 1024.0},
                         {"folder", settings_.folder},
-                        {"running", active().running()}};
+                        {"running", active().running()},
+                        {"trap_timing", trap_.timing()},
+                        {"trap_weights", trap_.settings().weightsPath},
+                        {"trap_weights_error", trap_.error()}};
     // <prefix>_p50, _p99, _max, in µs.
     auto latency = [&j](const std::string& prefix, const LatencyHistogram& h) {
       j[prefix + "_p50"] = h.percentileUs(0.50);
@@ -241,6 +250,7 @@ class LuaBehavior final : public Module {
   LuaBehaviorSettings settings_;
   Rng rng_;
   std::array<std::unique_ptr<LuaEngine>, 2> engines_;
+  TrapPlay trap_;
   LoadSpec spec_;
   std::unique_ptr<FolderWatcher> watcher_;
   WorldInput world_;

@@ -411,6 +411,7 @@ void installSandbox(lua_State* L) {
     lua_pushcfunction(L, e.fn);
     lua_setfield(L, -2, e.name);
   }
+  installTrapApi(L);
   lua_setfield(L, -2, "trot");
   lua_pop(L, 1);
   lua_newtable(L);

@@ -30,6 +30,9 @@ struct ApiEntry {
   const char* doc;
 };
 std::span<const ApiEntry> apiEntries();
+// trot.trap.* (lua_trap.cpp); installTrapApi sets the table as field `trap` of the table on top.
+std::span<const ApiEntry> trapApiEntries();
+void installTrapApi(lua_State* L);
 
 struct WorldField {
   const char* path;  // e.g. "ball.fieldX"

@@ -13,8 +13,9 @@ enum Ref : int {
   kMateEntries,                                   // 6 entries
   kOpponentEntries = kMateEntries + 6,            // 8 entries
   kProxy = kOpponentEntries + 8,
+  kPsd,
 };
-static_assert(kProxy < kWorldRefCount && kProxy == kWorldProxyRef);
+static_assert(kPsd < kWorldRefCount && kProxy == kWorldProxyRef);
 constexpr int kMateCapacity = 6;
 constexpr int kOpponentCapacity = 8;
 
@@ -177,6 +178,8 @@ constexpr WorldField kFields[] = {
     {"game.messageBudget, game.playersOnTeam", "integer", "team messages the team may still send this game; its players in play"},
     {"motion.kind, motion.name", "string", "what motion runs: stand, walk, keyframe, safe; keyframe name"},
     {"motion.finished", "boolean", "the keyframe motion has finished"},
+    {"psd.chestMm, psd.headMm", "number", "chest and head distance sensors (DistanceData, mm); 0 without a reading"},
+    {"psd.chestValid, psd.headValid", "boolean", "the sensor's reading is in its range"},
 };
 
 }  // namespace
@@ -194,6 +197,7 @@ void createWorld(lua_State* L, int refs[], int capacity) {
   child(L, refs, kTeamBall, raw, "teamBall", false);
   child(L, refs, kGame, raw, "game", false);
   child(L, refs, kMotion, raw, "motion", false);
+  child(L, refs, kPsd, raw, "psd", false);
   child(L, refs, kMates, raw, "teammates", true);
   child(L, refs, kOpponents, raw, "opponents", true);
   for (int i = 0; i < kMateCapacity + kOpponentCapacity; ++i) {
@@ -286,6 +290,14 @@ void fillWorld(lua_State* L, const int refs[], const WorldInput& w) {
   text(L, "kind", nameOf(kMotionKinds, m.kind));
   text(L, "name", m.motion.data());
   flag(L, "finished", m.motionFinished);
+  lua_pop(L, 1);
+
+  lua_rawgeti(L, LUA_REGISTRYINDEX, refs[kPsd]);
+  const DistanceData d = w.distance != nullptr ? *w.distance : DistanceData{};
+  num(L, "chestMm", f(d.chestMm));
+  num(L, "headMm", f(d.headMm));
+  flag(L, "chestValid", d.chestValid);
+  flag(L, "headValid", d.headValid);
   lua_pop(L, 1);
 
   int mates = 0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "trot/behaviors/lua_engine.hpp"
+#include "trot/behaviors/trap_play.hpp"
 #include "trot/framework/config.hpp"
 #include "trot/framework/module.hpp"
 #include "trot/framework/pipeline.hpp"
@@ -32,6 +33,7 @@ struct LuaBehaviorSettings {
   TROT_PARAMETERS(LuaBehaviorSettings, TROT_LUA_BEHAVIOR_PARAMETERS)
   std::string folder;  // the behaviour folder; require resolves inside it
   EngineLimits limits;
+  TrapPlaySettings trap;
   std::uint64_t seed = 1;
 };
 

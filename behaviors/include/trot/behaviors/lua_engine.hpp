@@ -21,6 +21,8 @@ struct lua_Debug;
 
 namespace trot::behaviors {
 
+class TrapPlay;
+
 // The sandbox's budgets (docs/parameters.md#behavior). The wall-clock budgets back up the
 // instruction counts, on the steady clock.
 #define TROT_ENGINE_LIMITS(P)                                                                               \
@@ -99,6 +101,9 @@ class LuaEngine {
   Requests* currentRequests() const { return requests_; }
   const WorldInput* currentWorld() const { return world_; }
   Rng& rng() { return *rng_; }
+  // The trap in play (trot.trap.*), owned by the module; null: the hand-timed trap's defaults.
+  void setTrap(const TrapPlay* trap) { trap_ = trap; }
+  const TrapPlay* trap() const { return trap_; }
   const std::vector<std::string>& searchDirs() const { return dirs_; }
 
  private:
@@ -111,6 +116,7 @@ class LuaEngine {
 
   EngineLimits limits_;
   Rng* rng_;
+  const TrapPlay* trap_ = nullptr;
   std::unique_ptr<CappedAllocator> heap_;
   lua_State* L_ = nullptr;
   std::size_t allocatedAtStep_ = 0;  // heap_->allocated() at the last collectStep()

@@ -21,6 +21,7 @@ struct WorldInput {
   const MotionInfo* motion = nullptr;
   const RobotIdentity* identity = nullptr;
   PlayerRole role = PlayerRole::None;  // what the script set last tick
+  const DistanceData* distance = nullptr;
 };
 
 // The frame the script sees the field in (x towards the goal its team attacks); without a game
