@@ -53,6 +53,7 @@ MatchLoop::MatchLoop(Match& match, const Config& config, const std::vector<Failu
       dt_(static_cast<double>(config.getInt("motion.period_ms")) / 1000.0),
       stepper_(inProcessRobots(match.players), o.threads),
       localization_(match.world.robotCount(), o.minutes * 600.0 + 600.0),
+      receptions_(match.world.robotCount()),
       localizationSeries_((std::filesystem::path(o.out) / "localization.csv").string()),
       stepsPerFrame_(static_cast<std::uint64_t>(
           std::max<std::int64_t>(1, config.getInt("cognition.period_ms") / config.getInt("motion.period_ms")))),
@@ -119,11 +120,12 @@ void MatchLoop::stepWorld() {
   stages_.refereeS += seconds(t1, Clock::now());
 }
 
-// The heat map every step of play; the localisation and the track every 100 ms.
+// The heat map and the receptions every step of play; the localisation and the track every 100 ms.
 void MatchLoop::record() {
   const sim::World& world = match_.world;
   if (match_.referee.inPlay())
     track_.addHeat(match_.field, world.ballX(), world.ballY());
+  receptions_.add(world, match_.referee.inPlay(), simTime_);
   if (step_ % 20 == 0) {
     recordLocalization();
     recordTrack();

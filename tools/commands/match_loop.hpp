@@ -10,6 +10,7 @@
 #include "match_localization.hpp"
 #include "match_observer.hpp"
 #include "match_options.hpp"
+#include "match_receptions.hpp"
 #include "match_report.hpp"
 #include "match_setup.hpp"
 #include "match_stepper.hpp"
@@ -39,6 +40,7 @@ class MatchLoop {
   double wallS() const { return wallS_; }
   const MatchTrack& track() const { return track_; }
   const LocalizationTally& localization() const { return localization_; }
+  const ReceptionTally& receptions() const { return receptions_; }
   const RobotStepper& stepper() const { return stepper_; }
   const WhistleReaction& whistleReaction() const { return whistleReaction_; }
   const StageClock& stages() const { return stages_; }
@@ -64,6 +66,7 @@ class MatchLoop {
   StageClock stages_;
   RobotStepper stepper_;
   LocalizationTally localization_;
+  ReceptionTally receptions_;
   LocalizationSeries localizationSeries_;
   WhistleReaction whistleReaction_;
   const std::uint64_t stepsPerFrame_;

@@ -105,6 +105,7 @@ nlohmann::json summaryJson(const Match& match, const MatchLoop& loop, const Matc
   nlohmann::json removed = nlohmann::json::array();
   for (int i = 0; i < match.world.robotCount(); ++i) {
     robots.push_back(robotJson(match, loop.localization(), i));
+    robots.back()["receptions"] = loop.receptions().robotJson(i);
     if (robots.back().contains("removed")) removed.push_back(robots.back()["removed"]);
   }
   const double simTime = loop.simTime();
@@ -130,6 +131,9 @@ nlohmann::json summaryJson(const Match& match, const MatchLoop& loop, const Matc
           {"gamecontroller_returns", referee.returnsAccepted()},
           {"robots", robots},
           {"localization", localizationByTeam(loop.localization(), match.world)},
+          {"receptions",
+           {{"red", loop.receptions().teamJson(match.world, sim::Uniform::Red)},
+            {"blue", loop.receptions().teamJson(match.world, sim::Uniform::Blue)}}},
           // Wall-clock: the one field that differs between runs of the same seed.
           {"realtime_factor", std::round(simTime / loop.wallS() * 100.0) / 100.0}};
 }
