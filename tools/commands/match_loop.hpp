@@ -10,11 +10,11 @@
 #include "match_localization.hpp"
 #include "match_observer.hpp"
 #include "match_options.hpp"
-#include "match_receptions.hpp"
 #include "match_report.hpp"
 #include "match_setup.hpp"
 #include "match_stepper.hpp"
 #include "match_whistle.hpp"
+#include "trot/evaluation/receptions.hpp"
 #include "trot/evaluation/recorder.hpp"
 #include "trot/hal/bridge_server.hpp"
 
@@ -40,7 +40,7 @@ class MatchLoop {
   double wallS() const { return wallS_; }
   const MatchTrack& track() const { return track_; }
   const LocalizationTally& localization() const { return localization_; }
-  const ReceptionTally& receptions() const { return receptions_; }
+  const evaluation::ReceptionTally& receptions() const { return receptions_; }
   const RobotStepper& stepper() const { return stepper_; }
   const WhistleReaction& whistleReaction() const { return whistleReaction_; }
   const StageClock& stages() const { return stages_; }
@@ -66,7 +66,7 @@ class MatchLoop {
   StageClock stages_;
   RobotStepper stepper_;
   LocalizationTally localization_;
-  ReceptionTally receptions_;
+  evaluation::ReceptionTally receptions_;
   LocalizationSeries localizationSeries_;
   WhistleReaction whistleReaction_;
   const std::uint64_t stepsPerFrame_;

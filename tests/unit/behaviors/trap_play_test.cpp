@@ -191,9 +191,10 @@ TEST(ReceiveSkill, HandTimedTrapsWhenTheBallIsDueWithinTheCatchTime) {
   Receiver r(s);
   const double speed = 1000.0;
   const double at = r.untilTrap(1500.0, speed);
-  // Due in under 0.2 s, and not more than one frame earlier.
-  EXPECT_LT(at / speed, s.catchTimeS);
-  EXPECT_GT(at / speed, s.catchTimeS - 0.04 - 1e-9);
+  // Due at the chest (150 mm ahead of the body centre) in under 0.2 s, and not a frame earlier.
+  const double due = (at - 150.0) / speed;
+  EXPECT_LT(due, s.catchTimeS);
+  EXPECT_GT(due, s.catchTimeS - 0.04 - 1e-9);
 }
 
 TEST(ReceiveSkill, LearnedTrapsWhereTheLearnerSaysTrap) {
@@ -201,8 +202,9 @@ TEST(ReceiveSkill, LearnedTrapsWhereTheLearnerSaysTrap) {
   const double speed = 1000.0;  // 40 mm per 40 ms
   const double at = r.untilTrap(1500.0, speed);
   ASSERT_GT(at, 0.0);
-  EXPECT_EQ(r.play.decide(at, -40.0), learning::TrapAction::Trap);
-  EXPECT_EQ(r.play.decide(at + 40.0, -40.0), learning::TrapAction::Ready);  // the decision before
+  // The learner's x counts from the chest, 150 mm ahead of the body centre.
+  EXPECT_EQ(r.play.decide(at - 150.0, -40.0), learning::TrapAction::Trap);
+  EXPECT_EQ(r.play.decide(at - 150.0 + 40.0, -40.0), learning::TrapAction::Ready);  // the decision before
 }
 
 TEST(ReceiveSkill, AHeldBallIsShotAndAMissedOneIsNot) {

@@ -1,10 +1,10 @@
-#include "match_receptions.hpp"
+#include "trot/evaluation/receptions.hpp"
 
 #include <cmath>
 #include <cstring>
 #include <string_view>
 
-namespace trot::tools {
+namespace trot::evaluation {
 namespace {
 
 std::string_view motionOf(const sim::SimRobot& r) {
@@ -78,4 +78,4 @@ nlohmann::json ReceptionTally::teamJson(const sim::World& w, sim::Uniform team) 
   return {{"arrivals", arrivals}, {"traps", traps}, {"held", held}, {"caught", caught}};
 }
 
-}  // namespace trot::tools
+}  // namespace trot::evaluation

@@ -13,7 +13,7 @@
 
 #include "trot/sim/world.hpp"
 
-namespace trot::tools {
+namespace trot::evaluation {
 
 class ReceptionTally {
  public:
@@ -47,4 +47,4 @@ class ReceptionTally {
   int touchSum_ = 0;
 };
 
-}  // namespace trot::tools
+}  // namespace trot::evaluation
