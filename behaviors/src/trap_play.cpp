@@ -4,10 +4,19 @@
 
 namespace trot::behaviors {
 
+learning::TileCoding TrapPlaySettings::coding() const {
+  learning::TileCoding c;
+  c.tilings = tilings;
+  c.memory = memory;
+  c.width[0] = xTileMm;
+  c.width[1] = dxTileMm;
+  return c;
+}
+
 TrapPlay::TrapPlay(const TrapPlaySettings& settings)
     : settings_(settings),
-      // The paper's coding; in play the decisions are greedy, so the seed and epsilon do not matter.
-      learner_(std::make_unique<learning::TrapLearner>(learning::TileCoding{}, learning::SarsaParameters{}, 1)) {}
+      // In play the decisions are greedy: the learning parameters and the seed do not matter.
+      learner_(std::make_unique<learning::TrapLearner>(settings.coding(), learning::SarsaParameters{}, 1)) {}
 
 void TrapPlay::load() {
   learned_ = false;

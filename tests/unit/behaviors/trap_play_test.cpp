@@ -83,6 +83,28 @@ TEST(TrapPlay, TheConfigKeyNamesTheFileAndEmptyIsTheShippedOne) {
   EXPECT_THROW(config.applyOverride("behavior.trap.timing=sometimes"), std::exception);
 }
 
+TEST(TrapPlay, TheCodingKeysMustMatchTheWeightsFile) {
+  testing::ScriptDir dir;
+  learning::TileCoding small;
+  small.memory = 64;
+  small.tilings = 8;
+  learning::TrapLearner trained(small, learning::SarsaParameters{}, 3);
+  trained.weights()[5] = 0.25F;
+  const std::string path = dir.path() + "/small.weights";
+  trained.saveWeights(path);
+  TrapPlaySettings s;
+  s.weightsPath = path;
+  TrapPlay paperCoding(s);
+  paperCoding.load();
+  EXPECT_FALSE(paperCoding.learned());
+  EXPECT_THAT(paperCoding.error(), HasSubstr(path + ":"));
+  s.memory = 64;
+  s.tilings = 8;
+  TrapPlay sameCoding(s);
+  sameCoding.load();
+  EXPECT_TRUE(sameCoding.learned()) << sameCoding.error();
+}
+
 // The module at start-up: a refused file is logged, reported in the stats, and trot.trap says
 // "hand"; the good file says "learned".
 class TrapModule : public ::testing::Test {

@@ -28,10 +28,19 @@ inline constexpr char kDefaultTrapWeights[] = "trap/trained.weights";
   P(param::Double, heldMm, "behavior.trap.held_mm", 60.0, (10.0, 300.0), "mm",                                   \
     "after the pre-judgment motion the ball is held when the chest PSD reads at most this")                      \
   P(param::Double, arrivalSpeedMmS, "behavior.trap.arrival_speed_mm_s", 300.0, (0.0, 5000.0), "mm/s",            \
-    "a ball rolling at the robot faster than this is worth receiving")
+    "a ball rolling at the robot faster than this is worth receiving")                                           \
+  P(param::Int, tilings, "behavior.trap.tilings", 32, (1, 64), "",                                               \
+    "the learner's tilings (ch. 4.4: 32); the weights file must have been trained with the same coding")         \
+  P(param::UInt32, memory, "behavior.trap.memory", 5000, (16, 16777216), "",                                     \
+    "the learner's hashed tiles, both actions together (ch. 4.4: about 5,000)")                                  \
+  P(param::Double, xTileMm, "behavior.trap.x_tile_mm", 20.0, (1.0, 2000.0), "mm",                                \
+    "tile width in the ball's distance x (0-2000 mm; ch. 4.4: 20 mm)")                                           \
+  P(param::Double, dxTileMm, "behavior.trap.dx_tile_mm", 50.0, (1.0, 400.0), "mm",                               \
+    "tile width in the distance's change per 40 ms dx (-200-200 mm; ch. 4.4: 50 mm)")
 
 struct TrapPlaySettings {
   TROT_PARAMETERS(TrapPlaySettings, TROT_TRAP_PLAY_PARAMETERS)
+  learning::TileCoding coding() const;  // the paper's coding with these tilings, memory and widths
 };
 
 class TrapPlay {
