@@ -45,6 +45,18 @@ add_test(NAME series.trot_series_engines_identical
 set_tests_properties(series.trot_series_engines_identical PROPERTIES LABELS slurm FIXTURES_REQUIRED trot_slurm
                      ENVIRONMENT SLURM_CONF=${TROT_SLURM_DIR}/slurm.conf TIMEOUT 900)
 
+# `trot experiment trap` with its seeds as local processes and as a Slurm job array: the same
+# outputs as its threads.
+add_test(NAME series.experiment_trap_local
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_trap_engines_test.sh $<TARGET_FILE:trot>
+                 ${CMAKE_CURRENT_BINARY_DIR}/trot-trap-local local)
+set_tests_properties(series.experiment_trap_local PROPERTIES LABELS "unit" TIMEOUT 600)
+add_test(NAME series.experiment_trap_slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_trap_engines_test.sh $<TARGET_FILE:trot>
+                 ${CMAKE_CURRENT_BINARY_DIR}/trot-trap-slurm slurm)
+set_tests_properties(series.experiment_trap_slurm PROPERTIES LABELS slurm FIXTURES_REQUIRED trot_slurm
+                     ENVIRONMENT SLURM_CONF=${TROT_SLURM_DIR}/slurm.conf TIMEOUT 900)
+
 # The papers' experiments (trot experiment positioning, trot experiment strategies), small.
 add_test(NAME series.experiments_small
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments_test.sh $<TARGET_FILE:trot>

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "command_registry.hpp"
+#include "trap_seeds.hpp"
 #include "trap_training.hpp"
 #include "trot/evaluation/line_chart.hpp"
 
@@ -37,7 +38,61 @@ struct Options {
   std::string out;
   std::string label;  // figure titles
   bool saveWeights = false;
+  std::string engine = "threads";  // threads in this process, or tasks of the series engine
+  trot::tools::EngineChoice engineChoice;
 };
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+// The options one seed's process needs to run the same experiment.
+SeedArguments seedArguments(const Options& o) {
+  const auto& t = o.training;
+  SeedArguments a = {"--robots",
+                     std::to_string(t.robots),
+                     "--group",
+                     std::to_string(t.group),
+                     "--share",
+                     o.share,
+                     "--episodes",
+                     std::to_string(t.episodes),
+                     "--minutes",
+                     number(t.minutes),
+                     "--prelearn",
+                     o.prelearn,
+                     "--prelearn-minutes",
+                     number(t.prelearnMinutes),
+                     "--rails",
+                     o.rails,
+                     "--kick-min",
+                     number(t.rail.kickMinMmS),
+                     "--kick-max",
+                     number(t.rail.kickMaxMmS),
+                     "--near",
+                     number(t.rail.nearMm),
+                     "--far",
+                     number(t.rail.farMm),
+                     "--slope-deg",
+                     number(t.rail.slopeAngleDeg),
+                     "--hold-max-speed",
+                     number(t.rail.holdMaxSpeedMmS),
+                     "--memory",
+                     std::to_string(t.coding.memory),
+                     "--alpha",
+                     number(t.sarsa.alpha),
+                     "--epsilon",
+                     number(t.sarsa.epsilon),
+                     "--lambda",
+                     number(t.sarsa.lambda)};
+  if (t.lateral) a.push_back("--lateral");
+  if (o.saveWeights) a.push_back("--save-weights");
+  if (!t.loadWeights.empty()) a.insert(a.end(), {"--load-weights", std::filesystem::absolute(t.loadWeights).string()});
+  if (!o.label.empty()) a.insert(a.end(), {"--label", o.label});
+  return a;
+}
 
 constexpr int kBlock = 10;   // the paper's success rate per 10 episodes
 constexpr int kWindow = 30;  // episodes to 80 %: the first 30-episode window at 80 % or more
@@ -225,6 +280,7 @@ nlohmann::json summary(const Options& o, const std::vector<TrainingResult>& resu
 }
 
 void run(Options o) {
+  const SeedArguments forwarded = seedArguments(o);
   o.training.share = o.share == "on";
   o.training.rail.rails = o.rails == "on";
   o.training.prelearn = o.prelearn == "solo" ? Prelearn::Solo : o.prelearn == "pair" ? Prelearn::Pair : Prelearn::None;
@@ -233,12 +289,16 @@ void run(Options o) {
     o.training.rail.rails = false;
   }
   checkOptions(o.training);
+  if (o.engine != "threads" && o.out.empty()) throw std::invalid_argument("--engine " + o.engine + " needs --out");
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
     if (o.saveWeights) o.training.weightsDir = o.out;
   }
   const auto wall0 = std::chrono::steady_clock::now();
-  const std::vector<TrainingResult> results = runSeeds(o);
+  o.engineChoice.engine = o.engine;
+  o.engineChoice.jobs = o.jobs;
+  const std::vector<TrainingResult> results =
+      o.engine == "threads" ? runSeeds(o) : runSeedTasks(forwarded, o.seed, o.seeds, o.engineChoice, o.out);
   const double wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const nlohmann::json s = summary(o, results, wallS);
   std::cout << "seeds " << results.size() << ", reaching 80 % (30-episode window): " << s["seeds_reaching_80_percent"]
@@ -293,7 +353,18 @@ void setup(CLI::App& root) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--seed", o->seed, "first seed");
   cmd->add_option("--seeds", o->seeds, "seeds seed, seed+1, ...")->check(CLI::Range(1, 10000));
-  cmd->add_option("--jobs", o->jobs, "seeds run at once (threads)")->check(CLI::Range(1, 256));
+  cmd->add_option("--jobs", o->jobs, "seeds run at once (threads, or local processes)")->check(CLI::Range(1, 256));
+  cmd->add_option("--engine", o->engine,
+                  "threads (in this process), local (one process a seed) or slurm (one job array); local and slurm "
+                  "put each seed in OUT/seeds/NNN")
+      ->check(CLI::IsMember({"threads", "local", "slurm"}));
+  auto& engineChoice = o->engineChoice;
+  cmd->add_option("--partition", engineChoice.partition,
+                  "slurm: partition (default: TROT_SLURM_PARTITION, else the cluster's)");
+  cmd->add_option("--account", engineChoice.account, "slurm: account (default: TROT_SLURM_ACCOUNT, else the user's)");
+  cmd->add_option("--shared", engineChoice.shared,
+                  "slurm: a folder every node mounts (default: TROT_SLURM_SHARED, else OUT/slurm)");
+  cmd->add_option("--slurm-arg", engineChoice.slurmArgs, "slurm: one more sbatch option (repeatable)");
   cmd->add_option("--label", o->label, "the figures' title");
   cmd->add_flag("--save-weights", o->saveWeights,
                 "write each learner's weights files to --out (pre-learnt ones are loaded back from them)");
