@@ -140,6 +140,7 @@ def main():
     work = tempfile.mkdtemp(prefix="trot_soak_")
     behaviors = os.path.join(work, "behaviors")
     shutil.copytree(os.path.join(ROOT, "behaviors/lua/core"), os.path.join(behaviors, "core"))
+    shutil.copyfile(os.path.join(HERE, "soak_attack.lua"), os.path.join(behaviors, "soak_attack.lua"))
     swap(os.path.join(behaviors, "main.lua"), os.path.join(folder, GOOD))
     log = os.path.join(work, "soak.log")
     human = os.path.join(work, "human.log")

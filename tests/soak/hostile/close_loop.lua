@@ -1,12 +1,5 @@
--- Soak attack: close_loop. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    local x <close> = setmetatable({}, {__close = function() while true do end end})
-    error('boom')
-  end
-end
+-- Soak attack: close_loop.
+require('soak_attack')(function()
+  local x <close> = setmetatable({}, {__close = function() while true do end end})
+  error('boom')
+end)

@@ -1,11 +1,4 @@
--- Soak attack: finalizer. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    setmetatable({}, {__gc = function() while true do end end})
-  end
-end
+-- Soak attack: finalizer.
+require('soak_attack')(function()
+  setmetatable({}, {__gc = function() while true do end end})
+end)

@@ -1,11 +1,4 @@
--- Soak attack: huge_line. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    error('x:99999999999: boom', 0)
-  end
-end
+-- Soak attack: huge_line.
+require('soak_attack')(function()
+  error('x:99999999999: boom', 0)
+end)

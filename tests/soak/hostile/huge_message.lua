@@ -1,11 +1,4 @@
--- Soak attack: huge_message. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    error(string.rep('m', 1e6))
-  end
-end
+-- Soak attack: huge_message.
+require('soak_attack')(function()
+  error(string.rep('m', 1e6))
+end)

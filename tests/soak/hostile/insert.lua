@@ -1,11 +1,4 @@
--- Soak attack: insert. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    table.insert(setmetatable({}, {__len = function() return 1e15 end}), 1, 0)
-  end
-end
+-- Soak attack: insert.
+require('soak_attack')(function()
+  table.insert(setmetatable({}, {__len = function() return 1e15 end}), 1, 0)
+end)

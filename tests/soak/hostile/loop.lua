@@ -1,11 +1,4 @@
--- Soak attack: loop. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    while true do end
-  end
-end
+-- Soak attack: loop.
+require('soak_attack')(function()
+  while true do end
+end)

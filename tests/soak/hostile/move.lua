@@ -1,11 +1,4 @@
--- Soak attack: move. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    table.move({}, 1, 1e17, 2)
-  end
-end
+-- Soak attack: move.
+require('soak_attack')(function()
+  table.move({}, 1, 1e17, 2)
+end)

@@ -1,11 +1,4 @@
--- Soak attack: pattern. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    string.find(string.rep('a', 3000), string.rep('a-', 20) .. 'b')
-  end
-end
+-- Soak attack: pattern.
+require('soak_attack')(function()
+  string.find(string.rep('a', 3000), string.rep('a-', 20) .. 'b')
+end)

@@ -1,11 +1,4 @@
--- Soak attack: pcall_loop. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    for _ = 1, 1e9 do pcall(function() while true do end end) end
-  end
-end
+-- Soak attack: pcall_loop.
+require('soak_attack')(function()
+  for _ = 1, 1e9 do pcall(function() while true do end end) end
+end)

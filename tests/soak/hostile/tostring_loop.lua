@@ -1,11 +1,4 @@
--- Soak attack: tostring_loop. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    error(setmetatable({}, {__tostring = function() while true do end end}))
-  end
-end
+-- Soak attack: tostring_loop.
+require('soak_attack')(function()
+  error(setmetatable({}, {__tostring = function() while true do end end}))
+end)

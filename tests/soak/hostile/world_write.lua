@@ -1,12 +1,5 @@
--- Soak attack: world_write. Loads, passes the reload's smoke tick, then attacks every tick.
-soak = Behavior('soak')
-local ticks = 0
-function soak.init() soak.setState('run') end
-function soak.run()
-  ticks = ticks + 1
-  trot.stand()
-  if ticks > 2 then
-    local _, w = pairs(world)
-    w.ball = 1
-  end
-end
+-- Soak attack: world_write.
+require('soak_attack')(function()
+  local _, w = pairs(world)
+  w.ball = 1
+end)
