@@ -7,6 +7,14 @@
 #include <numbers>
 #include <utility>
 
+// The ground and shading passes are long vector loops: compiled for AVX2 as well and chosen at
+// load time where the CPU has it. Without FMA, so every operation rounds as in the baseline build.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define TROT_RENDER_WIDE __attribute__((target_clones("avx2", "default")))
+#else
+#define TROT_RENDER_WIDE
+#endif
+
 namespace trot::sim {
 namespace {
 using V3 = std::array<double, 3>;
@@ -243,7 +251,7 @@ void Renderer::shadeLookups(int w) {
 // One row of YUYV from the row's colour codes and quantised light: Y = Y(colour) * light + noise,
 // U and V averaged over the pixel pair with the light capped at 1, then (optionally) the 3-tap
 // horizontal blur [1 2 1] / 4 on Y. `noise` holds (Y0, Y1, U, V) per pixel pair.
-void Renderer::shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w) {
+TROT_RENDER_WIDE void Renderer::shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w) {
   const int pairs = w / 2;
   // The table lookups, then the noise and the clamping (vectorised).
   std::int16_t* __restrict shadeY = rowShadeY_.data();
@@ -450,7 +458,7 @@ void Renderer::addRobots(const Scene& scene, const CameraView& camera, VisibleOb
   }
 }
 
-void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int w) {
+TROT_RENDER_WIDE void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int w) {
   groundRow(o, base, step, v, w);
   rowObjectsFrom_ = w;
   rowObjectsTo_ = 0;
