@@ -16,6 +16,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The thread's CPU clock is a system call (about 2 us on a virtual machine, four of them a tick),
+// so the CPU time of the tick and of its collector step is read on every kCpuSampleEvery-th
+// cycle; wall time on every one.
+constexpr std::uint64_t kCpuSampleEvery = 8;
+
 std::int64_t threadCpuNs() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -99,8 +104,9 @@ class LuaBehavior final : public Module {
     world_.players = context.readIfPresent<PlayerPercepts>();
     world_.role = requests_.team.role;
 
+    const bool sampleCpu = cycles_++ % kCpuSampleEvery == 0;
     const Clock::time_point t0 = Clock::now();
-    const std::int64_t cpu0 = threadCpuNs();
+    const std::int64_t cpu0 = sampleCpu ? threadCpuNs() : 0;
     bool ok = false;
     bool ticked = false;
     if (watcher_ != nullptr && watcher_->poll()) {
@@ -127,7 +133,7 @@ class LuaBehavior final : public Module {
       ok = active().tick(world_, requests_);
       lastTickNs_ = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
       tickTime_.add(lastTickNs_);
-      tickCpu_.add(threadCpuNs() - cpu0);
+      if (sampleCpu) tickCpu_.add(threadCpuNs() - cpu0);
       if (!ok && active().loaded()) {
         ++errors_;
         if (active().error().budget) ++budgetAborts_;
@@ -136,10 +142,10 @@ class LuaBehavior final : public Module {
     }
     // The collector's step for this tick's garbage, after the tick and timed apart (the GC pause).
     const Clock::time_point g0 = Clock::now();
-    const std::int64_t gcCpu0 = threadCpuNs();
+    const std::int64_t gcCpu0 = sampleCpu ? threadCpuNs() : 0;
     active().collectStep();
     gcTime_.add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - g0).count());
-    gcCpu_.add(threadCpuNs() - gcCpu0);
+    if (sampleCpu) gcCpu_.add(threadCpuNs() - gcCpu0);
     write(context, ok);
     writeReport(context.write<BehaviorReport>());
   }
@@ -256,9 +262,10 @@ class LuaBehavior final : public Module {
   WorldInput world_;
   Requests requests_;
   LatencyHistogram tickTime_;  // wall (steady clock): includes preemption on a loaded host
-  LatencyHistogram tickCpu_;   // the tick's own thread CPU time
+  LatencyHistogram tickCpu_;   // the tick's own thread CPU time, every kCpuSampleEvery-th cycle
   LatencyHistogram gcTime_;    // the collector's step after each tick, wall
-  LatencyHistogram gcCpu_;     // and thread CPU time
+  LatencyHistogram gcCpu_;     // and thread CPU time, sampled as tickCpu_
+  std::uint64_t cycles_ = 0;
   int team_ = 0;
   int player_ = 0;
   std::uint64_t reloads_ = 0;

@@ -1,12 +1,12 @@
 #include "trot/behaviors/lua_engine.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <string_view>
-
-#include <spdlog/spdlog.h>
 
 #include "lua_internal.hpp"
 
@@ -14,9 +14,11 @@ namespace trot::behaviors {
 namespace {
 
 using detail::engineOf;
-// Instructions between hook calls: each call reads the steady clock, so a tick overruns its wall
-// budget by at most this many instructions (the host's looping C functions check on their own).
+// Instructions between hook calls, which count the instruction budget and check the heap. Every
+// kClockEvery-th call reads the steady clock, so a tick overruns its wall budget by at most
+// kHookStep * kClockEvery instructions (the host's looping C functions check on their own).
 constexpr int kHookStep = 200;
+constexpr std::uint64_t kClockEvery = 5;
 constexpr int kCarryDepth = 8;
 // What of an error reaches last_error, stderr and the log: a script can raise megabytes.
 constexpr std::size_t kMessageMax = 1024;
@@ -181,7 +183,8 @@ void LuaEngine::hook(lua_State* L, lua_Debug* ar) {
     e->abortTick(L, 0, nullptr);
   }
   if (e->instructions_ > e->instructionBudget_) e->abortTick(L, 0, "over the instruction budget", true);
-  if (std::chrono::steady_clock::now() >= e->deadline_) e->abortTick(L, 0, "over the wall-clock budget of the tick");
+  if (e->instructions_ % (kHookStep * kClockEvery) == 0 && std::chrono::steady_clock::now() >= e->deadline_)
+    e->abortTick(L, 0, "over the wall-clock budget of the tick");
 }
 
 void LuaEngine::checkBudget(lua_State* L) {
@@ -340,8 +343,10 @@ bool LuaEngine::load(const LoadSpec& spec, LuaEngine* carry) {
   lua_pushcfunction(L_, loadAll);
   lua_pushstring(L_, spec.entry.c_str());
   lua_pushstring(L_, spec.root.c_str());
-  if (reload) carryFrom(*carry);
-  else lua_pushnil(L_);
+  if (reload)
+    carryFrom(*carry);
+  else
+    lua_pushnil(L_);
   lua_pushnumber(L_, carry != nullptr ? carry->lastTime_ : 0.0);
   if (!protectedCall(4, 1, instructions, wallUs)) {
     close();
