@@ -783,12 +783,18 @@ void Renderer::setColumns(const CameraView& camera, int w) {
 }
 
 // Pixels per object, counted by runs (an object covers neighbouring pixels), over the part of
-// the row that solids covered.
+// the row that solids covered. A run is walked eight pixels at a time while they all match.
 void Renderer::countObjectPixels(VisibleObjects& visible) const {
+  const std::int8_t* objects = rowObject_.data();
   for (int u = rowObjectsFrom_; u < rowObjectsTo_;) {
-    const int object = rowObject_[static_cast<std::size_t>(u)];
+    const std::int8_t object = objects[u];
+    const std::uint64_t eight = 0x0101010101010101ULL * static_cast<std::uint8_t>(object);
     int end = u + 1;
-    while (end < rowObjectsTo_ && rowObject_[static_cast<std::size_t>(end)] == object) ++end;
+    for (std::uint64_t word = 0; end + 8 <= rowObjectsTo_; end += 8) {
+      std::memcpy(&word, objects + end, sizeof(word));
+      if (word != eight) break;
+    }
+    while (end < rowObjectsTo_ && objects[end] == object) ++end;
     if (object >= 0) visible.objects[static_cast<std::size_t>(object)].pixels += end - u;
     u = end;
   }
