@@ -41,7 +41,8 @@ FolderWatcher::~FolderWatcher() {
 bool FolderWatcher::poll() {
   if (fd_ < 0) return false;
   bool changed = false;
-  alignas(inotify_event) std::array<char, 4096> buffer{};
+  // Not cleared: read() fills what it returns, and this runs on every cognition cycle.
+  alignas(inotify_event) std::array<char, 4096> buffer;  // NOLINT(cppcoreguidelines-pro-type-member-init)
   for (;;) {
     const ssize_t n = ::read(fd_, buffer.data(), buffer.size());
     if (n <= 0) break;
