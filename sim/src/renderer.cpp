@@ -38,6 +38,13 @@ Byte blendByte(bool take, Byte value, Byte old) {
   return static_cast<Byte>((old & ~mask) | (value & mask));
 }
 
+// std::min, std::max (the same comparison, so the same result for NaN) and truncation for the
+// loops compiled for AVX2 as well: a plain inline function of the default target is not inlined
+// into them, and a call in the loop stops it vectorising.
+[[gnu::always_inline]] inline float minF(float a, float b) { return b < a ? b : a; }
+[[gnu::always_inline]] inline float maxF(float a, float b) { return a < b ? b : a; }
+[[gnu::always_inline]] inline float wholeF(float x) { return static_cast<float>(static_cast<std::int32_t>(x)); }
+
 constexpr double kNearMm = 1.0;  // the near plane, in front of the camera
 // At or above the horizon a ray is taken to meet the ground 1 / kHorizon ray lengths away.
 constexpr float kHorizon = 1e-20F;
@@ -549,7 +556,8 @@ inline bool Renderer::skyRow(const V3& o, const V3& base, const V3& step, int w)
   return true;
 }
 
-inline void Renderer::groundCells(const V3& o, const V3& base, const V3& step, int w) {
+__attribute__((target("avx2,tune=znver3"))) void Renderer::groundCells(const V3& o, const V3& base, const V3& step,
+                                                                       int w) {
   // A pixel's ray is base + column_[u] * step; it meets the carpet plane at t = -o.z / d.z when
   // it points down. Cell coordinates are affine in d / d.z, so one division per pixel; this pass
   // has no branches and no lookups, so the compiler vectorises it.
@@ -573,19 +581,19 @@ inline void Renderer::groundCells(const V3& o, const V3& base, const V3& step, i
     const float a = column[u];
     // At or above the horizon the ray is taken to meet the ground 1e20 ray lengths away:
     // beyond the carpet, and behind every solid.
-    const float q = 1.0F / std::min(bz + a * sz, -kHorizon);
+    const float q = 1.0F / minF(bz + a * sz, -kHorizon);
     const float ci = gx + gz * (bx + a * sx) * q, cj = gy + gz * (by + a * sy) * q;
     rowT[u] = -oz * q;
     const bool onCarpet = (ci >= 0.0F) & (cj >= 0.0F) & (ci < maxI) & (cj < maxJ);
     // Clamped before converting: a ray near the horizon gives a coordinate no int can hold
     // (std::max(0, NaN) is 0).
-    const float fi = std::min(std::max(0.0F, ci), maxI - 1.0F), fj = std::min(std::max(0.0F, cj), maxJ - 1.0F);
+    const float fi = minF(maxF(0.0F, ci), maxI - 1.0F), fj = minF(maxF(0.0F, cj), maxJ - 1.0F);
     // The indices are products; formed in float (exact below 2^24) because SSE2 has no
     // vector multiply of 32-bit integers.
-    const auto whole = [](float x) { return static_cast<float>(static_cast<std::int32_t>(x)); };
-    const float cell = whole(fj) * bitsPerRow + whole(fi);
-    const float lightCell = whole(fj * lightScale) * lightCellsX + whole(fi * lightScale);
-    cells[u] = onCarpet ? static_cast<std::int32_t>(cell) : -1;
+    const float cell = wholeF(fj) * bitsPerRow + wholeF(fi);
+    const float lightCell = wholeF(fj * lightScale) * lightCellsX + wholeF(fi * lightScale);
+    // -1 off the carpet, as a mask: a select here becomes a branch where the target has SSE4.1.
+    cells[u] = static_cast<std::int32_t>(cell) | -static_cast<std::int32_t>(!onCarpet);
     lightCells[u] = static_cast<std::int32_t>(lightCell);
   }
 }
