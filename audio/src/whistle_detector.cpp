@@ -3,12 +3,35 @@
 #include <fftw3.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <mutex>
 #include <numbers>
 
 namespace trot::audio {
+
+namespace detail {
+float kthSmallestNonNegative(float* values, std::size_t n, std::size_t k) {
+  // The key: the exponent and the two highest mantissa bits, a quarter octave.
+  constexpr int kShift = 21;
+  const auto key = [](float v) { return std::bit_cast<std::uint32_t>(v) >> kShift; };
+  std::array<std::uint32_t, (1U << (32 - kShift - 1))> counts{};
+  for (std::size_t i = 0; i < n; ++i) ++counts[key(values[i])];
+  std::uint32_t bucket = 0;
+  std::size_t below = 0;
+  while (below + counts[bucket] <= k) below += counts[bucket++];
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < n; ++i) {  // without a branch: which values are kept is not predictable
+    values[m] = values[i];
+    m += static_cast<std::size_t>(key(values[i]) == bucket);
+  }
+  std::nth_element(values, values + (k - below), values + m);
+  return values[k - below];
+}
+
+}  // namespace detail
+
 namespace {
 constexpr double kBinHz = static_cast<double>(hal::kAudioSampleRate) / WhistleDetector::kWindow;
 constexpr std::size_t kBins = WhistleDetector::kWindow / 2 + 1;
@@ -45,7 +68,8 @@ struct WhistleDetector::Fft {
 
 WhistleDetector::WhistleDetector(const WhistleParams& params) : params_(params), fft_(std::make_unique<Fft>()) {
   for (std::size_t i = 0; i < kWindow; ++i)
-    hann_[i] = static_cast<float>(0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / (kWindow - 1)));
+    hann_[i] =
+        static_cast<float>(0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / (kWindow - 1)));
 }
 
 WhistleDetector::~WhistleDetector() = default;
@@ -114,9 +138,8 @@ WhistleWindow WhistleDetector::analyse() {
   // The floor: the median power over the spectrum without DC and Nyquist.
   std::copy(f.power.begin() + 1, f.power.end() - 1, f.scratch.begin());
   const std::size_t middle = (kBins - 2) / 2;
-  std::nth_element(f.scratch.begin(), f.scratch.begin() + static_cast<std::ptrdiff_t>(middle),
-                   f.scratch.begin() + static_cast<std::ptrdiff_t>(kBins - 2));
-  const double floor = std::max(1e-12, static_cast<double>(f.scratch[middle]));
+  const double floor =
+      std::max(1e-12, static_cast<double>(detail::kthSmallestNonNegative(f.scratch.data(), kBins - 2, middle)));
   const auto first = static_cast<std::size_t>(std::ceil(params_.minHz / kBinHz));
   const auto last = std::min(kBins - 2, static_cast<std::size_t>(std::floor(params_.maxHz / kBinHz)));
   std::size_t peak = first;

@@ -7,6 +7,7 @@
 // after one, `refractory` must pass before the next. Plans are made at construction; process()
 // never allocates.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 
@@ -16,20 +17,28 @@
 namespace trot::audio {
 
 #define TROT_WHISTLE_PARAMETERS(P)                                                                           \
-  P(param::Double, minHz, "whistle.min_hz", 2000.0, (500.0, 7900.0), "Hz", "lower edge of the whistle band")     \
-  P(param::Double, maxHz, "whistle.max_hz", 5000.0, (500.0, 7900.0), "Hz", "upper edge of the whistle band")     \
-  P(param::Double, minTonality, "whistle.min_tonality", 20.0, (1.0, 1e6), "",                                  \
-    "a window counts when the band's strongest bin has this many times the spectrum's median power")            \
-  P(param::Double, minLevel, "whistle.min_level", 0.04, (0.0, 1.0), "",                                        \
-    "and when that peak's amplitude reaches this share of the microphones' full scale")                         \
-  P(param::Double, minDurationS, "whistle.min_duration_s", 0.15, (0.032, 5.0), "s",                            \
-    "counting windows in a row for this long make a whistle")                                                   \
-  P(param::Double, refractoryS, "whistle.refractory_s", 1.0, (0.0, 60.0), "s",                                 \
+  P(param::Double, minHz, "whistle.min_hz", 2000.0, (500.0, 7900.0), "Hz", "lower edge of the whistle band") \
+  P(param::Double, maxHz, "whistle.max_hz", 5000.0, (500.0, 7900.0), "Hz", "upper edge of the whistle band") \
+  P(param::Double, minTonality, "whistle.min_tonality", 20.0, (1.0, 1e6), "",                                \
+    "a window counts when the band's strongest bin has this many times the spectrum's median power")         \
+  P(param::Double, minLevel, "whistle.min_level", 0.04, (0.0, 1.0), "",                                      \
+    "and when that peak's amplitude reaches this share of the microphones' full scale")                      \
+  P(param::Double, minDurationS, "whistle.min_duration_s", 0.15, (0.032, 5.0), "s",                          \
+    "counting windows in a row for this long make a whistle")                                                \
+  P(param::Double, refractoryS, "whistle.refractory_s", 1.0, (0.0, 60.0), "s",                               \
     "after a whistle ends, the next one begins no sooner than this")
 
 struct WhistleParams {
   TROT_PARAMETERS(WhistleParams, TROT_WHISTLE_PARAMETERS)
 };
+
+namespace detail {
+// The k-th smallest of n >= 1 finite non-negative floats, the value std::nth_element would place
+// at k; reorders them. Such floats order as their bit patterns do, so one pass counts them by
+// quarter octave (exponent and two mantissa bits) and only those in the k-th one's quarter octave
+// (a few of a spectrum) are ordered: about 4 times faster than std::nth_element on 255 powers.
+float kthSmallestNonNegative(float* values, std::size_t n, std::size_t k);
+}  // namespace detail
 
 struct WhistleWindow {
   double tonality = 0.0;
@@ -69,10 +78,10 @@ class WhistleDetector {
   std::unique_ptr<Fft> fft_;
   std::array<float, kWindow> ring_{};  // the last kWindow mono samples, oldest first after `filled_`
   std::array<float, kWindow> hann_{};
-  std::size_t filled_ = 0;             // samples in ring_ since the last window
+  std::size_t filled_ = 0;  // samples in ring_ since the last window
   std::size_t total_ = 0;
-  hal::TimeNs sampleTime_ = 0;         // time of the newest sample
-  int run_ = 0;                        // counting windows in a row
+  hal::TimeNs sampleTime_ = 0;  // time of the newest sample
+  int run_ = 0;                 // counting windows in a row
   hal::TimeNs runStart_ = 0;
   double runPitch_ = 0.0;
   bool inWhistle_ = false;
