@@ -13,7 +13,7 @@ namespace {
 // Editors save by writing in place (CLOSE_WRITE) or by writing a temporary and renaming it
 // (MOVED_TO); both count, and so do new and deleted modules.
 constexpr std::uint32_t kMask = IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_DELETE | IN_MOVED_FROM;
-}
+}  // namespace
 
 FolderWatcher::FolderWatcher(const std::string& folder) {
   fd_ = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
@@ -49,8 +49,9 @@ bool FolderWatcher::poll() {
     for (ssize_t off = 0; off < n;) {
       inotify_event event{};
       std::memcpy(&event, buffer.data() + off, sizeof(event));
-      const std::string_view name(buffer.data() + off + static_cast<ssize_t>(sizeof(event)),
-                                  event.len > 0 ? std::strlen(buffer.data() + off + static_cast<ssize_t>(sizeof(event))) : 0);
+      const std::string_view name(
+          buffer.data() + off + static_cast<ssize_t>(sizeof(event)),
+          event.len > 0 ? std::strlen(buffer.data() + off + static_cast<ssize_t>(sizeof(event))) : 0);
       // An in-place save shows up as CREATE then CLOSE_WRITE; only a finished file counts.
       const bool finished = (event.mask & (IN_CLOSE_WRITE | IN_MOVED_TO | IN_DELETE | IN_MOVED_FROM)) != 0;
       if (finished && name.size() > 4 && name.substr(name.size() - 4) == ".lua") changed = true;
