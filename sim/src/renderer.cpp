@@ -7,6 +7,14 @@
 #include <numbers>
 #include <utility>
 
+// The ground and shading passes are long vector loops: compiled for AVX2 as well and chosen at
+// load time where the CPU has it. Without FMA, so every operation rounds as in the baseline build.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define TROT_RENDER_WIDE __attribute__((target_clones("avx2", "default")))
+#else
+#define TROT_RENDER_WIDE
+#endif
+
 namespace trot::sim {
 namespace {
 using V3 = std::array<double, 3>;
@@ -29,6 +37,13 @@ Byte blendByte(bool take, Byte value, Byte old) {
   const auto mask = static_cast<Byte>(-static_cast<int>(take));
   return static_cast<Byte>((old & ~mask) | (value & mask));
 }
+
+// std::min, std::max (the same comparison, so the same result for NaN) and truncation for the
+// loops compiled for AVX2 as well: a plain inline function of the default target is not inlined
+// into them, and a call in the loop stops it vectorising.
+[[gnu::always_inline]] inline float minF(float a, float b) { return b < a ? b : a; }
+[[gnu::always_inline]] inline float maxF(float a, float b) { return a < b ? b : a; }
+[[gnu::always_inline]] inline float wholeF(float x) { return static_cast<float>(static_cast<std::int32_t>(x)); }
 
 constexpr double kNearMm = 1.0;  // the near plane, in front of the camera
 // At or above the horizon a ray is taken to meet the ground 1 / kHorizon ray lengths away.
@@ -243,7 +258,7 @@ void Renderer::shadeLookups(int w) {
 // One row of YUYV from the row's colour codes and quantised light: Y = Y(colour) * light + noise,
 // U and V averaged over the pixel pair with the light capped at 1, then (optionally) the 3-tap
 // horizontal blur [1 2 1] / 4 on Y. `noise` holds (Y0, Y1, U, V) per pixel pair.
-void Renderer::shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w) {
+TROT_RENDER_WIDE void Renderer::shadeRow(std::uint8_t* out, std::size_t noiseOffset, int w) {
   const int pairs = w / 2;
   // The table lookups, then the noise and the clamping (vectorised).
   std::int16_t* __restrict shadeY = rowShadeY_.data();
@@ -450,7 +465,7 @@ void Renderer::addRobots(const Scene& scene, const CameraView& camera, VisibleOb
   }
 }
 
-void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int w) {
+TROT_RENDER_WIDE void Renderer::traceRow(const V3& o, const V3& base, const V3& step, int v, int w) {
   groundRow(o, base, step, v, w);
   rowObjectsFrom_ = w;
   rowObjectsTo_ = 0;
@@ -541,7 +556,8 @@ inline bool Renderer::skyRow(const V3& o, const V3& base, const V3& step, int w)
   return true;
 }
 
-inline void Renderer::groundCells(const V3& o, const V3& base, const V3& step, int w) {
+__attribute__((target("avx2,tune=znver3"))) void Renderer::groundCells(const V3& o, const V3& base, const V3& step,
+                                                                       int w) {
   // A pixel's ray is base + column_[u] * step; it meets the carpet plane at t = -o.z / d.z when
   // it points down. Cell coordinates are affine in d / d.z, so one division per pixel; this pass
   // has no branches and no lookups, so the compiler vectorises it.
@@ -565,19 +581,19 @@ inline void Renderer::groundCells(const V3& o, const V3& base, const V3& step, i
     const float a = column[u];
     // At or above the horizon the ray is taken to meet the ground 1e20 ray lengths away:
     // beyond the carpet, and behind every solid.
-    const float q = 1.0F / std::min(bz + a * sz, -kHorizon);
+    const float q = 1.0F / minF(bz + a * sz, -kHorizon);
     const float ci = gx + gz * (bx + a * sx) * q, cj = gy + gz * (by + a * sy) * q;
     rowT[u] = -oz * q;
     const bool onCarpet = (ci >= 0.0F) & (cj >= 0.0F) & (ci < maxI) & (cj < maxJ);
     // Clamped before converting: a ray near the horizon gives a coordinate no int can hold
     // (std::max(0, NaN) is 0).
-    const float fi = std::min(std::max(0.0F, ci), maxI - 1.0F), fj = std::min(std::max(0.0F, cj), maxJ - 1.0F);
+    const float fi = minF(maxF(0.0F, ci), maxI - 1.0F), fj = minF(maxF(0.0F, cj), maxJ - 1.0F);
     // The indices are products; formed in float (exact below 2^24) because SSE2 has no
     // vector multiply of 32-bit integers.
-    const auto whole = [](float x) { return static_cast<float>(static_cast<std::int32_t>(x)); };
-    const float cell = whole(fj) * bitsPerRow + whole(fi);
-    const float lightCell = whole(fj * lightScale) * lightCellsX + whole(fi * lightScale);
-    cells[u] = onCarpet ? static_cast<std::int32_t>(cell) : -1;
+    const float cell = wholeF(fj) * bitsPerRow + wholeF(fi);
+    const float lightCell = wholeF(fj * lightScale) * lightCellsX + wholeF(fi * lightScale);
+    // -1 off the carpet, as a mask: a select here becomes a branch where the target has SSE4.1.
+    cells[u] = static_cast<std::int32_t>(cell) | -static_cast<std::int32_t>(!onCarpet);
     lightCells[u] = static_cast<std::int32_t>(lightCell);
   }
 }
@@ -775,12 +791,18 @@ void Renderer::setColumns(const CameraView& camera, int w) {
 }
 
 // Pixels per object, counted by runs (an object covers neighbouring pixels), over the part of
-// the row that solids covered.
+// the row that solids covered. A run is walked eight pixels at a time while they all match.
 void Renderer::countObjectPixels(VisibleObjects& visible) const {
+  const std::int8_t* objects = rowObject_.data();
   for (int u = rowObjectsFrom_; u < rowObjectsTo_;) {
-    const int object = rowObject_[static_cast<std::size_t>(u)];
+    const std::int8_t object = objects[u];
+    const std::uint64_t eight = 0x0101010101010101ULL * static_cast<std::uint8_t>(object);
     int end = u + 1;
-    while (end < rowObjectsTo_ && rowObject_[static_cast<std::size_t>(end)] == object) ++end;
+    for (std::uint64_t word = 0; end + 8 <= rowObjectsTo_; end += 8) {
+      std::memcpy(&word, objects + end, sizeof(word));
+      if (word != eight) break;
+    }
+    while (end < rowObjectsTo_ && objects[end] == object) ++end;
     if (object >= 0) visible.objects[static_cast<std::size_t>(object)].pixels += end - u;
     u = end;
   }
