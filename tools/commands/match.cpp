@@ -58,6 +58,8 @@ void writeOutputs(const tools::Match& match, const tools::MatchLoop& loop, const
   tools::writeFieldPng((out / "field.png").string(), match.field, loop.track(), match.world, title);
   tools::writeHeatmapPng((out / "heatmap.png").string(), match.field, loop.track(), title, stepS);
   tools::writeTrackCsv((out / "track.csv").string(), loop.track(), match.world.robotCount());
+  if (loop.trapAttempts())
+    loop.trapAttempts()->writeCsv((out / "trap_attempts.csv").string(), (out / "trap_decisions.csv").string());
 }
 
 void printScore(const tools::Match& match, const tools::MatchLoop& loop, const MatchOptions& o) {

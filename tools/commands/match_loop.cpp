@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "match_external.hpp"
+#include "trot/representations/behavior.hpp"
 #include "trot/representations/game.hpp"
 #include "trot/representations/motion.hpp"
 #include "trot/representations/percepts.hpp"
@@ -60,6 +61,10 @@ MatchLoop::MatchLoop(Match& match, const Config& config, const std::vector<Failu
       backends_(backendsOf(match.players)),
       recorder_(match.world, match.referee, sim::WorldOptions{}.ballDamping) {
   track_.init(match.field);
+  if (config.getBool("behavior.trap.in_play")) {
+    trapAttempts_.emplace(match.world.robotCount());
+    arrivals_.assign(static_cast<std::size_t>(match.world.robotCount()), 0);
+  }
 }
 
 void MatchLoop::run() {
@@ -77,6 +82,7 @@ void MatchLoop::run() {
   }
   wallS_ = seconds(wallStart_, Clock::now());
   metrics_ = recorder_.finish(match_.referee);
+  if (trapAttempts_) trapAttempts_->close(simTime_);
   showProgress(1.0);
   if (isatty(STDERR_FILENO) != 0) std::cerr << "\n";
 }
@@ -124,11 +130,51 @@ void MatchLoop::record() {
   const sim::World& world = match_.world;
   if (match_.referee.inPlay()) track_.addHeat(match_.field, world.ballX(), world.ballY());
   receptions_.add(world, match_.referee.inPlay(), simTime_);
+  if (trapAttempts_) recordTrapAttempts();
   if (step_ % 20 == 0) {
     recordLocalization();
     recordTrack();
   }
   if (step_ % 200 == 0) showProgress(std::min(1.0, match_.referee.matchTime() / (o_.minutes * 60.0)));
+}
+
+namespace {
+
+evaluation::ReceiveState receiveStateOf(const BehaviorReport& report) {
+  using evaluation::ReceiveState;
+  const std::string_view path(report.path.data(), strnlen(report.path.data(), report.path.size()));
+  if (path.find("receive") == std::string_view::npos) return ReceiveState::Off;
+  const std::string_view state(report.state.data(), strnlen(report.state.data(), report.state.size()));
+  if (state == "face") return ReceiveState::Face;
+  if (state == "trap") return ReceiveState::Trap;
+  if (state == "judge") return ReceiveState::Judge;
+  return ReceiveState::Finish;
+}
+
+}  // namespace
+
+// What the receive skill saw each cognition frame (the steps that ran cognition), and the
+// world's truth every step.
+void MatchLoop::recordTrapAttempts() {
+  const sim::World& world = match_.world;
+  const bool frame = step_ % stepsPerFrame_ == 0;
+  for (int i = 0; i < world.robotCount(); ++i) {
+    const Player& p = match_.players[static_cast<std::size_t>(i)];
+    if (frame && p.runtime) {
+      const auto& board = p.runtime->cognition().blackboard();
+      evaluation::TrapBelief b;
+      if (board.has<BehaviorReport>()) b.state = receiveStateOf(board.get<BehaviorReport>());
+      const BallModel& ball = board.get<BallModel>();
+      b.seen = ball.seenThisFrame;
+      b.xMm = ball.position.x - evaluation::TrapAttemptLog::kChestMm;
+      // receive.lua's dx: mm per frame times 25 frames per s times 40 ms, i.e. mm per frame
+      b.dxMm = ball.velocity.x;
+      trapAttempts_->decide(world, i, b, simTime_);
+    }
+    const int arrivals = receptions_.arrivals(i);
+    trapAttempts_->step(world, i, arrivals != arrivals_[static_cast<std::size_t>(i)], simTime_);
+    arrivals_[static_cast<std::size_t>(i)] = arrivals;
+  }
 }
 
 void MatchLoop::recordLocalization() {

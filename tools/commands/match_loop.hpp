@@ -4,6 +4,7 @@
 // recorded on the way (the track, the heat map, the localisation tally and series).
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "match_failures.hpp"
@@ -16,6 +17,7 @@
 #include "match_whistle.hpp"
 #include "trot/evaluation/receptions.hpp"
 #include "trot/evaluation/recorder.hpp"
+#include "trot/evaluation/trap_attempts.hpp"
 #include "trot/hal/bridge_server.hpp"
 
 namespace trot::tools {
@@ -41,6 +43,8 @@ class MatchLoop {
   const MatchTrack& track() const { return track_; }
   const LocalizationTally& localization() const { return localization_; }
   const evaluation::ReceptionTally& receptions() const { return receptions_; }
+  // The receive skill's attempts; only with behavior.trap.in_play (else empty).
+  const std::optional<evaluation::TrapAttemptLog>& trapAttempts() const { return trapAttempts_; }
   const RobotStepper& stepper() const { return stepper_; }
   const WhistleReaction& whistleReaction() const { return whistleReaction_; }
   const StageClock& stages() const { return stages_; }
@@ -55,6 +59,7 @@ class MatchLoop {
   void record();
   void recordLocalization();
   void recordTrack();
+  void recordTrapAttempts();
   void showProgress(double fraction) const;
   void pace() const;
 
@@ -67,6 +72,8 @@ class MatchLoop {
   RobotStepper stepper_;
   LocalizationTally localization_;
   evaluation::ReceptionTally receptions_;
+  std::optional<evaluation::TrapAttemptLog> trapAttempts_;
+  std::vector<int> arrivals_;  // receptions_' arrivals per robot at the last step
   LocalizationSeries localizationSeries_;
   WhistleReaction whistleReaction_;
   const std::uint64_t stepsPerFrame_;

@@ -110,33 +110,38 @@ nlohmann::json summaryJson(const Match& match, const MatchLoop& loop, const Matc
     if (robots.back().contains("removed")) removed.push_back(robots.back()["removed"]);
   }
   const double simTime = loop.simTime();
-  return {{"seed", o.seed},
-          {"minutes", o.minutes},
-          {"strategies", {{"red", o.redStrategy}, {"blue", o.blueStrategy}}},
-          {"teams",
-           {{"red", {{"behaviors", o.redBehaviors}, {"stationary_keeper", o.redStationaryKeeper}}},
-            {"blue", {{"behaviors", o.blueBehaviors}, {"stationary_keeper", o.blueStationaryKeeper}}}}},
-          {"metrics", loop.metrics()},
-          {"score", {{"red", referee.score(sim::Uniform::Red)}, {"blue", referee.score(sim::Uniform::Blue)}}},
-          {"goals", goalsJson(referee)},
-          {"penalties", penaltiesJson(referee)},
-          {"ball_outs", referee.ballOuts()},
-          {"sim_time_s", std::round(simTime * 1000.0) / 1000.0},
-          {"team_messages_lost", match.network.lost()},
-          {"team_messages_delivered", match.network.delivered()},
-          {"message_budget", messageBudgetJson(referee)},
-          {"whistle", loop.whistleReaction().summary()},
-          {"external_robots", o.external},
-          {"removed", removed},
-          {"failures", o.failures},
-          {"gamecontroller_returns", referee.returnsAccepted()},
-          {"robots", robots},
-          {"localization", localizationByTeam(loop.localization(), match.world)},
-          {"receptions",
-           {{"red", loop.receptions().teamJson(match.world, sim::Uniform::Red)},
-            {"blue", loop.receptions().teamJson(match.world, sim::Uniform::Blue)}}},
-          // Wall-clock: the one field that differs between runs of the same seed.
-          {"realtime_factor", std::round(simTime / loop.wallS() * 100.0) / 100.0}};
+  nlohmann::json s = {
+      {"seed", o.seed},
+      {"minutes", o.minutes},
+      {"strategies", {{"red", o.redStrategy}, {"blue", o.blueStrategy}}},
+      {"teams",
+       {{"red", {{"behaviors", o.redBehaviors}, {"stationary_keeper", o.redStationaryKeeper}}},
+        {"blue", {{"behaviors", o.blueBehaviors}, {"stationary_keeper", o.blueStationaryKeeper}}}}},
+      {"metrics", loop.metrics()},
+      {"score", {{"red", referee.score(sim::Uniform::Red)}, {"blue", referee.score(sim::Uniform::Blue)}}},
+      {"goals", goalsJson(referee)},
+      {"penalties", penaltiesJson(referee)},
+      {"ball_outs", referee.ballOuts()},
+      {"sim_time_s", std::round(simTime * 1000.0) / 1000.0},
+      {"team_messages_lost", match.network.lost()},
+      {"team_messages_delivered", match.network.delivered()},
+      {"message_budget", messageBudgetJson(referee)},
+      {"whistle", loop.whistleReaction().summary()},
+      {"external_robots", o.external},
+      {"removed", removed},
+      {"failures", o.failures},
+      {"gamecontroller_returns", referee.returnsAccepted()},
+      {"robots", robots},
+      {"localization", localizationByTeam(loop.localization(), match.world)},
+      {"receptions",
+       {{"red", loop.receptions().teamJson(match.world, sim::Uniform::Red)},
+        {"blue", loop.receptions().teamJson(match.world, sim::Uniform::Blue)}}},
+      // Wall-clock: the one field that differs between runs of the same seed.
+      {"realtime_factor", std::round(simTime / loop.wallS() * 100.0) / 100.0}};
+  if (loop.trapAttempts())
+    s["trap_attempts"] = {{"red", loop.trapAttempts()->teamJson(match.world, sim::Uniform::Red)},
+                          {"blue", loop.trapAttempts()->teamJson(match.world, sim::Uniform::Blue)}};
+  return s;
 }
 
 // Robot stages in thread-seconds summed over the robots (with --threads > 1 their sum exceeds

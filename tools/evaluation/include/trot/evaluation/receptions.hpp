@@ -29,6 +29,7 @@ class ReceptionTally {
   // {arrivals, traps, held, caught} of one robot, or summed over a team's robots.
   nlohmann::json robotJson(int robot) const;
   nlohmann::json teamJson(const sim::World& world, sim::Uniform team) const;
+  int arrivals(int robot) const { return robots_[static_cast<std::size_t>(robot)].arrivals; }
 
  private:
   struct Robot {

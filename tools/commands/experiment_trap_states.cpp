@@ -1,0 +1,279 @@
+// `trot experiment trap-states`: the states the trap learner decided in on the rail (episodes.csv of
+// `trot experiment trap`) beside those of matches (trap_decisions.csv and trap_attempts.csv of
+// `trot match` or `trot series` with behavior.trap.in_play), and what the failed attempts failed
+// of: states.png (the states at the trap, as seen and as true, and every decision seen in play)
+// and states.json (their spread, the robots' belief against the truth, the causes).
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "../command_registry.hpp"
+#include "trot/evaluation/line_chart.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using trot::evaluation::LinePanel;
+using trot::evaluation::Marker;
+
+// A CSV file with a header: the rows as text fields, found by column name.
+struct Table {
+  std::string path;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  int column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error(path + ":1: no column " + name);
+    return static_cast<int>(it - header.begin());
+  }
+  double number(std::size_t row, int col) const {
+    const std::string& s = rows[row][static_cast<std::size_t>(col)];
+    try {
+      return std::stod(s);
+    } catch (const std::exception&) {
+      throw std::runtime_error(path + ":" + std::to_string(row + 2) + ": " + header[static_cast<std::size_t>(col)] +
+                               " is not a number: '" + s + "'");
+    }
+  }
+  const std::string& text(std::size_t row, int col) const { return rows[row][static_cast<std::size_t>(col)]; }
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) out.push_back(field);
+  return out;
+}
+
+Table readTable(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  Table t{path, {}, {}};
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file");
+  t.header = split(line);
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    t.rows.push_back(split(line));
+    if (t.rows.back().size() != t.header.size())
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": " + std::to_string(t.rows.back().size()) +
+                               " fields, the header has " + std::to_string(t.header.size()));
+  }
+  return t;
+}
+
+struct State {
+  double x = 0.0, dx = 0.0, trueX = 0.0, trueDx = 0.0;
+  std::string outcome;  // rail: held, failed, collision...; match: the attempt's cause
+};
+
+struct Source {
+  std::vector<State> traps;      // the state of each trap decision
+  std::vector<State> decisions;  // every decision (matches only)
+  std::map<std::string, int> causes;
+  int attempts = 0, arrivals = 0, notHandedOver = 0;
+};
+
+Source readRail(const std::string& path) {
+  const Table t = readTable(path);
+  const int phase = t.column("phase"), outcome = t.column("outcome"), x = t.column("x"), dx = t.column("dx"),
+            trueX = t.column("true_x");
+  Source s;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    if (t.text(r, phase) != "1") continue;
+    s.traps.push_back({t.number(r, x), t.number(r, dx), t.number(r, trueX), 0.0, t.text(r, outcome)});
+    ++s.causes[t.text(r, outcome)];
+    ++s.attempts;
+  }
+  return s;
+}
+
+// One match folder: its attempts, decisions and the red team's arrivals from summary.json.
+void readMatch(const fs::path& dir, Source& s) {
+  const Table a = readTable((dir / "trap_attempts.csv").string());
+  const Table d = readTable((dir / "trap_decisions.csv").string());
+  const int cause = a.column("cause");
+  std::vector<std::string> causeOf;
+  for (std::size_t r = 0; r < a.rows.size(); ++r) {
+    causeOf.push_back(a.text(r, cause));
+    ++s.causes[a.text(r, cause)];
+    ++s.attempts;
+  }
+  const int attempt = d.column("attempt"), x = d.column("x_mm"), dx = d.column("dx_mm"), tx = d.column("true_x_mm"),
+            tdx = d.column("true_dx_mm"), trap = d.column("trap"), seen = d.column("seen");
+  for (std::size_t r = 0; r < d.rows.size(); ++r) {
+    const auto i = static_cast<std::size_t>(d.number(r, attempt));
+    if (i >= causeOf.size())
+      throw std::runtime_error(d.path + ":" + std::to_string(r + 2) + ": attempt " + std::to_string(i) +
+                               " is not in trap_attempts.csv");
+    const State st{d.number(r, x), d.number(r, dx), d.number(r, tx), d.number(r, tdx), causeOf[i]};
+    if (d.text(r, seen) == "1") s.decisions.push_back(st);
+    if (d.text(r, trap) == "1") s.traps.push_back(st);
+  }
+  std::ifstream in(dir / "summary.json");
+  if (!in) return;
+  const auto j = nlohmann::json::parse(in);
+  if (!j.contains("trap_attempts")) return;
+  s.arrivals += j["trap_attempts"]["red"]["arrivals"].get<int>();
+  s.notHandedOver += j["trap_attempts"]["red"]["not_handed_over"].get<int>();
+}
+
+Source readMatches(const std::vector<std::string>& dirs) {
+  Source s;
+  for (const auto& d : dirs) {
+    std::vector<fs::path> found;
+    for (const auto& e : fs::recursive_directory_iterator(d))
+      if (e.path().filename() == "trap_attempts.csv") found.push_back(e.path().parent_path());
+    if (found.empty()) throw std::runtime_error(d + ": no trap_attempts.csv (a match with behavior.trap.in_play?)");
+    std::sort(found.begin(), found.end());
+    for (const auto& f : found) readMatch(f, s);
+  }
+  return s;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)))];
+}
+
+nlohmann::json spread(const std::vector<double>& v) {
+  return {{"n", v.size()}, {"q10", quantile(v, 0.1)}, {"median", quantile(v, 0.5)}, {"q90", quantile(v, 0.9)}};
+}
+
+// The fraction of states whose 100 mm x 20 mm cell holds no state of `reference`.
+double outside(const std::vector<State>& states, const std::vector<State>& reference) {
+  if (states.empty()) return 0.0;
+  auto cell = [](const State& s) {
+    return std::pair{static_cast<int>(std::floor(s.x / 100.0)), static_cast<int>(std::floor(s.dx / 20.0))};
+  };
+  std::vector<std::pair<int, int>> cells;
+  for (const auto& r : reference) cells.push_back(cell(r));
+  std::sort(cells.begin(), cells.end());
+  int n = 0;
+  for (const auto& s : states) n += std::binary_search(cells.begin(), cells.end(), cell(s)) ? 0 : 1;
+  return static_cast<double>(n) / static_cast<double>(states.size());
+}
+
+nlohmann::json statesJson(const Source& s, bool withDx) {
+  std::vector<double> x, dx, ex, edx;
+  for (const auto& t : s.traps) {
+    x.push_back(t.x);
+    dx.push_back(t.dx);
+    ex.push_back(std::abs(t.x - t.trueX));
+  }
+  for (const auto& d : s.decisions) edx.push_back(std::abs(d.dx - d.trueDx));
+  nlohmann::json j = {{"attempts", s.attempts},
+                      {"causes", s.causes},
+                      {"trap_x_mm", spread(x)},
+                      {"trap_dx_mm", spread(dx)},
+                      {"trap_x_error_mm", spread(ex)}};
+  if (withDx) {
+    std::vector<double> all;
+    for (const auto& d : s.decisions) all.push_back(std::abs(d.x - d.trueX));
+    j["decision_x_error_mm"] = spread(all);
+    j["decision_dx_error_mm"] = spread(edx);
+    j["arrivals"] = s.arrivals;
+    j["not_handed_over"] = s.notHandedOver;
+  }
+  return j;
+}
+
+Marker railMarker(const std::string& outcome) {
+  if (outcome == "held") return Marker::Circle;
+  if (outcome == "failed") return Marker::Cross;
+  return Marker::Triangle;
+}
+
+Marker matchMarker(const std::string& cause) {
+  if (cause == "caught" || cause == "psd_missed") return Marker::Circle;
+  if (cause == "too_early" || cause == "too_late") return Marker::Cross;
+  return Marker::Triangle;
+}
+
+LinePanel statePanel(const std::string& title) {
+  LinePanel p;
+  p.title = title;
+  p.xLabel = "x (mm)";
+  p.yLabel = "dx (mm/step)";
+  p.xMin = 0.0;
+  p.xMax = 2000.0;
+  p.yMin = -200.0;
+  p.yMax = 200.0;
+  return p;
+}
+
+void figure(const std::string& path, const Source& rail, const Source& match) {
+  std::vector<LinePanel> panels;
+  LinePanel a = statePanel("rail: the trap's state (" + std::to_string(rail.traps.size()) + ")");
+  a.markerNames = {"held", "failed trap", "collision / stopped"};
+  for (const auto& t : rail.traps) a.points.push_back({t.x, t.dx, railMarker(t.outcome)});
+  LinePanel b = statePanel("match: the trap's state as seen (" + std::to_string(match.traps.size()) + ")");
+  b.markerNames = {"held (caught or PSD missed)", "too early / late", "off axis / other"};
+  for (const auto& t : match.traps) b.points.push_back({t.x, t.dx, matchMarker(t.outcome)});
+  LinePanel c = statePanel("match: the same traps, true state");
+  c.markerNames = b.markerNames;
+  for (const auto& t : match.traps) c.points.push_back({t.trueX, t.trueDx, matchMarker(t.outcome)});
+  LinePanel d = statePanel("match: every decision as seen (" + std::to_string(match.decisions.size()) + ")");
+  d.markerNames = b.markerNames;
+  for (const auto& t : match.decisions) d.points.push_back({t.x, t.dx, matchMarker(t.outcome)});
+  panels = {a, b, c, d};
+  trot::evaluation::writeLinePanels(path, panels, 2);
+}
+
+struct Options {
+  std::string rail;
+  std::vector<std::string> matches;
+  std::string out;
+};
+
+void run(const Options& o) {
+  fs::create_directories(o.out);
+  const Source rail = readRail(o.rail);
+  const Source match = readMatches(o.matches);
+  figure(o.out + "/states.png", rail, match);
+  nlohmann::json j = {{"rail", statesJson(rail, false)},
+                      {"match", statesJson(match, true)},
+                      {"match_traps_outside_rail", outside(match.traps, rail.traps)},
+                      {"match_decisions_outside_rail", outside(match.decisions, rail.traps)}};
+  std::ofstream(o.out + "/states.json") << j.dump(1) << "\n";
+  std::cout << j.dump(1) << "\n";
+}
+
+void setup(CLI::App& root) {
+  auto o = std::make_shared<Options>();
+  auto& group = trot::tools::subcommandGroup(root, "experiment", "experiments that produce the READMEs' figures");
+  auto* cmd = group.add_subcommand("trap-states",
+                                   "the trap learner's states on the rail against in matches, and "
+                                   "why the matches' attempts failed");
+  cmd->add_option("--rail", o->rail, "episodes.csv of `trot experiment trap`")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--matches", o->matches,
+                  "a `trot match` or `trot series` output folder with trap_attempts.csv (repeatable)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", o->out, "folder for states.png and states.json")->required();
+  cmd->callback([o] {
+    try {
+      run(*o);
+    } catch (const std::exception& e) {
+      std::cerr << "trot experiment trap-states: " << e.what() << "\n";
+      trot::tools::exitCode() = 2;
+    }
+  });
+}
+
+}  // namespace
+
+TROT_COMMAND("experiment-trap-states", setup);
