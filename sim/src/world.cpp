@@ -2,14 +2,12 @@
 
 #include <box2d/box2d.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string_view>
 #include <utility>
-
-#include <Eigen/Geometry>
-
 
 namespace trot::sim {
 namespace {
@@ -19,7 +17,9 @@ constexpr double kBallMinSpeedMmS = 10.0;
 // Collision categories: goal walls, robot trunks, robots at ball height, the ball.
 constexpr std::uint16_t kWallBits = 0x1, kTrunkBits = 0x2, kBallLevelBits = 0x4, kBallBits = 0x8;
 
-std::string_view motionName(const std::array<char, 32>& name) { return {name.data(), strnlen(name.data(), name.size())}; }
+std::string_view motionName(const std::array<char, 32>& name) {
+  return {name.data(), strnlen(name.data(), name.size())};
+}
 
 b2Body* staticBox(b2World& world, double cx, double cy, double hx, double hy) {
   b2BodyDef def;
@@ -36,9 +36,11 @@ b2Body* staticBox(b2World& world, double cx, double cy, double hx, double hy) {
 }  // namespace
 
 World::World(const FieldModel& field, WorldOptions options, std::uint64_t seed)
-    : field_(field), options_(std::move(options)),
+    : field_(field),
+      options_(std::move(options)),
       model_(motion::loadRobotModel(options_.robotFile.empty() ? motion::defaultRobotModelPath() : options_.robotFile)),
-      library_(motion::loadMotionLibrary(options_.motionDir.empty() ? motion::defaultMotionDir() : options_.motionDir, model_)),
+      library_(motion::loadMotionLibrary(options_.motionDir.empty() ? motion::defaultMotionDir() : options_.motionDir,
+                                         model_)),
       rng_(Rng::stream(seed, 0x574F524C44)),
       physics_(std::make_unique<b2World>(b2Vec2(0.0F, 0.0F))),
       sound_(field_, options_.sound, seed) {
@@ -188,7 +190,8 @@ void World::legOdometry(SimRobot& r, double dt) {
   double cx = 0, cy = 0, px = 0, py = 0, heightSum = 0;
   int n = 0;
   for (std::size_t l = 0; l < hal::kLegCount; ++l) {
-    stance[l] = clear[l] <= lowest + kStanceToleranceMm && r.feetValid && prevClear[l] <= prevLowest + kStanceToleranceMm;
+    stance[l] =
+        clear[l] <= lowest + kStanceToleranceMm && r.feetValid && prevClear[l] <= prevLowest + kStanceToleranceMm;
     if (!stance[l]) continue;
     cx += feet[l][0], cy += feet[l][1], px += r.feet[l][0], py += r.feet[l][1], heightSum += feet[l][2];
     ++n;
@@ -218,7 +221,8 @@ void World::legOdometry(SimRobot& r, double dt) {
   r.feet = feet;
   r.feetValid = true;
   const double c = std::cos(r.theta), s = std::sin(r.theta);
-  r.body->SetLinearVelocity(b2Vec2(static_cast<float>((c * dx - s * dy) * kM / dt), static_cast<float>((s * dx + c * dy) * kM / dt)));
+  r.body->SetLinearVelocity(
+      b2Vec2(static_cast<float>((c * dx - s * dy) * kM / dt), static_cast<float>((s * dx + c * dy) * kM / dt)));
   r.body->SetAngularVelocity(static_cast<float>(dtheta / dt));
 }
 
@@ -274,7 +278,8 @@ void World::applyBallEffect(SimRobot& r, int index) {
   lastTouch_ = index;
   const double heading = r.motionStartTheta + e.directionRad + options_.kickDirectionSigmaRad * rng_.normal();
   const double speed = e.speedMmPerS * std::max(0.0, 1.0 + options_.kickSpeedSigma * rng_.normal());
-  ball_->SetLinearVelocity(b2Vec2(static_cast<float>(std::cos(heading) * speed * kM), static_cast<float>(std::sin(heading) * speed * kM)));
+  ball_->SetLinearVelocity(
+      b2Vec2(static_cast<float>(std::cos(heading) * speed * kM), static_cast<float>(std::sin(heading) * speed * kM)));
 }
 
 void World::step(double dt) {
@@ -324,14 +329,18 @@ void World::step(double dt) {
   sound_.advance(time_);
 }
 
+// The beam sees an object when any part of it is inside the cone, not only its centre: a ball
+// held beside the chest still reflects the beam's edge.
 double World::chestRangeMm(int i) const {
   constexpr double kHalfConeRad = 0.15;
   const SimRobot& r = robot(i);
   double nearest = kChestPsdMaxMm;
   auto consider = [&](double x, double y, double radius) {
     const double dx = x - r.x, dy = y - r.y;
+    const double distance = std::hypot(dx, dy);
     const double bearing = std::remainder(std::atan2(dy, dx) - r.theta, 2.0 * 3.14159265358979);
-    if (std::abs(bearing) < kHalfConeRad) nearest = std::min(nearest, std::hypot(dx, dy) - radius - 150.0);
+    const double halfWidth = distance > radius ? std::asin(radius / distance) : kHalfConeRad;
+    if (std::abs(bearing) < kHalfConeRad + halfWidth) nearest = std::min(nearest, distance - radius - 150.0);
   };
   consider(ballX(), ballY(), field_.ballDiameter / 2.0);
   for (int j = 0; j < robotCount_; ++j)

@@ -109,7 +109,8 @@ TEST(TrapAttempts, ATrapFarTooEarlyIsTooEarly) {
   Pass p;
   p.trapAt(950.0);
   EXPECT_EQ(p.only().cause, TrapCause::TooEarly) << trapCauseName(p.only().cause);
-  EXPECT_EQ(p.only().chestMm < 0.0, false);  // judged, and found empty
+  EXPECT_TRUE(p.only().judged);  // and found empty
+  EXPECT_GT(p.only().chestMm, ReceptionTally::kHeldMm);
 }
 
 TEST(TrapAttempts, ATrapAfterTheBallHitTheChestIsTooLate) {
@@ -127,7 +128,7 @@ TEST(TrapAttempts, ABallPassingBesideIsOffAxis) {
 }
 
 TEST(TrapAttempts, AHeldBallBesideTheChestPsdIsPsdMissed) {
-  Pass p(70.0);  // within the trap's reach, outside the chest PSD's cone
+  Pass p(85.0);  // within the trap's reach, the ball wholly outside the chest PSD's cone
   p.trapAt(380.0);
   const TrapAttempt& a = p.only();
   EXPECT_TRUE(a.heldByWorld);

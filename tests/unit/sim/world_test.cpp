@@ -1,6 +1,8 @@
 // Physics glue: legs move the body, still legs do not, the ball rolls, slows, rebounds, and
 // kicks act only in the contact phase within reach. Feet come from the motion library's
 // kinematics and kicks from its ball-effect table (the same ones the firmware plays).
+#include "trot/sim/world.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include "trot/motion/kinematics.hpp"
 #include "trot/motion/leg_odometry.hpp"
 #include "trot/motion/walk_engine.hpp"
-#include "trot/sim/world.hpp"
 
 using namespace trot;
 using namespace trot::sim;
@@ -226,7 +227,8 @@ WalkResult walkInWorld(const Pose2& request, double seconds) {
   WalkResult out;
   out.commanded = walk.odometry();
   out.legs = legs.odometry();
-  out.truth = {static_cast<float>(w.robot(r).x - x0), static_cast<float>(w.robot(r).y - y0), static_cast<float>(turned)};
+  out.truth = {static_cast<float>(w.robot(r).x - x0), static_cast<float>(w.robot(r).y - y0),
+               static_cast<float>(turned)};
   return out;
 }
 }  // namespace
@@ -256,8 +258,29 @@ TEST(World, LegOdometryMatchesTheWorldsBodyMotion) {
   for (const Pose2& request : {Pose2{150.0F, 0.0F, 0.0F}, Pose2{250.0F, 0.0F, 0.0F}, Pose2{0.0F, 120.0F, 0.0F},
                                Pose2{0.0F, 0.0F, 0.8F}, Pose2{100.0F, 0.0F, 0.5F}}) {
     const WalkResult w = walkInWorld(request, 3.0);
-    EXPECT_NEAR(w.legs.x, w.truth.x, 3.0 + 0.01 * std::abs(w.truth.x)) << request.x << " " << request.y << " " << request.theta;
-    EXPECT_NEAR(w.legs.y, w.truth.y, 3.0 + 0.01 * std::abs(w.truth.y)) << request.x << " " << request.y << " " << request.theta;
+    EXPECT_NEAR(w.legs.x, w.truth.x, 3.0 + 0.01 * std::abs(w.truth.x))
+        << request.x << " " << request.y << " " << request.theta;
+    EXPECT_NEAR(w.legs.y, w.truth.y, 3.0 + 0.01 * std::abs(w.truth.y))
+        << request.x << " " << request.y << " " << request.theta;
     EXPECT_NEAR(w.legs.theta, w.truth.theta, 0.01) << request.x << " " << request.y << " " << request.theta;
   }
+}
+
+// The chest PSD sees a ball any part of which is in its ±0.15 rad cone: one held 60 mm beside the
+// chest (its centre at 0.3 rad) reads its near surface; one 130 mm beside, out of the cone, is
+// not seen.
+TEST(World, ChestPsdSeesABallBesideTheChestWhosEdgeIsInTheBeam) {
+  World w = makeWorld();
+  const int r = w.addRobot(Uniform::Red, 2, 0.0, 0.0, 0.0);
+  w.placeBall(190.0, 0.0);
+  EXPECT_NEAR(w.chestRangeMm(r), 0.0, 1e-3);
+  w.placeBall(190.0, 60.0);
+  EXPECT_NEAR(w.chestRangeMm(r), std::hypot(190.0, 60.0) - 40.0 - 150.0, 1e-3);
+  EXPECT_LT(w.chestRangeMm(r), 60.0);
+  w.placeBall(190.0, -60.0);
+  EXPECT_LT(w.chestRangeMm(r), 60.0);
+  w.placeBall(190.0, 130.0);
+  EXPECT_EQ(w.chestRangeMm(r), World::kChestPsdMaxMm);
+  w.placeBall(-190.0, 0.0);  // behind
+  EXPECT_EQ(w.chestRangeMm(r), World::kChestPsdMaxMm);
 }

@@ -129,7 +129,10 @@ void TrapAttemptLog::step(const sim::World& world, int robot, bool arrived, doub
     TrapAttempt& a = attempts_[static_cast<std::size_t>(r.attempt)];
     if (trapping && !r.trapping && a.trapS < 0.0) a.trapS = timeS;
     if (trapping) a.heldByWorld = body.holding;
-    if (r.judging && !judging) a.chestMm = world.chestRangeMm(robot);
+    if (r.judging && !judging) {
+      a.judged = true;
+      a.chestMm = world.chestRangeMm(robot);
+    }
     track(world, robot, a, timeS);
     if (a.endS >= 0.0 && !trapping && !judging) end(robot, a.endS);
   }
@@ -152,7 +155,7 @@ void TrapAttemptLog::close(double timeS) {
 }
 
 TrapCause TrapAttemptLog::classify(const TrapAttempt& a) {
-  if (a.chestMm >= 0.0 && a.chestMm <= ReceptionTally::kHeldMm) return TrapCause::Caught;
+  if (a.judged && a.chestMm <= ReceptionTally::kHeldMm) return TrapCause::Caught;
   if (a.heldByWorld) return TrapCause::PsdMissed;
   if (a.touchS >= 0.0) return TrapCause::TooLate;
   const bool beside = a.closestMm > kReachMm && std::abs(a.sideAtClosestMm) > kReachMm;
@@ -196,12 +199,12 @@ nlohmann::json TrapAttemptLog::teamJson(const sim::World& world, sim::Uniform te
 void TrapAttemptLog::writeCsv(const std::string& attemptsPath, const std::string& decisionsPath) const {
   std::ofstream a(attemptsPath), d(decisionsPath);
   if (!a || !d) throw std::runtime_error("cannot write " + attemptsPath + " or " + decisionsPath);
-  a << "attempt,robot,start_s,end_s,trap_s,reach_s,touch_s,closest_mm,side_mm,held_by_world,chest_mm,cause\n";
+  a << "attempt,robot,start_s,end_s,trap_s,reach_s,touch_s,closest_mm,side_mm,held_by_world,judged,chest_mm,cause\n";
   for (std::size_t i = 0; i < attempts_.size(); ++i) {
     const TrapAttempt& t = attempts_[i];
     a << i << ',' << t.robot << ',' << t.startS << ',' << t.endS << ',' << t.trapS << ',' << t.reachS << ',' << t.touchS
-      << ',' << t.closestMm << ',' << t.sideAtClosestMm << ',' << (t.heldByWorld ? 1 : 0) << ',' << t.chestMm << ','
-      << trapCauseName(t.cause) << '\n';
+      << ',' << t.closestMm << ',' << t.sideAtClosestMm << ',' << (t.heldByWorld ? 1 : 0) << ',' << (t.judged ? 1 : 0)
+      << ',' << t.chestMm << ',' << trapCauseName(t.cause) << '\n';
   }
   d << "attempt,time_s,x_mm,dx_mm,true_x_mm,true_dx_mm,seen,trap\n";
   for (const TrapDecision& t : decisions_)

@@ -97,7 +97,8 @@ class World {
   int lastTouch() const { return lastTouch_; }
 
   // What robot i's chest PSD measures before its noise: the distance from the chest (150 mm ahead
-  // of the body centre) to the ball or a robot straight ahead, kChestPsdMaxMm when none is in range.
+  // of the body centre) to the ball or a robot any part of which is inside the beam's cone
+  // (±0.15 rad), kChestPsdMaxMm when none is in range.
   static constexpr double kChestPsdMaxMm = 900.0;
   // Body frame: at ball height the robot's outline starts here (the front paws stop a ball).
   static constexpr double kBallLevelFrontMm = 90.0;

@@ -51,7 +51,8 @@ struct TrapAttempt {
   double closestMm = 1e9;  // the ball's closest approach to the trap's point
   double sideAtClosestMm = 0.0;
   bool heldByWorld = false;  // the world's hold had the ball at the trap's last step
-  double chestMm = -1.0;     // the chest range when the pre-judgment ended (-1: no judgment)
+  bool judged = false;       // the pre-judgment ended
+  double chestMm = 0.0;      // the chest range then (negative: the ball pressed into the chest)
   TrapCause cause = TrapCause::NoTrap;
 };
 
