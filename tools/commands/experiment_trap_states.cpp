@@ -17,7 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "../command_registry.hpp"
+#include "command_registry.hpp"
+#include "csv_table.hpp"
 #include "trot/evaluation/line_chart.hpp"
 
 namespace {
@@ -26,53 +27,8 @@ namespace fs = std::filesystem;
 using trot::evaluation::LinePanel;
 using trot::evaluation::Marker;
 
-// A CSV file with a header: the rows as text fields, found by column name.
-struct Table {
-  std::string path;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-
-  int column(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw std::runtime_error(path + ":1: no column " + name);
-    return static_cast<int>(it - header.begin());
-  }
-  double number(std::size_t row, int col) const {
-    const std::string& s = rows[row][static_cast<std::size_t>(col)];
-    try {
-      return std::stod(s);
-    } catch (const std::exception&) {
-      throw std::runtime_error(path + ":" + std::to_string(row + 2) + ": " + header[static_cast<std::size_t>(col)] +
-                               " is not a number: '" + s + "'");
-    }
-  }
-  const std::string& text(std::size_t row, int col) const { return rows[row][static_cast<std::size_t>(col)]; }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) out.push_back(field);
-  return out;
-}
-
-Table readTable(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  Table t{path, {}, {}};
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file");
-  t.header = split(line);
-  for (int n = 2; std::getline(in, line); ++n) {
-    if (line.empty()) continue;
-    t.rows.push_back(split(line));
-    if (t.rows.back().size() != t.header.size())
-      throw std::runtime_error(path + ":" + std::to_string(n) + ": " + std::to_string(t.rows.back().size()) +
-                               " fields, the header has " + std::to_string(t.header.size()));
-  }
-  return t;
-}
+using Table = trot::tools::CsvTable;
+using trot::tools::readCsvTable;
 
 struct State {
   double x = 0.0, dx = 0.0, trueX = 0.0, trueDx = 0.0;
@@ -87,7 +43,7 @@ struct Source {
 };
 
 Source readRail(const std::string& path) {
-  const Table t = readTable(path);
+  const Table t = readCsvTable(path);
   const int phase = t.column("phase"), outcome = t.column("outcome"), x = t.column("x"), dx = t.column("dx"),
             trueX = t.column("true_x");
   Source s;
@@ -102,8 +58,8 @@ Source readRail(const std::string& path) {
 
 // One match folder: its attempts, decisions and the red team's arrivals from summary.json.
 void readMatch(const fs::path& dir, Source& s) {
-  const Table a = readTable((dir / "trap_attempts.csv").string());
-  const Table d = readTable((dir / "trap_decisions.csv").string());
+  const Table a = readCsvTable((dir / "trap_attempts.csv").string());
+  const Table d = readCsvTable((dir / "trap_decisions.csv").string());
   const int cause = a.column("cause");
   std::vector<std::string> causeOf;
   for (std::size_t r = 0; r < a.rows.size(); ++r) {

@@ -69,7 +69,7 @@ MatchLoop::MatchLoop(Match& match, const Config& config, const std::vector<Failu
 
 void MatchLoop::run() {
   wallStart_ = Clock::now();
-  while (!match_.referee.finished() && simTime_ < maxTime_) {
+  while (!stopped_ && !match_.referee.finished() && simTime_ < maxTime_) {
     injectFailures();
     stepRobots();
     collectDepartures();

@@ -37,6 +37,8 @@ class MatchLoop {
   void run();
   // Called after every step (null: none); set before run().
   void observe(StepObserver* observer) { observer_ = observer; }
+  // Ends run() after the current step (a drill that has what it came for).
+  void stop() { stopped_ = true; }
 
   double simTime() const { return simTime_; }
   double wallS() const { return wallS_; }
@@ -88,6 +90,7 @@ class MatchLoop {
   evaluation::MatchRecorder recorder_;
   nlohmann::json metrics_;
   StepObserver* observer_ = nullptr;
+  bool stopped_ = false;
 };
 
 }  // namespace trot::tools

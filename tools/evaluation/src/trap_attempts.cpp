@@ -77,6 +77,7 @@ void TrapAttemptLog::end(int robot, double timeS) {
   TrapAttempt& a = attempts_[static_cast<std::size_t>(r.attempt)];
   if (a.endS < 0.0) a.endS = timeS;
   a.cause = classify(a);
+  a.closed = true;
   r.attempt = -1;
   r.lastEndS = timeS;
 }
@@ -170,7 +171,7 @@ nlohmann::json TrapAttemptLog::teamJson(const sim::World& world, sim::Uniform te
   std::vector<double> lead;  // the ball's entry into reach after the trap's start, ms
   int count = 0, traps = 0, arrivals = 0, notHandedOver = 0;
   for (const TrapAttempt& a : attempts_) {
-    if (world.robot(a.robot).team != team || a.endS < 0.0) continue;
+    if (world.robot(a.robot).team != team || !a.closed) continue;
     ++count;
     ++causes[static_cast<std::size_t>(a.cause)];
     if (a.trapS >= 0.0) ++traps;

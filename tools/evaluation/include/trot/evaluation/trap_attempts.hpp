@@ -54,6 +54,7 @@ struct TrapAttempt {
   bool judged = false;       // the pre-judgment ended
   double chestMm = 0.0;      // the chest range then (negative: the ball pressed into the chest)
   TrapCause cause = TrapCause::NoTrap;
+  bool closed = false;  // over, and its cause set
 };
 
 class TrapAttemptLog {
