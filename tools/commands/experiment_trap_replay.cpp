@@ -20,13 +20,14 @@ struct Options {
   learning::SarsaParameters sarsa;
   learning::TileCoding coding;
   int epochs = 5;
+  bool counterfactual = false;
   std::uint64_t seed = 1;
 };
 
 void run(const Options& o) {
   std::vector<tools::trap::Episode> episodes;
   for (const auto& f : o.folders) {
-    auto e = tools::trap::replayEpisodes(f);
+    auto e = tools::trap::replayEpisodes(f, o.counterfactual);
     episodes.insert(episodes.end(), std::make_move_iterator(e.begin()), std::make_move_iterator(e.end()));
   }
   if (episodes.empty()) throw std::runtime_error("no episode with a reward in the folders given");
@@ -67,6 +68,8 @@ void setup(CLI::App& root) {
                   "hashed tiles (weights); the firmware loads the file with the same behavior.trap.memory")
       ->check(CLI::Range(16, 1 << 24));
   cmd->add_option("--alpha", o->sarsa.alpha, "Sarsa step size")->check(CLI::Range(0.001, 1.0));
+  cmd->add_flag("--counterfactual", o->counterfactual,
+                "also a trap in every state before the real one, its outcome from the simulator's hold window");
   cmd->add_option("--seed", o->seed, "seed of the episodes' order");
   cmd->callback([o] {
     try {

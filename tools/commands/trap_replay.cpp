@@ -18,14 +18,15 @@ int rewardOf(const std::string& cause, bool trapped) {
 
 }  // namespace
 
-std::vector<Episode> replayEpisodes(const std::string& folder) {
+std::vector<Episode> replayEpisodes(const std::string& folder, bool counterfactual) {
   const std::filesystem::path dir(folder);
   const CsvTable a = readCsvTable((dir / "trap_attempts.csv").string());
   const CsvTable d = readCsvTable((dir / "trap_decisions.csv").string());
-  const int cause = a.column("cause"), trapS = a.column("trap_s");
+  const int cause = a.column("cause"), trapS = a.column("trap_s"), reachS = a.column("reach_s");
   const int attempt = d.column("attempt"), x = d.column("x_mm"), dx = d.column("dx_mm"), seen = d.column("seen"),
-            trap = d.column("trap");
+            trap = d.column("trap"), timeS = d.column("time_s");
   std::vector<Episode> byAttempt(a.rows.size());
+  std::vector<Episode> out;
   for (std::size_t r = 0; r < d.rows.size(); ++r) {
     const double i = d.number(r, attempt);
     if (i < 0 || i >= static_cast<double>(byAttempt.size()))
@@ -38,8 +39,14 @@ std::vector<Episode> replayEpisodes(const std::string& folder) {
     step.state[1] = static_cast<float>(std::clamp(d.number(r, dx), -200.0, 200.0));
     step.action = d.text(r, trap) == "1" ? learning::TrapAction::Trap : learning::TrapAction::Ready;
     e.push_back(step);
+    if (!counterfactual || step.action == learning::TrapAction::Trap) continue;
+    const double reach = a.number(static_cast<std::size_t>(i), reachS), at = d.number(r, timeS);
+    learning::TrapExperience alt = step;
+    alt.action = learning::TrapAction::Trap;
+    const bool held = reach >= at + kCounterfactualEarlyS && reach <= at + evaluation::TrapAttemptLog::kContactEndS;
+    alt.reward = static_cast<std::int8_t>(held ? 1 : -1);
+    out.push_back({alt});
   }
-  std::vector<Episode> out;
   for (std::size_t i = 0; i < byAttempt.size(); ++i) {
     Episode& e = byAttempt[i];
     const int reward = rewardOf(a.text(i, cause), a.number(i, trapS) >= 0.0);

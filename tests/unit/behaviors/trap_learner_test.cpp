@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "trot/behaviors/trap_weights.hpp"
+#include "trot/framework/parameters.hpp"
 #include "trot/util/rng.hpp"
 
 namespace trot::learning {
@@ -294,7 +296,40 @@ TEST(ShippedTrapWeights, LoadAndTrapOnlyAnApproachingBallNearTheChest) {
   ASSERT_NO_THROW(l.loadWeights(defaultTrapWeightsPath()));
   EXPECT_EQ(l.greedy({80.0, -50.0, 0.0}), TrapAction::Trap);
   EXPECT_EQ(l.greedy({1200.0, -45.0, 0.0}), TrapAction::Ready);  // far away
-  EXPECT_EQ(l.greedy({75.0, 50.0, 0.0}), TrapAction::Ready);  // rolling away (just kicked)
+  EXPECT_EQ(l.greedy({75.0, 50.0, 0.0}), TrapAction::Ready);     // rolling away (just kicked)
+}
+
+// data/trap/match.weights, trained on the passing drill's episodes in the match simulator: for a
+// ball rolling at 0.5-1.5 m/s (20-60 mm a step) it traps one due at the trap's reach (x 80 mm)
+// in about 0.1-0.2 s, and traps a ball still more than 0.6 s away in fewer states than the
+// rail's weights (trained at 300-800 mm only), which is what lost it the balls in matches.
+struct PolicyCounts {
+  int early = 0, states = 0, due = 0, dueTrapped = 0;
+};
+
+PolicyCounts policyCounts(const std::string& weights) {
+  TrapLearner l(TileCoding{}, SarsaParameters{}, 1);
+  l.loadWeights(weights);
+  PolicyCounts c;
+  for (double dx = -60.0; dx <= -20.0; dx += 5.0) {
+    const double perS = -dx / 0.04;
+    for (double x = 80.0 + 0.6 * perS; x <= 2000.0; x += 20.0, ++c.states)
+      c.early += l.greedy({x, dx, 0.0}) == TrapAction::Trap ? 1 : 0;
+    for (double x = 80.0 + 0.1 * perS; x <= 80.0 + 0.2 * perS; x += 5.0, ++c.due)
+      c.dueTrapped += l.greedy({x, dx, 0.0}) == TrapAction::Trap ? 1 : 0;
+  }
+  return c;
+}
+
+TEST(MatchTrapWeights, LoadTrapABallDueSoonAndFewerFarOnesThanTheRails) {
+  PolicyCounts match, rail;
+  ASSERT_NO_THROW(match = policyCounts(param::dataFileOr("", "trap/match.weights")));
+  ASSERT_NO_THROW(rail = policyCounts(defaultTrapWeightsPath()));
+  std::printf("far states trapped: match %d, rail %d of %d; due: match %d, rail %d of %d\n", match.early, rail.early,
+              match.states, match.dueTrapped, rail.dueTrapped, match.due);
+  EXPECT_GT(match.dueTrapped, match.due / 2);
+  EXPECT_LT(match.early, rail.early);
+  EXPECT_LT(match.early, match.states / 10);
 }
 
 }  // namespace
