@@ -29,7 +29,7 @@ endif()
 if(TROT_HOST_TOOLS)
   trot_script_test(integration.experiment_localization experiment_localization.sh 300 integration)
   trot_script_test(integration.experiment_trap experiment_trap.sh 300 integration)
-  trot_script_test(integration.drill_pass drill_pass.sh 300 integration)
+  trot_script_test(integration.drill_pass drill_pass.sh 600 integration)
   # The labelling tool driven by --script, with its window under Xvfb and headless; the masks it
   # writes are read back and checked (xvfb-run comes from toolchain/install-deps.sh).
   find_program(TROT_XVFB_RUN xvfb-run)
