@@ -4,6 +4,7 @@
 // recorded on the way (the track, the heat map, the localisation tally and series).
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "match_failures.hpp"
@@ -16,6 +17,7 @@
 #include "match_whistle.hpp"
 #include "trot/evaluation/receptions.hpp"
 #include "trot/evaluation/recorder.hpp"
+#include "trot/evaluation/trap_attempts.hpp"
 #include "trot/hal/bridge_server.hpp"
 
 namespace trot::tools {
@@ -35,12 +37,16 @@ class MatchLoop {
   void run();
   // Called after every step (null: none); set before run().
   void observe(StepObserver* observer) { observer_ = observer; }
+  // Ends run() after the current step (a drill that has what it came for).
+  void stop() { stopped_ = true; }
 
   double simTime() const { return simTime_; }
   double wallS() const { return wallS_; }
   const MatchTrack& track() const { return track_; }
   const LocalizationTally& localization() const { return localization_; }
   const evaluation::ReceptionTally& receptions() const { return receptions_; }
+  // The receive skill's attempts; only with behavior.trap.in_play (else empty).
+  const std::optional<evaluation::TrapAttemptLog>& trapAttempts() const { return trapAttempts_; }
   const RobotStepper& stepper() const { return stepper_; }
   const WhistleReaction& whistleReaction() const { return whistleReaction_; }
   const StageClock& stages() const { return stages_; }
@@ -55,6 +61,7 @@ class MatchLoop {
   void record();
   void recordLocalization();
   void recordTrack();
+  void recordTrapAttempts();
   void showProgress(double fraction) const;
   void pace() const;
 
@@ -67,6 +74,8 @@ class MatchLoop {
   RobotStepper stepper_;
   LocalizationTally localization_;
   evaluation::ReceptionTally receptions_;
+  std::optional<evaluation::TrapAttemptLog> trapAttempts_;
+  std::vector<int> arrivals_;  // receptions_' arrivals per robot at the last step
   LocalizationSeries localizationSeries_;
   WhistleReaction whistleReaction_;
   const std::uint64_t stepsPerFrame_;
@@ -81,6 +90,7 @@ class MatchLoop {
   evaluation::MatchRecorder recorder_;
   nlohmann::json metrics_;
   StepObserver* observer_ = nullptr;
+  bool stopped_ = false;
 };
 
 }  // namespace trot::tools
