@@ -1,5 +1,9 @@
 #include "command_registry.hpp"
 
+#include <exception>
+#include <iostream>
+#include <utility>
+
 namespace trot::tools {
 
 std::vector<std::pair<std::string, CommandSetup>>& commandRegistry() {
@@ -22,6 +26,17 @@ CLI::App& subcommandGroup(CLI::App& root, const std::string& name, const std::st
 int& exitCode() {
   static int code = 0;
   return code;
+}
+
+std::function<void()> reportingErrors(std::string name, std::function<void()> body) {
+  return [name = std::move(name), body = std::move(body)] {
+    try {
+      body();
+    } catch (const std::exception& e) {
+      std::cerr << name << ": " << e.what() << "\n";
+      exitCode() = 2;
+    }
+  };
 }
 
 }  // namespace trot::tools

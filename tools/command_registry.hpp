@@ -2,11 +2,10 @@
 // Subcommands of `trot` register themselves: each commands/NAME.cpp has one TROT_COMMAND that
 // adds its CLI11 subcommand. The files are compiled into the executable (not a library) so their
 // registrations are never dropped by the linker.
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 namespace trot::tools {
 
@@ -24,6 +23,10 @@ CLI::App& subcommandGroup(CLI::App& root, const std::string& name, const std::st
 
 // Set by a subcommand's callback: the process exit code.
 int& exitCode();
+
+// A subcommand's callback that runs `body`; an exception from it is printed as "NAME: what" on
+// stderr and makes the exit code 2, so bad input ends in a clear message, not an abort.
+std::function<void()> reportingErrors(std::string name, std::function<void()> body);
 
 }  // namespace trot::tools
 

@@ -344,14 +344,7 @@ void setup(CLI::App& root) {
       ->check(CLI::Range(0.1, 1.0));
   cmd->add_option("--radius", o->radius, "learning radius in cells")->check(CLI::Range(0, 15));
   cmd->add_option("--margin", o->margin, "multi-label margin in cells")->check(CLI::Range(0.0, 15.0));
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = runAuto(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot colortable auto: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot colortable auto", [o] { trot::tools::exitCode() = runAuto(*o); }));
 }
 }  // namespace
 

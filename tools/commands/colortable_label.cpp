@@ -295,14 +295,7 @@ void setup(CLI::App& root) {
       ->check(CLI::Range(0, 765));
   cmd->add_option("--region-threshold", o->regions.regionThreshold, "region step 2: YUV difference of region means")
       ->check(CLI::Range(0, 765));
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = label(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot colortable label: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot colortable label", [o] { trot::tools::exitCode() = label(*o); }));
 }
 }  // namespace
 

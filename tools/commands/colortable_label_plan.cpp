@@ -213,14 +213,8 @@ void setup(CLI::App& root) {
   cmd->add_option("--max-brush", o->maxBrush, "largest brush radius")->check(CLI::Range(0, 20));
   cmd->add_option("--pixel-threshold", o->regions.pixelThreshold, "as the label tool's")->check(CLI::Range(0, 765));
   cmd->add_option("--region-threshold", o->regions.regionThreshold, "as the label tool's")->check(CLI::Range(0, 765));
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = plan(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot colortable label-plan: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(
+      trot::tools::reportingErrors("trot colortable label-plan", [o] { trot::tools::exitCode() = plan(*o); }));
 }
 }  // namespace
 

@@ -145,14 +145,7 @@ void setupTrain(CLI::App& root) {
   cmd->add_option("--confusion", o->confusionPng, "write the held-out confusion table as a PNG here");
   cmd->add_option("--min-samples", o->minSamples, "samples a cell needs before it counts")
       ->check(CLI::Range(1, 1000000));
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = train(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot colortable train: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot colortable train", [o] { trot::tools::exitCode() = train(*o); }));
 }
 
 void setupScore(CLI::App& root) {
@@ -166,26 +159,21 @@ void setupScore(CLI::App& root) {
   cmd->add_option("--images", *images, "folder of NAME.png with NAME.labels.png masks")->required();
   cmd->add_option("--labels", *labels, "folder of the masks (default: the images folder)");
   cmd->add_flag("--yuv-png", *yuvPng, "the PNG channels already hold Y, U, V");
-  cmd->callback([=] {
-    try {
-      trot::vision::ColorTable t;
-      trot::vision::loadColorTable(*table, t);
-      trot::vision::ColorScore score;
-      const auto paths = trot::tools::listImages(*images);
-      for (const auto& path : paths) {
-        const auto li = trot::tools::readLabelledImage(path, *labels, *yuvPng);
-        score.addImage(t, li.yuv.data, li.labels.data, li.labels.total());
-      }
-      nlohmann::json j = scoreJson(score);
-      j["table"] = *table;
-      j["images"] = paths.size();
-      std::cout << j.dump() << std::endl;
-      trot::tools::exitCode() = 0;
-    } catch (const std::exception& e) {
-      std::cerr << "trot colortable score: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
+  cmd->callback(trot::tools::reportingErrors("trot colortable score", [=] {
+    trot::vision::ColorTable t;
+    trot::vision::loadColorTable(*table, t);
+    trot::vision::ColorScore score;
+    const auto paths = trot::tools::listImages(*images);
+    for (const auto& path : paths) {
+      const auto li = trot::tools::readLabelledImage(path, *labels, *yuvPng);
+      score.addImage(t, li.yuv.data, li.labels.data, li.labels.total());
     }
-  });
+    nlohmann::json j = scoreJson(score);
+    j["table"] = *table;
+    j["images"] = paths.size();
+    std::cout << j.dump() << std::endl;
+    trot::tools::exitCode() = 0;
+  }));
 }
 }  // namespace
 

@@ -172,14 +172,7 @@ void setup(CLI::App& root) {
   cmd->add_flag("--yuv-png", o->yuvPng, "the PNG channels already hold Y, U, V");
   cmd->add_option("--size", o->size, "the images are raw YUYV frames of WxH");
   cmd->add_option("IMAGE", o->images, "PNG files (or raw YUYV with --size)")->required();
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = detect(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot detect: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot detect", [o] { trot::tools::exitCode() = detect(*o); }));
 }
 }  // namespace
 

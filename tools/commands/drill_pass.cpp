@@ -125,14 +125,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--threads", d->threads, "threads for the robots' phase (results do not depend on them)")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--out", d->out, "folder for drill.json, passes.csv, trap_attempts.csv, trap_decisions.csv");
-  cmd->callback([d] {
-    try {
-      run(*d);
-    } catch (const std::exception& e) {
-      std::cerr << "trot drill pass: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot drill pass", [d] { run(*d); }));
 }
 
 }  // namespace

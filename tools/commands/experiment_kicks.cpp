@@ -36,12 +36,12 @@ struct Options {
   std::uint64_t seed = 1;
   std::string csv;
   double approachSigmaMm = 10.0;
-  double speedSigma = 0.1;        // relative, the world's kick speed noise
+  double speedSigma = 0.1;         // relative, the world's kick speed noise
   double directionSigmaDeg = 2.9;  // the world's kick direction noise
   double slip = 0.1;
   double gaitNoise = 0.1;
   std::string motionDir;
-  std::string only;  // one shot by name (empty: all)
+  std::string only;     // one shot by name (empty: all)
   bool misses = false;  // print every miss
 };
 
@@ -56,7 +56,7 @@ constexpr int kMaxRollSteps = 6000;
 struct Try {
   double directionRad = 0.0;
   double distanceMm = 0.0;
-  bool touched = false;  // the ball effect fired
+  bool touched = false;                                    // the ball effect fired
   double robotDx = 0.0, robotDy = 0.0, robotDtheta = 0.0;  // where the body went during the motion
 };
 
@@ -191,7 +191,8 @@ void run(const Options& o) {
   trot::Rng rng = trot::Rng::stream(o.seed, 0x6b69636b);  // "kick"
   std::vector<Row> rows;
   for (const auto& m : bench.world().motions().motions())
-    if (m.category == MotionCategory::Shot && (o.only.empty() || o.only == m.name)) rows.push_back(runShot(bench, m, o, rng));
+    if (m.category == MotionCategory::Shot && (o.only.empty() || o.only == m.name))
+      rows.push_back(runShot(bench, m, o, rng));
   if (rows.empty()) throw std::runtime_error("no shot named '" + o.only + "'");
   std::cout << "| shot | area | nominal deg | mean deg | spread deg | distance mm | ball touched | within 20 deg |\n"
             << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
@@ -201,8 +202,8 @@ void run(const Options& o) {
   std::string lowestName;
   for (const Row& r : rows) {
     std::cout << std::fixed << std::setprecision(1) << "| " << r.name << " | " << r.area << " | " << r.nominalDeg
-              << " | " << r.meanDeg << " | " << r.spreadDeg << " | " << std::setprecision(0) << r.distanceMm
-              << " | " << std::setprecision(1) << 100.0 * r.touchRate << " % | " << 100.0 * r.hitRate << " % |\n";
+              << " | " << r.meanDeg << " | " << r.spreadDeg << " | " << std::setprecision(0) << r.distanceMm << " | "
+              << std::setprecision(1) << 100.0 * r.touchRate << " % | " << 100.0 * r.hitRate << " % |\n";
     if (r.hitRate < 0.8) ++below80;
     if (r.hitRate < 0.992) ++below992;
     if (r.hitRate < lowest) {
@@ -227,26 +228,21 @@ void run(const Options& o) {
 void setup(CLI::App& root) {
   auto o = std::make_shared<Options>();
   auto& group = trot::tools::subcommandGroup(root, "experiment", "experiments that produce the READMEs' figures");
-  auto* cmd = group.add_subcommand("kicks", "every shot many times with noise, played by the motion engine in the simulator's world");
+  auto* cmd = group.add_subcommand(
+      "kicks", "every shot many times with noise, played by the motion engine in the simulator's world");
   cmd->add_option("--trials", o->trials, "tries per shot")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->seed, "random seed");
   cmd->add_option("--csv", o->csv, "also write the table as CSV");
   cmd->add_option("--approach-sigma", o->approachSigmaMm, "mm, Gaussian error of the ball's place beyond its area");
   cmd->add_option("--speed-sigma", o->speedSigma, "relative Gaussian error of the kick speed (world)");
   cmd->add_option("--direction-sigma", o->directionSigmaDeg, "deg, Gaussian error of the kick direction (world)");
-  cmd->add_option("--slip", o->slip, "fraction of stance-foot motion lost to slip (world)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--slip", o->slip, "fraction of stance-foot motion lost to slip (world)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--gait-noise", o->gaitNoise, "relative s.d. of each step's body displacement (world)");
   cmd->add_option("--dir", o->motionDir, "folder of *.motion files (default: data/motions)");
   cmd->add_option("--shot", o->only, "run only this shot");
   cmd->add_flag("--misses", o->misses, "print every try that misses (ball place, touched, error, body motion)");
-  cmd->callback([o] {
-    try {
-      run(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot experiment kicks: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot experiment kicks", [o] { run(*o); }));
 }
 }  // namespace
 

@@ -552,14 +552,8 @@ void setup(CLI::App& root) {
       ->check(CLI::Range(1.0, 3600.0));
   cmd->add_option("--out", o->out, "output folder (localization.csv, localization.png, figures.txt)");
   cmd->add_option("--set", o->overrides, "firmware config override key=value (repeatable)");
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = run(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot experiment localization: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(
+      trot::tools::reportingErrors("trot experiment localization", [o] { trot::tools::exitCode() = run(*o); }));
 }
 }  // namespace
 

@@ -351,14 +351,8 @@ void setup(CLI::App& root) {
       ->check(CLI::Range(0, kSets));
   cmd->add_option("--out", o->out, "output folder (table.md, table.json, coverage.png, command.txt)");
   tools::addEngineOptions(*cmd, o->engine);
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = o->only >= 0 ? runOne(*o) : runAll(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot experiment positioning: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors(
+      "trot experiment positioning", [o] { trot::tools::exitCode() = o->only >= 0 ? runOne(*o) : runAll(*o); }));
 }
 }  // namespace
 

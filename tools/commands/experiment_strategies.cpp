@@ -226,14 +226,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--out", o->out,
                   "output folder (tables.md, tables.json, figure2.png, command.txt, the three series)");
   tools::addEngineOptions(*cmd, o->engine);
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = run(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot experiment strategies: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot experiment strategies", [o] { trot::tools::exitCode() = run(*o); }));
 }
 }  // namespace
 

@@ -369,14 +369,7 @@ void setup(CLI::App& root) {
   cmd->add_flag("--save-weights", o->saveWeights,
                 "write each learner's weights files to --out (pre-learnt ones are loaded back from them)");
   cmd->add_option("--out", o->out, "folder for episodes.csv, summary.json, the PNGs and the weights files");
-  cmd->callback([o] {
-    try {
-      run(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot experiment trap: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot experiment trap", [o] { run(*o); }));
 }
 }  // namespace
 

@@ -71,14 +71,7 @@ void setup(CLI::App& root) {
   cmd->add_flag("--counterfactual", o->counterfactual,
                 "also a trap in every state before the real one, its outcome from the simulator's hold window");
   cmd->add_option("--seed", o->seed, "seed of the episodes' order");
-  cmd->callback([o] {
-    try {
-      run(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot experiment trap-replay: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot experiment trap-replay", [o] { run(*o); }));
 }
 
 }  // namespace

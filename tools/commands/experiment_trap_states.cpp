@@ -220,14 +220,7 @@ void setup(CLI::App& root) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", o->out, "folder for states.png and states.json")->required();
-  cmd->callback([o] {
-    try {
-      run(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot experiment trap-states: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot experiment trap-states", [o] { run(*o); }));
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "command_registry.hpp"
@@ -106,7 +105,8 @@ Result listen(const Level& level, const Options& o, const trot::FieldModel& fiel
       matched.push_back(referee);
       ++r.hits;
       r.delays.push_back(at - referee->start);
-    } else if (referee == nullptr && whistleAt(scape.whistles(), onset, sim::WhistleSource::NeighbourField) != nullptr) {
+    } else if (referee == nullptr &&
+               whistleAt(scape.whistles(), onset, sim::WhistleSource::NeighbourField) != nullptr) {
       ++r.neighbourAlarms;
     } else if (referee == nullptr) {
       ++r.noiseAlarms;
@@ -119,27 +119,35 @@ void run(const Options& o) {
   const trot::FieldModel field = trot::loadField(trot::defaultFieldPath());
   nlohmann::json rows = nlohmann::json::array();
   std::string table =
-      "| noise | crowd rms | motor rms | referee whistles | detected | rate | false alarms / 10 min (next field, noise) | "
+      "| noise | crowd rms | motor rms | referee whistles | detected | rate | false alarms / 10 min (next field, "
+      "noise) | "
       "median delay to recognition |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const Level& level : kLevels) {
     const Result r = listen(level, o, field);
     char line[256];
-    std::snprintf(line, sizeof line, "| %s | %.3f | %.3f | %d | %d | %.3f | %.1f (%d, %d) | %.2f s |\n", level.name.c_str(),
-                  level.crowdRms, level.motorRms, r.whistles, r.hits, r.rate(), r.alarmsPer10Min(), r.neighbourAlarms,
-                  r.noiseAlarms, r.medianDelay());
+    std::snprintf(line, sizeof line, "| %s | %.3f | %.3f | %d | %d | %.3f | %.1f (%d, %d) | %.2f s |\n",
+                  level.name.c_str(), level.crowdRms, level.motorRms, r.whistles, r.hits, r.rate(), r.alarmsPer10Min(),
+                  r.neighbourAlarms, r.noiseAlarms, r.medianDelay());
     table += line;
-    rows.push_back({{"noise", level.name},          {"crowd_rms", level.crowdRms},
-                    {"motor_rms", level.motorRms},  {"referee_whistles", r.whistles},
-                    {"detected", r.hits},           {"detection_rate", r.rate()},
-                    {"neighbour_whistles", r.neighbourWhistles}, {"false_alarms_neighbour", r.neighbourAlarms},
-                    {"false_alarms_noise", r.noiseAlarms},       {"false_alarms_per_10_min", r.alarmsPer10Min()},
-                    {"median_delay_s", r.medianDelay()},        {"minutes", o.minutes}});
+    rows.push_back({{"noise", level.name},
+                    {"crowd_rms", level.crowdRms},
+                    {"motor_rms", level.motorRms},
+                    {"referee_whistles", r.whistles},
+                    {"detected", r.hits},
+                    {"detection_rate", r.rate()},
+                    {"neighbour_whistles", r.neighbourWhistles},
+                    {"false_alarms_neighbour", r.neighbourAlarms},
+                    {"false_alarms_noise", r.noiseAlarms},
+                    {"false_alarms_per_10_min", r.alarmsPer10Min()},
+                    {"median_delay_s", r.medianDelay()},
+                    {"minutes", o.minutes}});
   }
   std::cout << table;
   if (o.out.empty()) return;
   std::filesystem::create_directories(o.out);
-  std::ofstream(o.out + "/whistle.md") << "# Whistle detection\n\n" << table << "\n`trot experiment whistle --minutes "
-                                       << o.minutes << " --every " << o.every << " --seed " << o.seed << "`\n";
+  std::ofstream(o.out + "/whistle.md") << "# Whistle detection\n\n"
+                                       << table << "\n`trot experiment whistle --minutes " << o.minutes << " --every "
+                                       << o.every << " --seed " << o.seed << "`\n";
   std::ofstream(o.out + "/whistle.json") << nlohmann::json{{"levels", rows}, {"seed", o.seed}}.dump(1) << "\n";
 }
 
@@ -151,14 +159,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--every", o->every, "s between the referee's whistles (+-20 %)")->check(CLI::Range(2.0, 600.0));
   cmd->add_option("--seed", o->seed, "random seed");
   cmd->add_option("--out", o->out, "folder for whistle.md and whistle.json");
-  cmd->callback([o] {
-    try {
-      run(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot experiment whistle: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot experiment whistle", [o] { run(*o); }));
 }
 }  // namespace
 

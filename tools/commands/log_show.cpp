@@ -2,10 +2,9 @@
 // JSON line per cognition cycle with the logged representations, field by field; --only and
 // --from/--to narrow it down.
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "command_registry.hpp"
 #include "trot/firmware/cognition.hpp"
@@ -38,8 +37,8 @@ std::set<std::string> wantedNames(const std::vector<std::string>& only) {
     while (std::getline(list, name, ',')) {
       if (name.empty()) continue;
       if (trot::firmware::findLogChannel(name) == nullptr)
-        throw std::runtime_error("--only " + name + ": no such representation in the log format (known: " +
-                                 knownNames() + ")");
+        throw std::runtime_error("--only " + name +
+                                 ": no such representation in the log format (known: " + knownNames() + ")");
       wanted.insert(name);
     }
   }
@@ -91,18 +90,12 @@ void setup(CLI::App& root) {
   auto* cmd = group.add_subcommand("show", "print a cycle log's representations, one JSON line per cycle");
   auto options = std::make_shared<ShowOptions>();
   cmd->add_option("LOG", options->path, "binary cycle log")->required();
-  cmd->add_option("--only", options->only, "representations to print (comma list or repeated), e.g. GameState,RobotPose");
+  cmd->add_option("--only", options->only,
+                  "representations to print (comma list or repeated), e.g. GameState,RobotPose");
   cmd->add_option("--from", options->from, "first cycle to print")->check(CLI::NonNegativeNumber);
   cmd->add_option("--to", options->to, "last cycle to print (default: the last)");
   cmd->add_flag("--config", options->withConfig, "include the effective configuration in the header line");
-  cmd->callback([options] {
-    try {
-      trot::tools::exitCode() = show(*options);
-    } catch (const std::exception& e) {
-      std::cerr << "trot log show: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot log show", [options] { trot::tools::exitCode() = show(*options); }));
 }
 }  // namespace
 

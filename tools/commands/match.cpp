@@ -172,14 +172,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--blue-behaviors", o->blueBehaviors, "blue Lua team's behaviour folder or rev:REV");
   cmd->add_flag("--red-stationary-keeper", o->redStationaryKeeper, "red player 1 stands still in its goal");
   cmd->add_flag("--blue-stationary-keeper", o->blueStationaryKeeper, "blue player 1 stands still in its goal");
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = runMatch(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot match: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot match", [o] { trot::tools::exitCode() = runMatch(*o); }));
 }
 }  // namespace
 

@@ -1,7 +1,6 @@
 // trot motions list [--json] | show NAME --png FILE: the keyframe motion library.
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -89,8 +88,9 @@ void show(const Options& o) {
       }
     }
   }
-  cv::putText(image, "blue/green/red: 1st/2nd/3rd joint (tilt,pan,nod | rotator,abductor,knee), scaled to limits; "
-                     "shaded: contact",
+  cv::putText(image,
+              "blue/green/red: 1st/2nd/3rd joint (tilt,pan,nod | rotator,abductor,knee), scaled to limits; "
+              "shaded: contact",
               {kLeft, kTop + panels * kPanelH + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {60, 60, 60}, 1, cv::LINE_AA);
   if (!cv::imwrite(o.png, image)) throw std::runtime_error(o.png + ": cannot write the PNG");
   std::cout << o.png << "\n";
@@ -103,23 +103,15 @@ void setup(CLI::App& root) {
     cmd->add_option("--dir", o->motionDir, "folder of *.motion files (default: data/motions)");
     cmd->add_option("--robot", o->robotFile, "robot model (default: data/robots/ers7.yaml)");
   };
-  auto run = [](auto body) {
-    try {
-      body();
-    } catch (const std::exception& e) {
-      std::cerr << "trot motions: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  };
   auto* listCmd = group.add_subcommand("list", "list motions with their durations");
   addCommon(listCmd);
   listCmd->add_flag("--json", o->json, "one JSON array of {name, steps, step_ms, interruptible, kind}");
-  listCmd->callback([o, run] { run([o] { list(*o); }); });
+  listCmd->callback(trot::tools::reportingErrors("trot motions", [o] { list(*o); }));
   auto* showCmd = group.add_subcommand("show", "draw a motion's joint trajectories");
   addCommon(showCmd);
   showCmd->add_option("NAME", o->name, "motion name")->required();
   showCmd->add_option("--png", o->png, "output picture")->required();
-  showCmd->callback([o, run] { run([o] { show(*o); }); });
+  showCmd->callback(trot::tools::reportingErrors("trot motions", [o] { show(*o); }));
 }
 }  // namespace
 

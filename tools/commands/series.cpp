@@ -80,14 +80,7 @@ void setup(CLI::App& root) {
       ->check(CLI::Range(1, 64));
   cmd->add_option("--out", o->out, "output folder (series.json, series.md, plots, matches/NNN)");
   tools::addEngineOptions(*cmd, o->engine);
-  cmd->callback([o] {
-    try {
-      tools::exitCode() = runSeries(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot series: " << e.what() << "\n";
-      tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(tools::reportingErrors("trot series", [o] { tools::exitCode() = runSeries(*o); }));
 }
 }  // namespace
 

@@ -153,14 +153,7 @@ void setupRender(CLI::App& root) {
                   "F,F,...: test images as a sequence in equal parts, each under one light factor")
       ->delimiter(',')
       ->check(CLI::Range(0.05, 2.0));
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = renderVenue(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot venue render: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot venue render", [o] { trot::tools::exitCode() = renderVenue(*o); }));
 }
 }  // namespace
 

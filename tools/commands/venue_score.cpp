@@ -326,14 +326,7 @@ void setupScore(CLI::App& root) {
       ->check(CLI::Range(0.0, 255.0));
   cmd->add_option("--switch-frames", o->switchFrames, "consecutive images beyond a threshold before a change")
       ->check(CLI::Range(1, 1000));
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = scoreVenue(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot venue score: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot venue score", [o] { trot::tools::exitCode() = scoreVenue(*o); }));
 }
 }  // namespace
 

@@ -51,14 +51,7 @@ void setup(CLI::App& root) {
   cmd->add_option("--view", o->address, "serve on HOST:PORT (port 0: any free one, printed on stderr)");
   cmd->add_option("--for", o->forSeconds, "stop after this many seconds (default: until interrupted)")
       ->check(CLI::Range(0.0, 1e7));
-  cmd->callback([o] {
-    try {
-      trot::tools::exitCode() = runView(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "trot view: " << e.what() << "\n";
-      trot::tools::exitCode() = 2;
-    }
-  });
+  cmd->callback(trot::tools::reportingErrors("trot view", [o] { trot::tools::exitCode() = runView(*o); }));
 }
 }  // namespace
 
