@@ -18,6 +18,7 @@
 
 #include "command_registry.hpp"
 #include "trap_seeds.hpp"
+#include "trap_state_panel.hpp"
 #include "trap_training.hpp"
 #include "trot/evaluation/line_chart.hpp"
 
@@ -186,15 +187,8 @@ void successFigure(const Options& o, const std::vector<TrainingResult>& results)
 void outcomesFigure(const Options& o, const TrainingResult& first) {
   std::vector<LinePanel> panels;
   for (int q = 0; q < 4; ++q) {
-    LinePanel p;
-    p.title = "episodes " + std::to_string(q * 50 + 1) + "-" + std::to_string(q * 50 + 50) + " (seed " +
-              std::to_string(first.seed) + ")";
-    p.xLabel = "x (mm)";
-    p.yLabel = "dx (mm/step)";
-    p.xMin = 0.0;
-    p.xMax = 2000.0;
-    p.yMin = -200.0;
-    p.yMax = 200.0;
+    LinePanel p = statePanel("episodes " + std::to_string(q * 50 + 1) + "-" + std::to_string(q * 50 + 50) + " (seed " +
+                             std::to_string(first.seed) + ")");
     p.markerNames = {"success", "failed trap", "collision / stopped"};
     for (const auto& e : first.episodes) {
       if (e.phase != 1 || e.setup != 0 || e.robot != 0 || e.episode <= q * 50 || e.episode > q * 50 + 50) continue;

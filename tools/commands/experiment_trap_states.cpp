@@ -19,12 +19,14 @@
 
 #include "command_registry.hpp"
 #include "csv_table.hpp"
+#include "trap_state_panel.hpp"
 #include "trot/evaluation/line_chart.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using trot::evaluation::LinePanel;
+using trot::tools::trap::statePanel;
 using trot::evaluation::Marker;
 
 using Table = trot::tools::CsvTable;
@@ -157,18 +159,6 @@ Marker matchMarker(const std::string& cause) {
   if (cause == "caught" || cause == "psd_missed") return Marker::Circle;
   if (cause == "too_early" || cause == "too_late") return Marker::Cross;
   return Marker::Triangle;
-}
-
-LinePanel statePanel(const std::string& title) {
-  LinePanel p;
-  p.title = title;
-  p.xLabel = "x (mm)";
-  p.yLabel = "dx (mm/step)";
-  p.xMin = 0.0;
-  p.xMax = 2000.0;
-  p.yMin = -200.0;
-  p.yMax = 200.0;
-  return p;
 }
 
 void figure(const std::string& path, const Source& rail, const Source& match) {
